@@ -79,8 +79,8 @@ std::vector<OptionSpec> makeSpecs() {
              "An open surface asked to cast: refuse it, or paste back faces onto it (the "
              "paper's suggestion)."),
       choice("light-shading", {"centroid", "points"},
-             "Shade a distributed light from its area-weighted centroid (the paper) or from each "
-             "point source."),
+             "Shade a distributed light from its area-weighted centroid (this project's reading: "
+             "the paper names no point) or from each point source."),
       choice("transparent-shadows", {"opaque", "attenuate"},
              "Shadows of transparent objects: as opaque casters (the paper), or attenuated by "
              "their transmittance."),

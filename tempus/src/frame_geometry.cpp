@@ -152,7 +152,8 @@ FrameGeometry prepareFrame(const Scene& scene, const FrameOptions& options) {
     if (!o.drawn) continue;
     auto polys = tileObject(scene, int(i), g.objectBounds[i]);
     if (o.transparent) {
-      // Sorted by the view depth of the object's centroid.
+      // FIDELITY: "Transparent objects are sorted by z values": by the view depth of each
+      // object's centroid, one value per object.
       transparent.push_back({camera.toView(o.mesh.centroid()).z, int(i)});
       g.transparent.push_back(std::move(polys));
     } else {
@@ -196,6 +197,9 @@ FrameGeometry prepareFrame(const Scene& scene, const FrameOptions& options) {
         ShadowVolume vol;
         VolumeOnScreen vs;
         // A light's own shape never shadows that light's point sources, which lie on it.
+        // FIDELITY: "The light rays emanate from the surface of the source", in all directions:
+        // a light of several faces (a cube) shines through its own body, which never blocks
+        // its own point sources (docs/conformance.md gives what a self-blocking one would change).
         if (o.lightIndex != int(li)) {
           if (scene.volumes == VolumeMode::Counting && !o.parts.empty()) {
             // Counts add up over the parts, so the caster's count is above zero exactly where

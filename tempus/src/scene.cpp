@@ -176,6 +176,9 @@ std::optional<Scene> buildScene(const surfsup::SymbolTable& table, const SceneOv
     o.where = inst.where;
     o.mesh = inst.world;
     o.planes = planesOf(o.mesh);
+    // FIDELITY: "Only one description record is used for each polygon. Color, transmittance,
+    // glossiness, and reflectance attributes of a polygon can be accessed through the object
+    // pointer": here the instance's one material serves every polygon of it.
     o.material = materialOf(inst.material);
     o.closed = inst.validation.closed && inst.validation.outward;
     o.convex = inst.validation.convex;
@@ -252,6 +255,9 @@ std::optional<Scene> buildScene(const surfsup::SymbolTable& table, const SceneOv
           sum += l.shape.faceArea(f) * l.shape.faceCentroid(f);
           area += l.shape.faceArea(f);
         }
+        // FIDELITY: "d is the distance from the point to the light source" and "L is the vector
+        // to the light source" name no point of a distributed source; the area-weighted centroid
+        // is this project's reading (option light-shading points uses each point source).
         s.position = sum / area;
         if (l.drawn || l.castsShadows) {
           SceneObject o;

@@ -10,6 +10,11 @@ namespace tempus {
 namespace {
 
 // The diffuse and specular terms of one source seen along unit L from a surface with unit N.
+// FIDELITY: the paper writes kd (L . N) + W(theta) (R . E)^n and leaves three things open, read
+// here so: the object colour C ("Color ... attributes of a polygon can be accessed through the
+// object pointer") multiplies the diffuse term; "W(theta) is the specular reflection coefficient
+// of the material" is one constant per material, not a function of the angle; and both dot
+// products are clamped at 0, the specular term vanishing with the diffuse one where L . N <= 0.
 Vec3 reflected(const SceneMaterial& m, const Vec3& L, const Vec3& N, const Vec3& E) {
   const double LN = glm::dot(L, N);
   if (!(LN > 0.0)) return Vec3(0.0);  // both terms vanish where L . N <= 0
@@ -22,6 +27,7 @@ Vec3 reflected(const SceneMaterial& m, const Vec3& L, const Vec3& N, const Vec3&
 
 // What every cell of a frame shares: per object the ambient term Ia ka C, per light I / n. Each
 // is the same expression the formula evaluates per cell, evaluated once, so no bit changes.
+// FIDELITY: the paper's ambient term is Ia ka; the object colour C multiplies it too.
 struct ShadingConstants {
   std::vector<Vec3> ambient;  // per object
   std::vector<Vec3> perPoint; // per light: I / n, the intensity of one of its point sources
@@ -47,7 +53,7 @@ Vec3 shadePoint(const ShadingConstants& k, const Scene& scene, std::size_t objec
     const int n = light.n();
     if (scene.shadePerPoint && light.kind == surfsup::LightKind::Distributed && reach[li].perPoint) {
       // FIDELITY: `light-shading points` (beyond 1984) sums each illuminating point source with its
-      // own direction and distance; the paper shades a distributed light from its centroid.
+      // own direction and distance; by default a distributed light is shaded from its centroid.
       for (int p = 0; p < n; ++p) {
         const double t = reach[li].perPoint[p];
         if (t == 0.0) continue;

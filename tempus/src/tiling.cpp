@@ -76,6 +76,9 @@ Vec3 surfaceNormal(const SceneObject& object, int face, const Vec3& p) {
   return glm::normalize(n / total);
 }
 
+// FIDELITY: "possibly an interpolated value that is computed during the tiling process": the
+// normal is interpolated after tiling, once per visible cell, at its world point P (mean value
+// coordinates of the face's vertex normals), not for every fragment the tiler writes.
 void resolveCells(BufferBox& box, const Scene& scene) {
   const Camera& camera = scene.camera;
   // The ray's column part once per column of the box (camera.worldPoint's own arithmetic).

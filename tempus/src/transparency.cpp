@@ -16,6 +16,8 @@ void compositeTransparent(BufferBox& box, const Scene& scene, const FrameGeometr
     resolveCells(temporary, scene);
     shadowBox(temporary, scene, geometry);
     shadeBox(temporary, scene);
+    // FIDELITY: "The computed intensity values are then used to attenuate the preliminary
+    // intensity values": read as a blend by the transmittance t, t I_behind + (1 - t) I_object.
     const double t = scene.objects[std::size_t(objectIndex)].material.transmittance;
     for (std::size_t i = 0; i < box.cells(); ++i) {
       if (temporary.object[i] < 0) continue;

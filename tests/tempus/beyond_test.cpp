@@ -371,7 +371,7 @@ TEST(Beyond, AttenuationAndPerPointShadingNeedTheUnionFusion) {
 }
 
 // Per-point-source shading: each unblocked point source adds (I/n)/(c + d_k) (kd C L_k.N) with its
-// own direction and distance; with the centroid (the paper's) the sum is over one direction.
+// own direction and distance; with the centroid (the default) the sum is over one direction.
 TEST(Beyond, PerPointShadingSumsTheUnblockedPointSources) {
   SceneFixture fx(48, 48);
   auto& floor = fx.floor(24.0);

@@ -241,5 +241,65 @@ TEST(Oracle, PenumbraConvergesToTheVisibleFraction) {
   EXPECT_LT(rms[2], rms[0]);
 }
 
+// A light's body never blocks its own point sources: "The light rays emanate from the surface of
+// the source", and a cube light shines through itself. Under a unit cube of 60 random points at
+// z = 4 over the parallelepiped of Figures 6 to 15, every floor cell's darkness is the ray-cast
+// count of the parallelepiped alone. A self-blocking cube (its body a caster of its own points)
+// would change the penumbra fraction, the share of the light reaching a cell that the
+// parallelepiped takes away, by the numbers docs/conformance.md gives.
+TEST(Oracle, ACubeLightShinesThroughItsOwnBody) {
+  SceneFixture fx(128, 128);
+  fx.floor(20.0);
+  fx.box("box", {2, 2, 1});
+  fx.camera({-2.2, -7.2, 6.8}, {0.5, -0.2, 0}, 44.0);
+  fx.distributedLight("cube", surfsup::primitives::box(1, 1, 1), testing::translate({0, 0, 4}), 60,
+                      surfsup::Sampling::Random, 7);
+  const Scene scene = fx.build();
+  CollectSink sink;
+  renderFrame(scene, prepareFrame(scene), sink, RenderOptions{});
+  const surfsup::Polyhedron& body = fx.table.lights[0].shape;
+  const sup::CasterSet caster(sup::facePolygons(scene.objects[1].mesh));
+  const sup::CasterSet cube(sup::facePolygons(body));
+  const sup::CasterSet both(sup::facePolygons(std::vector<surfsup::Polyhedron>{scene.objects[1].mesh, body}));
+  const std::vector<Vec3>& points = scene.lights[0].points;
+  std::vector<sup::ShadowPlanes> planes;
+  for (const Vec3& p : points) planes.push_back(sup::shadowPlanes(scene.objects[1].mesh, p));
+  const int n = int(points.size());
+  const double scale = std::max(1.0, scene.bounds.diagonal());
+  int floorCells = 0, penumbra = 0;
+  double sum = 0.0, most = 0.0;
+  for (int y = 0; y < scene.height; ++y) {
+    for (int x = 0; x < scene.width; ++x) {
+      const BufferBox& b = sink.boxAt(x, y);
+      const std::size_t i = b.index(x, y);
+      if (b.object[i] != 0) continue;
+      const Vec3 P = b.P[i];
+      const int dl = (b.flags[i] & SF_EXISTS) ? int(b.darkness[i]) : 0;
+      bool near = false;
+      for (const auto& sp : planes) near |= sup::distanceToNearestSideFace(P, sp) < EXCLUSION_RELATIVE * scale;
+      if (!near) {
+        EXPECT_EQ(dl, sup::blockedCount(P, points, caster)) << x << ", " << y;
+        ++floorCells;
+      }
+      if (dl == 0 || dl == n) continue;
+      // The cube's own body would hide some of its points from every cell of the floor.
+      const int self = sup::blockedCount(P, points, cube);
+      ASSERT_GT(self, 0) << x << ", " << y;
+      const double selfBlocking = double(sup::blockedCount(P, points, both) - self) / double(n - self);
+      const double difference = std::abs(double(dl) / n - selfBlocking);
+      sum += difference;
+      most = std::max(most, difference);
+      ++penumbra;
+    }
+  }
+  ASSERT_GT(penumbra, 500);
+  const double mean = sum / penumbra;
+  std::printf("%d floor cells compared; %d in the penumbra: fractions differ by %.4f on average, "
+              "%.4f at most\n", floorCells, penumbra, mean, most);
+  EXPECT_GT(floorCells, 9000);
+  EXPECT_NEAR(mean, 0.097, 0.0005);
+  EXPECT_NEAR(most, 0.300, 0.0005);
+}
+
 }  // namespace
 }  // namespace tempus

@@ -110,5 +110,42 @@ TEST(Shading, TwoTransparentPlanesCompositeBackToFront) {
   EXPECT_EQ(b.object[b.index(32, 32)], 0);  // the records keep the opaque cell
 }
 
+// The normal in a cell's record is its face's vertex normals interpolated at the cell's world
+// point P, after tiling (docs/conformance.md): on the triangles of a sphere's polar fans,
+// barycentric coordinates of P, computed here from the triangle's corners.
+TEST(Shading, NormalsAreInterpolatedAtTheCellsPoint) {
+  SceneFixture fx(96, 96);
+  fx.add("ball", surfsup::primitives::sphere(4, 8, 1.0), testing::translate({0, 0, 1}));
+  fx.camera({0.5, -1.5, 5}, {0, 0, 1}, 40.0);
+  fx.pointLight("lamp", {2, -2, 6});
+  const Scene scene = fx.build();
+  CollectSink sink;
+  renderFrame(scene, prepareFrame(scene), sink, RenderOptions{});
+  const surfsup::Polyhedron& mesh = scene.objects[0].mesh;
+  int triangles = 0;
+  for (int y = 0; y < 96; ++y) {
+    for (int x = 0; x < 96; ++x) {
+      const BufferBox& b = sink.boxAt(x, y);
+      const std::size_t i = b.index(x, y);
+      if (b.object[i] != 0) continue;
+      const surfsup::Face& f = mesh.faces[std::size_t(b.face[i])];
+      if (f.vertices.size() != 3) continue;
+      const Vec3 A = mesh.vertices[std::size_t(f.vertices[0])];
+      const Vec3 B = mesh.vertices[std::size_t(f.vertices[1])];
+      const Vec3 C = mesh.vertices[std::size_t(f.vertices[2])];
+      const Vec3 n = glm::cross(B - A, C - A);
+      const double whole = glm::dot(n, n);
+      const double a = glm::dot(glm::cross(B - b.P[i], C - b.P[i]), n) / whole;
+      const double c = glm::dot(glm::cross(A - b.P[i], B - b.P[i]), n) / whole;
+      const Vec3 want = glm::normalize(a * mesh.normals[std::size_t(f.normals[0])] +
+                                       (1.0 - a - c) * mesh.normals[std::size_t(f.normals[1])] +
+                                       c * mesh.normals[std::size_t(f.normals[2])]);
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(b.N[i][k], want[k], 1e-9) << x << ", " << y;
+      ++triangles;
+    }
+  }
+  EXPECT_GT(triangles, 300);
+}
+
 }  // namespace
 }  // namespace tempus
