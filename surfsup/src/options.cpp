@@ -58,13 +58,15 @@ OptionSpec integer(std::string name, double min, double max, std::string default
 }
 
 // FIDELITY: every value but a row's default goes beyond the paper (union fusion, counting
-// volumes, per-point light shading, attenuated transparent shadows); "paste" is the paper's own
-// suggestion in its "Conclusions", not something the 1984 system is said to have done. The zoom
-// rows are not beyond it: its Figures 9 and 14 are "zoomed in" views, which the GMR-27's zoom/pan
-// card makes from the picture in the frame buffer; the paper does not say how they were made.
+// volumes, per-point light shading, attenuated transparent shadows, the smooth terminator);
+// "paste" is the paper's own suggestion in its "Conclusions", not something the 1984 system is
+// said to have done. Two defaults are this project's readings where the paper is silent (shading
+// a distributed light from its centroid, a caster's own cells by their faces). The zoom rows are
+// not beyond it: its Figures 9 and 14 are "zoomed in" views, which the GMR-27's zoom/pan card
+// makes from the picture in the frame buffer; the paper does not say how they were made.
 std::vector<OptionSpec> makeSpecs() {
   const double huge = std::numeric_limits<double>::max();
-  // The first value of each choice is its default: the paper's behaviour.
+  // The first value of each choice is its default: the paper's behaviour, or its reading.
   return {
       onOff("shadows", "on", "Render shadows (the paper: \"shadow rendering can be toggled on and off\")."),
       real("c", 0.0, true, huge, "1",
@@ -84,6 +86,10 @@ std::vector<OptionSpec> makeSpecs() {
       choice("transparent-shadows", {"opaque", "attenuate"},
              "Shadows of transparent objects: as opaque casters (the paper), or attenuated by "
              "their transmittance."),
+      choice("terminator", {"faces", "smooth"},
+             "A caster's own cells: in shadow where their face is turned from the point source "
+             "(this project's reading: the paper is silent), or, on faces with vertex normals, "
+             "where their interpolated normal is."),
       choice("zoom", {"1", "2", "4", "8"},
              "The GMR-27 zoom/pan card's factor, set by the host after the frame: 1 (no zoom), "
              "2, 4 or 8 (pixels shown as 2 x 2, 4 x 4 or 8 x 8 blocks)."),

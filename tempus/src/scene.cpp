@@ -159,6 +159,13 @@ std::optional<Scene> buildScene(const surfsup::SymbolTable& table, const SceneOv
   const bool pasteOpen = table.option("open-casters") == "paste";
   scene.shadePerPoint = table.option("light-shading") == "points";
   scene.attenuateTransparent = table.option("transparent-shadows") == "attenuate";
+  scene.smoothTerminator = table.option("terminator") == "smooth";
+  if (scene.smoothTerminator && scene.volumes == VolumeMode::Counting) {
+    const auto* o = table.findOption("terminator");
+    diagnostics.error(o ? o->where : fileStart,
+                      "option terminator smooth decides a caster's own cells by their normals, which "
+                      "'option volumes counting' decides by counting: give only one of them");
+  }
   for (const char* name : {"light-shading", "transparent-shadows"}) {
     const auto* o = table.findOption(name);
     const bool asked = std::string(name) == "light-shading" ? scene.shadePerPoint : scene.attenuateTransparent;

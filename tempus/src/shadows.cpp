@@ -4,6 +4,10 @@
 #include <bit>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
+#include "tempus/tiling.h"
+
 namespace tempus {
 
 namespace {
@@ -29,6 +33,12 @@ inline void markBlocked(BufferBox& box, const Scene& scene, int light, std::size
 inline float passOf(const Scene& scene, int caster) {
   return scene.attenuateTransparent ? float(scene.objects[std::size_t(caster)].material.transmittance)
                                     : 0.0f;
+}
+
+// Whether `terminator smooth` decides the caster's own cells on `face` by their interpolated
+// normal: a face with vertex normals, of a caster that is not the light's own shape.
+bool byInterpolatedNormal(const Scene& scene, const SceneObject& object, int light, std::size_t face) {
+  return scene.smoothTerminator && object.lightIndex != light && !flatFace(object.mesh.faces[face]);
 }
 
 }  // namespace
@@ -384,6 +394,38 @@ void updateCasterCells(BufferBox& box, const Scene& scene, const FrameGeometry& 
   }
 }
 
+bool smoothCellLit(const Vec3& P, const Vec3& N, const SceneLight& light, int point) {
+  const Vec3 L = light.atInfinity() ? -light.direction : light.points[std::size_t(point)] - P;
+  return glm::dot(L, N) > 0.0;
+}
+
+void smoothTerminatorCells(BufferBox& box, const Scene& scene, const FrameGeometry& geometry,
+                           std::size_t casterIndex, int light, const std::vector<std::uint32_t>& cells) {
+  // FIDELITY: `terminator smooth` (beyond 1984) decides a caster's own cell on a face with vertex
+  // normals by the normal its shading uses, so no cell the shading would light from a point
+  // source is left in shadow from it by its face's orientation. Flat faces, and a light's own
+  // shape, keep their faces' orientation.
+  const int caster = geometry.casters[casterIndex];
+  const SceneObject& object = scene.objects[std::size_t(caster)];
+  std::vector<std::uint32_t> byFace, byNormal;
+  for (std::uint32_t i : cells) {
+    (byInterpolatedNormal(scene, object, light, std::size_t(box.face[i])) ? byNormal : byFace).push_back(i);
+  }
+  updateCasterCells(box, scene, geometry, casterIndex, light, byFace);
+  const SceneLight& l = scene.lights[std::size_t(light)];
+  const bool unite = scene.fusion == Fusion::Union;
+  const float pass = passOf(scene, caster);
+  const std::size_t base = box.record(light, 0);
+  for (std::uint32_t i : byNormal) {
+    for (int k = 0; k < l.n(); ++k) {
+      if (smoothCellLit(box.P[i], box.N[i], l, k)) continue;
+      box.flags[base + i] |= SF_EXISTS | SB_EXISTS;  // createSf, and Sb_i
+      ++box.objectLevel[base + i];                   // increment object level of light source i
+      if (unite) markBlocked(box, scene, light, i, k, pass);
+    }
+  }
+}
+
 void updateDarknessLevels(BufferBox& box, const Scene& scene) {
   const std::size_t cells = box.cells();
   for (int light = 0; light < box.lights; ++light) {
@@ -431,6 +473,15 @@ void allocateUnion(BufferBox& box, const Scene& scene) {
     }
     box.transmission.assign(offset, 1.0f);
   }
+}
+
+// Whether the caster's own cell is in shadow from point source `point`: by its face's orientation,
+// or under `terminator smooth` as smoothTerminatorCells decides it.
+bool ownCellDark(const BufferBox& box, const Scene& scene, int caster, std::size_t cell, int light,
+                 int point, const VolumeOnScreen& vol) {
+  const std::size_t face = std::size_t(box.face[cell]);
+  if (!byInterpolatedNormal(scene, scene.objects[std::size_t(caster)], light, face)) return !vol.lit[face];
+  return !smoothCellLit(box.P[cell], box.N[cell], scene.lights[std::size_t(light)], point);
 }
 
 // What one face did to the traced cell.
@@ -566,14 +617,18 @@ void shadowBox(BufferBox& box, const Scene& scene, const FrameGeometry& geometry
         if (traced) {
           const bool mine = !counting && box.object[watch.cell] == caster;
           const bool blocked =
-              mine ? !vol.lit[std::size_t(box.face[watch.cell])]
+              mine ? ownCellDark(box, scene, caster, watch.cell, light, ps, vol)
                    : counting ? box.faceCount[watch.cell] > 0
                               : std::find(box.blockedCells.begin(), box.blockedCells.end(),
                                           std::uint32_t(watch.cell)) != box.blockedCells.end();
           trace->pointSourceDone(light, ps, blocked);
         }
       }
-      if (!counting) updateCasterCells(box, scene, geometry, c, light, own[c]);     // (5), own
+      if (scene.smoothTerminator) {
+        smoothTerminatorCells(box, scene, geometry, c, light, own[c]);              // (5), own
+      } else if (!counting) {
+        updateCasterCells(box, scene, geometry, c, light, own[c]);                  // (5), own
+      }
     }
     // Under the union fusion step (6) counts the bits, which only grow from object to object: its
     // levels after the last object are the same whether or not it ran after the others, so it

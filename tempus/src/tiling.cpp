@@ -29,13 +29,6 @@ void tilePolygons(BufferBox& box, const std::vector<TilePolygon>& polygons,
   }
 }
 
-namespace {
-
-// A face without a normal at every vertex is shaded with its plane's normal.
-bool flatFace(const surfsup::Face& f) { return f.normals.size() != f.vertices.size() || f.vertices.size() < 3; }
-
-}  // namespace
-
 Vec3 surfaceNormal(const SceneObject& object, int face, const Vec3& p) {
   const surfsup::Face& f = object.mesh.faces[std::size_t(face)];
   const Vec3 faceN = object.planes[std::size_t(face)].normal;

@@ -142,3 +142,21 @@ add_test(NAME box_writer.golden_two_boxes
                  -DGOLDEN_IMAGE=${PROJECT_SOURCE_DIR}/tests/golden/box_writer_two_boxes.ppm
                  -DWORK=${_work}/golden_two_boxes
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_trace.cmake)
+
+# The pictures of docs/conformance.md's terminator, each the program's own (update mode:
+# TEMPUS_UPDATE_GOLDEN=1, golden_picture.cmake).
+foreach(_term faces smooth)
+  add_test(NAME docs.picture_terminator_${_term}
+           COMMAND ${CMAKE_COMMAND} -DTEMPUS=${T} -DCHECK=${C}
+                   -DSCENE=${PROJECT_SOURCE_DIR}/scenes/beyond/terminator.surf
+                   "-DARGS=--option|terminator=${_term}"
+                   -DGOLDEN=${PROJECT_SOURCE_DIR}/docs/images/terminator-${_term}.png
+                   -DWORK=${_work}/picture_terminator_${_term}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_picture.cmake)
+endforeach()
+
+# The smooth terminator's words are the same for any thread count.
+program_test(terminator_smooth_trace_any_threads
+  STEP1 "${T}|render|${PROJECT_SOURCE_DIR}/scenes/beyond/terminator.surf|--quiet|--option|terminator=smooth|--threads|1|--trace|a.gmr|-o|a.png"
+  STEP2 "${T}|render|${PROJECT_SOURCE_DIR}/scenes/beyond/terminator.surf|--quiet|--option|terminator=smooth|--threads|3|--trace|b.gmr|-o|b.png"
+  STEP3 "${CMAKE_COMMAND}|-E|compare_files|a.gmr|b.gmr")

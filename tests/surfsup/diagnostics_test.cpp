@@ -211,7 +211,8 @@ TEST(Diagnostics, SettingsAtMostOnce) {
 TEST(Diagnostics, UnknownOption) {
   EXPECT_EQ(errorsOf("option softness 3\n"),
             "t.surf:1:8: error: unknown option 'softness'; known options: shadows, c, fusion, "
-            "volumes, open-casters, light-shading, transparent-shadows, zoom, zoom-x, zoom-y\n");
+            "volumes, open-casters, light-shading, transparent-shadows, terminator, zoom, zoom-x, "
+            "zoom-y\n");
 }
 TEST(Diagnostics, InvalidOptionValue) {
   EXPECT_EQ(errorsOf("option c 0\n"),

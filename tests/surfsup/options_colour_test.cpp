@@ -13,11 +13,12 @@ namespace {
 
 TEST(Options, TableRowsAndDefaults) {
   const auto& specs = optionSpecs();
-  ASSERT_EQ(specs.size(), 10u);
+  ASSERT_EQ(specs.size(), 11u);
   const std::vector<std::pair<std::string, std::string>> expected = {
       {"shadows", "on"},      {"c", "1"},           {"fusion", "max"},
       {"volumes", "paper"},   {"open-casters", "refuse"}, {"light-shading", "centroid"},
-      {"transparent-shadows", "opaque"}, {"zoom", "1"}, {"zoom-x", "256"}, {"zoom-y", "256"}};
+      {"transparent-shadows", "opaque"}, {"terminator", "faces"}, {"zoom", "1"}, {"zoom-x", "256"},
+      {"zoom-y", "256"}};
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(specs[i].name, expected[i].first);
     EXPECT_EQ(specs[i].defaultValue, expected[i].second);
@@ -25,6 +26,7 @@ TEST(Options, TableRowsAndDefaults) {
   }
   EXPECT_EQ(findOption("fusion")->choices, (std::vector<std::string>{"max", "union"}));
   EXPECT_EQ(findOption("zoom")->choices, (std::vector<std::string>{"1", "2", "4", "8"}));
+  EXPECT_EQ(findOption("terminator")->choices, (std::vector<std::string>{"faces", "smooth"}));
   EXPECT_EQ(findOption("nothing"), nullptr);
 }
 

@@ -8,6 +8,9 @@
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <surfsup/reader.h>
+#include <tempus/encode8.h>
+#include <tempus/inspect.h>
 
 #include "scene_fixture.h"
 #include "shapes.h"
@@ -412,6 +415,165 @@ TEST(Beyond, PerPointShadingSumsTheUnblockedPointSources) {
   }
   EXPECT_GT(checked, 200);
   EXPECT_GT(partly, 5);
+}
+
+// The coarse sphere of docs/conformance.md (scenes/beyond/terminator.surf: 12 bands of 24
+// segments under one point light), with a specular term and, on request, a small box between the
+// light and the sphere that shadows part of it.
+SceneFixture terminatorScene(bool smooth, bool blocker) {
+  SceneFixture fx;
+  surfsup::Diagnostics d;
+  EXPECT_TRUE(surfsup::load(std::string(TEMPUS_SOURCE_DIR) + "/scenes/beyond/terminator.surf", fx.table, d))
+      << d.str();
+  for (surfsup::Instance& inst : fx.table.instances) {
+    if (inst.name != "ball") continue;
+    inst.material.specular = 0.3;
+    inst.material.glossiness = 12.0;
+  }
+  if (blocker) fx.box("blocker", {0.3, 0.3, 0.3}, 2.4, -0.6, 2.35);
+  if (smooth) fx.option("terminator", "smooth");
+  return fx;
+}
+
+// The unshadowed Phong value at P with unit normal N, lit by the scene's one point light: the
+// formula of docs/renderer.md written out again here, per channel.
+Vec3 unshadowedPhong(const Scene& scene, const SceneMaterial& m, const Vec3& P, const Vec3& N) {
+  const SceneLight& light = scene.lights[0];
+  Vec3 I = scene.ambient * m.ka * m.colour;
+  const Vec3 toLight = light.position - P;
+  const double d = glm::length(toLight);
+  const Vec3 L = toLight / d;
+  const double LN = glm::dot(L, N);
+  if (LN > 0.0) {
+    const Vec3 R = 2.0 * LN * N - L;
+    const double RE = std::max(0.0, glm::dot(R, glm::normalize(scene.camera.eye() - P)));
+    I += light.intensity / (scene.c + d) * (m.kd * m.colour * LN + Vec3(m.specular * std::pow(RE, m.glossiness)));
+  }
+  return I;
+}
+
+// How far the sphere's cells fall below their unshadowed Phong codes, over the cells no other
+// object blocks from the light (by the ray caster, away from the blocker's shadow planes).
+struct TerminatorCodes {
+  int sphereCells = 0, blocked = 0, compared = 0, darker = 0, worst = 0, offByMoreThanOne = 0;
+};
+
+TerminatorCodes compareWithPhong(SceneFixture& fx) {
+  TerminatorCodes t;
+  const Scene scene = fx.build();
+  CollectSink sink;
+  RenderOptions ro;
+  ro.threads = 2;
+  renderFrame(scene, prepareFrame(scene), sink, ro);
+  int ball = -1;
+  std::vector<surfsup::Polyhedron> others;
+  std::vector<sup::ShadowPlanes> planes;
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    if (scene.objects[o].name == "ball") ball = int(o);
+    else if (scene.objects[o].casts) others.push_back(scene.objects[o].mesh);
+  }
+  for (const auto& c : others) planes.push_back(sup::shadowPlanes(c, scene.lights[0].position));
+  const sup::CasterSet blockers(sup::facePolygons(others));
+  const double scale = std::max(1.0, scene.bounds.diagonal());
+  for (int y = 0; y < scene.height; ++y) {
+    for (int x = 0; x < scene.width; ++x) {
+      const BufferBox& b = sink.boxAt(x, y);
+      const std::size_t i = b.index(x, y);
+      if (b.object[i] != ball) continue;
+      ++t.sphereCells;
+      bool near = false;
+      for (const auto& sp : planes) near |= sup::distanceToNearestSideFace(b.P[i], sp) < EXCLUSION_RELATIVE * scale;
+      if (near) continue;
+      if (sup::segmentBlocked(b.P[i], scene.lights[0].position, blockers)) {
+        ++t.blocked;
+        continue;
+      }
+      const Vec3 want = unshadowedPhong(scene, scene.objects[std::size_t(ball)].material, b.P[i], b.N[i]);
+      int loss = 0, off = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int code = encode8(b.intensity[i][k]), wanted = encode8(want[k]);
+        loss = std::max(loss, wanted - code);
+        off = std::max(off, std::abs(wanted - code));
+      }
+      ++t.compared;
+      t.darker += loss > 1;
+      t.worst = std::max(t.worst, loss);
+      t.offByMoreThanOne += off > 1;
+    }
+  }
+  return t;
+}
+
+// Under `terminator smooth` every cell of the coarse sphere that no other object blocks has the
+// code of the unshadowed Phong value from its interpolated normal, within 1 code. By default the
+// cells whose face is turned from the light while their normal is not lose light: the band
+// docs/conformance.md shows and counts.
+TEST(Beyond, SmoothTerminatorGivesThePhongValueOnACoarseSphere) {
+  SceneFixture smooth = terminatorScene(true, true);
+  const TerminatorCodes s = compareWithPhong(smooth);
+  SceneFixture faces = terminatorScene(false, true);
+  const TerminatorCodes f = compareWithPhong(faces);
+  std::printf("smooth: %d sphere cells, %d blocked by the box, %d compared, %d off by more than 1\n"
+              "faces: %d darker by more than 1 code, by up to %d\n",
+              s.sphereCells, s.blocked, s.compared, s.offByMoreThanOne, f.darker, f.worst);
+  EXPECT_GT(s.compared, 10000);
+  EXPECT_GT(s.blocked, 100);
+  EXPECT_EQ(s.offByMoreThanOne, 0);
+  EXPECT_GT(f.darker, 200);
+  // Flat faces keep their faces' orientation: the box and the floor are the same either way.
+  EXPECT_EQ(f.blocked, s.blocked);
+}
+
+// The numbers docs/conformance.md gives for its picture (the scene as it is, no blocker).
+TEST(Beyond, TheDefaultTerminatorBandsACoarseSphere) {
+  SceneFixture faces = terminatorScene(false, false);
+  const TerminatorCodes f = compareWithPhong(faces);
+  SceneFixture smooth = terminatorScene(true, false);
+  const TerminatorCodes s = compareWithPhong(smooth);
+  std::printf("faces: %d of %d sphere cells darker by more than 1 code, by up to %d; smooth: %d\n",
+              f.darker, f.sphereCells, f.worst, s.darker);
+  EXPECT_EQ(f.sphereCells, 20094);
+  EXPECT_EQ(f.darker, 279);
+  EXPECT_EQ(f.worst, 23);
+  EXPECT_EQ(s.darker, 0);
+}
+
+// The point sources inspect --trace reports as blocked at a cell of the sphere, under either
+// terminator, are as many as the cell's darkness level, also on the band where they differ.
+TEST(Beyond, InspectTracesTheTerminatorAsItIsDecided) {
+  struct Counting : ShadowTrace {
+    int blocked = 0;
+    void pointSourceDone(int, int, bool b) override { blocked += b; }
+  };
+  SceneFixture smoothFx = terminatorScene(true, false), facesFx = terminatorScene(false, false);
+  const Scene smooth = smoothFx.build(), faces = facesFx.build();
+  const FrameGeometry gs = prepareFrame(smooth), gf = prepareFrame(faces);
+  int band = 0, cells = 0;
+  for (int y = 40; y < 220; y += 3) {
+    for (int x = 40; x < 220; x += 3) {
+      Counting ts, tf;
+      ts.x = tf.x = x;
+      ts.y = tf.y = y;
+      const BufferBox bs = renderCell(smooth, gs, x, y, &ts), bf = renderCell(faces, gf, x, y, &tf);
+      if (bs.object[0] != 1) continue;  // the ball
+      const int dls = (bs.flags[0] & SF_EXISTS) ? int(bs.darkness[0]) : 0;
+      const int dlf = (bf.flags[0] & SF_EXISTS) ? int(bf.darkness[0]) : 0;
+      EXPECT_EQ(ts.blocked, dls) << x << ", " << y;
+      EXPECT_EQ(tf.blocked, dlf) << x << ", " << y;
+      band += dls != dlf;
+      ++cells;
+    }
+  }
+  EXPECT_GT(cells, 1000);
+  EXPECT_GT(band, 5);
+}
+
+TEST(Beyond, SmoothTerminatorIsNotForCountedVolumes) {
+  SceneFixture fx = terminatorScene(true, false);
+  fx.option("volumes", "counting");
+  EXPECT_NE(fx.buildErrors().find("option terminator smooth decides a caster's own cells by their normals, which "
+                                  "'option volumes counting' decides by counting: give only one of them"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -69,6 +69,41 @@ TEST(Invariance, BoxSizeAndThreadsChangeNoByte) {
   EXPECT_EQ(serpentine.image.rgb(), reference.image.rgb());
 }
 
+TEST(Invariance, SmoothTerminatorBoxSizeAndThreadsChangeNoByte) {
+  // The ball's faces have vertex normals, so `terminator smooth` decides its own cells by them;
+  // under both fusions the frame is the same bytes for any box size, thread count and shortcut.
+  for (const char* fusion : {"max", "union"}) {
+    SceneFixture fx = busyScene();
+    fx.option("terminator", "smooth");
+    fx.option("fusion", fusion);
+    SceneOverrides o;
+    o.boxSize = 64;
+    Frame reference;
+    renderInto(fx.build(o), reference);
+    for (int box : {8, 160}) {
+      for (int threads : {1, 3}) {
+        o.boxSize = box;
+        Frame f;
+        renderInto(fx.build(o), f, threads);
+        EXPECT_EQ(f.image.rgb(), reference.image.rgb()) << fusion << " box " << box << " threads " << threads;
+        EXPECT_TRUE(sameRecords(f, reference)) << fusion << " box " << box << " threads " << threads;
+      }
+    }
+    Frame exact;
+    const Scene scene = fx.build();
+    exact.geometry = prepareFrame(scene);
+    TeeSink tee({&exact.image, &exact.records});
+    RenderOptions ro;
+    ro.exactRecords = true;
+    renderFrame(scene, exact.geometry, tee, ro);
+    EXPECT_EQ(exact.image.rgb(), reference.image.rgb()) << fusion;
+    EXPECT_TRUE(sameRecords(exact, reference)) << fusion;
+    Frame faces;
+    renderInto(busyScene().build(), faces);
+    EXPECT_NE(faces.image.rgb(), reference.image.rgb()) << fusion;
+  }
+}
+
 TEST(Invariance, BoxesKeptBetweenFramesChangeNoByte) {
   // A pool that served another scene, another box size and another fusion (so its boxes hold
   // other sizes, other lights' records and union bit sets) gives the same frame as fresh boxes.

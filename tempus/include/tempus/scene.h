@@ -97,6 +97,7 @@ struct Scene {
   VolumeMode volumes = VolumeMode::Paper;
   bool shadePerPoint = false;         // light-shading points (needs fusion union)
   bool attenuateTransparent = false;  // transparent-shadows attenuate (needs fusion union)
+  bool smoothTerminator = false;      // terminator smooth (not with volumes counting)
   std::vector<SceneObject> objects;
   std::vector<SceneLight> lights;
   surfsup::Bounds bounds;  // every object and light shape

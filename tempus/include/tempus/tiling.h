@@ -28,6 +28,11 @@ void tilePolygons(BufferBox& box, const std::vector<TilePolygon>& polygons,
 // eye.
 void resolveCells(BufferBox& box, const Scene& scene);
 
+// A face without a normal at every vertex is shaded with its plane's normal.
+inline bool flatFace(const surfsup::Face& f) {
+  return f.normals.size() != f.vertices.size() || f.vertices.size() < 3;
+}
+
 // The normal of `face` at point p: interpolated when the face has vertex normals.
 Vec3 surfaceNormal(const SceneObject& object, int face, const Vec3& p);
 
