@@ -13,9 +13,10 @@ function(tempus_gtest name)
     PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "TEMPUS_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
 
-# steps_test(PREFIX LABEL NAME STEP1 "prog|args" [EXIT1 n] [STDERR1 re] ...): up to six program
-# runs in order as one CTest entry PREFIX.NAME, each checked (tests/programs/run_steps.cmake), in
-# its own folder work/NAME of the calling directory's build folder.
+# steps_test(PREFIX LABEL NAME STEP1 "prog|args" [EXIT1 n] [STDERR1 re] [NOSTDERR1 re] ...): up to
+# six program runs in order as one CTest entry PREFIX.NAME, each checked
+# (tests/programs/run_steps.cmake), in its own folder work/NAME of the calling directory's build
+# folder.
 function(steps_test prefix label name)
   set(defs "")
   set(key "")

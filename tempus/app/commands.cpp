@@ -20,6 +20,7 @@
 #include <tempus/frame_geometry.h>
 #include <tempus/frame_sinks.h>
 #include <tempus/inspect.h>
+#include <tempus/open_surfaces.h>
 #include <tempus/renderer.h>
 
 #include "cursor_inspect.h"
@@ -293,6 +294,9 @@ int runRender(const RenderArgs& args) {
     session.attach(*sinks.front(), words, device, [&route](double s) { route.wait(s); });
     sinks.front() = &session;
   }
+  // Open surfaces light passes through are said out loud (a watch that reads the boxes only).
+  OpenSurfaceWatch openSurfaces(*scene);
+  if (openSurfaces.active()) sinks.push_back(&openSurfaces);
   TeeSink tee(sinks);
   RenderOptions options;
   options.threads = args.threads > 0 ? args.threads : hardwareThreads();
@@ -306,6 +310,9 @@ int runRender(const RenderArgs& args) {
     };
   }
   renderFrame(*scene, geometry, tee, options);
+  surfsup::Diagnostics notes;
+  openSurfaces.report(notes);
+  std::cerr << notes.str();
 
   if (throughDevice && !writer.ok()) {
     std::cerr << "tempus: error: the box writer stopped: " << writer.error() << "\n";

@@ -192,6 +192,7 @@ std::optional<Scene> buildScene(const surfsup::SymbolTable& table, const SceneOv
     o.drawn = inst.drawn;
     o.transparent = o.material.transmittance > 0.0;
     o.casts = inst.castsShadows;
+    o.castsGiven = inst.castsGiven;
     if (!inst.validation.renderable()) {
       diagnostics.error(inst.where, "object '" + inst.name + "' cannot be rendered: " +
                                         (inst.validation.messages.empty() ? std::string("invalid surface")

@@ -160,3 +160,14 @@ program_test(terminator_smooth_trace_any_threads
   STEP1 "${T}|render|${PROJECT_SOURCE_DIR}/scenes/beyond/terminator.surf|--quiet|--option|terminator=smooth|--threads|1|--trace|a.gmr|-o|a.png"
   STEP2 "${T}|render|${PROJECT_SOURCE_DIR}/scenes/beyond/terminator.surf|--quiet|--option|terminator=smooth|--threads|3|--trace|b.gmr|-o|b.png"
   STEP3 "${CMAKE_COMMAND}|-E|compare_files|a.gmr|b.gmr")
+
+# An open surface that casts no shadow and lets light through to what the camera sees: tempus
+# render says so once, naming it and the two ways to make it cast. The same wall where no light
+# ray crosses it, or asked to cast, brings no note (tests/tempus/open_surfaces_test.cpp checks
+# both scenes' rays with the ray caster).
+program_test(open_surface_note
+  STEP1 "${T}|render|${_scenes}/open_wall.surf|--quiet|-o|a.png"
+  STDERR1 "open_wall.surf:5:1: note: light passes through the open surface 'wall', which casts no shadow unless asked: to make it cast, give its instance 'casts on' with 'option open-casters paste', or make it a closed solid"
+  NOSTDERR1 "passes through.*passes through"
+  STEP2 "${T}|render|${_scenes}/open_wall_aside.surf|--quiet|-o|b.png" NOSTDERR2 "passes through"
+  STEP3 "${T}|render|${_scenes}/open_wall_pasted.surf|--quiet|-o|c.png" NOSTDERR3 "passes through")

@@ -4,6 +4,7 @@
 #   -DEXIT<k>=n                    its expected exit code (default 0)
 #   -DSTDERR<k>=regex              its standard error must match
 #   -DSTDOUT<k>=regex              its standard output must match
+#   -DNOSTDERR<k>=regex            its standard error must not match
 #   -DABSENT<k>=file               after it, this file must not exist (no partial output)
 # The first failing check stops the test and prints the command with its output.
 if(NOT WORK)
@@ -28,6 +29,9 @@ foreach(k RANGE 1 6)
   endif()
   if(DEFINED STDERR${k} AND NOT err MATCHES "${STDERR${k}}")
     string(APPEND failed "standard error does not match '${STDERR${k}}'\n")
+  endif()
+  if(DEFINED NOSTDERR${k} AND err MATCHES "${NOSTDERR${k}}")
+    string(APPEND failed "standard error matches '${NOSTDERR${k}}' and should not\n")
   endif()
   if(DEFINED STDOUT${k} AND NOT out MATCHES "${STDOUT${k}}")
     string(APPEND failed "standard output does not match '${STDOUT${k}}'\n")

@@ -447,7 +447,8 @@ Vec3 unshadowedPhong(const Scene& scene, const SceneMaterial& m, const Vec3& P, 
   if (LN > 0.0) {
     const Vec3 R = 2.0 * LN * N - L;
     const double RE = std::max(0.0, glm::dot(R, glm::normalize(scene.camera.eye() - P)));
-    I += light.intensity / (scene.c + d) * (m.kd * m.colour * LN + Vec3(m.specular * std::pow(RE, m.glossiness)));
+    const Vec3 specular(m.specular * std::pow(RE, m.glossiness));
+    I += light.intensity / (scene.c + d) * (m.kd * m.colour * LN + specular);
   }
   return I;
 }
@@ -482,7 +483,9 @@ TerminatorCodes compareWithPhong(SceneFixture& fx) {
       if (b.object[i] != ball) continue;
       ++t.sphereCells;
       bool near = false;
-      for (const auto& sp : planes) near |= sup::distanceToNearestSideFace(b.P[i], sp) < EXCLUSION_RELATIVE * scale;
+      for (const auto& sp : planes) {
+        near |= sup::distanceToNearestSideFace(b.P[i], sp) < EXCLUSION_RELATIVE * scale;
+      }
       if (near) continue;
       if (sup::segmentBlocked(b.P[i], scene.lights[0].position, blockers)) {
         ++t.blocked;

@@ -49,6 +49,7 @@ struct SceneObject {
   bool closed = true;
   bool convex = true;
   bool casts = true;       // processed as a caster by the shadow algorithm
+  bool castsGiven = false; // the instance said `casts on` or `casts off`
   bool drawn = true;       // tiled into the depth buffer
   bool transparent = false;
   int lightIndex = -1;     // >= 0 for a light's drawn or casting shape
