@@ -27,6 +27,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ProjectOptions)
 include(Dependencies)
 
+add_subdirectory(fileio)
 add_subdirectory(surfsup)
 add_subdirectory(grinnell)
 add_subdirectory(imageio)

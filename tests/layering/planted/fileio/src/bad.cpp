@@ -1,0 +1,1 @@
+#include <grinnell/protocol/word.h>
