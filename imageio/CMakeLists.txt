@@ -1,3 +1,4 @@
 # The one image-I/O module: the only library target that links OpenImageIO.
-tempus_library(imageio imageio::imageio src/image_io.cpp src/image_stream.cpp)
+tempus_library(imageio imageio::imageio src/image_io.cpp src/image_stream.cpp src/output_proxy.cpp)
+target_link_libraries(imageio PUBLIC fileio::fileio)
 target_link_libraries(imageio PRIVATE OpenImageIO::OpenImageIO)

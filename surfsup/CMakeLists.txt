@@ -6,5 +6,5 @@ target_link_libraries(surfsup_core PUBLIC glm::glm PRIVATE tinyobjloader::tinyob
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
   add_executable(surfsup app/main.cpp)
-  target_link_libraries(surfsup PRIVATE surfsup::surfsup CLI11::CLI11)
+  target_link_libraries(surfsup PRIVATE surfsup::surfsup fileio::fileio CLI11::CLI11)
 endif()

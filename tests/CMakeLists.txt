@@ -16,9 +16,12 @@ endfunction()
 # steps_test(PREFIX LABEL NAME STEP1 "prog|args" [EXIT1 n] [STDERR1 re] [NOSTDERR1 re] ...): up to
 # six program runs in order as one CTest entry PREFIX.NAME, each checked
 # (tests/programs/run_steps.cmake), in its own folder work/NAME of the calling directory's build
-# folder.
+# folder. An ABSENT check also looks for the writer's temporaries with fileio_check (tests/fileio/).
 function(steps_test prefix label name)
   set(defs "")
+  if(TARGET fileio_check)
+    list(APPEND defs "-DLEFTOVERS_TOOL=$<TARGET_FILE:fileio_check>")
+  endif()
   set(key "")
   foreach(a IN LISTS ARGN)
     if(key STREQUAL "")

@@ -187,6 +187,11 @@ bool OutputFile::copyInto(std::string& error) {
 
 bool OutputFile::publish(bool keepPrevious, std::string& error) {
   if (m_state != State::Completed) return complete(error) && publish(keepPrevious, error);
+  if (!m_error.empty()) {  // written to or failed after its content was ended
+    error = m_error;
+    m_state = State::Failed;
+    return false;
+  }
   if (m_method != Method::Replace) {
     m_state = copyInto(error) ? State::Published : State::Failed;
     return m_state == State::Published;

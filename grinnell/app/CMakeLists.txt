@@ -10,7 +10,7 @@ add_executable(gmr27
   command_serve.cpp
   host_io.cpp
   live_window.cpp)
-target_link_libraries(gmr27 PRIVATE grinnell::device grinnell::trace grinnell::link imageio::imageio CLI11::CLI11)
+target_link_libraries(gmr27 PRIVATE grinnell::device grinnell::trace grinnell::link imageio::imageio fileio::fileio CLI11::CLI11)
 if(TARGET grinnell::window)
   target_link_libraries(gmr27 PRIVATE grinnell::window)
 endif()

@@ -1,7 +1,4 @@
 // gmr27 asm: assemble a word script into raw little-endian words or a trace file.
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 
 #include <grinnell/device/script_runner.h>
@@ -31,6 +28,18 @@ class RawBytes : public proto::WordSink {
   }
   std::string bytes;
 };
+
+// The raw words into their file (fileio): every write checked, nothing left when one fails.
+int writeRawWords(const std::string& path, const std::string& bytes) {
+  std::string error;
+  std::unique_ptr<fileio::OutputFile> out = fileio::OutputFile::create(path, error);
+  if (out) out->write(bytes);  // a failed write is reported by commit()
+  if (!out || !out->commit(error)) {
+    printError(error);
+    return EXIT_RUNTIME;
+  }
+  return EXIT_OK;
+}
 
 }  // namespace
 
@@ -64,24 +73,7 @@ int asmCommand(const AsmOptions& o) {
       std::cout.write(raw.bytes.data(), std::streamsize(raw.bytes.size()));
       return std::cout ? EXIT_OK : EXIT_RUNTIME;
     }
-    const std::string temporary = o.output + ".partial";
-    {
-      std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-      out.write(raw.bytes.data(), std::streamsize(raw.bytes.size()));
-      if (!out) {
-        std::remove(temporary.c_str());
-        printError("cannot write '" + o.output + "'");
-        return EXIT_RUNTIME;
-      }
-    }
-    std::error_code ec;
-    std::filesystem::rename(temporary, o.output, ec);
-    if (ec) {
-      std::remove(temporary.c_str());
-      printError("cannot write '" + o.output + "': " + ec.message());
-      return EXIT_RUNTIME;
-    }
-    return EXIT_OK;
+    return writeRawWords(o.output, raw.bytes);
   }
   trc::TraceHeader header;
   header.config = config.spec();

@@ -65,6 +65,13 @@ class PacedDevice : public dev::DeviceSink {
   std::chrono::steady_clock::time_point m_last{};
 };
 
+// The window's pixels into an output of their own, committed later with the video output.
+std::unique_ptr<fileio::OutputFile> takeScreenshot(LiveWindow& window, const std::string& path, std::string& error) {
+  std::unique_ptr<fileio::OutputFile> shot = fileio::OutputFile::create(path, error);
+  if (shot && !window.screenshot(*shot, error)) shot.reset();
+  return shot;
+}
+
 }  // namespace
 
 int replayCommand(const ReplayOptions& o) {
@@ -110,12 +117,13 @@ int replayCommand(const ReplayOptions& o) {
   }
   PacedDevice sink(device, o.pace, window.get());
   const trc::TraceReadResult body = trc::readTraceBody(*in, head, sink);
+  std::unique_ptr<fileio::OutputFile> shot;
   if (window) {
     if (sink.stopped()) {
       printError("replay stopped in the window after " + std::to_string(device.counters().words) + " words");
     }
     window->show();
-    if (!o.screenshot.empty() && !window->screenshot(o.screenshot, error)) {
+    if (!o.screenshot.empty() && !(shot = takeScreenshot(*window, o.screenshot, error))) {
       printError(error);
       return EXIT_RUNTIME;
     }
@@ -134,16 +142,17 @@ int replayCommand(const ReplayOptions& o) {
     status = EXIT_BAD_INPUT;
   }
   // The picture of every word executed is written even after a damaged record: it is the whole
-  // state of the device, as a real frame buffer would hold it when the link broke.
-  if (!o.output.empty()) {
-    if (!writeVideo(device, head.header.width, head.header.height, o.output, error)) {
-      printError(error);
-      return EXIT_RUNTIME;
-    }
-    if (status != EXIT_OK) {
-      printError("wrote '" + o.output + "' from the " + std::to_string(device.counters().words) +
-                 " words executed before the error");
-    }
+  // state of the device, as a real frame buffer would hold it when the link broke. The
+  // screenshot and the picture are committed together.
+  std::vector<fileio::OutputFile*> others;
+  if (shot) others.push_back(shot.get());
+  if (!writeVideoWith(device, head.header.width, head.header.height, o.output, others, error)) {
+    printError(error);
+    return EXIT_RUNTIME;
+  }
+  if (!o.output.empty() && status != EXIT_OK) {
+    printError("wrote '" + o.output + "' from the " + std::to_string(device.counters().words) +
+               " words executed before the error");
   }
   return status == EXIT_OK && noScreenshot ? EXIT_RUNTIME : status;
 }

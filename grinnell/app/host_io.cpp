@@ -7,6 +7,7 @@
 #include <iterator>
 #include <sstream>
 
+#include <fileio/commit_group.h>
 #include <grinnell/protocol/number.h>
 #include <imageio/image_io.h>
 
@@ -52,15 +53,36 @@ bool parseSize(const std::string& text, int& width, int& height, std::string& er
   return true;
 }
 
-bool writeVideo(const grinnell::device::Device& device, int width, int height, const std::string& path,
-                std::string& error) {
+namespace {
+
+imageio::Image videoImage(const grinnell::device::Device& device, int width, int height) {
   const grinnell::device::VideoFrame frame = device.video();
   imageio::Image image;
   image.width = std::min(width, frame.width);
   image.height = std::min(height, frame.height);
   image.channels = 3;
   image.pixels = frame.window(width, height);
-  return imageio::writeImage(path, image, error);
+  return image;
+}
+
+}  // namespace
+
+bool writeVideo(const grinnell::device::Device& device, int width, int height, const std::string& path,
+                std::string& error) {
+  return writeVideoWith(device, width, height, path, {}, error);
+}
+
+bool writeVideoWith(const grinnell::device::Device& device, int width, int height, const std::string& path,
+                    const std::vector<fileio::OutputFile*>& others, std::string& error) {
+  fileio::CommitGroup group;
+  std::unique_ptr<fileio::OutputFile> video;
+  if (!path.empty()) {
+    video = fileio::OutputFile::create(path, error);
+    if (!video || !imageio::writeImage(*video, videoImage(device, width, height), error)) return false;
+    group.add(*video);
+  }
+  for (fileio::OutputFile* o : others) group.add(*o);
+  return group.commit(error);
 }
 
 // Replays the script's words, marks and reads into a sink in their order.

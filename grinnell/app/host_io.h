@@ -3,6 +3,9 @@
 // an image file, reporting errors, and the exit codes.
 #include <optional>
 #include <string>
+#include <vector>
+
+#include <fileio/output_file.h>
 
 #include <grinnell/device/device.h>
 #include <grinnell/protocol/word_script.h>
@@ -28,6 +31,10 @@ bool parseSize(const std::string& text, int& width, int& height, std::string& er
 // clamped to the displayed frame.
 bool writeVideo(const grinnell::device::Device& device, int width, int height, const std::string& path,
                 std::string& error);
+// The same, committed together with `others` (their content already ended): all or none of them.
+// An empty `path` commits only the others.
+bool writeVideoWith(const grinnell::device::Device& device, int width, int height, const std::string& path,
+                    const std::vector<fileio::OutputFile*>& others, std::string& error);
 
 // Delivers a script's words to a sink with its box marks (.box) and host reads (.read) in their
 // places.

@@ -47,14 +47,14 @@ void LiveWindow::hold(double seconds) {
   }
 }
 
-bool LiveWindow::screenshot(const std::string& path, std::string& error) {
+bool LiveWindow::screenshot(fileio::OutputFile& out, std::string& error) {
   const grinnell::device::VideoFrame shot = m_impl->view->window().screenshot();
   imageio::Image image;
   image.width = shot.width;
   image.height = shot.height;
   image.channels = 3;
   image.pixels = shot.rgb;
-  return imageio::writeImage(path, image, error);
+  return imageio::writeImage(out, image, error);
 }
 
 #else
@@ -71,7 +71,7 @@ void LiveWindow::show() {}
 void LiveWindow::waitFor(double, bool) {}
 bool LiveWindow::quit() const { return false; }
 void LiveWindow::hold(double) {}
-bool LiveWindow::screenshot(const std::string&, std::string& error) {
+bool LiveWindow::screenshot(fileio::OutputFile&, std::string& error) {
   error = "no window to take a screenshot of";
   return false;
 }

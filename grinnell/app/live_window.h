@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include <fileio/output_file.h>
 #include <grinnell/device/device.h>
 
 namespace gmr27 {
@@ -21,8 +22,8 @@ class LiveWindow {
   bool quit() const;                              // Escape, or the window was closed
   // Keeps the window up until Escape or close, or for `seconds` when that is not negative.
   void hold(double seconds);
-  // The window's pixels as presented, written as an image file.
-  bool screenshot(const std::string& path, std::string& error);
+  // The window's pixels as presented, as an image into `out` (its content ended, not committed).
+  bool screenshot(fileio::OutputFile& out, std::string& error);
 
  private:
   struct Impl;

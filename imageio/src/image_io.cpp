@@ -1,74 +1,34 @@
-// OpenImageIO lives in this one file: its headers bundle their own fmt and its start-up is slow,
-// so nothing else in the project sees it.
+// OpenImageIO lives in this file and image_stream.cpp: its headers bundle their own fmt and its
+// start-up is slow, so nothing else in the project sees it.
 #include "imageio/image_io.h"
 
-#include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <memory>
-#include <system_error>
-
-#include <unistd.h>
 
 #include <OpenImageIO/imageio.h>
 
+#include "output_proxy.h"
+
 namespace imageio {
 
-namespace fs = std::filesystem;
+using detail::OutputProxy;
 using OIIO::ImageInput;
 using OIIO::ImageOutput;
 using OIIO::ImageSpec;
 using OIIO::TypeDesc;
 
-namespace {
-
-// A temporary name beside `path` that keeps its extension, so OpenImageIO picks the same format.
-std::string temporaryName(const std::string& path) {
-  const fs::path p(path);
-  fs::path tmp = p.parent_path() / ("." + p.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                                    p.extension().string());
-  return tmp.string();
+bool writeImage(fileio::OutputFile& out, const Image& image, std::string& error) {
+  OutputProxy proxy(out);
+  auto encoder = detail::openEncoder(out, proxy, error);
+  if (!encoder) return false;
+  ImageSpec spec(image.width, image.height, image.channels, TypeDesc::UINT8);
+  const bool ok = encoder->open(out.path(), spec) && encoder->write_image(TypeDesc::UINT8, image.pixels.data());
+  return detail::finishEncoder(*encoder, ok, out, error);
 }
-
-// Moves a finished temporary file into place, or removes it.
-bool commit(const std::string& tmp, const std::string& path, bool ok, std::string& error) {
-  std::error_code ec;
-  if (!ok) {
-    fs::remove(tmp, ec);
-    return false;
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) {
-    fs::remove(tmp, ec);
-    error = "cannot write '" + path + "': " + ec.message();
-    return false;
-  }
-  return true;
-}
-
-std::unique_ptr<ImageOutput> createOutput(const std::string& path, std::string& error) {
-  auto out = ImageOutput::create(path);
-  if (!out) {
-    error = "cannot write '" + path + "': no image format for its extension (" +
-            OIIO::geterror() + ")";
-  }
-  return out;
-}
-
-}  // namespace
 
 bool writeImage(const std::string& path, const Image& image, std::string& error) {
-  auto out = createOutput(path, error);
-  if (!out) return false;
-  const std::string tmp = temporaryName(path);
-  ImageSpec spec(image.width, image.height, image.channels, TypeDesc::UINT8);
-  bool ok = out->open(tmp, spec) && out->write_image(TypeDesc::UINT8, image.pixels.data());
-  if (!ok) error = "cannot write '" + path + "': " + out->geterror();
-  if (!out->close() && ok) {
-    ok = false;
-    error = "cannot write '" + path + "': " + out->geterror();
-  }
-  return commit(tmp, path, ok, error);
+  auto out = fileio::OutputFile::create(path, error);
+  return out && writeImage(*out, image, error) && out->commit(error);
 }
 
 std::optional<Image> readImage(const std::string& path, std::string& error) {
@@ -91,15 +51,16 @@ std::optional<Image> readImage(const std::string& path, std::string& error) {
   return image;
 }
 
-bool writeGif(const std::string& path, const std::vector<Image>& frames, int delayCentiseconds,
+bool writeGif(fileio::OutputFile& out, const std::vector<Image>& frames, int delayCentiseconds,
               std::string& error) {
   if (frames.empty()) {
-    error = "cannot write '" + path + "': no frames";
+    out.fail("no frames");
+    error = out.error();
     return false;
   }
-  auto out = createOutput(path, error);
-  if (!out) return false;
-  const std::string tmp = temporaryName(path);
+  OutputProxy proxy(out);
+  auto encoder = detail::openEncoder(out, proxy, error);
+  if (!encoder) return false;
   bool ok = true;
   for (std::size_t i = 0; i < frames.size() && ok; ++i) {
     const Image& f = frames[i];
@@ -107,15 +68,10 @@ bool writeGif(const std::string& path, const std::vector<Image>& frames, int del
     const int fps[2] = {100, delayCentiseconds > 0 ? delayCentiseconds : 1};
     spec.attribute("FramesPerSecond", TypeDesc::TypeRational, fps);
     spec.attribute("oiio:LoopCount", 0);
-    ok = out->open(tmp, spec, i == 0 ? ImageOutput::Create : ImageOutput::AppendSubimage) &&
-         out->write_image(TypeDesc::UINT8, f.pixels.data());
+    ok = encoder->open(out.path(), spec, i == 0 ? ImageOutput::Create : ImageOutput::AppendSubimage) &&
+         encoder->write_image(TypeDesc::UINT8, f.pixels.data());
   }
-  if (!ok) error = "cannot write '" + path + "': " + out->geterror();
-  if (!out->close() && ok) {
-    ok = false;
-    error = "cannot write '" + path + "': " + out->geterror();
-  }
-  return commit(tmp, path, ok, error);
+  return detail::finishEncoder(*encoder, ok, out, error);
 }
 
 const Channel* ChannelImage::find(const std::string& name) const {
@@ -125,10 +81,10 @@ const Channel* ChannelImage::find(const std::string& name) const {
   return nullptr;
 }
 
-bool writeExr(const std::string& path, const ChannelImage& image, std::string& error) {
-  auto out = createOutput(path, error);
-  if (!out) return false;
-  const std::string tmp = temporaryName(path);
+bool writeExr(fileio::OutputFile& out, const ChannelImage& image, std::string& error) {
+  OutputProxy proxy(out);
+  auto encoder = detail::openEncoder(out, proxy, error);
+  if (!encoder) return false;
   const int n = int(image.channels.size());
   ImageSpec spec(image.width, image.height, n, TypeDesc::FLOAT);
   spec.channelnames.clear();
@@ -156,13 +112,8 @@ bool writeExr(const std::string& path, const ChannelImage& image, std::string& e
       buffer[i * std::size_t(n) + std::size_t(c)] = bits;
     }
   }
-  bool ok = out->open(tmp, spec) && out->write_image(TypeDesc::UNKNOWN, buffer.data());
-  if (!ok) error = "cannot write '" + path + "': " + out->geterror();
-  if (!out->close() && ok) {
-    ok = false;
-    error = "cannot write '" + path + "': " + out->geterror();
-  }
-  return commit(tmp, path, ok, error);
+  const bool ok = encoder->open(out.path(), spec) && encoder->write_image(TypeDesc::UNKNOWN, buffer.data());
+  return detail::finishEncoder(*encoder, ok, out, error);
 }
 
 std::optional<ChannelImage> readExr(const std::string& path, std::string& error) {

@@ -1,17 +1,16 @@
-// OpenImageIO for streamed output; like image_io.cpp, this is the only other file that sees it.
+// OpenImageIO for streamed output; with image_io.cpp, the only file that sees it.
 #include "imageio/image_stream.h"
 
 #include <cstring>
-#include <filesystem>
 #include <map>
-
-#include <unistd.h>
 
 #include <OpenImageIO/imageio.h>
 
+#include "output_proxy.h"
+
 namespace imageio {
 
-namespace fs = std::filesystem;
+using detail::OutputProxy;
 using OIIO::ImageOutput;
 using OIIO::ImageSpec;
 using OIIO::TypeDesc;
@@ -31,17 +30,18 @@ std::size_t sizeOf(StreamSpec::Format f) { return f == StreamSpec::Format::Uint8
 
 class OiioStream : public ImageStream {
  public:
-  OiioStream(std::string path, std::string tmp, const StreamSpec& spec, std::unique_ptr<ImageOutput> out,
-             bool tiled)
-      : m_path(std::move(path)), m_tmp(std::move(tmp)), m_spec(spec), m_out(std::move(out)), m_tiled(tiled) {
+  OiioStream(fileio::OutputFile& file, std::unique_ptr<OutputProxy> proxy, const StreamSpec& spec,
+             std::unique_ptr<ImageOutput> out, bool tiled)
+      : m_file(file), m_proxy(std::move(proxy)), m_spec(spec), m_out(std::move(out)),
+        m_tiled(tiled) {
     for (auto f : spec.formats) m_pixelBytes += sizeOf(f);
     m_bandHeight = spec.boxSize;
   }
+  // An unfinished stream's output is failed, so its owner never commits it.
   ~OiioStream() override {
     if (m_out) {
+      m_file.fail("the image was not finished");
       m_out->close();
-      std::error_code ec;
-      fs::remove(m_tmp, ec);
     }
   }
 
@@ -107,20 +107,9 @@ class OiioStream : public ImageStream {
   bool finish(std::string& error) override {
     if (!m_out) return fail("the file is closed", error);
     const bool complete = m_received == std::size_t(m_spec.width) * std::size_t(m_spec.height) && m_bands.empty();
-    bool ok = complete && m_out->close();
-    if (!complete) error = "cannot write '" + m_path + "': not every pixel arrived";
-    else if (!ok) error = "cannot write '" + m_path + "': " + m_out->geterror();
-    if (!complete) m_out->close();
+    if (!complete) m_file.fail("not every pixel arrived");
+    const bool ok = detail::finishEncoder(*m_out, complete, m_file, error);
     m_out.reset();
-    std::error_code ec;
-    if (ok) {
-      fs::rename(m_tmp, m_path, ec);
-      if (ec) {
-        error = "cannot write '" + m_path + "': " + ec.message();
-        ok = false;
-      }
-    }
-    if (!ok) fs::remove(m_tmp, ec);
     return ok;
   }
 
@@ -130,11 +119,13 @@ class OiioStream : public ImageStream {
     std::size_t filled = 0;
   };
   bool fail(const std::string& why, std::string& error) {
-    error = "cannot write '" + m_path + "': " + why;
+    m_file.fail(why);
+    error = m_file.error();
     return false;
   }
 
-  std::string m_path, m_tmp;
+  fileio::OutputFile& m_file;
+  std::unique_ptr<OutputProxy> m_proxy;
   StreamSpec m_spec;
   std::unique_ptr<ImageOutput> m_out;
   bool m_tiled = false;
@@ -148,22 +139,17 @@ class OiioStream : public ImageStream {
 
 }  // namespace
 
-std::unique_ptr<ImageStream> ImageStream::open(const std::string& path, const StreamSpec& spec,
+std::unique_ptr<ImageStream> ImageStream::open(fileio::OutputFile& file, const StreamSpec& spec,
                                                std::string& error) {
   if (spec.channels.empty() || spec.channels.size() != spec.formats.size() || spec.width <= 0 ||
       spec.height <= 0 || spec.boxSize <= 0) {
-    error = "cannot write '" + path + "': bad image description";
+    file.fail("bad image description");
+    error = file.error();
     return nullptr;
   }
-  auto out = ImageOutput::create(path);
-  if (!out) {
-    error = "cannot write '" + path + "': no image format for its extension (" + OIIO::geterror() + ")";
-    return nullptr;
-  }
-  const fs::path p(path);
-  const std::string tmp = (p.parent_path() / ("." + p.stem().string() + ".tmp" +
-                                              std::to_string(::getpid()) + p.extension().string()))
-                              .string();
+  auto proxy = std::make_unique<OutputProxy>(file);
+  auto out = detail::openEncoder(file, *proxy, error);
+  if (!out) return nullptr;
   ImageSpec s(spec.width, spec.height, int(spec.channels.size()), typeOf(spec.formats[0]));
   s.channelnames = spec.channels;
   bool uniform = true;
@@ -182,14 +168,13 @@ std::unique_ptr<ImageStream> ImageStream::open(const std::string& path, const St
     s.tile_height = spec.boxSize;
     s.tile_depth = 1;
   }
-  if (p.extension() == ".exr") s.attribute("compression", "zip");
-  if (!out->open(tmp, s)) {
-    error = "cannot write '" + path + "': " + out->geterror();
-    std::error_code ec;
-    fs::remove(tmp, ec);
+  if (std::string(out->format_name()) == "openexr") s.attribute("compression", "zip");
+  if (!out->open(file.path(), s)) {
+    file.fail(out->geterror());
+    error = file.error();
     return nullptr;
   }
-  return std::make_unique<OiioStream>(path, tmp, spec, std::move(out), tiled);
+  return std::make_unique<OiioStream>(file, std::move(proxy), spec, std::move(out), tiled);
 }
 
 }  // namespace imageio

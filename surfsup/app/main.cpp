@@ -6,12 +6,7 @@
 // Exit codes: 0 success; 1 environment failure (a file that cannot be written, an I/O error);
 // 2 bad input (a usage error, a missing file, any error in a data file, or with --check a file
 // that is not in the canonical layout). When both 1 and 2 apply, 1.
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cerrno>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -21,6 +16,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <fileio/output_file.h>
 
 #include "surfsup/formatter.h"
 #include "surfsup/print.h"
@@ -61,45 +57,14 @@ int check(const std::vector<std::string>& files) {
   return status.code();
 }
 
-// Writes `text` to `path` through a temporary file in the same directory and a rename, so the
-// file is either the old one or the new one, never half written. Keeps the file's permissions.
-bool writeAtomically(const std::string& path, const std::string& text, std::string& error) {
-  struct stat st {};
-  const bool hadMode = ::stat(path.c_str(), &st) == 0;
-  std::string temp = path + ".tmp.XXXXXX";
-  const int fd = ::mkstemp(temp.data());
-  if (fd < 0) {
-    error = std::strerror(errno);
-    return false;
-  }
-  const auto fail = [&](int err) {
-    error = std::strerror(err);
-    ::close(fd);
-    ::unlink(temp.c_str());
-    return false;
-  };
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return fail(errno);
-    }
-    done += std::size_t(n);
-  }
-  if (hadMode && ::fchmod(fd, st.st_mode & 07777) != 0) return fail(errno);
-  if (::fsync(fd) != 0) return fail(errno);
-  if (::close(fd) != 0) {
-    error = std::strerror(errno);
-    ::unlink(temp.c_str());
-    return false;
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    error = std::strerror(errno);
-    ::unlink(temp.c_str());
-    return false;
-  }
-  return true;
+// Writes `text` over `path` the one way every output is written (fileio): a symlink, hard links,
+// the owner and the mode stay as they were, a file of another user is refused, and on any failure
+// the file is left as it was.
+bool rewrite(const std::string& path, const std::string& text, std::string& error) {
+  std::unique_ptr<fileio::OutputFile> out = fileio::OutputFile::create(path, error);
+  if (!out) return false;
+  out->write(text);  // a failed write is reported by commit()
+  return out->commit(error);
 }
 
 int format(const std::vector<std::string>& files, bool checkOnly) {
@@ -141,9 +106,8 @@ int format(const std::vector<std::string>& files, bool checkOnly) {
       continue;
     }
     std::string error;
-    if (!writeAtomically(file, *formatted, error)) {
-      std::cerr << file << ": error: cannot write: " << error
-                << "; the file was not changed (check the directory's permissions)\n";
+    if (!rewrite(file, *formatted, error)) {
+      std::cerr << file << ": error: " << error << "; the file was not changed\n";
       status.environment = true;
       continue;
     }

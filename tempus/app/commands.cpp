@@ -26,6 +26,7 @@
 #include "cursor_inspect.h"
 #include "device_output.h"
 #include "device_route.h"
+#include "render_outputs.h"
 #include "teaching.h"
 
 namespace tempus::app {
@@ -146,6 +147,28 @@ imageio::ChannelImage toChannelImage(const RecordsSink& records) {
   return img;
 }
 
+// Puts the picture, the records, the trace's end and the teaching files into their outputs, then
+// commits them all at once, so a failure leaves none of them. A null `device` means the frame
+// bypassed it and its picture and records were streamed. False with the error printed.
+bool commitRender(RenderOutputs& outputs, const grinnell::device::Device* device, const Scene& scene,
+                  StreamImageSink& streamImage, StreamRecordsSink& streamRecords, const RecordsSink& records,
+                  grinnell::trace::TraceWriter* trace, TeachingSession* session) {
+  // The teaching files first: a frame that failed during the render is the first error to report.
+  std::string error;
+  bool ok = !session || session->finish(outputs.frameList(), outputs.gif(), error);
+  if (ok) {
+    ok = device ? imageio::writeImage(outputs.image(), videoWindow(*device, scene.width, scene.height), error)
+                : streamImage.finish(error);
+  }
+  if (ok && outputs.records()) {
+    ok = device ? imageio::writeExr(*outputs.records(), toChannelImage(records), error) : streamRecords.finish(error);
+  }
+  if (ok && trace) ok = trace->finish(error);
+  if (ok) ok = outputs.commit(error);
+  if (!ok) std::cerr << "tempus: error: " << error << "\n";
+  return ok;
+}
+
 // What the device path needs from the command line, checked before the scene is read.
 struct DevicePlan {
   BoxWriterOptions writer;
@@ -232,19 +255,21 @@ int runRender(const RenderArgs& args) {
     std::cerr << "tempus: error: " << error << "\n";
     return code;
   }
-  // The trace is opened before the render so an unwritable path fails at once; it is written
-  // under a temporary name and renamed into place only when it is complete.
+  // Every output is created before the render, so an unwritable path fails at once; all are
+  // committed together after it (render_outputs.h).
+  RenderOutputs outputs;
+  if (!outputs.create(args, output, error)) {
+    std::cerr << "tempus: error: " << error << "\n";
+    return EXIT_ENVIRONMENT;
+  }
+  outputs.keepsFramesOf(session);
   std::unique_ptr<grinnell::trace::TraceWriter> trace;
-  if (!args.trace.empty()) {
+  if (outputs.trace()) {
     grinnell::trace::TraceHeader header;
     header.config = deviceLayoutName(plan.writer.layout);
     header.width = scene->width;
     header.height = scene->height;
-    trace = grinnell::trace::TraceWriter::create(args.trace, header, error);
-    if (!trace) {
-      std::cerr << "tempus: error: " << error << "\n";
-      return EXIT_ENVIRONMENT;
-    }
+    trace = std::make_unique<grinnell::trace::TraceWriter>(*outputs.trace(), header);
   }
 
   grinnell::device::Device device(deviceConfig(plan.writer.layout));
@@ -272,7 +297,7 @@ int runRender(const RenderArgs& args) {
   if (throughDevice) {
     sinks.push_back(&writer);
   } else {
-    if (!streamImage.open(output, *scene, error)) {
+    if (!streamImage.open(outputs.image(), *scene, error)) {
       std::cerr << "tempus: error: " << error << "\n";
       return EXIT_ENVIRONMENT;
     }
@@ -282,7 +307,7 @@ int runRender(const RenderArgs& args) {
     if (throughDevice) {
       sinks.push_back(&records);
     } else {
-      if (!streamRecords.open(args.records, *scene, error)) {
+      if (!streamRecords.open(*outputs.records(), *scene, error)) {
         std::cerr << "tempus: error: " << error << "\n";
         return EXIT_ENVIRONMENT;
       }
@@ -327,26 +352,8 @@ int runRender(const RenderArgs& args) {
     std::cerr << "tempus: warning: the device reported " << events << " event(s); the first: "
               << firstEvent << "\n";
   }
-  const bool written = throughDevice
-                           ? imageio::writeImage(output, videoWindow(device, scene->width, scene->height), error)
-                           : streamImage.finish(error);
-  if (!written) {
-    std::cerr << "tempus: error: " << error << "\n";
-    return EXIT_ENVIRONMENT;
-  }
-  if (trace && !trace->finish(error)) {
-    std::cerr << "tempus: error: " << error << "\n";
-    return EXIT_ENVIRONMENT;
-  }
-  if (!args.records.empty()) {
-    if (throughDevice ? !imageio::writeExr(args.records, toChannelImage(records), error)
-                      : !streamRecords.finish(error)) {
-      std::cerr << "tempus: error: " << error << "\n";
-      return EXIT_ENVIRONMENT;
-    }
-  }
-  if (teaching.active() && !session.finish(error)) {
-    std::cerr << "tempus: error: " << error << "\n";
+  if (!commitRender(outputs, throughDevice ? &device : nullptr, *scene, streamImage, streamRecords, records,
+                    trace.get(), teaching.active() ? &session : nullptr)) {
     return EXIT_ENVIRONMENT;
   }
   if (teaching.pace.kind == Pace::Kind::Vax) std::cerr << "tempus: " << session.modelSummary() << "\n";

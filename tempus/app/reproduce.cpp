@@ -50,6 +50,13 @@ bool displayPresent() {
 #endif
 }
 
+// Each figure is committed as it is finished, so a run that fails later keeps them: it says so.
+void noteKeptFigures(std::size_t kept, const std::string& out) {
+  if (kept == 0) return;
+  std::cerr << "tempus: note: the " << kept << (kept == 1 ? " figure" : " figures") << " written "
+            << (kept == 1 ? "is" : "are") << " kept in '" << out << "' (each a complete file)\n";
+}
+
 struct Figure {
   std::string stem;
   imageio::Image image;
@@ -63,6 +70,7 @@ int renderFigure(const fs::path& scenePath, const fs::path& outDir, const Reprod
   surfsup::SymbolTable table;
   auto scene = loadScene(scenePath.string(), SceneOverrides{}, &table);
   if (!scene) return EXIT_BAD_INPUT;
+  const fs::path output = outDir / (scenePath.stem().string() + ".png");
   writerOptions.zoom = displayZoom(table);  // Figures 9 and 14: the zoom/pan card after the frame
   if (const auto refusal = boxWriterRefusal(scene->width, scene->height, writerOptions)) {
     std::cerr << "tempus: error: " << scenePath.string() << ": " << *refusal << "\n";
@@ -101,7 +109,6 @@ int renderFigure(const fs::path& scenePath, const fs::path& outDir, const Reprod
   }
   figure.stem = scenePath.stem().string();
   figure.image = videoWindow(device, scene->width, scene->height);
-  const fs::path output = outDir / (figure.stem + ".png");
   if (!imageio::writeImage(output.string(), figure.image, error)) {
     std::cerr << "tempus: error: " << error << "\n";
     return EXIT_ENVIRONMENT;
@@ -175,6 +182,7 @@ int runReproduce(const ReproduceArgs& args) {
   if (worst != EXIT_OK) {
     std::cerr << "tempus: error: " << scenes.size() - sheet.size() << " of " << scenes.size()
               << " figures failed; no contact sheet\n";
+    noteKeptFigures(sheet.size(), args.out);
     return worst;
   }
   grinnell::device::DeviceSink deviceSink(device);
@@ -183,6 +191,7 @@ int runReproduce(const ReproduceArgs& args) {
   const fs::path sheetPath = fs::path(args.out) / "contact-sheet.png";
   if (!imageio::writeImage(sheetPath.string(), contact, error)) {
     std::cerr << "tempus: error: " << error << "\n";
+    noteKeptFigures(sheet.size(), args.out);
     return EXIT_ENVIRONMENT;
   }
   std::printf("wrote %s  %dx%d, %zu figures\n", sheetPath.string().c_str(), contact.width,

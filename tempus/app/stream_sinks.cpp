@@ -5,14 +5,14 @@
 
 namespace tempus::app {
 
-bool StreamImageSink::open(const std::string& path, const Scene& scene, std::string& error) {
+bool StreamImageSink::open(fileio::OutputFile& out, const Scene& scene, std::string& error) {
   imageio::StreamSpec spec;
   spec.width = scene.width;
   spec.height = scene.height;
   spec.channels = {"R", "G", "B"};
   spec.formats.assign(3, imageio::StreamSpec::Format::Uint8);
   spec.boxSize = scene.boxSize;
-  m_stream = imageio::ImageStream::open(path, spec, error);
+  m_stream = imageio::ImageStream::open(out, spec, error);
   return m_stream != nullptr;
 }
 
@@ -35,13 +35,13 @@ void StreamImageSink::deliver(const BoxPlace& place, const BufferBox& box) {
 bool StreamImageSink::finish(std::string& error) {
   if (!m_error.empty()) {
     error = m_error;
-    m_stream.reset();  // removes the temporary file
+    m_stream.reset();  // fails the output, so it is never committed
     return false;
   }
   return m_stream->finish(error);
 }
 
-bool StreamRecordsSink::open(const std::string& path, const Scene& scene, std::string& error) {
+bool StreamRecordsSink::open(fileio::OutputFile& out, const Scene& scene, std::string& error) {
   m_scene = &scene;
   imageio::StreamSpec spec;
   spec.width = scene.width;
@@ -52,7 +52,7 @@ bool StreamRecordsSink::open(const std::string& path, const Scene& scene, std::s
     spec.formats.push_back(isUint ? imageio::StreamSpec::Format::Uint32 : imageio::StreamSpec::Format::Float);
   }
   m_channels = spec.channels.size();
-  m_stream = imageio::ImageStream::open(path, spec, error);
+  m_stream = imageio::ImageStream::open(out, spec, error);
   return m_stream != nullptr;
 }
 

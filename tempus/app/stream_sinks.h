@@ -13,10 +13,10 @@ namespace tempus::app {
 
 class StreamImageSink : public BoxSink {
  public:
-  // Opens the file (under a temporary name) for the scene's image; false with `error` set.
-  bool open(const std::string& path, const Scene& scene, std::string& error);
+  // Starts the scene's image in `out` (which must outlive the sink); false with `error` set.
+  bool open(fileio::OutputFile& out, const Scene& scene, std::string& error);
   void deliver(const BoxPlace& place, const BufferBox& box) override;
-  // Closes and moves the file into place; false (and no file) on any failure.
+  // Ends the image and the output's content (the caller commits it); false on any failure.
   bool finish(std::string& error);
 
  private:
@@ -27,7 +27,7 @@ class StreamImageSink : public BoxSink {
 
 class StreamRecordsSink : public BoxSink {
  public:
-  bool open(const std::string& path, const Scene& scene, std::string& error);
+  bool open(fileio::OutputFile& out, const Scene& scene, std::string& error);
   void deliver(const BoxPlace& place, const BufferBox& box) override;
   bool finish(std::string& error);
 

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -52,6 +51,17 @@ bool parsePace(const std::string& text, Pace& out, std::string& error) {
   }
   error = "--pace '" + text + "': expected seconds per box (e.g. 0.25), vax, or vax:SCALE";
   return false;
+}
+
+std::string framePath(const std::string& dir, int index, int total) {
+  const std::size_t digits = std::max<std::size_t>(4, std::to_string(std::max(0, total - 1)).size());
+  std::string number = std::to_string(index);
+  number.insert(0, digits - std::min(digits, number.size()), '0');
+  return (std::filesystem::path(dir) / ("frame-" + number + ".png")).string();
+}
+
+std::string frameListPath(const std::string& dir) {
+  return dir.empty() ? std::string() : (std::filesystem::path(dir) / "frames.txt").string();
 }
 
 bool TeachingPlan::active() const {
@@ -233,14 +243,13 @@ void TeachingSession::deliver(const BoxPlace& place, const BufferBox& box) {
 void TeachingSession::record() {
   imageio::Image frame = videoWindow(*m_device, m_scene.width, m_scene.height);
   if (!m_plan.args.frames.empty() && m_error.empty()) {
-    // frame-0000.png, ...: at least four digits, more when the frame has more boxes.
-    const std::size_t digits = std::max<std::size_t>(4, std::to_string(std::max(0, m_total - 1)).size());
-    std::string number = std::to_string(m_delivered - 1);
-    number.insert(0, digits - std::min(digits, number.size()), '0');
-    const std::string path =
-        (std::filesystem::path(m_plan.args.frames) / ("frame-" + number + ".png")).string();
+    // Each frame is committed as it is made; after a failure no later frame is written.
     std::string error;
-    if (!imageio::writeImage(path, frame, error)) m_error = error;
+    if (imageio::writeImage(framePath(m_plan.args.frames, m_delivered - 1, m_total), frame, error)) {
+      ++m_framesWritten;
+    } else {
+      m_error = error;
+    }
   }
   if (!m_plan.args.gif.empty()) m_gif.push_back(std::move(frame));
 }
@@ -252,29 +261,26 @@ void TeachingSession::endFrame() {
   m_inner->endFrame();
 }
 
-bool TeachingSession::finish(std::string& error) {
+bool TeachingSession::finish(fileio::OutputFile* frameList, fileio::OutputFile* gif, std::string& error) {
   if (!m_error.empty()) {
     error = m_error;
     return false;
   }
-  if (!m_plan.args.frames.empty()) {
+  if (frameList) {
     // frames.txt: frame k is the video output after the k-th box to arrive; this names the box.
-    const std::string path = (std::filesystem::path(m_plan.args.frames) / "frames.txt").string();
-    std::ofstream out(path, std::ios::trunc);
-    for (std::size_t k = 0; k < m_frameLines.size(); ++k) out << "frame " << k << ": " << m_frameLines[k] << "\n";
-    if (!out.flush()) {
-      error = "cannot write '" + path + "'";
-      return false;
+    for (std::size_t k = 0; k < m_frameLines.size(); ++k) {
+      frameList->write("frame " + std::to_string(k) + ": " + m_frameLines[k] + "\n");
     }
+    if (!frameList->complete(error)) return false;
   }
-  if (!m_plan.args.gif.empty()) {
+  if (gif) {
     const int delay = m_plan.pace.kind == Pace::Kind::Seconds
                           ? int(std::clamp(std::lround(m_plan.pace.seconds * 100.0), 2L, 65535L))
                           : 10;
     // The finished picture (with any wireframe and zoom) held for about a second and a half.
     const imageio::Image last = videoWindow(*m_device, m_scene.width, m_scene.height);
     for (int k = std::max(1, 150 / delay); k > 0; --k) m_gif.push_back(last);
-    if (!imageio::writeGif(m_plan.args.gif, m_gif, delay, error)) return false;
+    if (!imageio::writeGif(*gif, m_gif, delay, error)) return false;
   }
   return true;
 }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <fileio/output_file.h>
 #include <grinnell/device/device.h>
 #include <grinnell/protocol/word_sink.h>
 #include <imageio/image_io.h>
@@ -62,6 +63,11 @@ struct TeachingPlan {
 };
 bool planTeaching(const TeachingArgs& args, TeachingPlan& plan, std::string& error);
 
+// DIR/frame-0000.png, ...: at least four digits, more when the frame has more boxes.
+std::string framePath(const std::string& dir, int index, int total);
+// DIR/frames.txt, or empty without a frames folder.
+std::string frameListPath(const std::string& dir);
+
 class TeachingSession : public BoxSink {
  public:
   TeachingSession(const TeachingPlan& plan, const Scene& scene, const FrameGeometry& geometry);
@@ -79,8 +85,12 @@ class TeachingSession : public BoxSink {
   void deliver(const BoxPlace& place, const BufferBox& box) override;
   void endFrame() override;
 
-  // Writes the GIF (after the image). False with `error`.
-  bool finish(std::string& error);
+  // Writes the frame list and the GIF into their outputs (null: not asked for), their content
+  // ended but not committed: the render commits them with its other outputs. False with `error`.
+  bool finish(fileio::OutputFile* frameList, fileio::OutputFile* gif, std::string& error);
+  // The frames written so far (each its own file, committed as its box arrived), and where.
+  int framesWritten() const { return m_framesWritten; }
+  const std::string& framesFolder() const { return m_plan.args.frames; }
   // The model's time so far (with --pace vax or plan.model), by stage.
   const VaxTime& modelled() const { return m_modelled; }
   // "tempus: VAX-11/780 model: ..." for standard error.
@@ -102,7 +112,7 @@ class TeachingSession : public BoxSink {
   const grinnell::device::Device* m_device = nullptr;
   std::function<void(double)> m_wait;
   VaxTime m_modelled;
-  int m_delivered = 0, m_total = 0;
+  int m_delivered = 0, m_total = 0, m_framesWritten = 0;
   std::vector<std::string> m_frameLines;  // frames.txt
   std::vector<imageio::Image> m_gif;
   std::string m_error;

@@ -5,8 +5,12 @@
 #   -DSTDERR<k>=regex              its standard error must match
 #   -DSTDOUT<k>=regex              its standard output must match
 #   -DNOSTDERR<k>=regex            its standard error must not match
-#   -DABSENT<k>=file               after it, this file must not exist (no partial output)
-# The first failing check stops the test and prints the command with its output.
+#   -DABSENT<k>=file               after it, this file must not exist (no partial output), nor any
+#                                  temporary in its folder (the old names, and with
+#                                  -DLEFTOVERS_TOOL=fileio_check every name of fileio's form)
+# The first failing check stops the test and prints the command with its output. A step that
+# exits 77 saying "skipped: why" (fileio_check, where this machine cannot set a test up) ends the
+# test there, which CTest reports as skipped where the test's SKIP_REGULAR_EXPRESSION says so.
 if(NOT WORK)
   message(FATAL_ERROR "run_steps.cmake needs -DWORK=dir")
 endif()
@@ -23,6 +27,10 @@ foreach(k RANGE 1 6)
   endif()
   execute_process(COMMAND ${cmd} WORKING_DIRECTORY "${WORK}" RESULT_VARIABLE code
                   OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(code STREQUAL "77" AND out MATCHES "^skipped: ")
+    message("${out}")
+    return()
+  endif()
   set(failed "")
   if(NOT code STREQUAL "${want}")
     string(APPEND failed "exit code ${code}, expected ${want}\n")
@@ -47,6 +55,12 @@ foreach(k RANGE 1 6)
     file(GLOB leftovers "${dir}/.${stem}.tmp*" "${dir}/${name}.*")
     if(leftovers)
       string(APPEND failed "temporary files left behind: ${leftovers}\n")
+    endif()
+    if(LEFTOVERS_TOOL AND IS_DIRECTORY "${dir}")
+      execute_process(COMMAND "${LEFTOVERS_TOOL}" leftovers "${dir}" RESULT_VARIABLE lcode ERROR_VARIABLE lerr)
+      if(NOT lcode STREQUAL "0")
+        string(APPEND failed "${lerr}")
+      endif()
     endif()
   endif()
   if(failed)

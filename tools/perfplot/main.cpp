@@ -20,6 +20,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <fileio/commit_group.h>
 #include <grinnell/device/device.h>
 #include <grinnell/trace/trace_writer.h>
 #include <imageio/image_io.h>
@@ -92,6 +93,35 @@ bool parseSize(const std::string& text, int& width, int& height) {
   return true;
 }
 
+// The chart's image and, with --trace, its words, committed together (fileio): both or neither.
+int writeChart(const Args& args, const grinnell::device::Device& device, int width, int height,
+               const std::vector<grinnell::protocol::Word>& words) {
+  std::string error;
+  fileio::CommitGroup group;
+  std::unique_ptr<fileio::OutputFile> traceFile;
+  if (!args.trace.empty()) {
+    traceFile = fileio::OutputFile::create(args.trace, error);
+    if (!traceFile) return fail(EXIT_RUNTIME, error);
+    grinnell::trace::TraceHeader header;
+    header.width = width;
+    header.height = height;
+    grinnell::trace::TraceWriter writer(*traceFile, header);
+    writer.write(words);
+    if (!writer.finish(error)) return fail(EXIT_RUNTIME, error);
+    group.add(*traceFile);
+  }
+  const grinnell::device::VideoFrame frame = device.video();
+  imageio::Image image;
+  image.width = width;
+  image.height = height;
+  image.channels = 3;
+  image.pixels = frame.window(width, height);  // image row 0 is the window's top line
+  std::unique_ptr<fileio::OutputFile> imageFile = fileio::OutputFile::create(args.output, error);
+  if (!imageFile || !imageio::writeImage(*imageFile, image, error)) return fail(EXIT_RUNTIME, error);
+  group.add(*imageFile);
+  return group.commit(error) ? EXIT_OK : fail(EXIT_RUNTIME, error);
+}
+
 std::string defaultYLabel(const std::string& field, const std::string& unit) {
   std::string label = field;
   for (char& c : label) {
@@ -153,24 +183,7 @@ int run(const Args& args) {
   // The words are this program's own; an event would be a fault in it, not in the input.
   if (!event.empty()) return fail(EXIT_RUNTIME, "the device reported an event for the chart's words: " + event);
 
-  if (!args.trace.empty()) {
-    grinnell::trace::TraceHeader header;
-    header.width = width;
-    header.height = height;
-    std::unique_ptr<grinnell::trace::TraceWriter> writer = grinnell::trace::TraceWriter::create(args.trace, header, error);
-    if (!writer) return fail(EXIT_RUNTIME, error);
-    writer->write(words);
-    if (!writer->finish(error)) return fail(EXIT_RUNTIME, error);
-  }
-
-  const grinnell::device::VideoFrame frame = device.video();
-  imageio::Image image;
-  image.width = width;
-  image.height = height;
-  image.channels = 3;
-  image.pixels = frame.window(width, height);  // image row 0 is the window's top line
-  if (!imageio::writeImage(args.output, image, error)) return fail(EXIT_RUNTIME, error);
-  return EXIT_OK;
+  return writeChart(args, device, width, height, words);
 }
 
 }  // namespace

@@ -1,13 +1,6 @@
 // The trace writer (format: trace_format.h).
 #include <grinnell/trace/trace_writer.h>
 
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace grinnell::trace {
 namespace {
@@ -25,43 +18,34 @@ void put64(std::vector<std::uint8_t>& b, std::uint64_t v) {
 
 }  // namespace
 
-TraceWriter::TraceWriter(std::ostream& out, const TraceHeader& header) : m_out(out) {
+TraceWriter::TraceWriter(std::ostream& out, const TraceHeader& header) : m_stream(&out) {
   writeHeader(header);
 }
 
-TraceWriter::TraceWriter(FileTag, std::unique_ptr<std::ostream> file, std::string path,
-                         std::string temporary, const TraceHeader& header)
-    : m_file(std::move(file)), m_out(*m_file), m_path(std::move(path)), m_temporary(std::move(temporary)) {
+TraceWriter::TraceWriter(fileio::OutputFile& out, const TraceHeader& header) : m_file(&out) {
+  writeHeader(header);
+}
+
+TraceWriter::TraceWriter(std::unique_ptr<fileio::OutputFile> owned, const TraceHeader& header)
+    : m_owned(std::move(owned)), m_file(m_owned.get()) {
   writeHeader(header);
 }
 
 std::unique_ptr<TraceWriter> TraceWriter::create(const std::string& path, const TraceHeader& header,
                                                  std::string& error) {
-  // A unique temporary name beside the target, so the final rename stays on one file system.
-  std::string pattern = path + ".XXXXXX";
-  const int fd = ::mkstemp(pattern.data());
-  if (fd < 0) {
-    error = "cannot write '" + path + "': cannot create a file in its folder";
-    return nullptr;
-  }
-  // mkstemp creates the file for its owner only; give it the permissions of any new file.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, 0666 & ~mask);
-  ::close(fd);
-  auto file = std::make_unique<std::ofstream>(pattern, std::ios::binary | std::ios::trunc);
-  if (!*file) {
-    std::remove(pattern.c_str());
-    error = "cannot write '" + path + "'";
-    return nullptr;
-  }
-  return std::unique_ptr<TraceWriter>(new TraceWriter(FileTag{}, std::move(file), path, pattern, header));
+  std::unique_ptr<fileio::OutputFile> file = fileio::OutputFile::create(path, error);
+  if (!file) return nullptr;
+  return std::unique_ptr<TraceWriter>(new TraceWriter(std::move(file), header));
 }
 
-TraceWriter::~TraceWriter() {
-  if (!m_temporary.empty() && !m_finished) {
-    m_file.reset();
-    std::remove(m_temporary.c_str());
+// An unfinished file of its own is abandoned with its OutputFile: the target stays as it was.
+TraceWriter::~TraceWriter() = default;
+
+void TraceWriter::emit(const std::uint8_t* bytes, std::size_t size) {
+  if (m_file) {
+    m_file->write(bytes, size);
+  } else {
+    m_stream->write(reinterpret_cast<const char*>(bytes), std::streamsize(size));
   }
 }
 
@@ -74,7 +58,7 @@ void TraceWriter::writeHeader(const TraceHeader& header) {
   put16(b, unsigned(config.size()));
   b.insert(b.end(), config.begin(), config.end());
   put32(b, crc32(b.data(), b.size()));
-  m_out.write(reinterpret_cast<const char*>(b.data()), std::streamsize(b.size()));
+  emit(b.data(), b.size());
 }
 
 void TraceWriter::record(std::uint8_t type, const std::vector<std::uint8_t>& payload) {
@@ -82,9 +66,9 @@ void TraceWriter::record(std::uint8_t type, const std::vector<std::uint8_t>& pay
   crc = crc32(payload.data(), payload.size(), crc);
   std::vector<std::uint8_t> tail;
   put32(tail, crc);
-  m_out.put(char(type));
-  m_out.write(reinterpret_cast<const char*>(payload.data()), std::streamsize(payload.size()));
-  m_out.write(reinterpret_cast<const char*>(tail.data()), 4);
+  emit(&type, 1);
+  emit(payload.data(), payload.size());
+  emit(tail.data(), tail.size());
 }
 
 void TraceWriter::flushWords() {
@@ -132,20 +116,11 @@ bool TraceWriter::finish(std::string& error) {
   put64(payload, m_words);
   put64(payload, m_marks);
   record(RECORD_END, payload);
-  m_out.flush();
-  const std::string name = m_path.empty() ? std::string("the trace stream") : "'" + m_path + "'";
-  if (!m_out) {
-    error = "cannot write " + name + ": the write failed";
+  if (m_file) {
+    if (!(m_owned ? m_file->commit(error) : m_file->complete(error))) return false;
+  } else if (!m_stream->flush()) {
+    error = "cannot write the trace stream: the write failed";
     return false;
-  }
-  if (!m_temporary.empty()) {
-    m_file.reset();
-    std::error_code ec;
-    std::filesystem::rename(m_temporary, m_path, ec);
-    if (ec) {
-      error = "cannot write " + name + ": " + ec.message();
-      return false;
-    }
   }
   m_finished = true;
   return true;

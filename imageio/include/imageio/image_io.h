@@ -3,12 +3,16 @@
 // only this module links OpenImageIO (its start-up cost and heavy dependencies stay at the edge;
 // libraries, unit tests and benchmarks never load it).
 //
-// Every write is atomic: the file is written under a temporary name in the same folder and renamed
-// into place, so a failure never leaves a partial file behind.
+// Every file is written through fileio (fileio/output_file.h): OpenImageIO encodes into an
+// OutputFile, every byte checked, and the file appears only when it is committed, so a failure
+// never leaves a partial file behind. The functions that take an OutputFile end its content but
+// do not commit it: a run with several outputs commits them together (fileio/commit_group.h).
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <fileio/output_file.h>
 
 namespace imageio {
 
@@ -23,15 +27,17 @@ struct Image {
   const std::uint8_t* row(int y) const { return pixels.data() + std::size_t(y) * width * channels; }
 };
 
-// Writes an image in the format its extension names (PNG, TIFF, JPEG, PPM, ...). Returns false
-// and sets `error` ("cannot write 'x.png': ...") on failure, leaving no file.
+// Writes an image into `out` in the format its path's extension names (PNG, TIFF, JPEG, PPM, ...).
+// Returns false and sets `error` ("cannot write 'x.png': ...") on failure.
+bool writeImage(fileio::OutputFile& out, const Image& image, std::string& error);
+// The same into a file of its own, created and committed here; on failure no file is left.
 bool writeImage(const std::string& path, const Image& image, std::string& error);
 
 // Reads any format OpenImageIO reads, converted to 8 bits per channel.
 std::optional<Image> readImage(const std::string& path, std::string& error);
 
 // An animated GIF, one frame per image (all the same size), each shown `delayCentiseconds`.
-bool writeGif(const std::string& path, const std::vector<Image>& frames, int delayCentiseconds,
+bool writeGif(fileio::OutputFile& out, const std::vector<Image>& frames, int delayCentiseconds,
               std::string& error);
 
 // One channel of a multichannel OpenEXR file: FLOAT or UINT, width * height values, row 0 first.
@@ -52,7 +58,7 @@ struct ChannelImage {
 
 // Writes the channels, in the order given, to an OpenEXR file (OpenEXR may store them sorted;
 // read them back by name).
-bool writeExr(const std::string& path, const ChannelImage& image, std::string& error);
+bool writeExr(fileio::OutputFile& out, const ChannelImage& image, std::string& error);
 std::optional<ChannelImage> readExr(const std::string& path, std::string& error);
 
 }  // namespace imageio

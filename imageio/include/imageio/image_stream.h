@@ -3,10 +3,13 @@
 // to the file as it comes. Formats that store tiles (TIFF, OpenEXR) take each box as a tile, in any
 // order; the others (PNG, ...) take complete bands of rows, written in order as they fill, so
 // memory stays bounded by the boxes in flight and the band being filled when boxes come row by row.
-// As with every write of this module, the file appears only when finish() succeeds.
+// The bytes go to a fileio::OutputFile as they are encoded (so memory stays bounded); finish()
+// ends its content and the caller commits it, alone or with the run's other outputs.
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <fileio/output_file.h>
 
 namespace imageio {
 
@@ -21,15 +24,16 @@ struct StreamSpec {
 
 class ImageStream {
  public:
-  // Opens a temporary file beside `path` in the format its extension names.
-  static std::unique_ptr<ImageStream> open(const std::string& path, const StreamSpec& spec,
+  // Starts the image in `out`, in the format its path's extension names. `out` must outlive the
+  // stream.
+  static std::unique_ptr<ImageStream> open(fileio::OutputFile& out, const StreamSpec& spec,
                                            std::string& error);
   virtual ~ImageStream() = default;
   // One box: w x h pixels at (x0, y0) (y from the top), each pixel its channels' native values
   // interleaved in channel order.
   virtual bool write(int x0, int y0, int w, int h, const void* data, std::string& error) = 0;
-  // Closes the file and moves it into place; false (and no file) when anything failed or some
-  // pixels never arrived.
+  // Ends the image and the output's content; false (and the output failed, so never committed)
+  // when anything failed or some pixels never arrived.
   virtual bool finish(std::string& error) = 0;
   // Whether the file stores tiles (boxes go straight to it in any order).
   virtual bool tiled() const = 0;
