@@ -44,6 +44,7 @@ int writeRawWords(const std::string& path, const std::string& bytes) {
 }  // namespace
 
 int asmCommand(const AsmOptions& o) {
+  if (refuseSameFile({{o.output, "-o"}}, {{o.script, "the script"}})) return EXIT_BAD_INPUT;
   std::string error;
   const std::optional<std::string> text = readInput(o.script, error);
   if (!text) {

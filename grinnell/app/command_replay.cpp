@@ -75,6 +75,9 @@ std::unique_ptr<fileio::OutputFile> takeScreenshot(LiveWindow& window, const std
 }  // namespace
 
 int replayCommand(const ReplayOptions& o) {
+  if (refuseSameFile({{o.output, "-o"}, {o.screenshot, "--screenshot"}}, {{o.trace, "the trace"}})) {
+    return EXIT_BAD_INPUT;
+  }
   std::string error;
   const std::string name = o.trace == "-" ? "<stdin>" : o.trace;
   std::ifstream file;

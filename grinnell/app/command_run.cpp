@@ -27,6 +27,7 @@ void printDiagnostics(const std::vector<proto::ScriptDiagnostic>& diagnostics) {
 }  // namespace
 
 int runCommand(const RunOptions& o) {
+  if (refuseSameFile({{o.output, "-o"}}, {{o.script, "the script"}})) return EXIT_BAD_INPUT;
   std::string error;
   const std::optional<std::string> text = readInput(o.script, error);
   if (!text) {

@@ -65,6 +65,8 @@ imageio::Image videoImage(const grinnell::device::Device& device, int width, int
   return image;
 }
 
+bool unnamed(const std::string& path) { return path.empty() || path == "-"; }
+
 }  // namespace
 
 bool writeVideo(const grinnell::device::Device& device, int width, int height, const std::string& path,
@@ -83,6 +85,20 @@ bool writeVideoWith(const grinnell::device::Device& device, int width, int heigh
   }
   for (fileio::OutputFile* o : others) group.add(*o);
   return group.commit(error);
+}
+
+bool refuseSameFile(const std::vector<fileio::NamedFile>& outputs, const std::vector<fileio::NamedFile>& inputs) {
+  std::vector<fileio::NamedFile> named;
+  for (const fileio::NamedFile& f : outputs) {
+    if (!unnamed(f.path)) named.push_back(f);
+  }
+  std::vector<fileio::NamedFile> read;
+  for (const fileio::NamedFile& f : inputs) {
+    if (!unnamed(f.path)) read.push_back(f);
+  }
+  const std::optional<std::string> same = fileio::findSameFile(named, read);
+  if (same) printError(*same + "; nothing was written");
+  return same.has_value();
 }
 
 // Replays the script's words, marks and reads into a sink in their order.

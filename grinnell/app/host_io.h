@@ -1,11 +1,12 @@
 #pragma once
 // What the gmr27 commands share: reading a file or standard input, writing the video output to
-// an image file, reporting errors, and the exit codes.
+// an image file, refusing an output that is an input, reporting errors, and the exit codes.
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <fileio/output_file.h>
+#include <fileio/same_file.h>
 
 #include <grinnell/device/device.h>
 #include <grinnell/protocol/word_script.h>
@@ -35,6 +36,10 @@ bool writeVideo(const grinnell::device::Device& device, int width, int height, c
 // An empty `path` commits only the others.
 bool writeVideoWith(const grinnell::device::Device& device, int width, int height, const std::string& path,
                     const std::vector<fileio::OutputFile*>& others, std::string& error);
+
+// True, with the error printed, when an output (an empty path or "-" is none) is one of the
+// inputs or another output (fileio/same_file.h): the command then writes nothing and exits 2.
+bool refuseSameFile(const std::vector<fileio::NamedFile>& outputs, const std::vector<fileio::NamedFile>& inputs);
 
 // Delivers a script's words to a sink with its box marks (.box) and host reads (.read) in their
 // places.

@@ -248,6 +248,7 @@ int runRender(const RenderArgs& args) {
   }
 
   const std::string output = args.output.empty() ? defaultOutput(args.scene) : args.output;
+  if (refuseSameFiles(args, output, table, scene->boxCount())) return EXIT_BAD_INPUT;
   // The geometry before the writer: a teaching view's coder (teaching.h) needs it.
   const FrameGeometry geometry = prepareFrame(*scene, teaching.frameOptions());
   TeachingSession session(teaching, *scene, geometry);

@@ -8,6 +8,19 @@ namespace tempus::app {
 
 namespace {
 
+std::vector<fileio::NamedFile> inputsOf(const surfsup::SymbolTable& table) {
+  std::vector<fileio::NamedFile> inputs;
+  for (std::size_t i = 0; i < table.files.size(); ++i) {
+    inputs.push_back({table.files[i], i == 0 ? "the scene" : "a file the scene reads"});
+  }
+  return inputs;
+}
+
+bool refuse(const std::string& why) {
+  std::cerr << "tempus: error: " << why << "; nothing was written\n";
+  return true;
+}
+
 // Creates `out` for `path` unless it is empty; false with `error` when it cannot be.
 bool open(const std::string& path, std::unique_ptr<fileio::OutputFile>& out, std::string& error) {
   if (path.empty()) return true;
@@ -16,6 +29,30 @@ bool open(const std::string& path, std::unique_ptr<fileio::OutputFile>& out, std
 }
 
 }  // namespace
+
+bool refuseSameFiles(const std::vector<fileio::NamedFile>& outputs, const surfsup::SymbolTable& table) {
+  std::vector<fileio::NamedFile> named;
+  for (const fileio::NamedFile& f : outputs) {
+    if (!f.path.empty()) named.push_back(f);
+  }
+  const std::optional<std::string> same = fileio::findSameFile(named, inputsOf(table));
+  return same && refuse(*same);
+}
+
+bool refuseSameFiles(const RenderArgs& args, const std::string& image, const surfsup::SymbolTable& table,
+                     int boxCount) {
+  const std::string& frames = args.teaching.frames;
+  if (refuseSameFiles({{image, "-o"}, {args.records, "--records"}, {args.trace, "--trace"},
+                       {args.teaching.gif, "--gif"}, {frameListPath(frames), "--frames"}},
+                      table)) {
+    return true;
+  }
+  // The frames one at a time: they are many, and distinct by their numbers.
+  for (int k = 0; !frames.empty() && k < boxCount; ++k) {
+    if (refuseSameFiles({{framePath(frames, k, boxCount), "--frames"}}, table)) return true;
+  }
+  return false;
+}
 
 RenderOutputs::~RenderOutputs() {
   const int kept = m_session ? m_session->framesWritten() : 0;

@@ -1,6 +1,8 @@
 #pragma once
 // The files one `tempus render` writes, written as one (fileio, docs/architecture.md "Writing
-// files"). Every output is created before the render, so an unwritable path fails at once; each writer
+// files"). Before anything is written, an output that is one of the run's inputs (the scene, an
+// included file, an OBJ file, compared by device and inode) or another of its outputs is refused.
+// Every output is created before the render, so an unwritable path fails at once; each writer
 // puts its content into its own output; and only when all are complete are they committed
 // together, so a failure leaves none of them and the files that were there before stay as they
 // were. The frames of --frames are the exception: each is a file of its own, written as its box
@@ -10,11 +12,20 @@
 #include <vector>
 
 #include <fileio/output_file.h>
+#include <fileio/same_file.h>
+#include <surfsup/symbol_table.h>
 
 #include "commands.h"
 #include "teaching.h"
 
 namespace tempus::app {
+
+// True, with "tempus: error: ..." printed, when an output is one of the scene's files or another
+// output. Empty paths are no outputs.
+bool refuseSameFiles(const std::vector<fileio::NamedFile>& outputs, const surfsup::SymbolTable& table);
+// The same for every output of `tempus render` (the image, records, trace, GIF and frames).
+bool refuseSameFiles(const RenderArgs& args, const std::string& image, const surfsup::SymbolTable& table,
+                     int boxCount);
 
 class RenderOutputs {
  public:

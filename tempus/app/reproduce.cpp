@@ -16,6 +16,7 @@
 #include "contact_sheet.h"
 #include "device_output.h"
 #include "device_route.h"
+#include "render_outputs.h"
 #include "teaching.h"
 
 namespace tempus::app {
@@ -71,6 +72,7 @@ int renderFigure(const fs::path& scenePath, const fs::path& outDir, const Reprod
   auto scene = loadScene(scenePath.string(), SceneOverrides{}, &table);
   if (!scene) return EXIT_BAD_INPUT;
   const fs::path output = outDir / (scenePath.stem().string() + ".png");
+  if (refuseSameFiles({{output.string(), "the figure"}}, table)) return EXIT_BAD_INPUT;
   writerOptions.zoom = displayZoom(table);  // Figures 9 and 14: the zoom/pan card after the frame
   if (const auto refusal = boxWriterRefusal(scene->width, scene->height, writerOptions)) {
     std::cerr << "tempus: error: " << scenePath.string() << ": " << *refusal << "\n";

@@ -1,6 +1,6 @@
 # Targets that are not plain new files: devices and FIFOs of the test's own (never the system's
-# /dev), symlinks planted at the temporary names the programs used to write through, hard links,
-# symlinks and a file of another user.
+# /dev), symlinks planted at the temporary names the programs used to write through, outputs
+# that name one of the run's inputs, hard links, symlinks and a file of another user.
 
 # A character device (null, c 1 3) as the trace: written through, still a device afterwards.
 fileio_test(trace_to_a_device
@@ -35,6 +35,47 @@ fileio_test(planted_symlinks
   STEP4 "${E}|-E|compare_files|victim.txt|${_scene}"
   STEP5 "${F}|plant|.pic.tmp{pid}.png|victim.txt|${R}|-o|pic.png"
   STEP6 "${E}|-E|compare_files|victim.txt|${_scene}")
+
+# An output that is an input of the same run, by any name: refused before anything is written.
+fileio_test(output_is_the_scene
+  STEP1 "${E}|-E|copy|${_scene}|s.surf"
+  STEP2 "${T}|render|s.surf|--quiet|-o|o.png|--trace|s.surf" EXIT2 2
+  STDERR2 "tempus: error: --trace 's.surf' is the scene 's.surf' \\(the same file\\). nothing was written"
+  ABSENT2 "${_work}/output_is_the_scene/o.png"
+  STEP3 "${E}|-E|create_hardlink|s.surf|alias.exr"
+  STEP4 "${T}|render|s.surf|--quiet|-o|o.png|--records|alias.exr" EXIT4 2 STDERR4 "--records 'alias.exr' is the scene"
+  STEP5 "${E}|-E|compare_files|s.surf|${_scene}"
+  STEP6 "${T}|render|s.surf|--quiet|-o|o.png|--gif|./o.png" EXIT6 2 STDERR6 "--gif './o.png' is -o 'o.png'")
+fileio_test(output_is_a_file_the_scene_reads
+  STEP1 "${E}|-E|copy_directory|${CMAKE_CURRENT_SOURCE_DIR}/scenes|scene"
+  STEP2 "${T}|render|scene/with_parts.surf|--quiet|-o|scene/parts.surf" EXIT2 2
+  STDERR2 "-o 'scene/parts.surf' is a file the scene reads 'scene/parts.surf'"
+  STEP4 "${T}|render|scene/with_parts.surf|--quiet|-o|a.png|--trace|scene/cube.obj" EXIT4 2
+  STDERR4 "--trace 'scene/cube.obj' is a file the scene reads" ABSENT4 "${_work}/output_is_a_file_the_scene_reads/a.png"
+  STEP5 "${E}|-E|compare_files|scene/parts.surf|${CMAKE_CURRENT_SOURCE_DIR}/scenes/parts.surf"
+  STEP6 "${E}|-E|compare_files|scene/cube.obj|${CMAKE_CURRENT_SOURCE_DIR}/scenes/cube.obj")
+# A frame of --frames is a file of the run too (here, absurdly, the scene itself).
+fileio_test(frame_is_the_scene
+  STEP1 "${E}|-E|make_directory|f"
+  STEP2 "${E}|-E|copy|${_scene}|f/frame-0003.png"
+  STEP3 "${T}|render|f/frame-0003.png|--quiet|-o|a.png|--frames|f" EXIT3 2
+  STDERR3 "--frames 'f/frame-0003.png' is the scene 'f/frame-0003.png'" ABSENT3 "${_work}/frame_is_the_scene/a.png"
+  STEP4 "${E}|-E|compare_files|f/frame-0003.png|${_scene}"
+  STEP5 "${F}|kind|f/frame-0000.png|absent")
+fileio_test(gmr27_output_is_its_input
+  STEP1 "${E}|-E|copy|${_scripts}/boxes.gws|s.gws"
+  STEP2 "${G}|asm|s.gws|--trace|-o|s.gws" EXIT2 2 STDERR2 "gmr27: -o 's.gws' is the script 's.gws' \\(the same file\\). nothing was written"
+  STEP3 "${G}|run|s.gws|-o|./s.gws" EXIT3 2 STDERR3 "is the script"
+  STEP4 "${E}|-E|compare_files|s.gws|${_scripts}/boxes.gws"
+  STEP5 "${G}|asm|s.gws|--trace|--size|128x64|-o|t.gmr"
+  STEP6 "${G}|replay|t.gmr|-o|t.gmr" EXIT6 2 STDERR6 "-o 't.gmr' is the trace")
+if(TARGET perfplot)
+  fileio_test(perfplot_output_is_its_input
+    STEP1 "${E}|-E|copy|${PROJECT_SOURCE_DIR}/tests/perfplot/data/scaling.json|r.json"
+    STEP2 "$<TARGET_FILE:perfplot>|r.json|--series|one=^pointSources/[0-9]+/1/|-o|r.json" EXIT2 2
+    STDERR2 "perfplot: error: -o 'r.json' is the results 'r.json'"
+    STEP3 "${E}|-E|compare_files|r.json|${PROJECT_SOURCE_DIR}/tests/perfplot/data/scaling.json")
+endif()
 
 # Hard links and symlinks keep naming the new content: surfsup format and tempus render.
 fileio_test(hard_links_kept

@@ -21,6 +21,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fileio/commit_group.h>
+#include <fileio/same_file.h>
 #include <grinnell/device/device.h>
 #include <grinnell/trace/trace_writer.h>
 #include <imageio/image_io.h>
@@ -93,6 +94,17 @@ bool parseSize(const std::string& text, int& width, int& height) {
   return true;
 }
 
+// True, with the error printed, when -o or --trace is the results file itself, or each other.
+bool refuseSameFile(const Args& args) {
+  std::vector<fileio::NamedFile> outputs{{args.output, "-o"}};
+  if (!args.trace.empty()) outputs.push_back({args.trace, "--trace"});
+  std::vector<fileio::NamedFile> inputs;
+  if (args.input != "-") inputs.push_back({args.input, "the results"});
+  const std::optional<std::string> same = fileio::findSameFile(outputs, inputs);
+  if (same) fail(EXIT_BAD_INPUT, *same + "; nothing was written");
+  return same.has_value();
+}
+
 // The chart's image and, with --trace, its words, committed together (fileio): both or neither.
 int writeChart(const Args& args, const grinnell::device::Device& device, int width, int height,
                const std::vector<grinnell::protocol::Word>& words) {
@@ -147,6 +159,7 @@ int run(const Args& args) {
     request.specs.push_back(spec);
   }
 
+  if (refuseSameFile(args)) return EXIT_BAD_INPUT;
   std::string text, error;
   if (!readInput(args.input, text, error)) return fail(EXIT_RUNTIME, error);
   const std::string file = args.input == "-" ? "<stdin>" : args.input;
