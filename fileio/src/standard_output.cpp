@@ -27,6 +27,9 @@ void checkAtExit() {
     if (err == 0) err = errno;
   }
   failed = failed || std::ferror(stdout) != 0;
+  // A write that failed while the program ran no longer says why; one more byte, to a standard
+  // output that has already lost bytes, does.
+  if (failed && err == 0 && ::write(STDOUT_FILENO, "\n", 1) < 0) err = errno;
   // A standard output the caller closed (prog >&-) is no failure when nothing was written to it.
   if (std::fclose(stdout) != 0 && !(errno == EBADF && !failed)) {
     failed = true;

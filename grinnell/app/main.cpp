@@ -15,11 +15,13 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <fileio/standard_output.h>
 
 #include "commands.h"
 #include "host_io.h"
 
 int main(int argc, char** argv) {
+  fileio::checkStandardOutputAtExit("gmr27: ");
   CLI::App app{"gmr27: the Grinnell GMR-27 display generator, emulated.\n"
                "Exit codes: 0 success, 1 a file could not be read or written or the link failed "
                "(no server, device busy, server gone), 2 bad input (usage, script or trace errors, "

@@ -17,6 +17,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fileio/output_file.h>
+#include <fileio/standard_output.h>
 
 #include "surfsup/formatter.h"
 #include "surfsup/print.h"
@@ -119,6 +120,7 @@ int format(const std::vector<std::string>& files, bool checkOnly) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fileio::checkStandardOutputAtExit("surfsup: error: ");
   CLI::App app{"surfsup: checks and formats SurfsUp data files (.surf)"};
   app.footer(EXIT_CODES);
   app.require_subcommand(1);

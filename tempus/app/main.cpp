@@ -26,6 +26,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <fileio/standard_output.h>
 
 #include "commands.h"
 #include "teaching_cli.h"
@@ -45,6 +46,7 @@ void addEditOptions(CLI::App& cmd, tempus::app::SceneEdits& edits) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fileio::checkStandardOutputAtExit("tempus: error: ");
   CLI::App app{"tempus: the TEMPUS renderer of Shapiro and Badler (1984), with umbra and penumbra "
                "shadows from distributed light sources.\n"
                "Exit codes: 0 success, 1 environment failure (e.g. unwritable output or trace), 2 "

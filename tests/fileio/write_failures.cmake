@@ -68,3 +68,12 @@ fileio_test(full_disk_frames
   STEP2 "${C}|size|tmpfs-after/f/frame-0000.png|128|96"
   STEP3 "${F}|leftovers|tmpfs-after/f"
   STEP4 "${F}|kind|a.png|absent")
+
+# Standard output: a listing to a full device of the test's own (c 1 7) is exit 1, said.
+fileio_test(stdout_full
+  STEP1 "${F}|device|full|1|7"
+  STEP2 "${G}|asm|${_scripts}/boxes.gws|-o|w.words"
+  STEP3 "${F}|stdout|full|${G}|disasm|w.words" EXIT3 1 STDERR3 "^gmr27: cannot write standard output: No space left on device\n$"
+  STEP4 "${F}|stdout|full|${T}|points|${_scene}" EXIT4 1 STDERR4 "tempus: error: cannot write standard output: No space left on device"
+  STEP5 "${F}|stdout|full|${S}|check|${_surf}/formatted.surf" EXIT5 1 STDERR5 "surfsup: error: cannot write standard output"
+  STEP6 "${F}|stdout|full|${G}|asm|${_scripts}/boxes.gws" EXIT6 1 STDERR6 "gmr27: cannot write standard output")

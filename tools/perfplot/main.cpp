@@ -22,6 +22,7 @@
 #include <CLI/CLI.hpp>
 #include <fileio/commit_group.h>
 #include <fileio/same_file.h>
+#include <fileio/standard_output.h>
 #include <grinnell/device/device.h>
 #include <grinnell/trace/trace_writer.h>
 #include <imageio/image_io.h>
@@ -202,6 +203,7 @@ int run(const Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fileio::checkStandardOutputAtExit("perfplot: error: ");
   CLI::App app{
       "perfplot: a line chart of Google Benchmark results (--benchmark_format=json, or "
       "--benchmark_out=FILE --benchmark_out_format=json), drawn with GMR-27 command words on the "
