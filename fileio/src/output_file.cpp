@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -19,6 +18,13 @@ namespace {
 // Appends smaller than this are gathered before they reach the file: some encoders write a byte
 // at a time (OpenImageIO's PPM writer), and each byte its own system call would be slow.
 constexpr std::size_t BUFFER_BYTES = std::size_t(1) << 16;
+
+// True when a POSIX call returned 0; else false, with its errno in `err`.
+bool succeeded(int result, int& err) {
+  if (result == 0) return true;
+  err = errno;
+  return false;
+}
 
 }  // namespace
 
@@ -137,14 +143,17 @@ std::size_t OutputFile::readAt(void* data, std::size_t size, std::uint64_t offse
 bool OutputFile::completeTemporary() {
   int err = 0;
   if (m_existed) {
-    if (::fchmod(m_fd, m_mode) != 0) return setErrno(errno);
+    if (!succeeded(::fchmod(m_fd, m_mode), err)) return setErrno(err);
     // The group too where this user may set it; the owner is this user (create() checked).
-    if (::fchown(m_fd, static_cast<uid_t>(-1), m_group) != 0 && errno != EPERM) return setErrno(errno);
+    if (!succeeded(::fchown(m_fd, static_cast<uid_t>(-1), m_group), err) && err != EPERM) return setErrno(err);
+    err = 0;
   }
-  if (::fsync(m_fd) != 0) err = errno;
-  if (::close(m_fd) != 0 && err == 0) err = errno;
+  const bool synced = succeeded(::fsync(m_fd), err);
+  int closeErr = 0;
+  const bool closed = succeeded(::close(m_fd), closeErr);
   m_fd = -1;
-  return err == 0 || setErrno(err);
+  if (!synced) return setErrno(err);
+  return closed || setErrno(closeErr);
 }
 
 bool OutputFile::complete(std::string& error) {
@@ -163,20 +172,24 @@ bool OutputFile::copyInto(std::string& error) {
   int err = 0;
   bool ok = true;
   if (m_method == Method::InPlace) {
-    // The space first: on a full disk the file is left as it was rather than half rewritten.
-    const int r = m_size > 0 ? ::posix_fallocate(m_target, 0, off_t(m_size)) : 0;
-    if (r != 0 && r != EINVAL && r != EOPNOTSUPP) {
-      err = r;
+    // The space first: on a full disk the file is left as it was rather than half rewritten. A
+    // file system that cannot reserve space (EINVAL, EOPNOTSUPP) is written without.
+    const int reserved = m_size > 0 ? ::posix_fallocate(m_target, 0, off_t(m_size)) : 0;
+    if (reserved != 0 && reserved != EINVAL && reserved != EOPNOTSUPP) {
+      err = reserved;
       ok = false;
     }
-    ok = ok && copyAll(m_fd, m_target, m_size, true, err);
-    if (ok && ::ftruncate(m_target, off_t(m_size)) != 0) ok = false, err = errno;
-    if (ok && ::fsync(m_target) != 0) ok = false, err = errno;
+    ok = ok && copyAll(m_fd, m_target, m_size, true, err) && succeeded(::ftruncate(m_target, off_t(m_size)), err) &&
+         succeeded(::fsync(m_target), err);
   } else {
     // A device or a FIFO has no storage to sync; every byte written to it is checked.
     ok = copyAll(m_fd, m_target, m_size, false, err);
   }
-  if (::close(m_target) != 0 && ok) ok = false, err = errno;
+  int closeErr = 0;
+  if (!succeeded(::close(m_target), closeErr) && ok) {
+    ok = false;
+    err = closeErr;
+  }
   m_target = -1;
   if (!ok) {
     setErrno(err);

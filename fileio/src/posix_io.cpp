@@ -19,10 +19,16 @@ std::string cannotWrite(const std::string& path, const std::string& why) {
   return "cannot write '" + path + "': " + why;
 }
 
-bool writeAll(int fd, const void* data, std::size_t size, int& err) {
+namespace {
+
+// Calls `once` (one write(2) or pwrite(2) of the bytes left, `done` written so far) until every
+// byte is written, again after EINTR and short counts.
+template <typename Once>
+bool retry(const void* data, std::size_t size, int& err, Once once) {
   const char* p = static_cast<const char*>(data);
+  std::uint64_t done = 0;
   while (size > 0) {
-    const ssize_t n = ::write(fd, p, size);
+    const ssize_t n = once(p, size, done);
     if (n < 0) {
       if (errno == EINTR) continue;
       err = errno;
@@ -30,24 +36,21 @@ bool writeAll(int fd, const void* data, std::size_t size, int& err) {
     }
     p += n;
     size -= std::size_t(n);
+    done += std::uint64_t(n);
   }
   return true;
 }
 
+}  // namespace
+
+bool writeAll(int fd, const void* data, std::size_t size, int& err) {
+  return retry(data, size, err, [fd](const char* p, std::size_t n, std::uint64_t) { return ::write(fd, p, n); });
+}
+
 bool pwriteAll(int fd, const void* data, std::size_t size, std::uint64_t offset, int& err) {
-  const char* p = static_cast<const char*>(data);
-  while (size > 0) {
-    const ssize_t n = ::pwrite(fd, p, size, off_t(offset));
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      err = errno;
-      return false;
-    }
-    p += n;
-    size -= std::size_t(n);
-    offset += std::uint64_t(n);
-  }
-  return true;
+  return retry(data, size, err, [fd, offset](const char* p, std::size_t n, std::uint64_t done) {
+    return ::pwrite(fd, p, n, off_t(offset + done));
+  });
 }
 
 bool copyAll(int from, int to, std::uint64_t size, bool positional, int& err) {

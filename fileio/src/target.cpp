@@ -16,7 +16,7 @@ constexpr int MAX_LINKS = 40;  // as the kernel's own limit on symlinks in one l
 
 std::string notOwned(const struct stat& st) {
   return "the file belongs to another user (uid " + std::to_string(st.st_uid) + "; this program runs as uid " +
-         std::to_string(::geteuid()) + "), so it is left as it is";
+         std::to_string(::geteuid()) + ")";
 }
 
 // The end of a chain of symlinks that names no file yet: where the file is to be created.

@@ -1,5 +1,5 @@
-// OpenImageIO lives in this file and image_stream.cpp: its headers bundle their own fmt and its
-// start-up is slow, so nothing else in the project sees it.
+// OpenImageIO lives in imageio's sources (this file, image_stream.cpp and output_proxy.cpp): its
+// headers bundle their own fmt and its start-up is slow, so nothing else in the project sees it.
 #include "imageio/image_io.h"
 
 #include <cstring>

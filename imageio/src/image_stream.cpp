@@ -1,4 +1,5 @@
-// OpenImageIO for streamed output; with image_io.cpp, the only file that sees it.
+// OpenImageIO for streamed output; with image_io.cpp and output_proxy.cpp, the only files that see
+// it.
 #include "imageio/image_stream.h"
 
 #include <cstring>

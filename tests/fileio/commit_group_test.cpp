@@ -9,6 +9,8 @@ namespace {
 
 using CommitGroupTest = FileioTest;
 
+using Outputs = std::vector<std::unique_ptr<OutputFile>>;
+
 std::unique_ptr<OutputFile> make(const std::string& path, const std::string& content) {
   std::string error;
   auto out = OutputFile::create(path, error);
@@ -17,17 +19,23 @@ std::unique_ptr<OutputFile> make(const std::string& path, const std::string& con
   return out;
 }
 
+// Commits the outputs as one group, then drops them (an output not committed is abandoned).
+bool commitAll(Outputs& outputs, std::string& error) {
+  CommitGroup group;
+  for (const auto& o : outputs) group.add(*o);
+  const bool ok = group.commit(error);
+  outputs.clear();
+  return ok;
+}
+
 TEST_F(CommitGroupTest, AllOutputsAppearTogether) {
   put(path("a.png"), "old a");
-  auto a = make(path("a.png"), "image");
-  auto b = make(path("b.exr"), "records");
-  auto c = make(path("c.gmr"), "trace");
-  CommitGroup group;
-  group.add(*a);
-  group.add(*b);
-  group.add(*c);
+  Outputs outputs;
+  outputs.push_back(make(path("a.png"), "image"));
+  outputs.push_back(make(path("b.exr"), "records"));
+  outputs.push_back(make(path("c.gmr"), "trace"));
   std::string error;
-  ASSERT_TRUE(group.commit(error)) << error;
+  ASSERT_TRUE(commitAll(outputs, error)) << error;
   EXPECT_EQ(get(path("a.png")), "image");
   EXPECT_EQ(get(path("b.exr")), "records");
   EXPECT_EQ(get(path("c.gmr")), "trace");
@@ -36,20 +44,14 @@ TEST_F(CommitGroupTest, AllOutputsAppearTogether) {
 
 TEST_F(CommitGroupTest, LastOutputFailingToWriteLeavesNone) {
   put(path("a.png"), "old a");
-  auto a = make(path("a.png"), "image");
-  auto b = make(path("b.gmr"), "trace");
-  auto c = make(path("c.exr"), "half the records");
-  c->fail("the encoder stopped");
-  CommitGroup group;
-  group.add(*a);
-  group.add(*b);
-  group.add(*c);
+  Outputs outputs;
+  outputs.push_back(make(path("a.png"), "image"));
+  outputs.push_back(make(path("b.gmr"), "trace"));
+  outputs.push_back(make(path("c.exr"), "half the records"));
+  outputs.back()->fail("the encoder stopped");
   std::string error;
-  EXPECT_FALSE(group.commit(error));
+  EXPECT_FALSE(commitAll(outputs, error));
   EXPECT_EQ(error, "cannot write '" + path("c.exr") + "': the encoder stopped");
-  a.reset();
-  b.reset();
-  c.reset();
   EXPECT_EQ(get(path("a.png")), "old a");
   EXPECT_FALSE(fs::exists(path("b.gmr")));
   EXPECT_FALSE(fs::exists(path("c.exr")));
@@ -60,20 +62,14 @@ TEST_F(CommitGroupTest, LastOutputFailingToWriteLeavesNone) {
 // back, the old file restored from its backup and the new one removed.
 TEST_F(CommitGroupTest, LastRenameFailingTakesBackTheOthers) {
   put(path("a.png"), "old a");
-  auto a = make(path("a.png"), "image");
-  auto b = make(path("b.gmr"), "trace");
-  auto c = make(path("c.exr"), "records");
+  Outputs outputs;
+  outputs.push_back(make(path("a.png"), "image"));
+  outputs.push_back(make(path("b.gmr"), "trace"));
+  outputs.push_back(make(path("c.exr"), "records"));
   fs::create_directories(m_dir / "c.exr" / "inside");
-  CommitGroup group;
-  group.add(*a);
-  group.add(*b);
-  group.add(*c);
   std::string error;
-  EXPECT_FALSE(group.commit(error));
+  EXPECT_FALSE(commitAll(outputs, error));
   EXPECT_NE(error.find("cannot write '" + path("c.exr") + "': Is a directory"), std::string::npos) << error;
-  a.reset();
-  b.reset();
-  c.reset();
   EXPECT_EQ(get(path("a.png")), "old a");
   EXPECT_FALSE(fs::exists(path("b.gmr")));
   EXPECT_TRUE(fs::is_directory(path("c.exr")));
@@ -87,15 +83,12 @@ TEST_F(CommitGroupTest, TargetWrittenThroughGoesLast) {
   const std::string full = device("full", 1, 7, why);
   if (full.empty()) GTEST_SKIP() << why;
   put(path("a.png"), "old a");
-  auto trace = make(full, "trace");
-  auto a = make(path("a.png"), "image");
-  CommitGroup group;
-  group.add(*trace);
-  group.add(*a);
+  Outputs outputs;
+  outputs.push_back(make(full, "trace"));
+  outputs.push_back(make(path("a.png"), "image"));
   std::string error;
-  EXPECT_FALSE(group.commit(error));
+  EXPECT_FALSE(commitAll(outputs, error));
   EXPECT_EQ(error, "cannot write '" + full + "': No space left on device");
-  a.reset();
   EXPECT_EQ(get(path("a.png")), "old a");
   EXPECT_TRUE(leftovers().empty());
 }

@@ -11,9 +11,9 @@
 // a failure there publishes nothing. Then the renames (Method::Replace), each existing target
 // first linked to a backup name (where its folder allows hard links); if a rename fails, the
 // outputs already renamed are taken back (the previous file restored from its backup, or the new
-// one removed). Last, the outputs written
-// in place or through (InPlace, WriteThrough), which cannot be taken back once written: a failure
-// there still takes back every rename. When all succeeded, the backups are removed.
+// one removed). Last, the outputs written in place or through (InPlace, WriteThrough), which
+// cannot be taken back once written: a failure there still takes back every rename. When all
+// succeeded, the backups are removed.
 #include <string>
 #include <vector>
 

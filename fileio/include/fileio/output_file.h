@@ -11,14 +11,15 @@
 //   temporary_name.h) in the target's folder; commit() gives it the old file's mode and group,
 //   fsyncs and closes it (each checked) and renames it over the target.
 // - InPlace: a regular file with more than one hard link, or reached through a symlink. The
-//   content is staged in an unlinked temporary file; commit() reserves the space in the target,
+//   content is staged in an unlinked temporary file (in $TMPDIR, or /tmp); commit() reserves the space in the target,
 //   then copies the content into it, so every link (and the symlink) still names the new content
 //   and the file keeps its inode, owner and mode.
 // - WriteThrough: not a regular file (a character device, a FIFO, a terminal, /dev/stdout on a
 //   pipe). The content is staged the same way and written to the target by commit(); the target
 //   is never replaced.
-// An existing regular file that belongs to another user is refused, as is a directory. Until
-// commit() succeeds the target is as it was; a failed or abandoned OutputFile removes its
+// A symlink that names no file yet makes that file (Replace at the link's end; the link stays).
+// An existing regular file that belongs to another user is refused, as are a directory and a file
+// whose mode does not let this user write it (root excepted). Until commit() succeeds the target is as it was; a failed or abandoned OutputFile removes its
 // temporary. Several outputs of one run commit together through a CommitGroup (commit_group.h).
 #include <cstddef>
 #include <cstdint>

@@ -16,8 +16,8 @@ class TraceWriter : public protocol::WordSink {
  public:
   // Writes to a stream the caller owns; the header goes out at once.
   TraceWriter(std::ostream& out, const TraceHeader& header);
-  // Writes into an output file the caller owns (fileio) and commits, alone or with the run's other
-  // outputs; finish() ends its content.
+  // Writes into an output file (fileio) that the caller owns and commits, alone or with the run's
+  // other outputs; finish() ends its content.
   TraceWriter(fileio::OutputFile& out, const TraceHeader& header);
   // Writes a file of its own (fileio: a temporary renamed into place, a device or FIFO written
   // through), committed by finish(). Returns nothing and sets `error` when the file cannot be
