@@ -48,12 +48,13 @@ fileio_test(output_is_the_scene
   STEP6 "${T}|render|s.surf|--quiet|-o|o.png|--gif|./o.png" EXIT6 2 STDERR6 "--gif './o.png' is -o 'o.png'")
 fileio_test(output_is_a_file_the_scene_reads
   STEP1 "${E}|-E|copy_directory|${CMAKE_CURRENT_SOURCE_DIR}/scenes|scene"
-  STEP2 "${T}|render|scene/with_parts.surf|--quiet|-o|scene/parts.surf" EXIT2 2
-  STDERR2 "-o 'scene/parts.surf' is a file the scene reads 'scene/parts.surf'"
+  STEP2 "${E}|-E|copy|${_surf}/cube.obj|scene/cube.obj"
+  STEP3 "${T}|render|scene/with_parts.surf|--quiet|-o|scene/parts.surf" EXIT3 2
+  STDERR3 "-o 'scene/parts.surf' is a file the scene reads 'scene/parts.surf'"
   STEP4 "${T}|render|scene/with_parts.surf|--quiet|-o|a.png|--trace|scene/cube.obj" EXIT4 2
   STDERR4 "--trace 'scene/cube.obj' is a file the scene reads" ABSENT4 "${_work}/output_is_a_file_the_scene_reads/a.png"
   STEP5 "${E}|-E|compare_files|scene/parts.surf|${CMAKE_CURRENT_SOURCE_DIR}/scenes/parts.surf"
-  STEP6 "${E}|-E|compare_files|scene/cube.obj|${CMAKE_CURRENT_SOURCE_DIR}/scenes/cube.obj")
+  STEP6 "${E}|-E|compare_files|scene/cube.obj|${_surf}/cube.obj")
 # A frame of --frames is a file of the run too (here, absurdly, the scene itself).
 fileio_test(frame_is_the_scene
   STEP1 "${E}|-E|make_directory|f"
