@@ -9,6 +9,23 @@ option(TEMPUS_TESTS "Build the test suite" ON)
 option(TEMPUS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(TEMPUS_WERROR "Treat warnings as errors" OFF)
 option(TEMPUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The browser page (web/, docs/teaching.md): with emscripten, only the four libraries it runs
+# (surfsup, grinnell::protocol, grinnell::device, tempus) and the page's module are built; no
+# OpenImageIO, GLFW, CLI11, traces, link, programs, tests or benchmarks.
+option(TEMPUS_WEB "Build the browser page with emscripten (the 'web' preset)" OFF)
+if(EMSCRIPTEN)
+  set(TEMPUS_WEB ON CACHE BOOL "" FORCE)
+endif()
+if(TEMPUS_WEB)
+  foreach(_off TEMPUS_WINDOW TEMPUS_BENCH TEMPUS_TESTS TEMPUS_FUZZ TEMPUS_OBJ_IMPORT)
+    set(${_off} OFF CACHE BOOL "" FORCE)
+  endforeach()
+endif()
+# SurfsUp's Wavefront OBJ import (tinyobjloader). Without it an 'obj' object is an error that says so.
+option(TEMPUS_OBJ_IMPORT "Import Wavefront OBJ files in SurfsUp (needs tinyobjloader)" ON)
+# The page's browser tests (tests/web): need Debian's chromium, node with web/'s npm packages,
+# and the page built by the 'web' preset.
+option(TEMPUS_WEB_TESTS "Test the browser page in headless Chromium" OFF)
 # One -march for every build that makes golden files, so outputs are the same bytes everywhere.
 set(TEMPUS_MARCH "x86-64-v3" CACHE STRING "Target architecture passed as -march")
 
@@ -27,12 +44,19 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ProjectOptions)
 include(Dependencies)
 
+add_subdirectory(fpmath)
 add_subdirectory(fileio)
 add_subdirectory(surfsup)
 add_subdirectory(grinnell)
-add_subdirectory(imageio)
+if(NOT TEMPUS_WEB)
+  add_subdirectory(imageio)
+endif()
 add_subdirectory(tempus)
-add_subdirectory(tools)
+if(TEMPUS_WEB)
+  add_subdirectory(web)
+else()
+  add_subdirectory(tools)
+endif()
 
 if(TEMPUS_TESTS)
   enable_testing()

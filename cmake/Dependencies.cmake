@@ -1,4 +1,8 @@
 # Every dependency comes from Debian's packages through find_package.
+if(TEMPUS_WEB)
+  include(WebDependencies)
+  return()
+endif()
 find_package(glm CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
@@ -21,9 +25,11 @@ foreach(_dep OpenImageIO::OpenImageIO_Util)
   endif()
 endforeach()
 
-find_package(tinyobjloader CONFIG QUIET)
-if(NOT tinyobjloader_FOUND)
-  message(FATAL_ERROR "tinyobjloader not found: apt-get install libtinyobjloader-dev")
+if(TEMPUS_OBJ_IMPORT)
+  find_package(tinyobjloader CONFIG QUIET)
+  if(NOT tinyobjloader_FOUND)
+    message(FATAL_ERROR "tinyobjloader not found: apt-get install libtinyobjloader-dev (or -DTEMPUS_OBJ_IMPORT=OFF)")
+  endif()
 endif()
 
 if(TEMPUS_WINDOW)

@@ -2,8 +2,13 @@
 # device server, the window presenter and the gmr27 program. The protocol depends on the standard
 # library only; the device on the protocol only; traces on the protocol; the link on the device
 # and POSIX sockets; the window on the device, GLFW and OpenGL (only with TEMPUS_WINDOW); the
-# program wires them to image files.
-foreach(_sub protocol device trace link)
+# program wires them to image files. The browser page (TEMPUS_WEB) takes the protocol and the
+# device only.
+set(_subs protocol device)
+if(NOT TEMPUS_WEB)
+  list(APPEND _subs trace link)
+endif()
+foreach(_sub IN LISTS _subs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_sub}/CMakeLists.txt)
     add_subdirectory(${_sub})
   endif()
@@ -11,6 +16,6 @@ endforeach()
 if(TEMPUS_WINDOW AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/window/CMakeLists.txt)
   add_subdirectory(window)
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt AND NOT TEMPUS_WEB)
   add_subdirectory(app)
 endif()

@@ -2,7 +2,7 @@
 # never on the device itself, a presenter or image I/O.
 file(GLOB TEMPUS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 tempus_library(tempus_core tempus::tempus ${TEMPUS_SOURCES})
-target_link_libraries(tempus_core PUBLIC surfsup::surfsup Threads::Threads)
+target_link_libraries(tempus_core PUBLIC surfsup::surfsup Threads::Threads PRIVATE fpmath::fpmath)
 # The shadow pass's loops over a row of cells (blockRect, the union's bit counts) are integer work
 # that GCC vectorizes at -O2 only with its dynamic cost model; the values are the same either way,
 # and no floating-point reduction is reordered without -fassociative-math.
@@ -13,7 +13,7 @@ if(TARGET grinnell::protocol)
   target_link_libraries(tempus_core PUBLIC grinnell::protocol)
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp AND NOT TEMPUS_WEB)
   file(GLOB TEMPUS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
   add_executable(tempus ${TEMPUS_APP_SOURCES})
   target_link_libraries(tempus PRIVATE tempus::tempus imageio::imageio fileio::fileio CLI11::CLI11)

@@ -4,12 +4,14 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 namespace surfsup {
 
 namespace {
 
-// Drops one leading '+', which from_chars does not take; a second sign is malformed.
+// Drops one leading '+'; a second sign is malformed.
 bool stripPlus(std::string_view& text) {
   if (!text.empty() && text.front() == '+') {
     text.remove_prefix(1);
@@ -26,6 +28,15 @@ bool decimalCharacters(std::string_view text) {
   });
 }
 
+// Whether a digit before the exponent is not 0: such a number read as 0 has underflowed.
+bool nonZeroMantissa(std::string_view text) {
+  for (char c : text) {
+    if (c == 'e' || c == 'E') break;
+    if (c >= '1' && c <= '9') return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 ParsedReal parseReal(std::string_view text) {
@@ -34,12 +45,18 @@ ParsedReal parseReal(std::string_view text) {
     out.error = NumberError::Malformed;
     return out;
   }
-  const char* end = text.data() + text.size();
-  const auto r = std::from_chars(text.data(), end, out.value, std::chars_format::general);
-  if (r.ec == std::errc::result_out_of_range) {
-    out.error = NumberError::OutOfRange;
-  } else if (r.ec != std::errc() || r.ptr != end) {
+  // std::strtod, not std::from_chars: both round correctly, but the browser page's C++ library
+  // has no floating-point from_chars, and this way the programs and the page parse with one
+  // code path. The characters were checked above (no spaces, hex, inf or nan), and the C locale's
+  // decimal point is the only one the programs use.
+  const std::string copy(text);
+  char* end = nullptr;
+  out.value = std::strtod(copy.c_str(), &end);
+  if (end != copy.c_str() + copy.size() || end == copy.c_str()) {
     out.error = NumberError::Malformed;
+  } else if (std::isinf(out.value) || (out.value == 0.0 && nonZeroMantissa(text))) {
+    out.error = NumberError::OutOfRange;  // overflow, or a nonzero number below the subnormals
+    out.value = 0.0;
   } else if (!std::isfinite(out.value)) {
     out.error = NumberError::NotFinite;
   }

@@ -6,6 +6,8 @@
 // a scene gives each instance its material.
 #include "surfsup/obj_import.h"
 
+#if SURFSUP_OBJ_IMPORT
+
 #include <cmath>
 #include <map>
 
@@ -115,3 +117,19 @@ std::optional<Polyhedron> importObj(const std::string& text, std::string& error)
 }
 
 }  // namespace surfsup
+
+#else
+
+namespace surfsup {
+
+// A build configured without tinyobjloader (TEMPUS_OBJ_IMPORT=OFF, as the browser page is): an
+// OBJ object is an error that says why, never a silent empty shape.
+std::optional<Polyhedron> importObj(const std::string& /*text*/, std::string& error) {
+  error = "OBJ import is not in this build (configured with TEMPUS_OBJ_IMPORT=OFF, as the "
+          "browser page is); the programs import OBJ files";
+  return std::nullopt;
+}
+
+}  // namespace surfsup
+
+#endif

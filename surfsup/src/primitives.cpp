@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include <fpmath/fpmath.h>
 #include <glm/geometric.hpp>
 
 namespace surfsup::primitives {
@@ -14,7 +15,7 @@ namespace {
 void addRing(Polyhedron& p, int n, double r, double z) {
   for (int k = 0; k < n; ++k) {
     const double a = 2.0 * std::numbers::pi * k / n;
-    p.vertices.push_back({r * std::cos(a), r * std::sin(a), z});
+    p.vertices.push_back({r * fpmath::cos(a), r * fpmath::sin(a), z});
   }
 }
 
@@ -83,7 +84,7 @@ Polyhedron cylinder(int n, double r, double h) {
   // Radial normals 0 .. n-1 for the sides; n points down, n + 1 up, for the caps.
   for (int k = 0; k < n; ++k) {
     const double a = 2.0 * std::numbers::pi * k / n;
-    p.normals.push_back({std::cos(a), std::sin(a), 0.0});
+    p.normals.push_back({fpmath::cos(a), fpmath::sin(a), 0.0});
   }
   p.normals.push_back({0.0, 0.0, -1.0});
   p.normals.push_back({0.0, 0.0, 1.0});
@@ -115,8 +116,8 @@ Polyhedron sphere(int rings, int segments, double r) {
     const double theta = pi * i / rings;
     for (int j = 0; j < segments; ++j) {
       const double phi = 2.0 * pi * j / segments;
-      p.vertices.push_back({r * std::sin(theta) * std::cos(phi),
-                            r * std::sin(theta) * std::sin(phi), r * std::cos(theta)});
+      p.vertices.push_back({r * fpmath::sin(theta) * fpmath::cos(phi),
+                            r * fpmath::sin(theta) * fpmath::sin(phi), r * fpmath::cos(theta)});
     }
   }
   const int south = int(p.vertices.size());

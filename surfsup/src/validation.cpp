@@ -15,6 +15,7 @@
 #include <set>
 #include <string>
 
+#include <fpmath/fpmath.h>
 #include <glm/geometric.hpp>
 
 #include "support_tree.h"
@@ -271,7 +272,7 @@ class Checker {
                     std::to_string(face.vertices[i])});
         return;
       }
-      turning += std::atan2(cross, glm::dot(e1, e2));
+      turning += fpmath::atan2(cross, glm::dot(e1, e2));
     }
     if (turning > 3.0 * std::numbers::pi) {
       report({Check::Convex, f, -1, -1, -1,

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <span>
 
+#include <fpmath/fpmath.h>
 #include <grinnell/protocol/encode.h>
 #include <grinnell/protocol/mode_bits.h>
 
@@ -56,7 +57,7 @@ unsigned level8(ColourMapKind kind, double gamma, unsigned i) {
     case ColourMapKind::Gamma:
       // FIDELITY: the paper does not say what maps its host loaded; a gamma map is offered beyond
       // the identity default, coded by the one intensity-to-code function.
-      return encode8(std::pow(double(i) / 255.0, 1.0 / gamma));
+      return encode8(fpmath::pow(double(i) / 255.0, 1.0 / gamma));
   }
   return i;
 }
@@ -67,7 +68,7 @@ unsigned level4(ColourMapKind kind, double gamma, unsigned n) {
   switch (kind) {
     case ColourMapKind::Identity: return n;
     case ColourMapKind::Invert: return 15u - n;
-    case ColourMapKind::Gamma: return unsigned(encode8(std::pow(double(n) / 15.0, 1.0 / gamma))) >> 4;
+    case ColourMapKind::Gamma: return unsigned(encode8(fpmath::pow(double(n) / 15.0, 1.0 / gamma))) >> 4;
   }
   return n;
 }

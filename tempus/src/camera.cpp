@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <fpmath/fpmath.h>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -42,7 +43,7 @@ std::optional<Camera> Camera::make(const Vec3& eye, const Vec3& lookAt, const Ve
   c.m_cx = 0.5 * width;
   c.m_cy = 0.5 * height;
   // Square pixels; fov is the vertical full angle.
-  c.m_focal = 0.5 * height / std::tan(glm::radians(0.5 * fovDegrees));
+  c.m_focal = 0.5 * height / fpmath::tan(glm::radians(0.5 * fovDegrees));
   return c;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 
+#include <fpmath/fpmath.h>
 #include <glm/geometric.hpp>
 
 #include "tempus/random.h"
@@ -44,7 +45,7 @@ std::pair<int, int> latticeGrid(int m, double aspect) {
   for (int r = 1; r <= m; ++r) {
     if (m % r != 0) continue;
     const int c = m / r;
-    const double err = std::abs(std::log((double(c) / r) / aspect));
+    const double err = std::abs(fpmath::log((double(c) / r) / aspect));
     if (err < bestErr - 1e-12) {
       bestErr = err;
       bestR = r;

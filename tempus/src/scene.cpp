@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include <fpmath/fpmath.h>
 #include <glm/geometric.hpp>
 
 #include "tempus/face_pieces.h"
@@ -52,7 +53,7 @@ double windingNumber(const surfsup::Polyhedron& p, const Vec3& x) {
       const double num = glm::dot(a, glm::cross(b, c));
       const double den = la * lb * lc + glm::dot(a, b) * lc + glm::dot(a, c) * lb +
                          glm::dot(b, c) * la;
-      total += 2.0 * std::atan2(num, den);
+      total += 2.0 * fpmath::atan2(num, den);
     }
   }
   return total / (4.0 * std::numbers::pi);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include <fpmath/fpmath.h>
 #include <glm/geometric.hpp>
 
 namespace tempus {
@@ -22,7 +23,7 @@ Vec3 reflected(const SceneMaterial& m, const Vec3& L, const Vec3& N, const Vec3&
   if (m.specular == 0.0) return diffuse;  // W = 0: no specular term to evaluate
   const Vec3 R = 2.0 * LN * N - L;        // L mirrored about N
   const double RE = std::max(0.0, glm::dot(R, E));
-  return diffuse + Vec3(m.specular * std::pow(RE, m.glossiness));  // W (R . E)^glossiness
+  return diffuse + Vec3(m.specular * fpmath::pow(RE, m.glossiness));  // W (R . E)^glossiness
 }
 
 // What every cell of a frame shares: per object the ambient term Ia ka C, per light I / n. Each

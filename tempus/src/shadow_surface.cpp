@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
@@ -118,7 +119,7 @@ VolumeOnScreen buildCountedVolume(const SceneObject& object, const PointSource& 
           const double dl = aFirst ? da : db, dh = aFirst ? db : da;
           const double t = dl / (dl - dh);
           const unsigned long long key =
-              (lo.key * 0x9E3779B97F4A7C15ull) ^ (hi.key + 0x632BE59BD9B4E019ull + (k << 56));
+              (lo.key * 0x9E3779B97F4A7C15ull) ^ (hi.key + 0x632BE59BD9B4E019ull + (std::uint64_t(k) << 56));
           next.push_back({lo.x + t * (hi.x - lo.x), key | (1ull << 63)});
         }
       }

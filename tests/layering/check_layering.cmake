@@ -27,6 +27,7 @@ function(check_dir dir forbidden_regex why)
 endfunction()
 
 set(_inc "^[ \t]*#[ \t]*include[ \t]*[<\"]")
+check_dir(fpmath "${_inc}(surfsup|tempus|grinnell|imageio|glm)/" "fpmath is the bottom module: the standard library only")
 check_dir(surfsup "${_inc}(tempus|grinnell|imageio)/" "surfsup must not include tempus, grinnell or imageio")
 check_dir(grinnell "${_inc}(tempus|surfsup)/" "grinnell must not include tempus or surfsup")
 check_dir(grinnell/protocol "${_inc}(grinnell/(device|trace|link|window|presenter)|imageio/|GLFW/)" "grinnell::protocol must not include the device or anything above it")

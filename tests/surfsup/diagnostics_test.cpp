@@ -42,6 +42,20 @@ TEST(Diagnostics, NumberOutOfRange) {
             "t.surf:1:14: error: number '1e999' for the x size of 'box' is out of range: it is "
             "not a finite double-precision value\n");
 }
+TEST(Diagnostics, NumbersAtTheEdgesOfTheDoubles) {
+  // Below the smallest subnormal and above the largest double are out of range; a subnormal and
+  // a number with trailing characters is malformed (the reader parses with strtod in every build).
+  EXPECT_EQ(errorsOf("object b box 1e-400 1 1\n"),
+            "t.surf:1:14: error: number '1e-400' for the x size of 'box' is out of range: it is "
+            "not a finite double-precision value\n");
+  EXPECT_EQ(errorsOf("object b box 1.7976931348623159e308 1 1\n"),
+            "t.surf:1:14: error: number '1.7976931348623159e308' for the x size of 'box' is out of "
+            "range: it is not a finite double-precision value\n");
+  EXPECT_EQ(errorsOf("object b box 1e-310 1 -.5e\n"),
+            "t.surf:1:23: error: malformed number '-.5e' for the z size of 'box'\n");
+  EXPECT_EQ(errorsOf("object b box 2 - 1\n"),
+            "t.surf:1:16: error: malformed number '-' for the y size of 'box'\n");
+}
 TEST(Diagnostics, IntegerExpected) {
   EXPECT_EQ(errorsOf("object n ngon 5.5 1\n"),
             "t.surf:1:15: error: expected an integer for the number of sides of 'ngon', found '5.5'\n");

@@ -1,0 +1,2 @@
+# fpmath against an independent answer: GCC's binary128 functions (libquadmath), rounded to double.
+tempus_gtest(fpmath_test SOURCES elementary_test.cpp LIBS fpmath::fpmath quadmath)
