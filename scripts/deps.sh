@@ -19,3 +19,22 @@ tempus_install_deps() {
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
+
+# The browser page (scripts/web) and its tests: Debian's emscripten and chromium, node and npm
+# (Debian's, unless a node is already on PATH), and web/'s npm packages from its lock file
+# (puppeteer-core, which downloads no browser, and pngjs). With --no-tests: emscripten only.
+TEMPUS_WEB_PACKAGES=(emscripten)
+TEMPUS_WEB_TEST_PACKAGES=(chromium)
+
+tempus_install_web_deps() {
+  local packages=("${TEMPUS_WEB_PACKAGES[@]}")
+  [ "${1:-}" = "--no-tests" ] || packages+=("${TEMPUS_WEB_TEST_PACKAGES[@]}")
+  command -v node >/dev/null || packages+=(nodejs)
+  command -v npm >/dev/null || [ "${1:-}" = "--no-tests" ] || packages+=(npm)
+  tempus_install_deps "${packages[@]}"
+  [ "${1:-}" = "--no-tests" ] && return 0
+  if [ ! -f web/node_modules/.package-lock.json ] || [ web/package-lock.json -nt web/node_modules/.package-lock.json ]; then
+    echo "installing web/'s npm packages (npm ci)"
+    (cd web && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
+  fi
+}

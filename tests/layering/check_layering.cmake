@@ -38,6 +38,7 @@ foreach(_d surfsup tempus/include tempus/src grinnell)
   check_dir(${_d} "${_inc}OpenImageIO/" "only imageio may use OpenImageIO")
 endforeach()
 check_dir(fileio "${_inc}(surfsup|tempus|grinnell|imageio|perfplot|OpenImageIO|GLFW|glm|CLI)/" "fileio depends on the standard library and POSIX only")
+check_dir(web "${_inc}(imageio/|grinnell/(trace|link|window)/|GLFW/|OpenImageIO/|CLI/|tiny_obj_loader|\\.\\./)" "the page runs the four libraries only, never the programs' code")
 
 # Links: the transitive closure over the project's library targets.
 file(STRINGS "${LINK_GRAPH}" _graph)

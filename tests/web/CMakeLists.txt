@@ -1,0 +1,28 @@
+# The browser page in headless Chromium (web/test/cases.mjs): the page built by the 'web' preset
+# into build/web/page, the native programs for the reference pictures and traces. scripts/test
+# builds the page before CTest runs; web.build only checks it is up to date (and builds it when
+# these tests are run alone).
+if(NOT TEMPUS_WEB_TESTS)
+  return()
+endif()
+find_program(TEMPUS_NODE node REQUIRED)
+set(_page ${PROJECT_SOURCE_DIR}/build/web/page)
+add_test(NAME web.build COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs
+         sh -c "${CMAKE_COMMAND} --preset web >/dev/null && ${CMAKE_COMMAND} --build --preset web"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(web.build PROPERTIES FIXTURES_SETUP web_page TIMEOUT 1800 LABELS web)
+
+function(web_test name)
+  add_test(NAME web.${name} COMMAND ${TEMPUS_NODE} ${PROJECT_SOURCE_DIR}/web/test/cases.mjs ${ARGN})
+  set_tests_properties(web.${name} PROPERTIES FIXTURES_REQUIRED web_page LABELS web ENVIRONMENT
+    "TEMPUS_PAGE_DIR=${_page};TEMPUS_PROGRAM=$<TARGET_FILE:tempus>;GMR27_PROGRAM=$<TARGET_FILE:gmr27>;TEMPUS_SOURCE_DIR=${PROJECT_SOURCE_DIR};TEMPUS_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work/${name}")
+endfunction()
+web_test(pixels.fig07 pixels fig07)
+web_test(pixels.fig15 pixels fig15)
+foreach(_order rows bottom-up serpentine columns centre-out)
+  web_test(order.${_order} order ${_order})
+endforeach()
+web_test(pause_step_restart pause)
+web_test(fig15_union_1024_memory union1024)
+web_test(obj_import_error obj)
+web_test(screenshot_golden screenshot)

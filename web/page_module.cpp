@@ -1,0 +1,290 @@
+// The browser page's module: the project's own libraries (surfsup, tempus, grinnell::protocol,
+// grinnell::device) behind the few calls the page's worker makes (web/worker.js). Nothing here
+// renders, codes or draws: each step is the library function the programs call.
+//
+// A frame is rendered whole, as `tempus render` renders it (buildScene, prepareFrame, renderFrame
+// on one thread, the box writer), into a word buffer with a box mark per box; each box's words,
+// its place and its VAX-11/780 model counts are kept. The device then receives the words box by
+// box when the page's pace says so: the prologue at a restart, box k's words (then its outline's,
+// from box_overlay.h, when asked), and after the last box the writer's epilogue (a zoom). So the
+// device sees the word stream the program sends, in the same order (docs/teaching.md, "The page").
+#include <emscripten/bind.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <grinnell/device/config.h>
+#include <grinnell/device/device.h>
+#include <grinnell/device/device_sink.h>
+#include <grinnell/protocol/word_sink.h>
+#include <surfsup/options.h>
+#include <surfsup/reader.h>
+#include <tempus/box_overlay.h>
+#include <tempus/box_stats.h>
+#include <tempus/box_writer.h>
+#include <tempus/frame_geometry.h>
+#include <tempus/renderer.h>
+#include <tempus/scene.h>
+#include <tempus/vax_model.h>
+
+namespace {
+
+using emscripten::val;
+using grinnell::protocol::Word;
+
+// One box as the frame delivered it: where its words lie in the frame's word buffer, and what
+// the paper's algorithm did in it (for the VAX model).
+struct RecordedBox {
+  tempus::BoxPlace place;
+  std::size_t begin = 0, end = 0;
+  tempus::BoxStats stats;
+};
+
+// The renderer's sink: the box writer into the word buffer, with each box's range and counts.
+class FrameRecorder : public tempus::BoxSink {
+ public:
+  FrameRecorder(const tempus::Scene& scene, const tempus::FrameGeometry& geometry,
+                grinnell::protocol::WordBuffer& words, const tempus::BoxWriterOptions& options)
+      : m_scene(scene), m_geometry(geometry), m_words(words), m_writer(words, options) {}
+
+  void beginFrame(const tempus::Scene& scene, const std::vector<tempus::BoxPlace>& order) override {
+    m_writer.beginFrame(scene, order);
+    prologueEnd = m_words.words.size();
+  }
+  void deliver(const tempus::BoxPlace& place, const tempus::BufferBox& box) override {
+    RecordedBox r;
+    r.place = place;
+    r.begin = m_words.words.size();
+    r.stats = tempus::countBoxOperations(m_scene, m_geometry, box);
+    m_writer.deliver(place, box);
+    r.end = m_words.words.size();
+    boxes.push_back(r);
+  }
+  void endFrame() override { m_writer.endFrame(); }
+  const tempus::BoxWriter& writer() const { return m_writer; }
+
+  std::size_t prologueEnd = 0;
+  std::vector<RecordedBox> boxes;
+
+ private:
+  const tempus::Scene& m_scene;
+  const tempus::FrameGeometry& m_geometry;
+  grinnell::protocol::WordBuffer& m_words;
+  tempus::BoxWriter m_writer;
+};
+
+std::string lightSampling(surfsup::Sampling s) {
+  return s == surfsup::Sampling::Random ? "random" : s == surfsup::Sampling::Lattice ? "lattice" : "stratified";
+}
+
+class Page {
+ public:
+  // Reads `path` (relative to the module's working folder, /scenes, so `include` resolves as it
+  // does for the programs run from the repository) and applies the page's edits: `options` as
+  // [[NAME, VALUE], ...] (tempus render --option), `points` and `sampling` for every distributed
+  // light (--points, --sampling; 0 and "" leave them). Returns the diagnostics as the programs
+  // print them; the scene is usable when scene() is true.
+  std::string load(const std::string& path, val options, int points, const std::string& sampling) {
+    m_scene.reset();
+    m_table = surfsup::SymbolTable{};
+    surfsup::Diagnostics diagnostics;
+    const bool read = surfsup::load(path, m_table, diagnostics);
+    if (!read || diagnostics.hasErrors()) return diagnostics.str();
+    std::string edited = applyEdits(options, points, sampling);
+    if (!edited.empty()) return diagnostics.str() + edited;
+    m_scene = tempus::buildScene(m_table, tempus::SceneOverrides{}, diagnostics);
+    return diagnostics.str();
+  }
+  bool scene() const { return m_scene.has_value(); }
+
+  // Renders the loaded scene for the device in `config` (default, maryland) with colour maps
+  // `lut` (identity, gamma, invert), boxes in `order` (tempus render --order). Returns "" or why
+  // the frame cannot go through the device.
+  std::string render(const std::string& order, const std::string& config, const std::string& lut) {
+    m_boxes.clear();
+    tempus::BoxOrder boxOrder;
+    if (!m_scene) return "no scene is loaded";
+    if (!tempus::parseBoxOrder(order, boxOrder)) return "unknown order '" + order + "'";
+    if (!tempus::parseDeviceLayout(config, m_options.layout)) return "unknown configuration '" + config + "'";
+    if (!tempus::parseColourMapKind(lut, m_options.colourMap)) return "unknown colour map '" + lut + "'";
+    m_options.zoom = tempus::displayZoom(m_table);
+    if (const auto refusal = tempus::boxWriterRefusal(m_scene->width, m_scene->height, m_options)) return *refusal;
+    m_geometry = std::make_unique<tempus::FrameGeometry>(tempus::prepareFrame(*m_scene));
+    m_words = grinnell::protocol::WordBuffer{};
+    FrameRecorder recorder(*m_scene, *m_geometry, m_words, m_options);
+    tempus::RenderOptions options;
+    options.threads = 1;
+    options.order = boxOrder;
+    options.exactRecords = true;  // the VAX model counts the paper's records
+    tempus::renderFrame(*m_scene, *m_geometry, recorder, options);
+    if (!recorder.writer().ok()) return recorder.writer().error();
+    m_prologueEnd = recorder.prologueEnd;
+    m_boxes = std::move(recorder.boxes);
+    m_setupSeconds = tempus::vaxFrameSetupTime(tempus::countFrameOperations(*m_scene, *m_geometry)).setup;
+    tempus::BoxStats prologue;
+    prologue.words = tempus::BoxWriter::prologueWords(m_options);
+    m_setupSeconds += tempus::vaxBoxTime(prologue).display;
+    restart();
+    return "";
+  }
+
+  // A fresh device of the frame's configuration with the frame's prologue executed.
+  void restart() {
+    m_device = std::make_unique<grinnell::device::Device>(
+        m_options.layout == tempus::DeviceLayout::Maryland ? grinnell::device::Config::maryland()
+                                                           : grinnell::device::Config::standard());
+    m_events = 0;
+    m_device->setEventHandler([this](const grinnell::device::Event&) { ++m_events; });
+    send(0, m_prologueEnd);
+  }
+  // Box k of the delivery order to the device, then its outline and number when `outline`.
+  void deliver(int k, bool outline) {
+    const RecordedBox& b = m_boxes.at(std::size_t(k));
+    send(b.begin, b.end);
+    if (outline) sink().write(tempus::boxOutlineWords(b.place, m_scene->height, m_options.layout));
+  }
+  // What the writer sends after the last box (the zoom/pan card's words, or nothing).
+  void finish() { send(m_boxes.empty() ? m_prologueEnd : m_boxes.back().end, m_words.words.size()); }
+
+  int boxCount() const { return int(m_boxes.size()); }
+  // Box k of the order: its index and pixels (image coordinates, y from the top), its words, and
+  // the seconds the VAX model gives it (box 0 also the frame's set-up and prologue), with or
+  // without its outline's words, as tempus render --pace vax waits.
+  val box(int k, bool outline) const {
+    const RecordedBox& b = m_boxes.at(std::size_t(k));
+    const tempus::PixelRect& r = b.place.rect;
+    const std::size_t outlineWords =
+        outline ? tempus::boxOutlineWords(b.place, m_scene->height, m_options.layout).size() : 0;
+    tempus::BoxStats stats = b.stats;
+    stats.words = (b.end - b.begin) + outlineWords;
+    val out = val::object();
+    out.set("index", b.place.index);
+    out.set("x", r.x0);
+    out.set("y", r.y0);
+    out.set("w", r.x1 - r.x0);
+    out.set("h", r.y1 - r.y0);
+    out.set("words", double(stats.words));
+    out.set("seconds", tempus::vaxBoxTime(stats).total() + (k == 0 ? m_setupSeconds : 0.0));
+    return out;
+  }
+  // The scene as loaded: its size and each light's n and sampling (what the page shows beside the
+  // caption, and what the knobs start from).
+  val describe() const {
+    val out = val::object();
+    if (!m_scene) return out;
+    out.set("width", m_scene->width);
+    out.set("height", m_scene->height);
+    out.set("boxSize", m_scene->boxSize);
+    out.set("fusion", m_table.option("fusion"));
+    val lights = val::array();
+    for (const surfsup::Light& l : m_table.lights) {
+      val light = val::object();
+      light.set("name", l.name);
+      light.set("distributed", l.kind == surfsup::LightKind::Distributed);
+      light.set("points", l.points);
+      light.set("sampling", lightSampling(l.sampling));
+      lights.call<void>("push", light);
+    }
+    out.set("lights", lights);
+    return out;
+  }
+
+  // The device's video output as RGBA rows from the top (VideoFrame, the programs' picture).
+  val video() {
+    const grinnell::device::VideoFrame frame = m_device->video();
+    m_rgba.resize(std::size_t(frame.width) * std::size_t(frame.height) * 4);
+    for (std::size_t i = 0, n = frame.rgb.size() / 3; i < n; ++i) {
+      for (int c = 0; c < 3; ++c) m_rgba[4 * i + std::size_t(c)] = frame.rgb[3 * i + std::size_t(c)];
+      m_rgba[4 * i + 3] = 255;
+    }
+    m_videoWidth = frame.width;
+    m_videoHeight = frame.height;
+    return val(emscripten::typed_memory_view(m_rgba.size(), m_rgba.data()));
+  }
+  int videoWidth() const { return m_videoWidth; }
+  int videoHeight() const { return m_videoHeight; }
+  // The events the device counted since the restart (the writer's words should cause none).
+  double events() const { return double(m_events); }
+
+ private:
+  grinnell::device::DeviceSink sink() { return grinnell::device::DeviceSink(*m_device); }
+  void send(std::size_t begin, std::size_t end) {
+    if (end > begin) sink().write(std::span<const Word>(m_words.words.data() + begin, end - begin));
+  }
+
+  // The page's edits on the table read, checked as tempus render checks its options. Returns ""
+  // or the errors, one a line.
+  std::string applyEdits(val options, int points, const std::string& sampling) {
+    std::string errors;
+    const int count = options["length"].as<int>();
+    for (int i = 0; i < count; ++i) {
+      const std::string name = options[i][0].as<std::string>(), value = options[i][1].as<std::string>();
+      const surfsup::OptionSpec* spec = surfsup::findOption(name);
+      const std::optional<std::string> problem =
+          spec ? surfsup::checkOptionValue(*spec, value) : std::optional<std::string>("unknown option");
+      if (problem) {
+        errors += "page: error: option " + name + " " + value + ": " + *problem + "\n";
+        continue;
+      }
+      surfsup::OptionValue edited{name, value, {}};
+      edited.where.file = "page";
+      bool replaced = false;
+      for (surfsup::OptionValue& o : m_table.options) {
+        if (o.name != name) continue;
+        o = edited;
+        replaced = true;
+      }
+      if (!replaced) m_table.options.push_back(edited);
+    }
+    if (points < 0 || points > surfsup::MAX_POINTS_PER_LIGHT) errors += "page: error: points " + std::to_string(points) + ": expected 1 to 65536\n";
+    const bool knownSampling = sampling.empty() || sampling == "random" || sampling == "lattice" || sampling == "stratified";
+    if (!knownSampling) errors += "page: error: sampling '" + sampling + "': expected random, lattice or stratified\n";
+    for (surfsup::Light& light : m_table.lights) {
+      if (light.kind != surfsup::LightKind::Distributed) continue;
+      if (points > 0) light.points = points;
+      if (sampling == "random") light.sampling = surfsup::Sampling::Random;
+      if (sampling == "lattice") light.sampling = surfsup::Sampling::Lattice;
+      if (sampling == "stratified") light.sampling = surfsup::Sampling::Stratified;
+    }
+    return errors;
+  }
+
+  surfsup::SymbolTable m_table;
+  std::optional<tempus::Scene> m_scene;
+  std::unique_ptr<tempus::FrameGeometry> m_geometry;
+  tempus::BoxWriterOptions m_options;
+  grinnell::protocol::WordBuffer m_words;
+  std::size_t m_prologueEnd = 0;
+  std::vector<RecordedBox> m_boxes;
+  double m_setupSeconds = 0.0;
+  std::unique_ptr<grinnell::device::Device> m_device;
+  std::uint64_t m_events = 0;
+  std::vector<std::uint8_t> m_rgba;
+  int m_videoWidth = 0, m_videoHeight = 0;
+};
+
+}  // namespace
+
+// The module's fixed memory maximum (-sMAXIMUM_MEMORY), in bytes.
+double maximumMemory() { return double(TEMPUS_PAGE_MAXIMUM_MEMORY); }
+
+EMSCRIPTEN_BINDINGS(tempus_page) {
+  emscripten::function("maximumMemory", &maximumMemory);
+  emscripten::class_<Page>("Page")
+      .constructor<>()
+      .function("load", &Page::load)
+      .function("scene", &Page::scene)
+      .function("render", &Page::render)
+      .function("restart", &Page::restart)
+      .function("deliver", &Page::deliver)
+      .function("finish", &Page::finish)
+      .function("boxCount", &Page::boxCount)
+      .function("box", &Page::box)
+      .function("describe", &Page::describe)
+      .function("video", &Page::video)
+      .function("videoWidth", &Page::videoWidth)
+      .function("videoHeight", &Page::videoHeight)
+      .function("events", &Page::events);
+}
