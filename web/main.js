@@ -18,6 +18,8 @@ const worker = new Worker('worker.js');
 const tempusPage = { state: { phase: 'starting', delivered: 0, total: 0, scheduled: false },
                      frames: 0, box: null, loaded: null, error: null, events: 0 };
 window.tempusPage = tempusPage;
+// For docs/performance.md, by hand: times `repeats` frames of the loaded scene in the worker.
+tempusPage.timeFrames = (repeats) => worker.postMessage({ type: 'timeFrames', repeats });
 
 let figures = [];
 let current = null;
@@ -105,6 +107,9 @@ worker.onmessage = (event) => {
     tempusPage.frames += 1;
     tempusPage.box = m.box;
     tempusPage.events = m.events;
+  } else if (m.type === 'timed') {
+    tempusPage.timed = m.milliseconds;
+    return;
   } else if (m.type === 'error') {
     tempusPage.error = m.text;
     $('status').textContent = m.text;

@@ -8,8 +8,13 @@
 // box when the page's pace says so: the prologue at a restart, box k's words (then its outline's,
 // from box_overlay.h, when asked), and after the last box the writer's epilogue (a zoom). So the
 // device sees the word stream the program sends, in the same order (docs/teaching.md, "The page").
+// FIDELITY: the 1984 program sent each box as soon as it was computed; the page computes the frame
+// first (a fraction of a second) and then paces the boxes, so that pause, step and restart work
+// in a worker that cannot be interrupted while it renders.
 #include <emscripten/bind.h>
 
+#include <algorithm>
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,6 +45,12 @@ struct RecordedBox {
   tempus::BoxPlace place;
   std::size_t begin = 0, end = 0;
   tempus::BoxStats stats;
+};
+
+// Keeps nothing: for timing frames as the native frame benchmark does (bench/bench_frames.h).
+class DiscardingSink : public tempus::BoxSink {
+ public:
+  void deliver(const tempus::BoxPlace&, const tempus::BufferBox&) override {}
 };
 
 // The renderer's sink: the box writer into the word buffer, with each box's range and counts.
@@ -191,6 +202,25 @@ class Page {
     return out;
   }
 
+  // The milliseconds of `repeats` frames of the loaded scene timed as the native benchmark
+  // frame/<scene>_1thread times them: prepareFrame and renderFrame on one thread, boxes kept in a
+  // pool between frames, nothing done with them. For docs/performance.md, by hand.
+  val timeFrames(int repeats) const {
+    val out = val::array();
+    if (!m_scene) return out;
+    DiscardingSink sink;
+    tempus::BoxPool pool;
+    tempus::RenderOptions options;
+    options.pool = &pool;
+    for (int i = 0; i < repeats; ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      const tempus::FrameGeometry geometry = tempus::prepareFrame(*m_scene);
+      tempus::renderFrame(*m_scene, geometry, sink, options);
+      out.call<void>("push", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    return out;
+  }
+
   // The device's video output as RGBA rows from the top (VideoFrame, the programs' picture).
   val video() {
     const grinnell::device::VideoFrame frame = m_device->video();
@@ -286,5 +316,6 @@ EMSCRIPTEN_BINDINGS(tempus_page) {
       .function("video", &Page::video)
       .function("videoWidth", &Page::videoWidth)
       .function("videoHeight", &Page::videoHeight)
-      .function("events", &Page::events);
+      .function("events", &Page::events)
+      .function("timeFrames", &Page::timeFrames);
 }

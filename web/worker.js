@@ -80,6 +80,7 @@ const actions = {
   restart: (m) => { restart(); if (m.play) player.play(); },
   pace: (m) => { player.setPace(m.pace); if (player.playing) player.schedule(); },
   outlines: (m) => { outlines = m.on; },
+  timeFrames: (m) => postMessage({ type: 'timed', milliseconds: page.timeFrames(m.repeats) }),
 };
 
 onmessage = (event) => {

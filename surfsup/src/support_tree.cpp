@@ -58,10 +58,11 @@ void SupportTree::search(int node, const glm::dvec3& n, double& best, int& bestI
   const Node& nd = m_nodes[std::size_t(node)];
   if (nd.left < 0) {
     for (int i = nd.begin; i < nd.end; ++i) {
-      const double d = glm::dot(n, m_points[std::size_t(m_order[std::size_t(i)])]);
-      if (d > best) {
+      const int index = m_order[std::size_t(i)];
+      const double d = glm::dot(n, m_points[std::size_t(index)]);
+      if (d > best || (d == best && bestIndex >= 0 && index < bestIndex)) {
         best = d;
-        bestIndex = m_order[std::size_t(i)];
+        bestIndex = index;
       }
     }
     return;
@@ -74,8 +75,10 @@ void SupportTree::search(int node, const glm::dvec3& n, double& best, int& bestI
   const double sr = boxSupport(n, r.lo, r.hi);
   const int first = sl >= sr ? nd.left : nd.right;
   const int second = sl >= sr ? nd.right : nd.left;
-  if (std::max(sl, sr) > best) search(first, n, best, bestIndex);
-  if (std::min(sl, sr) > best) search(second, n, best, bestIndex);
+  // A box whose bound equals the best may hold a tie with a smaller index.
+  const auto worth = [&](double bound) { return bound > best || (bound == best && bestIndex >= 0); };
+  if (worth(std::max(sl, sr))) search(first, n, best, bestIndex);
+  if (worth(std::min(sl, sr))) search(second, n, best, bestIndex);
 }
 
 int SupportTree::farthestAbove(const glm::dvec3& n, double threshold) const {

@@ -13,7 +13,9 @@ class SupportTree {
   explicit SupportTree(const std::vector<glm::dvec3>& points, std::vector<int> indices);
 
   // The index (into the original points) of a point p with dot(n, p) > threshold that is
-  // farthest along n, or -1 when every point has dot(n, p) <= threshold.
+  // farthest along n (the smallest index among equally far ones, so the answer does not depend
+  // on how the standard library's nth_element orders equal keys), or -1 when every point has
+  // dot(n, p) <= threshold.
   int farthestAbove(const glm::dvec3& n, double threshold) const;
 
  private:

@@ -10,25 +10,21 @@
 #include <quadmath.h>
 
 #include <gtest/gtest.h>
+#include <tempus/random.h>
 
 namespace {
 
-// SplitMix64, so the arguments are the same on every run.
+// The arguments come from the point sets' generator, so they are the same on every run.
 struct Arguments {
-  std::uint64_t state;
-  double uniform() {
-    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return double((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
-  }
+  tempus::SplitMix64 random;
+  double uniform() { return random.uniform(); }
 };
 
 constexpr int SAMPLES = 100000;
 
 // Counts the samples where fpmath differs from the binary128 result rounded to double.
 int misrounded(std::uint64_t seed, const std::function<bool(Arguments&)>& differs) {
-  Arguments a{seed};
+  Arguments a{tempus::SplitMix64(seed)};
   int count = 0;
   for (int i = 0; i < SAMPLES; ++i) count += differs(a) ? 1 : 0;
   return count;
