@@ -3,7 +3,7 @@
 //
 // The URL can set what the controls set, and the edits tempus render takes on its command line:
 // ?preset=fig15&order=serpentine&pace=vax:0.05&outlines=1&scale=2&play=0
-// &option=fusion=union&points=1024&sampling=stratified&config=default&lut=identity
+// &option=fusion=union&points=1024&sampling=stratified&box=32&config=default&lut=identity
 // (&scene=FILE.surf renders another file of scenes/ instead of a preset).
 'use strict';
 
@@ -29,7 +29,8 @@ function edits() {
     const eq = o.indexOf('=');
     return eq > 0 ? [o.slice(0, eq), o.slice(eq + 1)] : [o, ''];
   });
-  return { options, points: Number(params.get('points') || 0), sampling: params.get('sampling') || '' };
+  return { options, points: Number(params.get('points') || 0), sampling: params.get('sampling') || '',
+           box: Number(params.get('box') || 0) };
 }
 
 function setPhase(phase) {
@@ -48,6 +49,7 @@ function describeEdits(e) {
   const words = e.options.map(([n, v]) => `--option ${n}=${v}`);
   if (e.points) words.push(`--points ${e.points}`);
   if (e.sampling) words.push(`--sampling ${e.sampling}`);
+  if (e.box) words.push(`--box ${e.box}`);
   const other = ['config', 'lut'].filter((k) => params.get(k)).map((k) => `--${k} ${params.get(k)}`);
   return words.concat(other).join(' ');
 }

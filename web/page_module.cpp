@@ -8,6 +8,8 @@
 // box when the page's pace says so: the prologue at a restart, box k's words (then its outline's,
 // from box_overlay.h, when asked), and after the last box the writer's epilogue (a zoom). So the
 // device sees the word stream the program sends, in the same order (docs/teaching.md, "The page").
+// What a render leaves (the scene and its geometry, each box's words and counts) stays for what
+// the page shows beside the picture: a cell's records, a box's words and its modelled cost.
 // FIDELITY: the 1984 program sent each box as soon as it was computed; the page computes the frame
 // first (a fraction of a second) and then paces the boxes, so that pause, step and restart work
 // in a worker that cannot be interrupted while it renders.
@@ -93,27 +95,35 @@ std::string lightSampling(surfsup::Sampling s) {
 class Page {
  public:
   // Reads `path` (relative to the module's working folder, /scenes, so `include` resolves as it
-  // does for the programs run from the repository) and applies the page's edits: `options` as
-  // [[NAME, VALUE], ...] (tempus render --option), `points` and `sampling` for every distributed
-  // light (--points, --sampling; 0 and "" leave them). Returns the diagnostics as the programs
-  // print them; the scene is usable when scene() is true.
-  std::string load(const std::string& path, val options, int points, const std::string& sampling) {
+  // does for the programs run from the repository) and applies the page's edits, an object whose
+  // fields are tempus render's scene edits: options [[NAME, VALUE], ...] (--option), points and
+  // sampling for every distributed light (--points, --sampling; 0 and "" leave them), box
+  // (--box; 0 leaves the scene's). Returns the diagnostics as the programs print them; the scene
+  // is usable when scene() is true.
+  std::string load(const std::string& path, val edits) {
     m_scene.reset();
+    m_geometry.reset();
+    m_boxes.clear();
     m_table = surfsup::SymbolTable{};
     surfsup::Diagnostics diagnostics;
     const bool read = surfsup::load(path, m_table, diagnostics);
     if (!read || diagnostics.hasErrors()) return diagnostics.str();
-    std::string edited = applyEdits(options, points, sampling);
+    const std::string edited = applyEdits(edits["options"], edits["points"].as<int>(), edits["sampling"].as<std::string>());
     if (!edited.empty()) return diagnostics.str() + edited;
-    m_scene = tempus::buildScene(m_table, tempus::SceneOverrides{}, diagnostics);
+    tempus::SceneOverrides overrides;
+    if (const int box = edits["box"].as<int>(); box > 0) overrides.boxSize = box;
+    m_scene = tempus::buildScene(m_table, overrides, diagnostics);
     return diagnostics.str();
   }
   bool scene() const { return m_scene.has_value(); }
 
-  // Renders the loaded scene for the device in `config` (default, maryland) with colour maps
-  // `lut` (identity, gamma, invert), boxes in `order` (tempus render --order). Returns "" or why
-  // the frame cannot go through the device.
-  std::string render(const std::string& order, const std::string& config, const std::string& lut) {
+  // Renders the loaded scene as tempus render would with `settings`: order (--order), config
+  // (--config: default, maryland) and lut (--lut: identity, gamma, invert). Returns "" or why the
+  // frame cannot go through the device.
+  std::string render(val settings) {
+    const std::string order = settings["order"].as<std::string>();
+    const std::string config = settings["config"].as<std::string>();
+    const std::string lut = settings["lut"].as<std::string>();
     m_boxes.clear();
     tempus::BoxOrder boxOrder;
     if (!m_scene) return "no scene is loaded";
@@ -137,7 +147,6 @@ class Page {
     tempus::BoxStats prologue;
     prologue.words = tempus::BoxWriter::prologueWords(m_options);
     m_setupSeconds += tempus::vaxBoxTime(prologue).display;
-    restart();
     return "";
   }
 

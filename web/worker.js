@@ -52,13 +52,13 @@ function load(message) {
   request = message.request;
   outlines = message.outlines;
   player.setPace(message.pace);
-  const diagnostics = page.load(request.scene, request.options, request.points, request.sampling);
+  const diagnostics = page.load(request.scene, request);
   if (!page.scene()) {
     postMessage({ type: 'error', text: diagnostics || 'the scene could not be read' });
     return;
   }
   const start = performance.now();
-  const refusal = page.render(request.order, request.config, request.lut);
+  const refusal = page.render(request);
   const renderMs = performance.now() - start;
   if (refusal) {
     postMessage({ type: 'error', text: refusal });

@@ -19,6 +19,11 @@ function(web_test name)
 endfunction()
 web_test(pixels.fig07 pixels fig07)
 web_test(pixels.fig15 pixels fig15)
+web_test(pixels.fig15_stratified_64_box32 pixels fig15 points=64,sampling=stratified,box=32)
+# Figure 9: the zoom/pan card's words after the last box; the workstation: rotations, primitives
+# and the specular term's powers, every one through fpmath.
+web_test(pixels.fig09 pixels fig09)
+web_test(pixels.workstation pixels workstation)
 foreach(_order rows bottom-up serpentine columns centre-out)
   web_test(order.${_order} order ${_order})
 endforeach()

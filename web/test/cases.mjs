@@ -5,22 +5,26 @@ import { join } from 'node:path';
 import { canvasChange, canvasPixels, changedRegion, check, comparePixels, env, fail, readPng, run, traceMarks,
          waitFor, withPage } from './harness.mjs';
 
-const [, , name, arg] = process.argv;
+const [, , name, arg, arg2] = process.argv;
 
 async function finished(page, url, what) {
   await page.goto(url);
   await waitFor(page, (p) => p.state.phase === 'done' && p.frames === p.state.total + 1, what);
 }
 
-// After every box of the figure has arrived, the canvas is the PNG tempus render writes.
-async function pixels(figure) {
-  const png = join(env.work, `${figure}.png`);
-  run(env.tempus, ['render', `scenes/${figure}.surf`, '-o', png]);
+// After every box of the figure has arrived, the canvas is the PNG tempus render writes with
+// the same edits ("points=64,sampling=stratified,box=32": the URL's and the command line's).
+async function pixels(figure, edits = '') {
+  const pairs = edits ? edits.split(',').map((e) => e.split('=')) : [];
+  const name = [figure, ...pairs.map(([k, v]) => `${k}-${v}`)].join('-');
+  const png = join(env.work, `${name}.png`);
+  run(env.tempus, ['render', `scenes/${figure}.surf`, ...pairs.flatMap(([k, v]) => [`--${k}`, v]), '-o', png]);
   await withPage(async (page, url) => {
-    await finished(page, `${url}?preset=${figure}&pace=0`, figure);
-    comparePixels(await canvasPixels(page), readPng(png), `${figure} in the page against tempus render`);
+    const query = pairs.map(([k, v]) => `&${k}=${v}`).join('');
+    await finished(page, `${url}?preset=${figure}&pace=0${query}`, name);
+    comparePixels(await canvasPixels(page), readPng(png), `${name} in the page against tempus render`);
   });
-  console.log(`PASS ${figure}: every value of the page's 512 x 512 device output equals tempus render's PNG`);
+  console.log(`PASS ${name}: every value of the page's 512 x 512 device output equals tempus render's PNG`);
 }
 
 // One step at a time: each step changes exactly the next box of the native trace's order (with
@@ -138,7 +142,7 @@ async function screenshot() {
   console.log('PASS the page screenshot equals docs/images/teaching-page.png');
 }
 
-const cases = { pixels: () => pixels(arg), order: () => order(arg), pause: pauseAndRestart,
+const cases = { pixels: () => pixels(arg, arg2), order: () => order(arg), pause: pauseAndRestart,
                 union1024, obj: objImport, screenshot };
 if (!cases[name]) fail(`unknown case '${name}'`);
 cases[name]().catch((e) => fail(e.stack || String(e)));
