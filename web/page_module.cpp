@@ -15,7 +15,6 @@
 // in a worker that cannot be interrupted while it renders.
 #include <emscripten/bind.h>
 
-#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
