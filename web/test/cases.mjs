@@ -40,7 +40,7 @@ async function order(boxOrder) {
     await canvasChange(page);
     for (let k = 0; k < marks.length; ++k) {
       await page.click('#step');
-      await page.waitForFunction((n) => window.tempusPage.frames === n, { polling: 'raf' }, k + 2);
+      await page.waitForFunction((n) => window.tempusPage.frames === n, { polling: 25, timeout: 300000 }, k + 2);
       const state = await page.evaluate(() => window.tempusPage.state);
       check(state.delivered === k + 1 && !state.scheduled, `step ${k}: ${JSON.stringify(state)}`);
       const region = await canvasChange(page);
@@ -76,7 +76,7 @@ async function pauseAndRestart() {
     check(still.delivered === held.delivered && still.frames === held.frames && !still.scheduled,
           `paused at ${JSON.stringify(held)}, then ${JSON.stringify(still)}`);
     await page.click('#step');
-    await page.waitForFunction((n) => window.tempusPage.frames === n, { polling: 'raf' }, held.frames + 1);
+    await page.waitForFunction((n) => window.tempusPage.frames === n, { polling: 25, timeout: 300000 }, held.frames + 1);
     const stepped = await page.evaluate(() => window.tempusPage.state);
     check(stepped.delivered === held.delivered + 1 && stepped.phase === 'paused',
           `a step after the pause: ${JSON.stringify(stepped)}`);
@@ -109,7 +109,7 @@ async function union1024() {
 async function objImport() {
   await withPage(async (page, url) => {
     await page.goto(`${url}?scene=obj-import.surf`);
-    await page.waitForFunction(() => window.tempusPage.error !== null, { polling: 'raf' });
+    await page.waitForFunction(() => window.tempusPage.error !== null, { polling: 25, timeout: 300000 });
     const error = await page.evaluate(() => window.tempusPage.error);
     check(/obj-import\.surf:\d+:\d+: error: cannot import OBJ file '[^']+': OBJ import is not in this build/.test(error),
           `the page's error: ${error}`);

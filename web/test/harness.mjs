@@ -6,7 +6,7 @@ import { spawnSync } from 'node:child_process';
 import { mkdirSync, mkdtempSync, readFileSync, rmSync, createReadStream, existsSync } from 'node:fs';
 import { createServer } from 'node:http';
 import { tmpdir } from 'node:os';
-import { extname, join, normalize } from 'node:path';
+import { extname, join, normalize, resolve } from 'node:path';
 import { PNG } from 'pngjs';
 import puppeteer from 'puppeteer-core';
 
@@ -31,7 +31,8 @@ export function check(condition, message) {
 const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.json': 'application/json',
                 '.wasm': 'application/wasm', '.data': 'application/octet-stream' };
 
-function serve(root) {
+function serve(folder) {
+  const root = resolve(folder);
   const server = createServer((req, res) => {
     const path = normalize(decodeURIComponent(new URL(req.url, 'http://x').pathname)).replace(/^\/+/, '');
     const file = join(root, path === '' ? 'index.html' : path);
@@ -52,7 +53,7 @@ export async function withPage(body, viewport = { width: 1400, height: 900 }) {
   const server = await serve(env.pageDir);
   const profile = mkdtempSync(join(tmpdir(), 'tempus-chromium-'));
   const browser = await puppeteer.launch({
-    executablePath: '/usr/bin/chromium', headless: true, userDataDir: profile,
+    executablePath: '/usr/bin/chromium', headless: true, userDataDir: profile, protocolTimeout: 600000,
     args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
            '--disable-component-update', '--disable-sync', '--font-render-hinting=none'],
   });
@@ -78,7 +79,7 @@ export async function waitFor(page, predicate, what) {
       if (p.error) return { error: p.error };
       return new Function('p', `return (${source})(p)`)(p) ? { ok: true } : false;
     },
-    { timeout: 300000, polling: 'raf' }, predicate.toString());
+    { timeout: 300000, polling: 25 }, predicate.toString());
   const result = await handle.jsonValue();
   if (result.error) fail(`${what}: the page reported: ${result.error}`);
 }
