@@ -23,6 +23,7 @@ tempusPage.timeFrames = (repeats) => worker.postMessage({ type: 'timeFrames', re
 
 let figures = [];
 let current = null;
+let sceneOverride = params.get('scene');  // the URL's scene, until a figure is picked
 
 function edits() {
   const options = params.getAll('option').map((o) => {
@@ -56,7 +57,7 @@ function describeEdits(e) {
 
 function load(play) {
   const e = edits();
-  const scene = params.get('scene') || current.scene;
+  const scene = sceneOverride || current.scene;
   const request = { scene, ...e, order: $('order').value, config: params.get('config') || 'default',
                     lut: params.get('lut') || 'identity' };
   const what = describeEdits(e);
@@ -135,6 +136,7 @@ function select(id, value) {
 
 function wire() {
   $('preset').onchange = () => {
+    sceneOverride = null;
     current = figures.find((f) => f.id === $('preset').value);
     showFigure(current);
     load(true);
@@ -165,7 +167,7 @@ fetch('figures.json').then((r) => r.json()).then((notes) => {
   select('scale', params.get('scale'));
   $('outlines').checked = params.get('outlines') === '1';
   current = figures.find((f) => f.id === $('preset').value);
-  showFigure(current);
+  showFigure(sceneOverride ? { title: sceneOverride, caption: '', notes: [], scene: sceneOverride } : current);
   wire();
   load(params.get('play') !== '0');
 });
