@@ -59,12 +59,12 @@ TEST(Config, MarylandShowsSixteenLevelsPerChannel) {
 
 TEST(Config, ParseSpecsAndSwitches) {
   std::string error;
-  auto c = Config::parse("maryland:lsm-masks-wid=off,wgd-order=lsb-first", error);
+  auto c = Config::parse("maryland:lsm-masks-wid=on,wgd-order=lsb-first", error);
   ASSERT_TRUE(c) << error;
   EXPECT_EQ(c->name, "maryland");
-  EXPECT_FALSE(c->lsmMasksWid);
+  EXPECT_TRUE(c->lsmMasksWid);
   EXPECT_FALSE(c->wgdMsbFirst);
-  EXPECT_EQ(c->spec(), "maryland:lsm-masks-wid=off,wgd-order=lsb-first");
+  EXPECT_EQ(c->spec(), "maryland:lsm-masks-wid=on,wgd-order=lsb-first");
   EXPECT_EQ(Config::standard().spec(), "default");
   EXPECT_FALSE(Config::parse("utah", error));
   EXPECT_NE(error.find("unknown configuration 'utah'"), std::string::npos);

@@ -27,22 +27,28 @@ TEST(Wid, NoChannelEnabledWritesNothing) {
   EXPECT_EQ(d.counters().totalEvents(), 0u);  // LDC bits with no channel are not an event
 }
 
-TEST(Wid, SubchannelMaskAndZeroWrite) {
-  // Old pixel 0360; LSM 017; WID 063. Z clear: (0360 & ~017) | (063 & 017) = 0363.
-  // Z set: the unselected bits are written 0: 003.
-  Device d;
+TEST(Wid, SubchannelMaskAndZeroWriteWhenSwitchedOn) {
+  // lsm-masks-wid=on. Old pixel 0360; LSM 017; WID 063. Z clear: (0360 & ~017) | (063 & 017) =
+  // 0363. Z set: the unselected bits are written 0: 003.
+  Config c = Config::standard();
+  c.lsmMasksWid = true;
+  Device d(c);
   run(d, {enc::LDC(1), enc::WID(0360), enc::LSM(017), enc::WID(063)});
   EXPECT_EQ(px(d, 0, 0, 0), 0363u);
   run(d, {enc::LWM(lwm::Z), enc::WID(063)});
   EXPECT_EQ(px(d, 0, 0, 0), 003u);
 }
 
-TEST(Wid, LsmIgnoredWhenSwitchedOff) {
-  Config c = Config::standard();
-  c.lsmMasksWid = false;
-  Device d(c);
-  run(d, {enc::LDC(1), enc::WID(0360), enc::LSM(017), enc::WID(063)});
-  EXPECT_EQ(px(d, 0, 0, 0), 063u);
+TEST(Wid, LsmDoesNotMaskByDefaultInEitherConfiguration) {
+  for (const Config& c : {Config::standard(), Config::maryland()}) {
+    EXPECT_FALSE(c.lsmMasksWid) << c.name;
+    Device d(c);
+    run(d, {enc::LDC(1), enc::WID(0360), enc::LSM(017), enc::WID(063)});
+    EXPECT_EQ(px(d, 0, 0, 0), 063u) << c.name;
+    // A pixel writer after a program that left LSM 0 (it1.c:223) and Z set (gopen's LWM|ZERO).
+    run(d, {enc::LSM(0), enc::LWM(lwm::Z), enc::WID(0125)});
+    EXPECT_EQ(px(d, 0, 0, 0), 0125u) << c.name;
+  }
 }
 
 TEST(Wid, EightBitChannelStoresDataBits7To0) {

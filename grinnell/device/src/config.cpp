@@ -35,7 +35,7 @@ struct Switch {
 // is not a plain flag; it is handled beside these.
 const std::vector<Switch>& switches() {
   static const std::vector<Switch> all = {
-      {{"lsm-masks-wid", "on|off", "LSM masks the bits WID writes (UMD intro.n; Utah's loader needs off)"},
+      {{"lsm-masks-wid", "off|on", "LSM masks the bits WID writes (UMD intro.n says so; the pixel writers need off)"},
        [](Config& c) -> bool& { return c.lsmMasksWid; }, "on", "off"},
       {{"additive", "transparent|ignored", "the A bit leaves background pixels of WAC/WGD unwritten, or does nothing"},
        [](Config& c) -> bool& { return c.additiveTransparent; }, "transparent", "ignored"},

@@ -66,9 +66,11 @@ struct Config {
   std::array<Peripheral, MAX_CHANNELS> peripherals{};  // index = SPD bit number
 
   // --- Switches for what the sources leave open. Each is UNVERIFIED. ---
-  // LSM masks the bits WID writes (UMD intro.n says the masks apply to writes; Utah's loader
-  // streams image bytes after an LSM colour, which only works if it does not).
-  bool lsmMasksWid = true;
+  // LSM masks the bits WID writes. Off by default in both configurations: UMD's driver manual
+  // makes each program re-send LSM only where it matters, and the programs that write pixels
+  // never send it (docs/reference/gmr27-sources.md, "LSM and pixel writes"); UMD's intro.n says
+  // the masks apply to writes, so masking stays a switch.
+  bool lsmMasksWid = false;
   // The A (additive) bit leaves the background pixels of characters and graphic data unwritten
   // (true), or has no effect (false).
   bool additiveTransparent = true;
@@ -95,10 +97,10 @@ struct Config {
   // The University of Maryland unit: 12-bit pixels (LDC bit 0 = bits 7-0, bit 1 = bits 11-8), the
   // overlay at LDC bit 2, a 4096 x 12-bit table, 480 lines shown, no zoom/pan card.
   static Config maryland();
-  // "default" or "maryland", optionally followed by switches: "default:lsm-masks-wid=off,...".
+  // "default" or "maryland", optionally followed by switches: "default:lsm-masks-wid=on,...".
   static std::optional<Config> parse(std::string_view spec, std::string& error);
 
-  // Sets one switch by its documented name ("lsm-masks-wid", value "on"/"off", ...).
+  // Sets one switch by its documented name ("lsm-masks-wid", value "off"/"on", ...).
   bool set(std::string_view option, std::string_view value, std::string& error);
   // The name followed by every switch that differs from the preset, in parse()'s form.
   std::string spec() const;
