@@ -8,8 +8,11 @@ add_executable(gmr27
   command_run.cpp
   command_send.cpp
   command_serve.cpp
+  event_report.cpp
   host_io.cpp
-  live_window.cpp)
+  live_window.cpp
+  program_input.cpp
+  unpacker_data.cpp)
 target_link_libraries(gmr27 PRIVATE grinnell::device grinnell::trace grinnell::link imageio::imageio fileio::fileio CLI11::CLI11)
 if(TARGET grinnell::window)
   target_link_libraries(gmr27 PRIVATE grinnell::window)

@@ -1,4 +1,5 @@
-// gmr27 disasm: list raw words or a trace as word-script text, one mnemonic per word.
+// gmr27 disasm: list raw words, a trace or a script's words as word-script text, one mnemonic
+// per word (byte-unpacker data as data).
 #include <iostream>
 #include <sstream>
 
@@ -8,6 +9,8 @@
 
 #include "commands.h"
 #include "host_io.h"
+#include "program_input.h"
+#include "unpacker_data.h"
 
 namespace gmr27 {
 
@@ -19,16 +22,22 @@ namespace {
 
 // Prints each word as it arrives; marks become comments and reads .read directives, so the
 // listing is itself a word script that runs the same words.
+// Byte-unpacker data is listed as data (.word with its bytes as a comment), not as commands.
 class Lister : public proto::WordSink {
  public:
-  Lister(std::ostream& out, bool offsets) : m_out(out), m_offsets(offsets) {}
+  Lister(std::ostream& out, bool offsets, const dev::Config& config)
+      : m_out(out), m_offsets(offsets), m_unpacker(config) {}
   using proto::WordSink::write;
   void write(std::span<const proto::Word> words) override {
     for (proto::Word w : words) {
-      std::string line = proto::disassemble(w);
-      if (m_offsets) {
+      std::string data;
+      const bool isData = m_unpacker.next(w, data);
+      std::string line = isData ? ".word " + proto::octal(w) : proto::disassemble(w);
+      std::string comment = m_offsets ? std::to_string(m_offset) + ": " + proto::octal(w) : "";
+      if (isData) comment += (comment.empty() ? "" : ", ") + data;
+      if (!comment.empty()) {
         line.resize(std::max<std::size_t>(line.size() + 1, 24), ' ');
-        line += "; " + std::to_string(m_offset) + ": " + proto::octal(w);
+        line += "; " + comment;
       }
       m_out << line << "\n";
       ++m_offset;
@@ -45,8 +54,22 @@ class Lister : public proto::WordSink {
  private:
   std::ostream& m_out;
   bool m_offsets;
+  UnpackerData m_unpacker;
   std::uint64_t m_offset = 0;
 };
+
+// Raw words, or a script's words with its marks and reads, on the default configuration's
+// card map (a trace names its own). With an odd number of bytes the whole words are listed
+// before the error.
+int listProgram(const std::string& bytes, const std::string& name, const DisasmOptions& o) {
+  Program program;
+  const int code = makeProgram(bytes, name, o.raw, program);
+  if (code != EXIT_OK && program.kind != InputKind::Raw) return code;
+  Lister lister(std::cout, o.offsets, dev::Config::standard());
+  feedScript(program.script, lister);
+  std::cout.flush();
+  return code;
+}
 
 }  // namespace
 
@@ -58,8 +81,7 @@ int disasmCommand(const DisasmOptions& o) {
     return EXIT_RUNTIME;
   }
   const std::string name = o.input == "-" ? "<stdin>" : o.input;
-  Lister lister(std::cout, o.offsets);
-  if (trc::looksLikeTrace(*bytes)) {
+  if (classifyInput(*bytes, o.raw) == InputKind::Trace) {
     std::istringstream in(*bytes);
     const trc::TraceReadResult head = trc::readTraceHeader(in);
     if (!head.headerOk) {
@@ -81,6 +103,7 @@ int disasmCommand(const DisasmOptions& o) {
     } else {
       std::cout << "; configuration '" << head.header.config << "' is not known here\n";
     }
+    Lister lister(std::cout, o.offsets, config ? *config : dev::Config::standard());
     const trc::TraceReadResult body = trc::readTraceBody(in, head, lister);
     std::cout.flush();
     if (!body.ok) {
@@ -89,21 +112,7 @@ int disasmCommand(const DisasmOptions& o) {
     }
     return EXIT_OK;
   }
-  // Raw 16-bit little-endian words.
-  std::vector<proto::Word> words(bytes->size() / 2);
-  for (std::size_t i = 0; i < words.size(); ++i) {
-    words[i] = proto::Word(static_cast<unsigned char>((*bytes)[2 * i]) |
-                           (static_cast<unsigned char>((*bytes)[2 * i + 1]) << 8));
-  }
-  lister.write(words);
-  std::cout.flush();
-  if (bytes->size() % 2 != 0) {
-    printError(name + ": " + std::to_string(bytes->size()) +
-               " bytes is not a whole number of 16-bit words: the last byte (word offset " +
-               std::to_string(words.size()) + ") is not a word");
-    return EXIT_BAD_INPUT;
-  }
-  return EXIT_OK;
+  return listProgram(*bytes, name, o);
 }
 
 }  // namespace gmr27

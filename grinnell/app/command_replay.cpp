@@ -10,8 +10,10 @@
 #include <grinnell/trace/trace_reader.h>
 
 #include "commands.h"
+#include "event_report.h"
 #include "host_io.h"
 #include "live_window.h"
+#include "program_input.h"
 
 namespace gmr27 {
 
@@ -96,6 +98,10 @@ int replayCommand(const ReplayOptions& o) {
     }
     in = &file;
   }
+  if (const std::string other = notATrace(*in, name); !other.empty()) {
+    printError(other);
+    return EXIT_BAD_INPUT;
+  }
   const trc::TraceReadResult head = trc::readTraceHeader(*in);
   if (!head.headerOk) {
     printError(name + ": " + head.error);
@@ -106,13 +112,15 @@ int replayCommand(const ReplayOptions& o) {
     printError(name + ": the trace names " + error);
     return EXIT_BAD_INPUT;
   }
+  EventsMode mode = EventsMode::Off;
+  if (!parseEventsMode(o.events, mode, error)) {
+    printError(error);
+    return EXIT_BAD_INPUT;
+  }
   dev::Device device(*config);
   device.setStrict(o.strict);
-  std::uint64_t events = 0;
-  device.setEventHandler([&](const dev::Event& e) {
-    ++events;
-    if (o.events) std::cerr << name << ": warning: " << e.str() << "\n";
-  });
+  EventReport events(mode, o.strict);
+  device.setEventHandler([&](const dev::Event& e) { events.add(e, name); });
   std::unique_ptr<LiveWindow> window;
   if (o.window) {
     window = LiveWindow::open(device, o.scale, error);
@@ -135,6 +143,7 @@ int replayCommand(const ReplayOptions& o) {
   const bool noScreenshot = !window && !o.screenshot.empty();
   if (noScreenshot) printError("--screenshot needs the window; '" + o.screenshot + "' is not written");
 
+  events.summarise(name);
   int status = EXIT_OK;
   if (!body.ok) {
     printError(name + ": " + body.error);

@@ -1,11 +1,15 @@
-// gmr27 run: execute a word script on the device and write its video output.
+// gmr27 run: execute word scripts or raw words on the device, one after another on the same
+// device (which keeps its state between them, as the real one did between programs), and write
+// its video output.
 #include <iostream>
 
 #include <grinnell/device/script_runner.h>
 #include <grinnell/protocol/word_script.h>
 
 #include "commands.h"
+#include "event_report.h"
 #include "host_io.h"
+#include "program_input.h"
 
 namespace gmr27 {
 
@@ -19,44 +23,93 @@ void printDiagnostics(const std::vector<proto::ScriptDiagnostic>& diagnostics) {
     if (d.pos.line > 0) {
       std::cerr << d.str() << "\n";
     } else {
-      printError(d.message);
+      printError(d.file.empty() ? d.message : d.file + ": " + d.message);
     }
   }
+}
+
+// The one device every program runs on: --config, else the first program's .config, with its
+// .set switches and then --set. A later script that asks for another configuration is an error,
+// since its words would run on a device it was not written for. `strict` gets each program's
+// .strict.
+bool sequenceConfig(const std::vector<Program>& programs, const RunOptions& o, dev::Config& config,
+                    std::vector<bool>& strict, std::vector<proto::ScriptDiagnostic>& errors) {
+  std::string spec, error;
+  if (!o.config.empty() && !dev::Config::parse(o.config, error)) {
+    errors.push_back({"", {0, 0}, error});
+    return false;
+  }
+  for (const Program& p : programs) {
+    dev::Config mine;
+    bool s = false;
+    if (!dev::scriptConfig(p.script, o.config, mine, s, errors)) return false;
+    strict.push_back(s);
+    if (spec.empty()) {
+      config = mine;
+      spec = mine.spec();
+    } else if (p.kind == InputKind::Script && mine.spec() != spec) {
+      errors.push_back({p.script.file, {0, 0},
+                        "written for the " + mine.spec() + " configuration, but the device of this run is " + spec +
+                            " (the programs of one run share one device)"});
+      return false;
+    }
+  }
+  for (const std::string& s : o.sets) {
+    const std::size_t eq = s.find('=');
+    if (eq == std::string::npos || !config.set(s.substr(0, eq), s.substr(eq + 1), error)) {
+      errors.push_back({"", {0, 0}, eq == std::string::npos ? "--set takes name=value, not '" + s + "'" : error});
+      return false;
+    }
+  }
+  return true;
+}
+
+// Runs one program; false (with its failures printed) when a check failed or strict mode halted.
+bool runProgram(const Program& p, bool strict, bool check, dev::Device& device, EventReport& events) {
+  device.setStrict(strict);
+  events.setStrict(strict);
+  const dev::ScriptRun run = dev::runScript(p.script, device, check);
+  for (const dev::ScriptEvent& e : run.events) {
+    events.add(e.event, e.where.pos.line > 0 ? e.where.file + ":" + std::to_string(e.where.pos.line) + ":" +
+                                                   std::to_string(e.where.pos.column)
+                                             : p.name);
+  }
+  if (!run.failures.empty()) {
+    printDiagnostics(run.failures);
+    return false;
+  }
+  if (check) std::cout << p.name << ": " << run.checks << " checks passed\n";
+  return true;
 }
 
 }  // namespace
 
 int runCommand(const RunOptions& o) {
-  if (refuseSameFile({{o.output, "-o"}}, {{o.script, "the script"}})) return EXIT_BAD_INPUT;
+  std::vector<fileio::NamedFile> inputs;
+  for (const std::string& input : o.inputs) inputs.push_back({input, "the input"});
+  if (refuseSameFile({{o.output, "-o"}}, inputs)) return EXIT_BAD_INPUT;
   std::string error;
-  const std::optional<std::string> text = readInput(o.script, error);
-  if (!text) {
+  EventsMode mode = EventsMode::Off;
+  if (!parseEventsMode(o.events, mode, error)) {
     printError(error);
-    return EXIT_RUNTIME;
-  }
-  const std::string name = o.script == "-" ? "<stdin>" : o.script;
-  proto::Script script;
-  std::vector<proto::ScriptDiagnostic> diagnostics;
-  if (!proto::assemble(*text, name, script, diagnostics)) {
-    printDiagnostics(diagnostics);
     return EXIT_BAD_INPUT;
+  }
+  std::vector<Program> programs(o.inputs.size());
+  for (std::size_t i = 0; i < o.inputs.size(); ++i) {
+    if (const int code = loadProgram(o.inputs[i], o.raw, programs[i]); code != EXIT_OK) return code;
   }
   dev::Config config;
-  bool strict = false;
-  if (!dev::scriptConfig(script, o.config, config, strict, diagnostics)) {
+  std::vector<bool> strict;
+  std::vector<proto::ScriptDiagnostic> diagnostics;
+  if (!sequenceConfig(programs, o, config, strict, diagnostics)) {
     printDiagnostics(diagnostics);
     return EXIT_BAD_INPUT;
   }
-  for (const std::string& s : o.sets) {
-    const std::size_t eq = s.find('=');
-    if (eq == std::string::npos || !config.set(s.substr(0, eq), s.substr(eq + 1), error)) {
-      printError(eq == std::string::npos ? "--set takes name=value, not '" + s + "'" : error);
+  for (const Program& p : programs) {
+    if (o.check && !dev::validateExpectations(p.script, config, diagnostics)) {
+      printDiagnostics(diagnostics);
       return EXIT_BAD_INPUT;
     }
-  }
-  if (o.check && !dev::validateExpectations(script, config, diagnostics)) {
-    printDiagnostics(diagnostics);
-    return EXIT_BAD_INPUT;
   }
   int width = dev::MEMORY_SIZE, height = config.displayedLines;
   if (!o.size.empty() && !parseSize(o.size, width, height, error)) {
@@ -65,18 +118,11 @@ int runCommand(const RunOptions& o) {
   }
 
   dev::Device device(config);
-  device.setStrict(strict || o.strict);
-  const dev::ScriptRun run = dev::runScript(script, device, o.check);
-  if (o.events) {
-    for (const proto::ScriptDiagnostic& e : run.events) {
-      std::cerr << e.file << ":" << e.pos.line << ":" << e.pos.column << ": warning: " << e.message << "\n";
-    }
+  EventReport events(mode, o.strict);
+  for (std::size_t i = 0; i < programs.size(); ++i) {
+    if (!runProgram(programs[i], strict[i] || o.strict, o.check, device, events)) return EXIT_BAD_INPUT;
   }
-  if (!run.failures.empty()) {
-    printDiagnostics(run.failures);
-    return EXIT_BAD_INPUT;
-  }
-  if (o.check) std::cout << name << ": " << run.checks << " checks passed\n";
+  events.summarise(programs.size() == 1 ? programs[0].name : "the run");
   if (!o.output.empty() && !writeVideo(device, width, height, o.output, error)) {
     printError(error);
     return EXIT_RUNTIME;

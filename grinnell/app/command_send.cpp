@@ -1,4 +1,4 @@
-// gmr27 send: a trace or a word script to a device server over the link, with its box marks and
+// gmr27 send: a trace, a word script or raw words to a device server over the link, with its box marks and
 // host reads; each read's words are printed (docs/live.md).
 #include <chrono>
 #include <iostream>
@@ -12,6 +12,7 @@
 
 #include "commands.h"
 #include "host_io.h"
+#include "program_input.h"
 
 namespace gmr27 {
 
@@ -61,7 +62,7 @@ int sendCommand(const SendOptions& o) {
     return EXIT_RUNTIME;
   }
   const std::string name = o.input == "-" ? "<stdin>" : o.input;
-  const bool trace = grinnell::trace::looksLikeTrace(*bytes);
+  const bool trace = classifyInput(*bytes, o.raw) == InputKind::Trace;
   proto::Script script;
   std::string config;
   std::istringstream in(*bytes);
@@ -74,11 +75,9 @@ int sendCommand(const SendOptions& o) {
     }
     config = head.header.config;
   } else {
-    std::vector<proto::ScriptDiagnostic> diagnostics;
-    if (!proto::assemble(*bytes, name, script, diagnostics)) {
-      for (const proto::ScriptDiagnostic& d : diagnostics) std::cerr << d.str() << "\n";
-      return EXIT_BAD_INPUT;
-    }
+    Program program;
+    if (const int code = makeProgram(*bytes, name, o.raw, program); code != EXIT_OK) return code;
+    script = std::move(program.script);
     std::size_t expects = 0;
     for (const proto::Directive& d : script.directives) {
       if (d.name == "config" && !d.args.empty()) config = d.args[0].text;

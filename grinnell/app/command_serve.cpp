@@ -6,6 +6,7 @@
 #include <grinnell/link/device_server.h>
 
 #include "commands.h"
+#include "event_report.h"
 #include "host_io.h"
 #include "live_window.h"
 
@@ -39,10 +40,14 @@ int serveCommand(const ServeOptions& o) {
     printError(error);
     return EXIT_BAD_INPUT;
   }
+  EventsMode mode = EventsMode::Off;
+  if (!parseEventsMode(o.events, mode, error)) {
+    printError(error);
+    return EXIT_BAD_INPUT;
+  }
   dev::Device device(*config);
-  device.setEventHandler([&](const dev::Event& e) {
-    if (o.events) note("warning: " + e.str());
-  });
+  EventReport events(mode, false, "gmr27 serve: ");
+  device.setEventHandler([&](const dev::Event& e) { events.add(e, "the device"); });
 
   std::unique_ptr<LiveWindow> window;
   grinnell::link::ServerOptions options;
@@ -83,6 +88,7 @@ int serveCommand(const ServeOptions& o) {
   }
   g_server = nullptr;
   if (g_signal != 0) note(std::string("stopped by ") + (g_signal == SIGINT ? "SIGINT" : "SIGTERM"));
+  events.summarise("the device");
 
   int status = EXIT_OK;
   if (!o.output.empty()) {

@@ -6,14 +6,15 @@
 namespace gmr27 {
 
 struct RunOptions {
-  std::string script = "-";
+  std::vector<std::string> inputs{"-"};  // scripts or raw words, run in turn on one device
+  bool raw = false;                      // every input is raw words
   std::string output;            // empty: no image file
-  std::string config;            // empty: the script's .config, else "default"
+  std::string config;            // empty: the first script's .config, else "default"
   std::vector<std::string> sets; // "name=value"
   std::string size;              // "WxH"; empty: the whole displayed frame
   bool strict = false;
   bool check = false;
-  bool events = false;
+  std::string events;            // "": off; "summary"; "all" (event_report.h)
 };
 int runCommand(const RunOptions& options);
 
@@ -29,6 +30,7 @@ int asmCommand(const AsmOptions& options);
 struct DisasmOptions {
   std::string input = "-";
   bool offsets = false;
+  bool raw = false;  // the input is raw words whatever its bytes
 };
 int disasmCommand(const DisasmOptions& options);
 
@@ -37,7 +39,7 @@ struct ReplayOptions {
   std::string output;
   double pace = 0.0;  // seconds per box
   bool strict = false;
-  bool events = false;
+  std::string events;      // "": off; "summary"; "all" (event_report.h)
   bool window = false;     // show the video output live
   int scale = 1;           // window pixels per device pixel
   double hold = -1.0;      // after the trace: keep the window this long (negative: until Escape)
@@ -53,13 +55,14 @@ struct ServeOptions {
   bool window = false;
   int scale = 1;
   bool noQueue = false;  // a client arriving while another is served is told the device is busy
-  bool events = false;
+  std::string events;    // "": off; "summary"; "all" (event_report.h)
   bool quiet = false;    // no line per client
 };
 int serveCommand(const ServeOptions& options);
 
 struct SendOptions {
   std::string input = "-";
+  bool raw = false;     // the input is raw words whatever its bytes
   std::string device;   // unix:PATH
   bool noWait = false;  // fail with "device busy" rather than wait for another client
   double pace = 0.0;    // seconds per box

@@ -1,8 +1,9 @@
 // gmr27: the Grinnell GMR-27 on the command line (docs/gmr27.md).
 //
-//   gmr27 run SCRIPT [-o FILE] [--config SPEC] [--set NAME=VALUE]... [--strict] [--check]
+//   gmr27 run INPUT... [-o FILE] [--config SPEC] [--set NAME=VALUE]... [--strict] [--check] [--raw]
+//             [--events[=all]]
 //   gmr27 asm SCRIPT [-o FILE] [--trace] [--size WxH]
-//   gmr27 disasm [FILE] [--offsets]
+//   gmr27 disasm [FILE] [--offsets] [--raw]
 //   gmr27 replay TRACE [-o FILE] [--pace SECONDS_PER_BOX] [--strict] [--window [--scale N]
 //                [--hold SECONDS] [--screenshot FILE]]
 //   gmr27 serve --socket PATH [--config SPEC] [-o FILE] [--size WxH] [--window [--scale N]]
@@ -30,15 +31,19 @@ int main(int argc, char** argv) {
 
   gmr27::RunOptions run;
   CLI::App* runCmd = app.add_subcommand("run", "Execute a word script and write the video output");
-  runCmd->add_option("SCRIPT", run.script, "Word script ('-' or nothing: standard input)");
+  runCmd->add_option("INPUT", run.inputs,
+                     "Word scripts or raw words, run in turn on one device ('-' or nothing: standard input)");
+  runCmd->add_flag("--raw", run.raw, "Read every input as raw 16-bit little-endian words");
   runCmd->add_option("-o,--output", run.output,
                      "Write the video output to FILE (format from the extension: .png, .ppm, .tif ...)");
   runCmd->add_option("--config", run.config, "Device configuration: default or maryland (overrides .config)");
-  runCmd->add_option("--set", run.sets, "A configuration switch, NAME=VALUE (docs/conformance.md)");
+  runCmd->add_option("--set", run.sets, "A configuration switch, NAME=VALUE (docs/conformance.md); repeat for more")
+      ->allow_extra_args(false);
   runCmd->add_option("--size", run.size, "Write only the WxH window at the bottom left (default: the frame)");
-  runCmd->add_flag("--strict", run.strict, "Any illegal-word or reserved-bit event is an error");
+  runCmd->add_flag("--strict", run.strict, "Fail at the first error event (a word a correct program would not send); notes are printed");
   runCmd->add_flag("--check", run.check, "Evaluate the script's .expect statements");
-  runCmd->add_flag("--events", run.events, "List every device event as a warning");
+  runCmd->add_flag("--events{summary}", run.events,
+                   "Summarise the device's events (each kind's count and first word); --events=all lists each");
 
   gmr27::AsmOptions as;
   CLI::App* asmCmd = app.add_subcommand("asm", "Assemble a word script into raw words or a trace");
@@ -52,6 +57,7 @@ int main(int argc, char** argv) {
   CLI::App* disCmd = app.add_subcommand("disasm", "List raw 16-bit little-endian words or a trace as mnemonics");
   disCmd->add_option("FILE", dis.input, "Raw words or a trace ('-' or nothing: standard input)");
   disCmd->add_flag("--offsets", dis.offsets, "Follow each word with its offset and octal value");
+  disCmd->add_flag("--raw", dis.raw, "Read the input as raw 16-bit little-endian words");
 
   gmr27::ReplayOptions rep;
   CLI::App* repCmd = app.add_subcommand("replay", "Execute a trace file and write the video output");
@@ -59,8 +65,9 @@ int main(int argc, char** argv) {
   repCmd->add_option("-o,--output", rep.output, "Write the video output to FILE (the trace's WxH window)");
   repCmd->add_option("--pace", rep.pace, "Seconds to spend on each box (paced by the box marks)")
       ->check(CLI::NonNegativeNumber);
-  repCmd->add_flag("--strict", rep.strict, "Any illegal-word or reserved-bit event is an error");
-  repCmd->add_flag("--events", rep.events, "List every device event as a warning");
+  repCmd->add_flag("--strict", rep.strict, "Fail at the first error event (a word a correct program would not send); notes are printed");
+  repCmd->add_flag("--events{summary}", rep.events,
+                   "Summarise the device's events (each kind's count and first word); --events=all lists each");
   repCmd->add_flag("--window", rep.window, "Show the video output live in a window (keys: H)");
   repCmd->add_option("--scale", rep.scale, "Window pixels per device pixel, 1 to 4")->check(CLI::Range(1, 4));
   repCmd->add_option("--hold", rep.hold,
@@ -81,14 +88,16 @@ int main(int argc, char** argv) {
   serveCmd->add_option("--scale", serve.scale, "Window pixels per device pixel, 1 to 4")->check(CLI::Range(1, 4));
   serveCmd->add_flag("--no-queue", serve.noQueue,
                      "Tell a client that arrives while another is served that the device is busy, rather than queue it");
-  serveCmd->add_flag("--events", serve.events, "List every device event as a warning");
+  serveCmd->add_flag("--events{summary}", serve.events,
+                     "Summarise the device's events when stopped; --events=all lists each as it happens");
   serveCmd->add_flag("--quiet", serve.quiet, "No line per client");
 
   gmr27::SendOptions send;
   CLI::App* sendCmd = app.add_subcommand("send", "Send a trace or a word script to a device server; print each read's words");
   sendCmd->footer("Exit codes: 0 sent; 1 the link failed (no server at the socket, device busy with "
                   "--no-wait, the server went away); 2 usage, a script with errors, a damaged trace.");
-  sendCmd->add_option("FILE", send.input, "Trace or word script ('-' or nothing: standard input)");
+  sendCmd->add_option("FILE", send.input, "Trace, word script or raw words ('-' or nothing: standard input)");
+  sendCmd->add_flag("--raw", send.raw, "Read the input as raw 16-bit little-endian words");
   sendCmd->add_option("--device", send.device, "The server: unix:PATH")->required();
   sendCmd->add_flag("--no-wait", send.noWait, "Fail with 'device busy' rather than wait for another client");
   sendCmd->add_option("--pace", send.pace, "Seconds to spend on each box (paced by the box marks)")

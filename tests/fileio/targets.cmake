@@ -66,7 +66,7 @@ fileio_test(frame_is_the_scene
 fileio_test(gmr27_output_is_its_input
   STEP1 "${E}|-E|copy|${_scripts}/boxes.gws|s.gws"
   STEP2 "${G}|asm|s.gws|--trace|-o|s.gws" EXIT2 2 STDERR2 "gmr27: -o 's.gws' is the script 's.gws' \\(the same file\\). nothing was written"
-  STEP3 "${G}|run|s.gws|-o|./s.gws" EXIT3 2 STDERR3 "is the script"
+  STEP3 "${G}|run|s.gws|-o|./s.gws" EXIT3 2 STDERR3 "is the input"
   STEP4 "${E}|-E|compare_files|s.gws|${_scripts}/boxes.gws"
   STEP5 "${G}|asm|s.gws|--trace|--size|128x64|-o|t.gmr"
   STEP6 "${G}|replay|t.gmr|-o|t.gmr" EXIT6 2 STDERR6 "-o 't.gmr' is the trace")

@@ -1,5 +1,5 @@
-// Any word stream is safe: events are counted and logged, strict mode halts at the first one
-// (style.md, "Bad command words").
+// Any word stream is safe: events are counted and logged, strict mode halts at the first error
+// and never at a note (docs/architecture.md, "Bad command words").
 #include <gtest/gtest.h>
 
 #include <random>
@@ -78,6 +78,46 @@ TEST(Strict, HaltsInsideAWidRun) {
   EXPECT_EQ(d.haltEvent()->wordOffset, 5u);
   EXPECT_EQ(px(d, 0, 1, 0), 2u);
   EXPECT_EQ(px(d, 0, 3, 0), 0u);
+}
+
+TEST(Strict, NotesDoNotHalt) {
+  // LPA 1 (internal test 2, UMD's f2.c) and a read of the interrupt card with nothing pending
+  // (the driver's wait, gr.c) are valid words the device models only in part.
+  Device d;
+  d.setStrict(true);
+  std::vector<Event> seen;
+  d.setEventHandler([&](const Event& e) { seen.push_back(e); });
+  run(d, {enc::SPD(spd::ITESTS), enc::LPA(1), enc::SPD(spd::INTRP), enc::RPD()});
+  std::vector<Word> out(1);
+  d.read(out);
+  run(d, {enc::LDC(1), enc::WID(3)});
+  EXPECT_FALSE(d.halted());
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0].kind, EventKind::SelfTest);
+  EXPECT_EQ(seen[0].message, "internal test 2 is shown as its initial screen only");
+  EXPECT_EQ(seen[1].kind, EventKind::StalledRead);
+  EXPECT_EQ(px(d, 0, 0, 0), 3u);
+  for (int k = 0; k < grinnell::device::EVENT_KIND_COUNT; ++k) {
+    const EventKind kind = EventKind(k);
+    const bool note = kind == EventKind::SelfTest || kind == EventKind::StalledRead;
+    EXPECT_EQ(grinnell::device::severityOf(kind),
+              note ? grinnell::device::Severity::Note : grinnell::device::Severity::Error)
+        << grinnell::device::eventName(kind);
+  }
+}
+
+TEST(Events, MessagesNameTheirKindAndValues) {
+  Device d;
+  std::vector<Event> seen;
+  d.setEventHandler([&](const Event& e) { seen.push_back(e); });
+  // A character code in octal, like the set's range; LPD data too wide for an 8-bit map entry.
+  run(d, {enc::WAC(0161), enc::SPD(spd::LOOKUP), enc::LPA(02005), enc::LPD(01777)});
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0].str(), "word 0 (022161 WAC 0161): character code 0161 is outside the 64-character set "
+                           "040-0137 [character-outside-set]");
+  EXPECT_EQ(seen[1].describe(), "LPD data 01777 is wider than the 8-bit colour-map entries: entry 5 of the "
+                                "green map keeps 0377 [peripheral-data]");
+  EXPECT_EQ(d.colourMaps().entry(1, 5), 0377u);
 }
 
 TEST(Safety, RandomStreamsKeepInvariants) {

@@ -5,6 +5,8 @@
 // Not emulated: GMR-270 routing and the table's own timing.
 #include <grinnell/device/colour_maps.h>
 
+#include <grinnell/protocol/disassembler.h>
+
 namespace grinnell::device {
 
 ColourMaps::ColourMaps(const Config& config)
@@ -43,17 +45,22 @@ const char* ColourMaps::LPR(unsigned reg, unsigned data) {
   return (data & ~1u) != 0 ? "colour-map register 0 uses only bit 0 (bypass)" : nullptr;
 }
 
-const char* ColourMaps::LPD(unsigned v) {
+std::string ColourMaps::LPD(unsigned v) {
   const unsigned width = m_mapCount == 3 ? 0377u : 07777u;
   const std::size_t size = std::size_t(m_size);
+  const unsigned index = m_index;
   if (m_mapCount == 3 && m_select == 3) {
-    for (std::size_t m = 0; m < 3; ++m) m_entries[m * size + m_index] = std::uint16_t(v & width);
+    for (std::size_t m = 0; m < 3; ++m) m_entries[m * size + index] = std::uint16_t(v & width);
   } else {
-    m_entries[std::size_t(m_select) * size + m_index] = std::uint16_t(v & width);
+    m_entries[std::size_t(m_select) * size + index] = std::uint16_t(v & width);
   }
   // UNVERIFIED: the index wraps within the selected map (the card keeps the map select apart).
   m_index = (m_index + 1u) & unsigned(m_size - 1);
-  return (v & ~width & 07777u) != 0 ? "LPD data bits beyond the colour-map entry width" : nullptr;
+  if ((v & ~width & 07777u) == 0) return {};
+  static constexpr const char* MAP_NAMES[4] = {"the red map", "the green map", "the blue map", "all three maps"};
+  return "LPD data " + protocol::octal(v) + " is wider than the " + std::to_string(entryBits()) +
+         "-bit colour-map entries: entry " + std::to_string(index) + " of " + MAP_NAMES[m_select] +
+         " keeps " + protocol::octal(v & width);
 }
 
 protocol::Word ColourMaps::readback() {

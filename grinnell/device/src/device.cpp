@@ -48,7 +48,7 @@ void Device::report(EventKind kind, std::string_view what) {
   if (!m_onEvent && !m_strict) return;  // build no message nobody reads
   Event e{kind, m_word, m_wordOffset, std::string(what)};
   if (m_onEvent) m_onEvent(e);
-  if (m_strict && !m_halt) m_halt = std::move(e);
+  if (m_strict && !m_halt && severityOf(kind) == Severity::Error) m_halt = std::move(e);
 }
 
 void Device::execute(Word w) {

@@ -25,9 +25,22 @@ bool eventNamed(std::string_view name, EventKind& out) {
   return false;
 }
 
+Severity severityOf(EventKind kind) {
+  switch (kind) {
+    case EventKind::SelfTest:     // LPA 1 and 2: UMD's f2.c and f3.c send them
+    case EventKind::StalledRead:  // the driver's interrupt wait (gr.c) reads with nothing pending
+      return Severity::Note;
+    default: return Severity::Error;
+  }
+}
+
+std::string_view severityName(Severity severity) { return severity == Severity::Note ? "note" : "error"; }
+
+std::string Event::describe() const { return message + " [" + std::string(eventName(kind)) + "]"; }
+
 std::string Event::str() const {
   return "word " + std::to_string(wordOffset) + " (" + protocol::octal(word) + " " +
-         protocol::disassemble(word) + "): " + message;
+         protocol::disassemble(word) + "): " + describe();
 }
 
 std::uint64_t Counters::totalEvents() const {

@@ -14,6 +14,7 @@
 
 #include <grinnell/device/device.h>
 #include <grinnell/device/font.h>
+#include <grinnell/protocol/disassembler.h>
 #include <grinnell/protocol/mode_bits.h>
 
 namespace grinnell::device {
@@ -82,7 +83,7 @@ void Device::WAC(unsigned code) {
   const unsigned cell = characterCell(code, inSet);
   if (!inSet || code > 0177u) {
     report(EventKind::CharacterOutsideSet,
-           "character code " + std::to_string(code) + " is outside the 64-character set 040-0137");
+           "character code " + protocol::octal(code) + " is outside the 64-character set 040-0137");
   }
   const WritePlan& p = graphicPlan();
   const Pens pens = pensOf(p, m_reg.LWM);

@@ -129,8 +129,9 @@ void Device::LPD(unsigned v) {
     switch (p) {
       case Peripheral::ColourMaps: {
         const unsigned index = m_maps.index();
-        fault = m_maps.LPD(v);
+        const std::string wide = m_maps.LPD(v);
         refreshPackedEntry(index);
+        if (!wide.empty()) report(EventKind::PeripheralData, wide);
         break;
       }
       case Peripheral::Cursors: fault = m_cursors.LPD(v); break;

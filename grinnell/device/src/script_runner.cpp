@@ -70,7 +70,7 @@ ScriptRun runScript(const protocol::Script& script, Device& device, bool check) 
     return k < script.wordPos.size() ? script.wordPos[std::size_t(k)] : protocol::SourcePos{};
   };
   device.setEventHandler([&](const Event& e) {
-    run.events.push_back({script.file, where(e.wordOffset), e.message});
+    run.events.push_back({{script.file, where(e.wordOffset), e.describe()}, e});
   });
   std::size_t next = 0;
   std::size_t readbackUsed = 0;
@@ -97,7 +97,9 @@ ScriptRun runScript(const protocol::Script& script, Device& device, bool check) 
   if (!device.halted() && next < words.size()) device.execute(words.subspan(next));
   if (device.halted()) {
     const Event& e = *device.haltEvent();
-    run.failures.push_back({script.file, where(e.wordOffset), "strict mode: " + e.message});
+    const protocol::SourcePos pos = where(e.wordOffset);
+    // Raw words have no lines: the failure names the word instead.
+    run.failures.push_back({script.file, pos, "strict mode: " + (pos.line > 0 ? e.describe() : e.str())});
   }
   device.setEventHandler(nullptr);
   return run;

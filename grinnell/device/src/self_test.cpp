@@ -143,8 +143,7 @@ void Device::selfTest(unsigned v) {
   m_memory.clear();
   rebuildPackedVideo();
   if (v == 1 || v == 2) {
-    report(EventKind::SelfTest, "internal test " + std::to_string(v + 1) +
-                                    " is not emulated beyond its initialisation");
+    report(EventKind::SelfTest, "internal test " + std::to_string(v + 1) + " is shown as its initial screen only");
     return;
   }
   const std::vector<Word> words = v == 0 ? screen1(m_config) : screen4(m_config);

@@ -9,6 +9,7 @@
 // SelectBlueMap 04000, SelectWriteAll 06000, 8-bit entries), section 4.5 (LUT readback format).
 // Not emulated: the GMR-270's routing registers (LPR 4 "lookup table routing").
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <grinnell/device/config.h>
@@ -33,10 +34,11 @@ class ColourMaps {
 
   void reset();  // identity maps, no bypass, address 0
 
-  // The card's commands. Each returns nullptr, or what was wrong for the device to report.
+  // The card's commands. Each returns nullptr (LPD: an empty string), or what was wrong for the
+  // device to report.
   const char* LPA(unsigned v);
   const char* LPR(unsigned reg, unsigned data);
-  const char* LPD(unsigned v);
+  std::string LPD(unsigned v);
   protocol::Word readback();
 
  private:

@@ -1,10 +1,13 @@
 #pragma once
-// What the device counts: words executed per opcode, and the events a word stream can cause that
-// a correct program would not (reserved bits, out-of-range values, commands to absent cards).
+// What the device counts: words executed per opcode, and the events a word stream can cause.
+// Most events are words a correct program would not send (reserved bits, out-of-range values,
+// commands to absent cards): errors. A few are valid words the emulator models only in part (an
+// internal test shown as its initial screen, a read that would wait for the operator): notes.
 // The device always does what the hardware plausibly did and goes on; a handler can log each
-// event, and strict mode stops the device at the first one.
+// event, and strict mode stops the device at the first error (never at a note).
 //
-// Sources: style.md, "Bad command words" (count and log, strict mode for tests).
+// Sources: docs/architecture.md, "Bad command words" (count and log, strict mode for tests);
+// docs/reference/gmr27-sources.md, "Internal self-test" and "Interrupt reads" (the notes).
 #include <array>
 #include <cstdint>
 #include <string>
@@ -27,7 +30,7 @@ enum class EventKind : std::uint8_t {
   ReadbackConflict,     // RPD with several readable cards selected
   ReadbackUnavailable,  // a host read with no readable card selected by an RPD
   StalledRead,          // a read that would wait for the ENTER button or trackball
-  SelfTest,             // an internal test that is not emulated (LPA 1 or 2)
+  SelfTest,             // an internal test shown as its initial screen only (LPA 1 or 2)
 };
 
 inline constexpr int EVENT_KIND_COUNT = 12;
@@ -35,12 +38,20 @@ inline constexpr int EVENT_KIND_COUNT = 12;
 std::string_view eventName(EventKind kind);   // "reserved-bits", ...
 bool eventNamed(std::string_view name, EventKind& out);
 
+// An error is a word a correct program would not send (strict mode halts at it); a note is a
+// valid word that the emulator models only in part.
+enum class Severity : std::uint8_t { Error, Note };
+Severity severityOf(EventKind kind);
+std::string_view severityName(Severity severity);  // "error", "note"
+
 struct Event {
   EventKind kind = EventKind::ReservedBits;
   protocol::Word word = 0;      // the command word that caused it
   std::uint64_t wordOffset = 0; // its position in the host's word stream (0-based)
   std::string message;          // what happened, in a sentence
-  // "word 12 (044123 LEA 0123): message"
+  // "message [kind]": what happened, naming its documented kind.
+  std::string describe() const;
+  // "word 12 (044123 LEA 0123): message [kind]"
   std::string str() const;
 };
 

@@ -41,9 +41,15 @@ bool scriptConfig(const protocol::Script& script, const std::string& configOverr
 bool validateExpectations(const protocol::Script& script, const Config& config,
                           std::vector<protocol::ScriptDiagnostic>& errors);
 
+// A device event and the script line of the word that caused it.
+struct ScriptEvent {
+  protocol::ScriptDiagnostic where;  // the word's file:line:col; the message is the event's
+  Event event;
+};
+
 struct ScriptRun {
   std::vector<protocol::ScriptDiagnostic> failures;  // failed checks, and a strict-mode halt
-  std::vector<protocol::ScriptDiagnostic> events;    // every device event, where it happened
+  std::vector<ScriptEvent> events;                   // every device event, where it happened
   std::size_t checks = 0;                            // .expect statements evaluated
   std::vector<protocol::Word> readback;              // every word the host read
 };

@@ -10,7 +10,7 @@
 //   .box I X Y W H      a box mark (not a word; a trace made from the script records it)
 //   .config NAME        the device configuration the script is written for
 //   .set OPTION VALUE   one configuration switch (docs/conformance.md lists them)
-//   .strict             any illegal-word or reserved-bit event is an error
+//   .strict             the first error event fails the run (notes do not)
 //   .expect ...         a statement about the device state at this point (device/script_runner.h)
 //
 // The assembler reports every error it finds, each as "file:line:col: error: message", and gives
