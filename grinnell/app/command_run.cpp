@@ -28,10 +28,17 @@ void printDiagnostics(const std::vector<proto::ScriptDiagnostic>& diagnostics) {
   }
 }
 
-// The one device every program runs on: --config, else the first program's .config, with its
-// .set switches and then --set. A later script that asks for another configuration is an error,
-// since its words would run on a device it was not written for. `strict` gets each program's
-// .strict.
+bool asksForConfig(const proto::Script& script) {
+  for (const proto::Directive& d : script.directives) {
+    if (d.name == "config" || d.name == "set") return true;
+  }
+  return false;
+}
+
+// The one device every program runs on: --config, else the configuration the scripts' .config
+// and .set ask for (the default configuration when none asks), then --set. Scripts that ask for
+// different configurations are an error, since some words would run on a device they were not
+// written for. `strict` gets each program's .strict.
 bool sequenceConfig(const std::vector<Program>& programs, const RunOptions& o, dev::Config& config,
                     std::vector<bool>& strict, std::vector<proto::ScriptDiagnostic>& errors) {
   std::string spec, error;
@@ -44,10 +51,12 @@ bool sequenceConfig(const std::vector<Program>& programs, const RunOptions& o, d
     bool s = false;
     if (!dev::scriptConfig(p.script, o.config, mine, s, errors)) return false;
     strict.push_back(s);
+    if (&p == &programs.front()) config = mine;  // when no program asks
+    if (!asksForConfig(p.script)) continue;
     if (spec.empty()) {
       config = mine;
       spec = mine.spec();
-    } else if (p.kind == InputKind::Script && mine.spec() != spec) {
+    } else if (mine.spec() != spec) {
       errors.push_back({p.script.file, {0, 0},
                         "written for the " + mine.spec() + " configuration, but the device of this run is " + spec +
                             " (the programs of one run share one device)"});

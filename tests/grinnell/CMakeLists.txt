@@ -34,6 +34,49 @@ if(TARGET gmr27)
     set_tests_properties(grinnell.script.${_name} PROPERTIES LABELS grinnell)
   endforeach()
 
+  # The situations of the Maryland programs that drove a real GMR-27 (scripts/umd/): each under
+  # --strict with its checks; a script with .config on that configuration, one without on both.
+  # A sequence (scripts/umd/sequences/*.seq: scripts, and lines of gmr27 options starting with
+  # --) runs its scripts in turn on one device, which keeps its state between them.
+  set(_umd ${CMAKE_CURRENT_SOURCE_DIR}/scripts/umd)
+  function(grinnell_umd_test name configured)
+    if(configured)
+      add_test(NAME grinnell.umd.${name} COMMAND gmr27 run --strict --check ${ARGN})
+      set_tests_properties(grinnell.umd.${name} PROPERTIES LABELS grinnell)
+    else()
+      foreach(_config default maryland)
+        add_test(NAME grinnell.umd.${name}.${_config} COMMAND gmr27 run --strict --check --config ${_config} ${ARGN})
+        set_tests_properties(grinnell.umd.${name}.${_config} PROPERTIES LABELS grinnell)
+      endforeach()
+    endif()
+  endfunction()
+  file(GLOB _umd_scripts CONFIGURE_DEPENDS ${_umd}/*.gws)
+  foreach(_script IN LISTS _umd_scripts)
+    get_filename_component(_name ${_script} NAME_WE)
+    file(STRINGS ${_script} _configured REGEX "^\\.config")
+    grinnell_umd_test(${_name} "${_configured}" ${_script})
+  endforeach()
+  file(GLOB _umd_sequences CONFIGURE_DEPENDS ${_umd}/sequences/*.seq)
+  foreach(_sequence IN LISTS _umd_sequences)
+    get_filename_component(_name ${_sequence} NAME_WE)
+    file(STRINGS ${_sequence} _lines REGEX "^[^;]")
+    set(_args "")
+    set(_configured "")
+    foreach(_line IN LISTS _lines)
+      if(_line MATCHES "^--")
+        separate_arguments(_options UNIX_COMMAND "${_line}")
+        list(APPEND _args ${_options})
+      else()
+        list(APPEND _args ${_umd}/${_line})
+        file(STRINGS ${_umd}/${_line} _asks REGEX "^\\.config")
+        if(_asks)
+          set(_configured TRUE)
+        endif()
+      endif()
+    endforeach()
+    grinnell_umd_test(sequence.${_name} "${_configured}" ${_args})
+  endforeach()
+
   # A helper that compares decoded pixels with hand-written descriptions (never file bytes).
   add_executable(gmr27_test_tool gmr27_test_tool.cpp)
   target_link_libraries(gmr27_test_tool PRIVATE imageio::imageio)
@@ -190,7 +233,7 @@ if(TARGET gmr27)
                    "-DSTDERR=--events takes no value \\(a summary\\) or =all" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
   # One device for a run's programs: a later script for another configuration is refused.
   add_test(NAME grinnell.program.sequence_config
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};run;${_p}/picture.gws;${_p}/maryland_only.gws;-o;${_o}/seq.png" -DEXIT=2
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};run;${_p}/default_only.gws;${_p}/maryland_only.gws;-o;${_o}/seq.png" -DEXIT=2
                    "-DSTDERR=maryland_only.gws: written for the maryland configuration, but the device of this run is default"
                    -DABSENT=${_o}/seq.png -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
   set_tests_properties(grinnell.program.run_odd_bytes grinnell.program.replay_raw grinnell.program.replay_script

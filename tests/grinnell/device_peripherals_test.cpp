@@ -237,31 +237,90 @@ TEST(SelectedCards, OneCardTakingACommandIsEnough) {
   EXPECT_EQ(px(d, 0, 0, 0), 1u);  // LUM 0: both bytes land on (0, 0), low byte (2) first
 }
 
-TEST(SelfTest, TestOneDrawsItsFrameAndResets) {
+// Test 1 is it1.c's screen (sys/it1.c lines 8-223), worked out by hand from its words.
+TEST(SelfTest, TestOneDrawsIt1sScreen) {
   Device d(Config::maryland());
-  run(d, {enc::LEA(77), enc::SPD(spd::ITESTS), enc::LPA(0), enc::SPD(0)});
-  // The it1.c frame round the 480 displayed lines, drawn in every channel.
+  run(d, {enc::LEA(77), enc::SPD(spd::ITESTS), enc::LPA(0)});
+  // The frame (lines 159-170): x 0 lines 0-479, lines 478-479, x 511 lines 1-478, lines 0-1,
+  // in every channel (LDC 0777).
   EXPECT_EQ(px(d, 0, 0, 0), 0377u);
   EXPECT_EQ(px(d, 1, 0, 479), 017u);
   EXPECT_EQ(px(d, 2, 511, 240), 1u);
   EXPECT_EQ(px(d, 0, 511, 478), 0377u);
+  EXPECT_EQ(px(d, 0, 300, 1), 0377u);
+  EXPECT_EQ(px(d, 0, 300, 2), 0u);
   EXPECT_EQ(px(d, 0, 300, 480), 0u);
-  EXPECT_EQ(d.registers().Ea, 0u);
-  EXPECT_EQ(d.registers().LSM, 07777u);
+  // The light rules (lines 150-158): ERL under LIGHT sets every bit of lines 56, 55, 418, 419.
+  EXPECT_EQ(px(d, 0, 200, 55), 0377u);
+  EXPECT_EQ(px(d, 1, 200, 56), 017u);
+  EXPECT_EQ(px(d, 2, 300, 418), 1u);
+  EXPECT_EQ(px(d, 0, 300, 419), 0377u);
+  EXPECT_EQ(px(d, 0, 300, 417), 0u);
+  // The dots (lines 171-189): WID 1 << n at x 164 + 28n, line 26, doubled; 02000 at 451, 04000
+  // at 493; the "any" overlay takes each.
+  EXPECT_EQ(px(d, 0, 164, 26), 1u);
+  EXPECT_EQ(px(d, 0, 165, 27), 1u);
+  EXPECT_EQ(px(d, 2, 164, 26), 1u);
+  EXPECT_EQ(px(d, 0, 166, 26), 0u);
+  EXPECT_EQ(px(d, 1, 416, 26), 2u);
+  EXPECT_EQ(px(d, 1, 451, 27), 4u);
+  EXPECT_EQ(px(d, 1, 494, 27), 010u);
+  // The final modes (lines 216-223) and the position after the 21 characters of
+  // "480 X 512  RESOLUTION" (109 + 21 x 14; lines 204-215 give two spaces before RESOLUTION).
+  const auto& r = d.registers();
+  EXPECT_EQ(r.Ea, 403u);
+  EXPECT_EQ(r.La, 165u);
+  EXPECT_EQ(r.LDC, 0u);
+  EXPECT_EQ(r.LSM, 0u);
+  EXPECT_EQ(r.LWM, unsigned(lwm::VCURSOR));
+  EXPECT_EQ(r.LUM, 0u);
+  EXPECT_EQ(r.SPD, unsigned(spd::ITESTS));  // the host's selection is kept
   EXPECT_EQ(d.counters().totalEvents(), 0u);
   EXPECT_EQ(d.counters().executedOf(grinnell::protocol::Opcode::WAC), 0u);  // internal words uncounted
 }
 
-TEST(SelfTest, TestFourDrawsSixteenGreyBars) {
+// Test 4 is it4.c's screen (sys/it4.c lines 7-164): bar k (x 16 + 30k to 45 + 30k, lines 66-388)
+// holds k x 0421; band n (lines 66 + 47n to 106 + 47n) clears its LSM's bits under LIGHT.
+TEST(SelfTest, TestFourDrawsIt4sBarsAndBands) {
   Device d(Config::maryland());
   run(d, {enc::SPD(spd::ITESTS), enc::LPA(3), enc::SPD(0)});
-  // Bar k: LSM k x 0421 from x 16 + 30k, 24 wide, at line 479 - 300 = 179 .. 379.
   for (unsigned k = 0; k < 16; ++k) {
-    const unsigned v = k * 0421u;
-    EXPECT_EQ(px(d, 0, 16 + 30 * k, 200), v & 0377u) << k;
-    EXPECT_EQ(px(d, 1, 16 + 30 * k + 23, 379), v >> 8) << k;
+    EXPECT_EQ(px(d, 0, 16 + 30 * k, 80), k * 021u) << k;  // band 0: LSM 0 clears nothing
+    EXPECT_EQ(px(d, 1, 45 + 30 * k, 106), k) << k;
   }
-  EXPECT_EQ(px(d, 0, 16 + 24, 200), 0u);
+  // Bar 7 (x 226-255) in bands 1-6: 0167 / 7 without blue, green, blue+green, red, ...
+  const unsigned low[7] = {0167, 0167, 07, 07, 0160, 0160, 0};
+  const unsigned high[7] = {7, 0, 7, 0, 7, 0, 7};
+  for (unsigned n = 0; n < 7; ++n) {
+    EXPECT_EQ(px(d, 0, 240, 66 + 47 * n + 20), low[n]) << n;
+    EXPECT_EQ(px(d, 1, 240, 66 + 47 * n + 20), high[n]) << n;
+  }
+  EXPECT_EQ(px(d, 0, 12, 109), 0377u);  // a white line (lines 109-116), La - 1 and La
+  EXPECT_EQ(px(d, 0, 100, 108), 0u);    // black beside it (lines 117-132)
+  EXPECT_EQ(px(d, 0, 100, 111), 0u);
+  EXPECT_EQ(px(d, 0, 12, 200), 0377u);  // the verticals at 12 and 499 (lines 133-139)
+  EXPECT_EQ(px(d, 0, 499, 300), 0377u);
+  EXPECT_EQ(px(d, 2, 240, 80), 0u);     // the bars go to channels 0 and 1 only (LDC 3)
+  const auto& r = d.registers();
+  EXPECT_EQ(r.LSM, 0u);
+  EXPECT_EQ(r.LDC, 0u);
+  EXPECT_EQ(r.LWM, unsigned(lwm::LIGHT));
+  EXPECT_EQ(r.La, 395u);  // 66 + 7 x 47
+}
+
+TEST(SelfTest, TheDefaultUnitGetsTheSameWords) {
+  // LDC 3 names the default unit's red and green channels; it1.c's WID 04000 (data bit 11, which
+  // no 8-bit channel stores) is the card's own word and no event.
+  Device d;
+  run(d, {enc::SPD(spd::ITESTS), enc::LPA(3)});
+  EXPECT_EQ(px(d, 0, 46, 80), 021u);
+  EXPECT_EQ(px(d, 1, 46, 80), 021u);
+  EXPECT_EQ(px(d, 2, 46, 80), 0u);
+  run(d, {enc::LPA(0)});
+  EXPECT_EQ(px(d, 3, 0, 240), 1u);  // the frame in the overlay (LDC bit 3)
+  EXPECT_EQ(px(d, 2, 0, 479), 0377u);
+  EXPECT_EQ(px(d, 0, 0, 480), 0u);  // the 480-line layout on the 512-line unit
+  EXPECT_EQ(d.counters().totalEvents(), 0u);
 }
 
 TEST(SelfTest, TestsTwoAndThreeOnlyInitialise) {

@@ -44,6 +44,7 @@ void Device::reset() {
 }
 
 void Device::report(EventKind kind, std::string_view what) {
+  if (m_internal) return;  // the self-test card's own words (it1.c's WID 04000 on an 8-bit unit)
   ++m_counters.events[std::size_t(kind)];
   if (!m_onEvent && !m_strict) return;  // build no message nobody reads
   Event e{kind, m_word, m_wordOffset, std::string(what)};

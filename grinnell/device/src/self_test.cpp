@@ -2,12 +2,16 @@
 // lookup table, resets the registers and initialises the memory; tests 1 and 4 then draw their
 // screens, which the device draws with its own command words.
 //
-// Models: fact sheet section 5.4 "Internal self-test" (gtest.6: "performs the four internal
-// hardware tests ... to load the lookup table, reset the device registers and initialize the
-// device memory"; test 1 and test 4 screens as UMD's it1.c and it4.c re-create them).
-// Sources: fact sheet sections 5.4 and 8 (it1.c frame chain and text, it4.c grey bars).
-// Not emulated: tests 2 and 3 (no source describes them: they only initialise); the exact layout
-// of the real screens. UNVERIFIED: the layouts below follow the descriptions, not the hardware.
+// Models: the card as gtest.6 describes it, and the screens of tests 1 and 4 word for word as
+// UMD's it1.c and it4.c re-create them on the host; the registers are left as those words leave
+// them (LDC 0 and LSM 0 at the end of both).
+// Sources: docs/reference/gmr27-sources.md, "Internal self-test" (gtest.6; sys/it1.c lines 8-223;
+// sys/it4.c lines 7-164; sys/f1.c to f5.c); "Byte unpacker" (it1.c's character words).
+// Not emulated: tests 2 and 3 (no source describes their screens: they show the initial screen
+// only, and a note says so); the real tests' repetition (it1.c and it4.c write their screens
+// again and again until stopped: the device draws each once).
+// UNVERIFIED: the screens are UMD's re-creations for their 480-line 4:4:4 unit; every unit gets
+// the same words (on the default unit the channel bits name its own channels).
 #include <string_view>
 #include <vector>
 
@@ -22,103 +26,123 @@ namespace enc = protocol::encode;
 namespace lwm = protocol::lwm;
 namespace lum = protocol::lum;
 
-void text(std::vector<Word>& w, unsigned x, unsigned y, std::string_view s) {
-  w.push_back(enc::LEA(x));
-  w.push_back(enc::LLA(y));
+constexpr unsigned ALL12 = 07777u;
+constexpr unsigned ALL9 = 0777u;
+constexpr unsigned minus(unsigned v) { return (512u - v) & ALL9; }  // a 9-bit negative operand
+
+// Characters at the position the registers hold, each advancing by the update mode. it1.c sends
+// its titles as byte-unpacker pairs; the card draws the same characters directly.
+void text(std::vector<Word>& w, std::string_view s) {
   for (char c : s) w.push_back(enc::WAC(unsigned(static_cast<unsigned char>(c))));
 }
 
-unsigned allChannels(const Config& c) { return (1u << c.channels.size()) - 1u; }
-
-unsigned imageChannels(const Config& c) {
-  unsigned m = 0;
-  for (std::size_t i = 0; i < c.channels.size(); ++i) {
-    if (c.channels[i].role != ChannelRole::Overlay) m |= 1u << i;
-  }
-  return m;
+// it1.c lines 8-63: set-up, erase, and the three title lines at 456, 438 and 420.
+void it1Titles(std::vector<Word>& w) {
+  w.insert(w.end(), {enc::LDC(ALL12), enc::LSM(ALL12), enc::LWM(lwm::H | lwm::W), enc::LUM(lum::EBA), enc::ERS(),
+                     enc::SLU(lum::SHOME), enc::LEA(60), enc::LEB(14), enc::LEC(88), enc::LLA(456),
+                     enc::LLB(minus(18)), enc::LLC(420)});
+  text(w, "GRINNELL SYSTEMS CORPORATION");
+  w.push_back(enc::SLU(lum::LBA | lum::EC));
+  text(w, "GMR-27 DISPLAY GENERATOR");
+  w.insert(w.end(), {enc::LEC(minus(280)), enc::SLU(lum::LC | lum::ECA), enc::LUM(lum::ECA), enc::LEC(14)});
+  text(w, "INTERNAL TEST #1");
 }
 
-// The frame round the displayed screen, drawn with it1.c's chain of rectangles under LUM
-// LBA|EBA (fact sheet section 4.3), with the right edge's Lb chosen so that its end wraps to 1.
-void frame(std::vector<Word>& w, unsigned lines) {
-  w.insert(w.end(), {enc::LWM(0), enc::LUM(lum::LBA | lum::EBA), enc::LEA(0), enc::LLA(0),
-                     enc::LEB(0), enc::LLB(lines - 1, true), enc::LLB(0777), enc::LEB(0777, true),
-                     enc::LEB(0), enc::LLB((3u - lines) & 0777u, true), enc::LLB(0777),
-                     enc::LEB(1, true)});
+// it1.c lines 64-148: "SUBCHANNEL 0".."11" at line 4, each digit drawn with LSM selecting that
+// bit plane, and "CHANNEL 0".."11" at line 32, each drawn with LDC selecting that channel.
+void it1Rows(std::vector<Word>& w) {
+  w.insert(w.end(), {enc::LEA(4), enc::LLA(4), enc::LLC(28), enc::LWM(lwm::LIGHT | lwm::H | lwm::W)});
+  text(w, "SUBCHANNEL");
+  w.insert(w.end(), {enc::LER(14), enc::LWM(lwm::H | lwm::W), enc::LEC(28)});
+  for (unsigned n = 0; n < 10; ++n) w.insert(w.end(), {enc::LSM(1u << n), enc::WAC('0' + n)});
+  w.insert(w.end(), {enc::LEC(14), enc::LSM(02000), enc::WAC('1'), enc::WAC('0'), enc::SLU(lum::EBA),
+                     enc::LSM(04000), enc::WAC('1'), enc::WAC('1')});
+  w.insert(w.end(), {enc::LEA(46), enc::SLU(lum::LCA), enc::LSM(ALL12), enc::LEC(14),
+                     enc::LWM(lwm::LIGHT | lwm::H | lwm::W)});
+  text(w, "CHANNEL");
+  w.insert(w.end(), {enc::LER(14), enc::LWM(lwm::H | lwm::W), enc::LEC(28)});
+  for (unsigned n = 0; n < 10; ++n) w.insert(w.end(), {enc::LDC(1u << n), enc::WAC('0' + n)});
+  w.insert(w.end(), {enc::LDC(02000), enc::LEC(14), enc::WAC('1'), enc::WAC('0'), enc::LER(14), enc::LDC(04000),
+                     enc::WAC('1'), enc::WAC('1')});
 }
 
-std::vector<Word> screen1(const Config& c) {
-  const unsigned lines = unsigned(c.displayedLines);
-  const unsigned top = lines - 1;
-  std::vector<Word> w{enc::LDC(allChannels(c)), enc::LSM(07777)};
-  frame(w, lines);
-  // Titles, double size, advancing 14 per character.
-  w.insert(w.end(), {enc::LWM(lwm::H | lwm::W), enc::LUM(lum::EBA), enc::LEB(14)});
-  text(w, 60, top - 32, "GRINNELL SYSTEMS CORPORATION");
-  text(w, 88, top - 56, "GMR-27 DISPLAY GENERATOR");
-  text(w, 144, top - 80, "INTERNAL TEST #1");
-  // Separator rules: ERL with LIGHT lights whole lines.
-  w.insert(w.end(), {enc::LWM(lwm::LIGHT), enc::LLA(top - 90), enc::ERL(), enc::LLA(55), enc::ERL()});
-  // One label per subchannel (drawn with that bit plane) and per channel (drawn in it).
-  w.insert(w.end(), {enc::LWM(0), enc::LEB(7)});
-  for (unsigned n = 0; n < 12; ++n) {
-    const std::string label = "SUBCHANNEL " + std::to_string(n);
-    w.push_back(enc::LSM(1u << n));
-    text(w, 40, top - 120 - 20 * n, label);
-  }
-  w.push_back(enc::LSM(07777));
-  for (unsigned n = 0; n < 12; ++n) {
-    const std::string label = "CHANNEL " + std::to_string(n);
-    w.push_back(enc::LDC(1u << n));
-    text(w, 300, top - 120 - 20 * n, label);
-  }
-  w.push_back(enc::LDC(allChannels(c)));
-  const std::string config = "CONFIGURATION " + std::to_string(lines) + " X 512 RESOLUTION";
-  w.push_back(enc::LWM(lwm::H | lwm::W));
-  w.push_back(enc::LEB(14));
-  text(w, 18, 20, config);
+// it1.c lines 149-170: light rules at lines 56, 55, 418 and 419, and the frame: one chain of
+// rectangles under LUM LBA|EBA whose end points wrap modulo 512.
+void it1Frame(std::vector<Word>& w) {
+  w.insert(w.end(), {enc::LLR(24), enc::LWM(lwm::LIGHT | lwm::W | lwm::H), enc::LDC(ALL9), enc::ERL(),
+                     enc::LLA(55), enc::ERL(), enc::LLA(418), enc::ERL(), enc::LLA(419), enc::ERL()});
+  w.insert(w.end(), {enc::LWM(lwm::W | lwm::H), enc::LEA(0), enc::LLA(0), enc::LEB(0), enc::LUM(lum::LBA | lum::EBA),
+                     enc::LLB(479, true), enc::LLB(ALL9), enc::LEB(511, true), enc::LEB(0), enc::LLB(35, true),
+                     enc::LLB(ALL9), enc::LEB(1, true)});
+}
+
+// it1.c lines 171-223: one double-size WID dot per bit plane at line 26, the configuration text,
+// and the final modes.
+void it1Dots(std::vector<Word>& w) {
+  w.insert(w.end(), {enc::LUM(lum::ECA), enc::LEC(28), enc::LEA(0244), enc::LLA(032)});
+  for (unsigned n = 0; n < 10; ++n) w.push_back(enc::WID(1u << n));
+  w.insert(w.end(), {enc::LER(7), enc::LEC(42), enc::WID(02000), enc::WID(04000)});
+  w.insert(w.end(), {enc::LEA(165), enc::LLA(294), enc::LEC(14)});
+  text(w, "CONFIGURATION");
+  w.insert(w.end(), {enc::LEA(109), enc::LLA(165)});
+  text(w, "480 X 512  RESOLUTION");  // two spaces: the pairs '2 ' and 'R '
+  // Lines 218-221 select the lookup table and send two NON words, then SPD ITESTS again: the card
+  // leaves the host's selection as it was.
+  w.insert(w.end(), {enc::LUM(0), enc::LWM(lwm::VCURSOR), enc::LDC(0), enc::LSM(0)});
+}
+
+std::vector<Word> screen1() {
+  std::vector<Word> w;
+  it1Titles(w);
+  it1Rows(w);
+  it1Frame(w);
+  it1Dots(w);
   return w;
 }
 
-std::vector<Word> screen4(const Config& c) {
-  const unsigned lines = unsigned(c.displayedLines);
-  const unsigned top = lines - 1;
-  const unsigned image = imageChannels(c);
-  std::vector<Word> w{enc::LDC(allChannels(c)), enc::LSM(07777)};
-  frame(w, lines);
-  w.insert(w.end(), {enc::LDC(image), enc::LWM(lwm::H | lwm::W), enc::LUM(lum::EBA), enc::LEB(14)});
-  text(w, 144, top - 32, "INTERNAL TEST #4");
-  text(w, 116, top - 56, "COLOR -- GREYSCALE");
-  // Sixteen grey bars, LSM = k x 0421, 30 elements apart (LUM ECA, Ec = 30), drawn without Z.
-  w.insert(w.end(), {enc::LWM(0), enc::LUM(lum::ECA), enc::LEC(30), enc::LEA(16), enc::LLA(top - 300),
-                     enc::LEB(23), enc::LLB(200)});
-  for (unsigned k = 0; k < 16; ++k) {
-    w.push_back(enc::LSM(k * 0421u));
-    w.push_back(enc::EGW());
+// it4.c lines 7-60: the panel cleared by a LIGHT rectangle without Z, then the two titles.
+void it4Titles(std::vector<Word>& w) {
+  w.insert(w.end(), {enc::LDC(ALL12), enc::LSM(ALL12), enc::LWM(lwm::LIGHT), enc::LUM(lum::LC | lum::EC),
+                     enc::SLU(lum::SHOME), enc::LEA(1), enc::LEB(509), enc::LLA(57), enc::LLB(360), enc::LEC(143),
+                     enc::LLC(420, true), enc::LWM(lwm::H | lwm::W), enc::LUM(lum::ECA), enc::LEC(14)});
+  text(w, "INTERNAL TEST #4");
+  w.insert(w.end(), {enc::LDC(ALL12), enc::LWM(lwm::LIGHT | lwm::H | lwm::W), enc::LUM(lum::ECA), enc::LEA(130),
+                     enc::LLA(397)});
+  text(w, "COLOR -- GREYSCALE");
+}
+
+// it4.c lines 61-139: sixteen grey bars LSM k x 0421 side by side (30 wide, 30 apart, Z clear),
+// white lines every 47 lines with black ones beside six of them, and two white verticals.
+void it4Bars(std::vector<Word>& w) {
+  w.insert(w.end(), {enc::LEA(16), enc::LEB(29), enc::LEC(30), enc::LLA(66), enc::LLB(322), enc::LWM(0),
+                     enc::LDC(3)});
+  for (unsigned k = 0; k < 16; ++k) w.insert(w.end(), {enc::LSM(k * 0421u), enc::EGW()});
+  w.insert(w.end(), {enc::LWM(0), enc::LUM(lum::LCA), enc::LEA(12), enc::LEB(487), enc::LLA(63), enc::LLB(ALL9),
+                     enc::LLC(47)});
+  w.insert(w.end(), 8, enc::EGW());
+  w.insert(w.end(), {enc::LWM(lwm::LIGHT), enc::NOP(), enc::LLA(112)});
+  w.insert(w.end(), 6, enc::EGW());
+  w.push_back(enc::LLA(108));
+  w.insert(w.end(), 6, enc::EGW());
+  w.insert(w.end(), {enc::LWM(0), enc::LUM(lum::ECA), enc::LEB(0), enc::LEC(487), enc::LLB(184, true), enc::EGW()});
+}
+
+// it4.c lines 140-164: seven bands 47 lines apart over the bars, each a LIGHT rectangle whose
+// LSM clears those bit planes, so band n is the grey ramp without one colour combination.
+void it4Bands(std::vector<Word>& w) {
+  w.insert(w.end(), {enc::LDC(3), enc::LEA(14), enc::LEB(482), enc::LEC(0), enc::LLA(66), enc::LLB(40),
+                     enc::LLC(47), enc::LWM(lwm::LIGHT), enc::LUM(lum::LCA)});
+  for (unsigned lsm : {00000u, 07400u, 00360u, 07760u, 00017u, 07417u, 00377u}) {
+    w.insert(w.end(), {enc::LSM(lsm), enc::EGW()});
   }
-  // White horizontal lines every 47 lines (LUM LCA), then black lines just under and over them.
-  w.insert(w.end(), {enc::LSM(07777), enc::LUM(lum::LCA), enc::LLC(47), enc::LEA(0), enc::LEB(0777),
-                     enc::LLB(0)});
-  for (unsigned start : {80u, 79u, 81u}) {
-    w.push_back(enc::LWM(start == 80u ? lwm::V : lwm::V | lwm::LIGHT));
-    w.push_back(enc::LLA(start));
-    for (int k = 0; k < 3; ++k) w.push_back(enc::EGW());
-  }
-  // Primary-colour bars: it4.c's LSM values on the 4:4:4 unit; channel selections on the
-  // three-channel unit.
-  w.insert(w.end(), {enc::LWM(lwm::Z), enc::LUM(lum::ECA), enc::LEC(64), enc::LEA(32),
-                     enc::LLA(top - 360), enc::LEB(55), enc::LLB(40)});
-  if (c.video == VideoPath::Packed444) {
-    for (unsigned lsm : {0u, 07400u, 00360u, 07760u, 00017u, 07417u, 00377u}) {
-      w.push_back(enc::LSM(lsm));
-      w.push_back(enc::EGW());
-    }
-  } else {
-    for (unsigned ldc : {0u, 4u, 2u, 6u, 1u, 5u, 3u}) {
-      w.insert(w.end(), {enc::LUM(0), enc::LDC(image), enc::LSM(0), enc::EGW(), enc::LUM(lum::ECA),
-                         enc::LDC(ldc), enc::LSM(07777), enc::EGW()});
-    }
-  }
+  w.insert(w.end(), {enc::LSM(0), enc::LDC(0)});
+}
+
+std::vector<Word> screen4() {
+  std::vector<Word> w;
+  it4Titles(w);
+  it4Bars(w);
+  it4Bands(w);
   return w;
 }
 
@@ -131,13 +155,10 @@ void Device::selfTest(unsigned v) {
   }
   if (m_internal) return;  // the test screens never start a test
   const unsigned spd = m_reg.SPD;
-  auto initialise = [&] {
-    m_reg = Registers{};
-    m_reg.LSM = 07777;
-    m_reg.SPD = spd;
-    m_widPlan.valid = m_graphicPlan.valid = false;
-  };
-  initialise();
+  m_reg = Registers{};
+  m_reg.LSM = 07777;
+  m_reg.SPD = spd;
+  m_widPlan.valid = m_graphicPlan.valid = false;
   m_maps.reset();
   m_grey = false;
   m_memory.clear();
@@ -146,11 +167,11 @@ void Device::selfTest(unsigned v) {
     report(EventKind::SelfTest, "internal test " + std::to_string(v + 1) + " is shown as its initial screen only");
     return;
   }
-  const std::vector<Word> words = v == 0 ? screen1(m_config) : screen4(m_config);
+  // The card's own words are not the host's: they are not counted and cause no events.
+  const std::vector<Word> words = v == 0 ? screen1() : screen4();
   m_internal = true;
   for (Word w : words) executeCommand(w);
   m_internal = false;
-  initialise();
 }
 
 }  // namespace grinnell::device
