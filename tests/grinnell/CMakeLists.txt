@@ -88,6 +88,13 @@ if(TARGET gmr27)
 
   set(_gmr27 $<TARGET_FILE:gmr27>)
 
+  # The docs' pictures of it1's subchannel row under overlay-bit any and bit0 (an update mode).
+  add_test(NAME grinnell.docs.overlay_bit_pictures
+           COMMAND ${CMAKE_COMMAND} -DGMR27=$<TARGET_FILE:gmr27> -DTOOL=$<TARGET_FILE:gmr27_test_tool>
+                   -DSCRIPT=${_umd}/it1_screen.gws -DIMAGES=${PROJECT_SOURCE_DIR}/docs/images
+                   -DWORK=${_o}/doc_pictures -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_pictures.cmake)
+  set_tests_properties(grinnell.docs.overlay_bit_pictures PROPERTIES LABELS grinnell)
+
   # Images: PPM and PNG from the extension, compared with the hand-written picture.expected.
   foreach(_ext ppm png)
     add_test(NAME grinnell.program.run_${_ext}
