@@ -1,6 +1,7 @@
-// Benchmarks of the GMR-27 device: WID streams (words per second), one 64 x 64 box in the
-// section 7.9 form, a whole 512 x 512 frame of such boxes, and the video output. Medians are in
-// docs/gmr27.md (run with --benchmark_repetitions=5 --benchmark_report_aggregates_only=true).
+// Benchmarks of the GMR-27 device: WID streams (words per second), one 64 x 64 box in the box
+// writer's form (docs/box-writer.md), a whole 512 x 512 frame of such boxes, and the video output.
+// Medians are in docs/gmr27.md (run with --benchmark_repetitions=5
+// --benchmark_report_aggregates_only=true).
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -19,7 +20,7 @@ namespace enc = grinnell::protocol::encode;
 namespace lum = grinnell::protocol::lum;
 namespace lwm = grinnell::protocol::lwm;
 
-// One colour channel of a box, as the design's Conventions write it.
+// One colour channel of a box, as docs/box-writer.md writes it ("The words of one box").
 void box(std::vector<Word>& w, unsigned channel, unsigned x0, unsigned y0, unsigned size) {
   w.insert(w.end(), {enc::LDC(channel), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA), enc::LEB(1),
                      enc::LLB(1), enc::LEC(x0), enc::LEA(x0), enc::LLA(y0)});
@@ -70,7 +71,7 @@ void BM_WidFullScreenRows(benchmark::State& state) {
 }
 BENCHMARK(BM_WidFullScreenRows)->Unit(benchmark::kMillisecond);
 
-// One 64 x 64 box in the section 7.9 form: 12,507 words.
+// One 64 x 64 box in the box writer's form: 12,507 words.
 void BM_Box64(benchmark::State& state) {
   std::vector<Word> w;
   for (unsigned ch : {1u, 2u, 4u}) box(w, ch, 192, 256, 64);

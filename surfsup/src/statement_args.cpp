@@ -188,7 +188,7 @@ bool StatementArgs::atLeast(double value, double min, bool exclusive, const std:
 }
 
 // FIDELITY: the paper gives intensities as (hue, saturation, value) only; RGB is accepted too,
-// and both become linear RGB (design.md, Conventions).
+// and both become linear RGB (docs/renderer.md, "Screen conventions": Colour).
 std::optional<Colour> StatementArgs::colour(const std::string& what) {
   const Token* t = next(what, "hsv or rgb");
   if (t == nullptr) return std::nullopt;

@@ -225,7 +225,8 @@ int runRender(const RenderArgs& args) {
   plan.writer.zoom = displayZoom(table);
 
   // FIDELITY: an image wider or taller than the 512 x 512 refresh memory cannot go through the
-  // device; it is coded by the same encode8 and written directly (design.md, Conventions: Device).
+  // device; it is coded by the same encode8 and written directly (docs/renderer.md, "Screen
+  // conventions").
   const bool throughDevice = scene->width <= DEVICE_SIDE && scene->height <= DEVICE_SIDE;
   if (!throughDevice) {
     if (plan.nonDefault) {

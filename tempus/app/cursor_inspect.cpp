@@ -18,7 +18,7 @@ std::optional<CursorPick> readCursorPick(grinnell::protocol::WordSink& words,
   // FIDELITY: the host looks at the interrupt flag first instead of blocking in the read.
   if (!device.interruptPending()) return std::nullopt;
   std::array<Word, 2> answer{};
-  // The interrupt word: `000004` after ENTER (fact sheet 4.5).
+  // The interrupt word: `000004` after ENTER (gmr27-sources.md, "Interrupt reads").
   const Word waitWords[] = {enc::SPD(spd::INTRP), enc::RPD()};
   words.write(waitWords);
   words.read(std::span<Word>(answer.data(), 1));

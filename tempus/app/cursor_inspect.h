@@ -6,8 +6,9 @@
 // Models: a 1984 host's interactive pick: wait for the interrupt word after ENTER (SPD 02000,
 // RPD: `000004`), then read cursor 1's element and line words (SPD 04, LPA 2, RPD, two words:
 // `0 00F 0CL AAA AAA AAA`; reading the line word resets the ENTER flag).
-// Sources: fact sheet sections 4.5 (cursor readback, the interrupt wait) and 5.4 (independent
-// cursors: "The trackball moves cursor 1"); the paper, "A Modified Depth-Buffer" (the record).
+// Sources: docs/reference/gmr27-sources.md, "Readback" (cursor readback), "Interrupt reads" (the
+// interrupt wait) and "Independent cursors" (the trackball moves a cursor);
+// the paper, "A Modified Depth-Buffer" (the record).
 // Not emulated: the blocking DMA read: the host looks at the device's interrupt flag before it
 // reads, so a read never stalls (FIDELITY).
 #include <iosfwd>

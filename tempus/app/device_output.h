@@ -2,7 +2,7 @@
 // The program's wiring between the box writer and the device: a word sink that feeds several
 // sinks at once (the device and a trace), the device configuration for a layout, and the image
 // the file gets: the W x H window of the video output whose bottom-left is device (0, 0)
-// (design.md, Conventions: Device).
+// (docs/renderer.md, "Screen conventions": Device).
 #include <span>
 #include <vector>
 

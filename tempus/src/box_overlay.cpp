@@ -1,7 +1,8 @@
 // Box outlines, numbers and segments on the overlay plane as GMR-27 words (see box_overlay.h).
 //
 // Models: vectors by the GWRITE bit, chained outlines, WAC characters, into the overlay channel.
-// Sources: fact sheet sections 3.1-3.4, 4.3, 4.4, 5.1.
+// Sources: docs/reference/gmr27-sources.md, "Write mode", "Update mode", "The W bit", "Channels and
+// subchannels", "Vectors and rectangles", "Characters" and "Pixel stores".
 // Not emulated: nothing of 1984 (FIDELITY: overlay drawings are for teaching).
 #include "tempus/box_overlay.h"
 
@@ -31,7 +32,8 @@ void setUp(std::vector<Word>& w, unsigned channels, unsigned mode, unsigned upda
 
 std::string digits(int index) { return std::to_string(index < 0 ? 0 : index); }
 
-// The characters, each cell advanced by LEB 7 (LUM EBA after each WAC, fact sheet 4.4).
+// The characters, each cell advanced by LEB 7 (LUM EBA after each WAC, gmr27-sources.md,
+// "Characters").
 void appendText(std::vector<Word>& w, const std::string& text, int x, int y) {
   w.push_back(enc::LWM(lwm::Z));
   w.push_back(enc::LUM(lum::EBA));
@@ -73,7 +75,7 @@ std::vector<Word> segmentWords(const std::vector<DeviceSegment>& segments, Devic
   if (segments.empty()) return words;
   setUp(words, overlayChannel(layout), lwm::V | lwm::Z, 0);
   for (const DeviceSegment& s : segments) {
-    // PGPLOT's line: LEA x0, LEB dx, LLA y0, LLB dy with GWRITE (fact sheet 3.3).
+    // PGPLOT's line: LEA x0, LEB dx, LLA y0, LLB dy with GWRITE (gmr27-sources.md, "The W bit").
     words.push_back(enc::LEA(nine(s.x0)));
     words.push_back(enc::LLA(nine(s.y0)));
     words.push_back(enc::LEB(nine(s.x1 - s.x0)));

@@ -1,8 +1,10 @@
 // The box writer: finished buffer boxes as GMR-27 command words.
 //
 // Models: see box_writer.h; the exact words are listed in docs/box-writer.md.
-// Sources: design.md, Conventions ("Boxes to words", Device, Colour, Default device
-// configuration); fact sheet sections 3.1, 3.2, 4.1, 4.2, 5.2, 5.4 (including "Zoom/pan") and 7.9.
+// Sources: docs/box-writer.md, "The words of one box" and "Codes and the row flip";
+// docs/renderer.md, "Screen conventions" (Device, Colour); docs/gmr27.md, "Configurations";
+// docs/reference/gmr27-sources.md, "Box words", "Image loading", "Write mode", "Update mode",
+// "Register loads", "Video control", "Lookup table", "Zoom and pan" and "Byte unpacker".
 // Not emulated: the DR11-B's transfer limits.
 #include "tempus/box_writer.h"
 
@@ -39,11 +41,11 @@ constexpr unsigned MARYLAND_IMAGE = 03;
 constexpr unsigned MARYLAND_ALL_CHANNELS = 07;
 
 // The write mode of every box and of the erase: Z on (pixel := data, or := LSM for the erase's
-// rectangle), V off (EGW fills a rectangle), no cursor, normal size (fact sheet 3.1: gopen's
-// default `LWM|ZERO`, 024040).
+// rectangle), V off (EGW fills a rectangle), no cursor, normal size (gmr27-sources.md, "Image
+// loading": gopen's default `LWM|ZERO`, 024040).
 constexpr unsigned WRITE_MODE = lwm::Z;
 // After each WID, Ea := Ea + Eb (LUM 026002); at the end of each row, La := La + Lb and
-// Ea := Ec (SLU 034011), the ULISP pattern of fact sheet 4.2.
+// Ea := Ec (SLU 034011), the ULISP pattern of gmr27-sources.md, "Image loading".
 constexpr unsigned PIXEL_UPDATE = lum::EBA;
 constexpr unsigned ROW_UPDATE = lum::LBA | lum::EC;
 
@@ -277,7 +279,7 @@ void BoxWriter::writeEpilogue() {
   // made; here the host sets the Utah unit's zoom/pan card once every box is in memory, so the
   // refresh memory keeps the whole picture and only the video output is magnified.
   // UNVERIFIED: the pan point loaded by LPA 0, LPD x, LPD y is taken as the centre of the view (the
-  // device's pan-origin switch, default centre); the fact sheet leaves its meaning open. The image
+  // device's pan-origin switch, default centre); the sources leave its meaning open. The image
   // row is flipped to the device line as for the boxes.
   emit(enc::SPD(spd::ZOOM));
   emit(enc::LPA(0));
@@ -297,14 +299,15 @@ void BoxWriter::writePrologue() {
   reserve(prologueWords(m_options));
   // The colour maps: the table card selected, not bypassed, the address at entry 0 (of all three
   // maps at once in the default configuration, Utah's SelectWriteAll), then one LPD per entry
-  // with the address stepping after each (fact sheet 5.4, "Lookup table").
+  // with the address stepping after each (gmr27-sources.md, "Lookup table").
   // UNVERIFIED: one LPA 06000 loads all three Utah maps together (Utah fb.h names the select
   // value; no source shows it used with a whole table).
   emit(enc::SPD(spd::LOOKUP));
   emit(enc::LPR(0, 0));
   if (m_options.indexCoder && standard) {
     // A false-colour view: each gun's map gets its component of the palette (LPA bits 11-10 select
-    // the map, fact sheet 5.4), so one index in all three channels shows the palette's colour.
+    // the map, gmr27-sources.md, "Lookup table"), so one index in all three channels shows the
+    // palette's colour.
     const unsigned maps[3] = {lut::RED, lut::GREEN, lut::BLUE};
     for (unsigned c = 0; c < 3; ++c) {
       emit(enc::LPA(maps[c]));
@@ -333,8 +336,8 @@ void BoxWriter::writePrologue() {
   emit(enc::SPD(0));
   emit(enc::SLU(lum::SHOME));
   // The erase of the image region: a filled rectangle from device (0, 0) to (W-1, H-1) in every
-  // channel with LSM 0 and Z on, so every bit is written 0 (fact sheet 3.4 and 7.3); GWRITE on the
-  // last register load draws it (fact sheet 3.3).
+  // channel with LSM 0 and Z on, so every bit is written 0 (gmr27-sources.md, "Write rules");
+  // GWRITE on the last register load draws it (gmr27-sources.md, "The W bit").
   emit(enc::LDC(standard ? DEFAULT_ALL_CHANNELS : MARYLAND_ALL_CHANNELS));
   emit(enc::LSM(0));
   emit(enc::LWM(WRITE_MODE));
@@ -368,7 +371,7 @@ void BoxWriter::codeBox(const BoxPlace& place, const BufferBox& box) {
 }
 
 // UNVERIFIED: the paper does not give the words its host sent; these are the ULISP/gxap image
-// pattern of fact sheet 7.9 (design.md, "Boxes to words").
+// pattern (gmr27-sources.md, "Box words"; docs/box-writer.md, "The words of one box").
 void BoxWriter::boxSetUp(unsigned channels, int x0, int bottomLine) {
   emit(enc::LDC(channels));
   emit(enc::LSM(07777));
@@ -418,8 +421,8 @@ void BoxWriter::writeBox(const BoxPlace& place, const BufferBox& box) {
 void BoxWriter::perPixelBox(const PixelRect& r) {
   const int w = r.x1 - r.x0, h = r.y1 - r.y0;
   const std::size_t cells = std::size_t(w) * std::size_t(h);
-  // Image row Y is device line H - 1 - Y (design.md, Conventions: Device): the box's bottom row,
-  // image row y1 - 1, is device line H - y1, and the rows go up from there.
+  // Image row Y is device line H - 1 - Y (docs/renderer.md, "Screen conventions": Device): the
+  // box's bottom row, image row y1 - 1, is device line H - y1, and the rows go up from there.
   const int bottom = m_height - r.y1;
   if (m_options.layout == DeviceLayout::Maryland) {
     // One pass: blue 11-8, green 7-4, red 3-0, the top four bits of each code.
@@ -474,9 +477,9 @@ void BoxWriter::unpackedBox(const PixelRect& r) {
   const int w = r.x1 - r.x0, h = r.y1 - r.y0;
   const std::size_t cells = std::size_t(w) * std::size_t(h);
   const int bottom = m_height - r.y1;
-  // UNVERIFIED: the byte-unpacker form of fact sheet 7.9 (`SPD 0121000`, an `LPR 0141040` per row,
-  // `SPD 0` at the end); the unpacker stays selected while the set-up words run, as it1.c keeps
-  // it selected among LDC, LSM and LEA.
+  // UNVERIFIED: the byte-unpacker form of gmr27-sources.md, "Box words" (`SPD 0121000`, an
+  // `LPR 0141040` per row, `SPD 0` at the end); the unpacker stays selected while the set-up words
+  // run, as it1.c keeps it selected among LDC, LSM and LEA.
   emit(enc::SPD(spd::UNPACK));
   for (unsigned ch = 0; ch < 3; ++ch) {
     boxSetUp(1u << ch, r.x0, bottom);

@@ -1,5 +1,5 @@
-// Builds the tempus scene from the SurfsUp symbol table (design.md, "One render, end to end",
-// steps 1 and 2), checking everything a render needs before any pixel is made.
+// Builds the tempus scene from the SurfsUp symbol table (docs/architecture.md, "One render, end to
+// end", steps 1 and 2), checking everything a render needs before any pixel is made.
 #include "tempus/scene.h"
 
 #include <algorithm>
@@ -257,7 +257,7 @@ std::optional<Scene> buildScene(const surfsup::SymbolTable& table, const SceneOv
           continue;
         }
         s.points = std::move(*points);
-        // d is measured to the shape's area-weighted centroid (design.md, Conventions).
+        // d is measured to the shape's area-weighted centroid (docs/renderer.md, "Shading").
         Vec3 sum(0.0);
         double area = 0.0;
         for (std::size_t f = 0; f < l.shape.faceCount(); ++f) {

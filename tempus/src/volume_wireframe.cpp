@@ -1,7 +1,8 @@
 // A shadow volume's edges on the screen (see volume_wireframe.h).
 //
 // Models: the volume of Figure 1 as seen from the eye.
-// Sources: the paper, Figure 1; design.md, Conventions (Camera, Image, Device).
+// Sources: the paper, Figure 1; docs/renderer.md, "Screen conventions" (Camera,
+// Image, Device).
 // Not emulated: nothing of 1984 (FIDELITY: a teaching view).
 #include "tempus/volume_wireframe.h"
 

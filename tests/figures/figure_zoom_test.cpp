@@ -1,9 +1,9 @@
 // The zoomed views, Figures 9 and 14: the scene of Figure 8 (or 13) with `option zoom`, made by the
 // GMR-27's zoom/pan card. Checked in memory: the box writer's words for Figure 9 are Figure 8's
-// words and then the six zoom/pan words, worked out by hand from the fact sheet (section 5.4); the
-// refresh memory is the same; and every pixel of the video output is the unzoomed picture's pixel
-// at the memory point the card shows there. The words recorded as a trace (in memory) replay into
-// a fresh device as the same video.
+// words and then the six zoom/pan words, worked out by hand from gmr27-sources.md, "Zoom and pan";
+// the refresh memory is the same; and every pixel of the video output is the unzoomed picture's
+// pixel at the memory point the card shows there. The words recorded as a trace (in memory) replay
+// into a fresh device as the same video.
 #include <grinnell/device/device.h>
 #include <grinnell/device/device_sink.h>
 #include <grinnell/protocol/word_sink.h>

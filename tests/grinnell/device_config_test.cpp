@@ -1,4 +1,5 @@
-// The two configurations and their switches (design.md Conventions; fact sheet sections 5.1-5.3).
+// The two configurations and their switches (docs/gmr27.md, "Configurations"; gmr27-sources.md,
+// "Pixel stores", "Video control" and "Peripheral map").
 #include <gtest/gtest.h>
 
 #include <set>
@@ -45,7 +46,8 @@ TEST(Config, MarylandIsTheUmdUnit) {
 }
 
 TEST(Config, MarylandShowsSixteenLevelsPerChannel) {
-  // The design's Maryland box data: (B>>4)<<8 | (G>>4)<<4 | (R>>4); each 8-bit code keeps 4 bits.
+  // The box writer's Maryland data (docs/box-writer.md): (B>>4)<<8 | (G>>4)<<4 | (R>>4); each
+  // 8-bit code keeps 4 bits.
   Device d(Config::maryland());
   std::set<int> reds;
   run(d, {enc::LDC(3), enc::LUM(lum::EBA), enc::LEB(1), enc::LEA(0), enc::LLA(0)});

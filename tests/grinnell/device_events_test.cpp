@@ -1,5 +1,5 @@
 // Any word stream is safe: events are counted and logged, strict mode halts at the first error
-// and never at a note (docs/architecture.md, "Bad command words").
+// and never at a note (docs/architecture.md, "Errors").
 #include <gtest/gtest.h>
 
 #include <random>

@@ -1,5 +1,6 @@
 // Graphics: filled rectangles that do not wrap, vectors, WGD, WAC characters, ERS and ERL, and the
-// write-mode rules (R, A, Z, H, W) of fact sheet sections 3.1, 3.4, 4.3, 4.4 and 7.3.
+// write-mode rules (R, A, Z, H, W) (gmr27-sources.md, "Write mode", "Write rules", "Vectors and
+// rectangles" and "Characters").
 #include <gtest/gtest.h>
 
 #include <set>

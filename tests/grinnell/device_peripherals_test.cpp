@@ -1,6 +1,6 @@
 // The peripheral cards: colour maps, video control, cursors, zoom/pan, memory readback, the byte
-// unpacker, interrupts and the self-test (fact sheet sections 4.5, 5.3, 5.4; test vectors 2, 4, 5
-// of section 8).
+// unpacker, interrupts and the self-test (gmr27-sources.md, "Readback", "Peripheral map", "Lookup
+// table", "Independent cursors", "Zoom and pan", "Byte unpacker" and "Internal self-test").
 #include <gtest/gtest.h>
 
 #include "device_helpers.h"

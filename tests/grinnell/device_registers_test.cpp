@@ -1,5 +1,5 @@
 // The display processor's registers: loads, modulo-512 arithmetic, the LUM/SLU update modes,
-// scroll, the W bit (fact sheet sections 3.2, 3.3, 4.1; test vector 2 of section 8).
+// scroll, the W bit (gmr27-sources.md, "Update mode", "The W bit" and "Register loads").
 #include <gtest/gtest.h>
 
 #include "device_helpers.h"

@@ -1,6 +1,7 @@
-// Whole sequences the fact sheet derives, with their results written from the sheet: the section
-// 7.9 box write (and the design's three-channel form of it), a whole frame of boxes, the section
-// 4.3 frame chain. The word scripts in scripts/ check these and the other sequences too.
+// Whole sequences of the sources, with their results worked out by hand: the box write
+// (gmr27-sources.md, "Box words", in its three-channel form), a whole frame of boxes, it1.c's frame
+// chain ("Vectors and rectangles"). The word scripts in scripts/ check these and the other
+// sequences too.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -11,7 +12,7 @@ namespace {
 
 using namespace grinnell_test;
 
-// One colour channel of one box in the design's section 7.9 form: LDC c, LSM 07777, LWM 024040,
+// One colour channel of one box in the "Box words" form: LDC c, LSM 07777, LWM 024040,
 // LUM 026002, LEB 1, LLB 1, LEC x0, LEA x0, LLA y0, then per row w WID words and SLU 034011.
 void boxWords(std::vector<Word>& w, unsigned channelBit, unsigned x0, unsigned y0, unsigned width,
               unsigned height, unsigned (*value)(unsigned x, unsigned y)) {

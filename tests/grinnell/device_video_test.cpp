@@ -1,5 +1,6 @@
 // The video output: maps, grey, overlay, scroll, zoom and pan, cursors, both configurations
-// (fact sheet sections 5.1, 5.2, 5.4, 7.8).
+// (gmr27-sources.md, "Pixel stores", "Video control", "Lookup table", "Zoom and pan" and
+// "Independent cursors").
 #include <gtest/gtest.h>
 
 #include "device_helpers.h"

@@ -1,5 +1,5 @@
 // WID: data into the enabled channels, LSM and Z, the run fast path, double size, the overlay
-// (fact sheet sections 2, 3.1, 3.4, 4.2, 7.4).
+// (gmr27-sources.md, "Image loading", "Write mode", "Write rules" and "LSM and pixel writes").
 #include <gtest/gtest.h>
 
 #include <random>

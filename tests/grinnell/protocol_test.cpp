@@ -27,7 +27,8 @@ TEST(Field, QuotesDocumentedBitPositions) {
   EXPECT_EQ((place<8, 0>)(01777), 0777);
 }
 
-// The opcode of every word, from the fact sheet's section 1 table written out independently.
+// The opcode of every word, from the opcode map (gmr27-sources.md, "Word format") written out
+// independently.
 Opcode expectedOpcode(unsigned w) {
   const unsigned top = w >> 12, b1110 = (w >> 10) & 3, b11 = (w >> 11) & 1;
   switch (top) {
@@ -63,7 +64,7 @@ TEST(Opcode, MnemonicsAndNames) {
 }
 
 TEST(Encode, BaseWordsOfTheCommandTable) {
-  // Fact sheet section 2, "Base word" column (octal).
+  // The base words of UMD's sys/grdefs.c (octal).
   EXPECT_EQ(enc::WID(0), 0000000);
   EXPECT_EQ(enc::LSM(0), 0010000);
   EXPECT_EQ(enc::WGD(0), 0020000);

@@ -28,7 +28,7 @@ using grinnell::window::OperatorKey;
 using grinnell::window::Window;
 using grinnell::window::WindowOptions;
 
-// The words of a 64 x 64 box at device (x0, y0) in the section 7.9 form: each channel's pixels
+// The words of a 64 x 64 box at device (x0, y0) in the box writer's form: each channel's pixels
 // a pattern of the box number, so every box and every pixel differs.
 void boxWords(WordBuffer& out, int index, unsigned x0, unsigned y0) {
   out.mark({index, int(x0), int(512 - 64 - y0), 64, 64});

@@ -1,6 +1,6 @@
 // records_check FILE.exr W H LIGHTS: the records file of a W x H frame has exactly the channels
-// design.md lists for LIGHTS lights, the background has object -1 and an infinite Z, and every
-// covered cell a finite positive Z and a unit normal. Exit 0 when it holds, 1 when not, 2 on
+// docs/renderer.md lists for LIGHTS lights, the background has object -1 and an infinite Z, and
+// every covered cell a finite positive Z and a unit normal. Exit 0 when it holds, 1 when not, 2 on
 // usage or an unreadable file.
 #include <cmath>
 #include <cstdio>

@@ -3,7 +3,7 @@
 // vertex loops, made from SurfsUp polyhedra with no renderer code in between.
 //
 // Sources: the paper, "A Modified Depth-Buffer" (objects are polyhedral surfaces whose faces are
-// polygons); design.md, "The shadow volume of one (object, point source)".
+// polygons); docs/renderer.md, "The shadow volume of one (object, point source)".
 #include <vector>
 
 #include <glm/vec3.hpp>

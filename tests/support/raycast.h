@@ -8,8 +8,8 @@
 //   surround a pixel ... tells how many points in the point source set ... do not illuminate the
 //   visible pixel": a point source illuminates P when the straight segment between them meets no
 //   opaque polygon.
-// Sources: the paper, "Shadow Computation By Superposition"; design.md, "The shadow volume of one
-//   (object, point source)" (touching a surface counts as outside).
+// Sources: the paper, "Shadow Computation By Superposition"; docs/renderer.md, "The shadow volume
+//   of one (object, point source)" (touching a surface counts as outside).
 // Not emulated: nothing of TEMPUS itself; this is the answer its output is compared with.
 //
 // Tolerance. Every query uses one distance eps = GRAZE_REL * scale, with
@@ -35,10 +35,10 @@
 // touching: a segment through the shared edge of two coplanar open polygons is not blocked.
 //
 // Where the renderer decides otherwise by design: a cell on a caster's face whose plane holds the
-// source (N.L = 0) is dark there (design.md, steps 1 and 5) and unblocked here, the segment
-// running along the face. Such a cell lies on a shadow-face plane (the face's own plane holds the
-// source and the face's silhouette edges), so tests that exclude cells near those planes
-// (shadow_planes.h) set it aside.
+// source (N.L = 0) is dark there (docs/renderer.md, the shadow volume's step 1 and the caster's own
+// cells) and unblocked here, the segment running along the face. Such a cell lies on a shadow-face
+// plane (the face's own plane holds the source and the face's silhouette edges), so tests that
+// exclude cells near those planes (shadow_planes.h) set it aside.
 #include <cstddef>
 #include <cstdint>
 #include <vector>

@@ -8,15 +8,16 @@
 //   outward normal to the face forms an acute angle with the vector to the light) from back
 //   faces", and Crow's shadow surface, "planes defined by the silhouette edges of the object and
 //   the light source position".
-// Sources: the paper, "Introduction" and "Shadow Computation By Superposition"; design.md, "The
+// Sources: the paper, "Introduction" and "Shadow Computation By Superposition"; docs/renderer.md,
+// "The
 //   shadow volume of one (object, point source)", steps 1, 2 and 6.
 // Not emulated: the volume's caps and its clipping; only the side planes matter for exclusion.
 //
 // Tolerance. A face is lit when the source is in front of its plane by more than
 // LIT_REL * scale (scale = max(the caster's bounding-box diagonal, its largest |coordinate|, the
 // source's largest |coordinate|)); for a source at infinity, when n . (-direction) > LIT_REL with
-// both unit. A face whose plane holds the source within that band is dark (the design: N.L = 0
-// counts as dark). At such a tie either choice gives the same set of planes: the plane through
+// both unit. A face whose plane holds the source within that band is dark (docs/renderer.md: N.L =
+// 0 counts as dark). At such a tie either choice gives the same set of planes: the plane through
 // the source and any edge of a face whose plane holds the source is that face's plane.
 #include <limits>
 #include <vector>

@@ -1,6 +1,6 @@
-// The box writer's words, checked against the design's sequence word by word (design.md,
-// Conventions, "Boxes to words"; fact sheet section 7.9). The expected words are written here as
-// the octal values the design and the fact sheet give, not through the protocol's encoders.
+// The box writer's words, checked word by word against its documented sequence (docs/box-writer.md,
+// "The words of one box"; gmr27-sources.md, "Box words"). The expected words are written here as
+// the octal values those give, not through the protocol's encoders.
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -22,7 +22,7 @@ using grinnell::protocol::WordBuffer;
 using testing::codeAt;
 using testing::syntheticBox;
 
-// The design's words for one box in the default configuration: per channel LDC, LSM 07777,
+// The documented words for one box in the default configuration: per channel LDC, LSM 07777,
 // LWM 024040, LUM 026002, LEB 1, LLB 1, LEC x0, LEA x0, LLA bottom line; per row from the bottom
 // up, w WID words and SLU 034011.
 std::vector<Word> designBox(const PixelRect& r, int imageHeight) {
@@ -128,7 +128,7 @@ TEST(BoxWriterWords, ByteUnpackerPacksTwoPixelsPerWord) {
       EXPECT_EQ(b.words[i++], Word(034011));
     }
   }
-  // A 64-wide row is the fact sheet's `LPR 0141040` (32 words, 64 bytes, low byte first).
+  // A 64-wide row is `LPR 0141040` (32 words, 64 bytes, low byte first).
   const WordBuffer full = writeOne({0, 0, 64, 64}, 64, 64, o);
   EXPECT_EQ(full.words[10], Word(0141040));
   EXPECT_EQ(full.words.size(), 6557u);  // 2 + 3 (9 + 64 (32 + 2))

@@ -14,7 +14,7 @@ namespace {
 using testing::CollectSink;
 using testing::SceneFixture;
 
-// The design's formula, written out again here for one channel.
+// The shading formula of docs/renderer.md ("Shading"), written out again here for one channel.
 double formula(double Ia, double ka, double C, double kd, double W, double g, double c,
                const std::vector<std::tuple<double, int, int, Vec3, double>>& lights,  // I, n, dl, L, d
                const Vec3& N, const Vec3& E) {

@@ -1,8 +1,9 @@
 // The byte unpacker.
 //
 // Models: see byte_unpacker.h.
-// Sources: fact sheet section 5.4 "Byte unpacker" (`1 100 TT S Y DDD DDD DD`; it1.c shows S set
-// = low byte first and ODDBYT dropping the last byte of the last word).
+// Sources: docs/reference/gmr27-sources.md, "Byte unpacker" (`1 100 TT S Y DDD DDD DD`; it1.c shows
+// S set = low byte first and ODDBYT dropping the last byte of the last word; Utah's UnpackImageData
+// is TT 01).
 // Not emulated: nothing else is known of the card.
 #include <grinnell/device/byte_unpacker.h>
 

@@ -1,7 +1,7 @@
 // The video lookup table card.
 //
 // Models: see colour_maps.h.
-// Sources: fact sheet section 5.4 "Lookup table", section 4.5.
+// Sources: docs/reference/gmr27-sources.md, "Lookup table" and "Readback".
 // Not emulated: GMR-270 routing and the table's own timing.
 #include <grinnell/device/colour_maps.h>
 
@@ -18,7 +18,7 @@ ColourMaps::ColourMaps(const Config& config)
 
 void ColourMaps::reset() {
   // UNVERIFIED: the power-on contents are not documented; the self-test "loads the lookup table"
-  // (gtest.6), and identity is what every host loads first (gtbld s, the design's default).
+  // (gtest.6), and identity is what every host loads first (gtbld s, and the renderer's default).
   for (int m = 0; m < m_mapCount; ++m) {
     for (int i = 0; i < m_size; ++i) m_entries[std::size_t(m) * std::size_t(m_size) + std::size_t(i)] = std::uint16_t(i);
   }

@@ -2,10 +2,11 @@
 //
 // Models: the installation-dependent parts of a GMR-27: its channels, its video path, its
 // peripheral map, and the documented guesses (switches).
-// Sources: design.md Conventions (default configuration); fact sheet section 5.1 (UMD: "12 bits
-// can display 4 bits of each of the three colors ... The 13th bit displays as a white overlay";
-// Utah: three 8-bit channels, LDC bits 0/1/2), section 5.2 (480 lines shown), section 5.3 (SPD
-// map: UMD and Utah agree on 020, 040, 0400, 01000, 04000; Utah's digitizer is 01, UMD's 02).
+// Sources: docs/reference/gmr27-sources.md, "Pixel stores" (UMD: "12 bits can display 4 bits of
+// each of the three colors ... The 13th bit displays as a white overlay"; Utah: three 8-bit
+// channels, LDC bits 0/1/2), "Video control" (480 lines shown), "Peripheral map" (UMD and Utah
+// agree on 020, 040, 0400, 01000, 04000; Utah's digitizer is 01, UMD's 02), "LSM and pixel writes";
+// the default unit is the Utah one (docs/gmr27.md, "Configurations").
 // Not emulated: the GMR-270 and GR273 peripheral maps (PGPLOT's SPD 0xA001 and so on).
 #include <grinnell/device/config.h>
 
@@ -85,18 +86,18 @@ std::string_view peripheralName(Peripheral p) {
 Config Config::standard() {
   Config c;
   c.name = "default";
-  // UNVERIFIED: WID into an 8-bit channel stores data bits 7-0 (design.md; switch channel-bits).
+  // UNVERIFIED: WID into an 8-bit channel stores data bits 7-0 (switch channel-bits).
   c.channels = {{ChannelRole::Red, 8, 0},
                 {ChannelRole::Green, 8, 0},
                 {ChannelRole::Blue, 8, 0},
-                // UNVERIFIED: the Utah unit's overlay is not documented; the design places a
+                // UNVERIFIED: the Utah unit's overlay is not documented; this project places a
                 // 1-bit white overlay at LDC bit 3.
                 {ChannelRole::Overlay, 1, 0}};
   c.video = VideoPath::ThreeMaps;
   c.displayedLines = MEMORY_SIZE;
   c.peripherals.fill(Peripheral::None);
   // UNVERIFIED: Utah's fb.h names no cursor or interrupt card; the UMD cards stand at their UMD
-  // bits (the design's "default to UMD + Utah").
+  // bits, as UMD and Utah agree on the others (gmr27-sources.md, "Peripheral map").
   installCommonCards(c);
   c.peripherals[0] = Peripheral::Digitizer;  // 01 (Utah fb.h)
   c.peripherals[7] = Peripheral::ZoomPan;    // 0200 (Utah fb.h)
@@ -107,7 +108,7 @@ Config Config::maryland() {
   Config c;
   c.name = "maryland";
   // UNVERIFIED: grdefs.7 names "bits(11-8) and (7-0)" for IMAGECH 3 without saying which LDC
-  // bit is which; the fact sheet's section 7.1 proposes bit 0 = bits 7-0.
+  // bit is which; bit 0 takes bits 7-0, the lower bit for the lower half.
   c.channels = {{ChannelRole::ImageLow, 8, 0},
                 {ChannelRole::ImageHigh, 4, 8},
                 {ChannelRole::Overlay, 1, 0}};

@@ -1,7 +1,7 @@
 // The independent cursor card.
 //
 // Models: see cursors.h.
-// Sources: fact sheet section 5.4 "Independent cursors" and section 4.5.
+// Sources: docs/reference/gmr27-sources.md, "Independent cursors" and "Readback".
 // Not emulated: the TRACK switch; the interrupt is raised by Device::pressEnter.
 #include <grinnell/device/cursors.h>
 

@@ -1,8 +1,8 @@
 // The display processor: word dispatch, registers, write and update modes.
 //
-// Models: the command decoder of fact sheet section 7.2, the registers of section 4.1, the LUM
-// and SLU update of section 3.2, the W bit of section 3.3.
-// Sources: fact sheet sections 1-3, 4.1, 7.1-7.5.
+// Models: the command decoder, the registers, the LUM and SLU update, the W bit.
+// Sources: docs/reference/gmr27-sources.md, "Word format", "Register loads", "Update mode", "The W
+// bit", "Write mode", "Channels and subchannels" and "LSM and pixel writes".
 // Not emulated: command timing; SLU's I bit (inhibit scroll timing) has nothing to inhibit.
 #include <grinnell/device/device.h>
 
@@ -124,9 +124,9 @@ void Device::executeCommand(Word w) {
   }
 }
 
-// UNVERIFIED: while a count is pending every word is data whatever its opcode bits, so PGPLOT's
-// 256 x NON "cancel byte mode" writes the pending bytes (0x00, 0xF0) as pixels (fact sheet 6: what
-// the unpacker does with them is [?]).
+// UNVERIFIED: while a count is pending every word is data whatever its opcode bits, so PGPLOT's 256
+// x NON "cancel byte mode" writes the pending bytes (0x00, 0xF0) as pixels (gmr27-sources.md, "Byte
+// unpacker": what the unpacker does with them is unknown).
 void Device::executeUnpacked(Word w) {
   ++m_counters.unpackerWords;
   m_source = Source::None;
@@ -156,9 +156,9 @@ void Device::update(unsigned bits) {
     case 3: r.La = (r.La + r.Lc) & 0777u; break;
     default: break;
   }
-  // UNVERIFIED: a scroll set in LUM acts after every write like EE and LL (fact sheet 3.2: "What a
-  // scroll set in LUM does per write is [?]"); the scroll moves only the displayed window, not
-  // the addresses writes use.
+  // UNVERIFIED: a scroll set in LUM acts after every write like EE and LL (gmr27-sources.md,
+  // "Update mode": what it does per write is unknown); the scroll moves only the displayed window,
+  // not the addresses writes use.
   switch ((bits >> 4) & 3u) {  // SS
     // UNVERIFIED: "down" moves the picture down one line, so the bottom of the screen shows the
     // next line up; "up" the reverse. The sources show only that gscrl sends one per line.

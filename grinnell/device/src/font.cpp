@@ -2,8 +2,8 @@
 // drawn for this project.
 //
 // Models: the character ROM behind WAC and the byte unpacker's alphanumeric bytes.
-// Sources: fact sheet sections 2 and 4.4 (upper case only, 64 characters, 7 x 9 cells); no
-// GMR-27 glyph bitmap survives.
+// Sources: docs/reference/gmr27-sources.md, "Characters" (upper case only, 64 characters, 7 x 9
+// cells); no GMR-27 glyph bitmap survives.
 // Not emulated: the real ROM's shapes. FIDELITY: the glyphs are this project's own design.
 #include <grinnell/device/font.h>
 

@@ -1,13 +1,14 @@
 // Graphics: WGD (8-pixel graphic bytes), WAC (7 x 9 characters), EGW (vectors and filled
 // rectangles, also run by the W bit of a register load), ERS and ERL (erase).
 //
-// Models: the graphic pixel rule of fact sheet section 7.3: a foreground pixel sets the selected
-// subchannels to 1 (0 when R is set), a background pixel to 0 (1 when R is set); unselected
-// subchannels are written 0 when Z is set and left alone otherwise; with A, background pixels of
-// characters and graphic data are not written.
-// Sources: fact sheet sections 2 (WGD, WAC, EGW, ERS, ERL), 3.1 (LWM bits), 3.4 (LSM is the
-// drawing colour), 4.3 (end point (Ea+Eb, La+Lb) mod 512; the inclusive box between start and end
-// does not wrap; LUM after the write), 4.4 (character cells), 7.3.
+// Models: the graphic pixel rule: a foreground pixel sets the selected subchannels to 1 (0 when R
+// is set), a background pixel to 0 (1 when R is set); unselected subchannels are written 0 when Z
+// is set and left alone otherwise; with A, background pixels of characters and graphic data are
+// not written.
+// Sources: docs/reference/gmr27-sources.md, "Write rules", "Write mode" (LWM bits), "Channels and
+// subchannels" (LSM is the drawing colour), "Vectors and rectangles" (end point (Ea+Eb, La+Lb) mod
+// 512; the inclusive box between start and end does not wrap; LUM after the write) and
+// "Characters".
 // Not emulated: drawing speed.
 #include <algorithm>
 #include <cstdlib>
@@ -74,7 +75,7 @@ void Device::WGD(unsigned bits) {
       }
     }
   }
-  // UNVERIFIED: whether WGD triggers the update (fact sheet 3.2 "[I, M]"; switch wgd-update).
+  // UNVERIFIED: whether WGD triggers the update (inferred only; switch wgd-update).
   if (m_config.wgdUpdates) update(m_reg.LUM);
 }
 
@@ -118,8 +119,8 @@ void Device::EGW() {
   if (m_reg.LWM & protocol::lwm::V) {
     drawVector(p, pens.fg.data(), x0, y0, x1, y1);
   } else {
-    // The box between the two end points; it does not wrap round the screen's edge (it1.c's
-    // frame chain, fact sheet section 4.3).
+    // The box between the two end points; it does not wrap round the screen's edge (it1.c's frame
+    // chain, gmr27-sources.md, "Vectors and rectangles").
     fill(p, pens.fg.data(), std::min(x0, x1), std::min(y0, y1), std::max(x0, x1), std::max(y0, y1));
   }
   // Then the position moves as LUM says; with EBA and LBA it moves to the end point.
@@ -153,8 +154,8 @@ void Device::drawVector(const WritePlan& p, const std::uint8_t* bits, unsigned x
 }
 
 void Device::ERS() {
-  // The background value (1s in the selected subchannels when R is set) everywhere in the
-  // enabled channels (fact sheet section 7.3). UNVERIFIED: that ERS respects LSM and R ([I]).
+  // The background value (1s in the selected subchannels when R is set) everywhere in the enabled
+  // channels (gmr27-sources.md, "Write rules"). UNVERIFIED: that ERS respects LSM and R.
   const WritePlan& p = graphicPlan();
   const Pens pens = pensOf(p, m_reg.LWM);
   fill(p, pens.bg.data(), 0, 0, MEMORY_SIZE - 1, MEMORY_SIZE - 1);

@@ -1,11 +1,11 @@
 // The peripheral bus: SPD selects cards (several at once), LPA, LPR and LPD go to every selected
 // card that has such a register, RPD switches the host to reading from the selected readable card.
 //
-// Models: fact sheet section 2 (SPD, LPA, LPR, LPD, RPD), section 4.5 (readback), section 5.3
-// (peripheral map), section 7.6-7.7 (readback and auto-increment).
-// Sources: UMD gr.4 ("All words following the first RPD in the buffer receive data words"),
-// it1.c (`SPD|ITESTS|UNPACK`: a command one selected card lacks is not an error when another
-// takes it).
+// Models: SPD, LPA, LPR, LPD and RPD, readback with the address stepping, the peripheral map.
+// Sources: docs/reference/gmr27-sources.md, "Peripheral map" (it1.c's `SPD|ITESTS|UNPACK`: a
+// command one selected card lacks is not an error when another takes it), "Readback" (UMD gr.4:
+// "All words following the first RPD in the buffer receive data words"), "Video control",
+// "Interrupt reads" and "Digitizer".
 // Not emulated: the TV digitizer (its LPR and LPD are accepted and do nothing).
 #include <grinnell/device/device.h>
 #include <grinnell/protocol/disassembler.h>
@@ -62,7 +62,7 @@ static bool forEachTaker(const Config& config, unsigned spd, unsigned command, F
 }
 
 // UNVERIFIED: each card latches its own address (the colour maps, cursors and zoom/pan keep
-// theirs apart), where the fact sheet's section 7.1 model has one peripheral address register.
+// theirs apart); no source says whether the device has one peripheral address or several.
 void Device::LPA(unsigned v) {
   if (m_reg.SPD == 0) return report(EventKind::NoPeripheral, "LPA with no peripheral selected");
   auto card = [&](Peripheral p) {

@@ -1,8 +1,9 @@
 // The refresh memory and its masked write.
 //
-// Models: byte planes per channel; the write rules of fact sheet sections 3.4, 7.3 and 7.4.
-// Sources: fact sheet sections 3.1 (Z: "Write zero bits as zeroes" vs "No write for zero bits"),
-// 3.4 (LSM selects bit planes; with Z the unselected ones are zero written), 5.1 (overlay).
+// Models: byte planes per channel; the masked write of graphics and WID.
+// Sources: docs/reference/gmr27-sources.md, "Write rules" (Z: "Write zero bits as zeroes" vs "No
+// write for zero bits"; with Z the unselected subchannels are zero written), "Channels and
+// subchannels" (LSM selects bit planes) and "Pixel stores" (the overlay).
 // Not emulated: nothing beyond the model above.
 #include <grinnell/device/refresh_memory.h>
 
@@ -33,13 +34,13 @@ WritePlan RefreshMemory::plan(unsigned ldc, unsigned mask12, unsigned lwm,
     const ChannelSpec& s = m_specs[std::size_t(ch)];
     ChannelWrite& w = p.channels[std::size_t(p.count++)];
     const unsigned width = (1u << s.bits) - 1u;
-    // UNVERIFIED: which data bit feeds the overlay (fact sheet 5.1: "assume bit 0 or any").
+    // UNVERIFIED: which data bit feeds the overlay (no source says; switch overlay-bit).
     w.any = s.role == ChannelRole::Overlay && m_overlayAnyBit;
     w.shift = std::uint8_t(w.any ? 0 : s.shift);
     const unsigned m = w.any ? unsigned(p.mask12 != 0) : (p.mask12 >> s.shift) & width;
     w.mask = std::uint8_t(m);
     w.keep = std::uint8_t(z ? 0u : (~m & width));
-    // UNVERIFIED: R with Z (fact sheet 7.3 "The combination R = 1 with Z = 1 is unverified").
+    // UNVERIFIED: R with Z together (no source shows it; switch reverse-zero).
     w.fill = std::uint8_t(ones ? (~m & width) : 0u);
     w.plane = planeData(ch);
   }

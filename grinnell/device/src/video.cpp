@@ -1,11 +1,12 @@
 // The video output: refresh memory -> zoom/pan -> colour maps -> colour or grey -> overlay ->
 // cursors, as an RGB image with row 0 the top displayed line.
 //
-// Models: fact sheet section 5.2 (UMD: 4096 x 12-bit table, colour mode "blue 11-8, green 7-4,
-// red 3-0", grey mode "bits 11-4", then the white overlay and the cursors), section 5.1 (Utah:
-// three 8-bit channels through three maps), section 5.4 (zoom x1-x8, pan, cross-hair cursor;
-// independent cursors), section 7.8 (the displayed window of lines from the scroll origin).
-// Sources: as above.
+// Models: the video path: UMD's 4096 x 12-bit table with colour mode "blue 11-8, green 7-4, red
+// 3-0" or grey mode "bits 11-4", Utah's three 8-bit channels through three maps, then the white
+// overlay and the cursors; zoom x1-x8 with pan and cross-hair; the displayed window of lines from
+// the scroll origin.
+// Sources: docs/reference/gmr27-sources.md, "Lookup table", "Video control", "Pixel stores", "Zoom
+// and pan", "Independent cursors" and "Update mode" (scrolling).
 // Not emulated: interlace, the monitor, blinking.
 #include <algorithm>
 #include <array>

@@ -2,9 +2,10 @@
 // The run form is the device's hot path: a stream of WID words (a box row, a whole image) goes
 // straight into the byte planes with the mode state hoisted out of the loop.
 //
-// Models: fact sheet section 2 (WID), section 3.4 and 7.4 (LSM and Z on WID), section 3.1 (H and
-// W double the pixel), section 3.2 (LUM after each WID), section 4.2 (image loading patterns).
-// Sources: UMD gwrow/grwcom, ULISP `make`, the design's box form (section 7.9).
+// Models: WID into the enabled channels with Z as for graphics and LSM not masking (a switch), H
+// and W doubling the pixel, LUM after each WID, and the image-loading patterns as the hot path.
+// Sources: docs/reference/gmr27-sources.md, "Image loading" (UMD gwrow and grwcom, ULISP `make`),
+// "LSM and pixel writes", "Write rules", "Write mode", "Update mode" and "Box words".
 // Not emulated: nothing beyond the above.
 #include <algorithm>
 

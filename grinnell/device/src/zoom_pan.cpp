@@ -1,7 +1,7 @@
 // The zoom and pan card.
 //
 // Models: see zoom_pan.h.
-// Sources: fact sheet section 5.4 "Zoom/pan".
+// Sources: docs/reference/gmr27-sources.md, "Zoom and pan".
 // Not emulated: blinking, Utah's cursor offset bug.
 #include <grinnell/device/zoom_pan.h>
 

@@ -1,7 +1,8 @@
 // The device server (see device_server.h and docs/live.md).
 //
-// Models: one device, many programs in turn (fact sheet section 6, "Sharing").
-// Sources: fact sheet section 6 (DMA words, readback after RPD, the state is global).
+// Models: one device, many programs in turn (gmr27-sources.md, "Host interface").
+// Sources: docs/reference/gmr27-sources.md, "Host interface" (DMA words, the state is global) and
+// "Readback" (after RPD).
 // Not emulated: the link's timing.
 #include <grinnell/link/device_server.h>
 

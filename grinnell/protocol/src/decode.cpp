@@ -1,6 +1,7 @@
 // Decoding a word into its instruction, and encoding it back.
 //
-// Sources: fact sheet section 1; the field positions come from the layout table (opcode.cpp).
+// Sources: docs/reference/gmr27-sources.md, "Word format"; the field positions come from the layout
+// table (opcode.cpp).
 #include <grinnell/protocol/instruction.h>
 
 namespace grinnell::protocol {

@@ -1,7 +1,8 @@
 // The disassembler: each word as its mnemonic and octal operands.
 //
-// Sources: fact sheet sections 1 and 2. The forms are those the sources write: "LLB W 0777" for
-// a register load with the GWRITE bit (PGPLOT '7400'X), "LPR 4 017" for register 4, data 017.
+// Sources: docs/reference/gmr27-sources.md, "Word format" and "The W bit". The forms are those the
+// sources write: "LLB W 0777" for a register load with the GWRITE bit (PGPLOT '7400'X), "LPR 4 017"
+// for register 4, data 017.
 #include <grinnell/protocol/disassembler.h>
 
 #include <grinnell/protocol/instruction.h>

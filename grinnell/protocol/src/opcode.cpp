@@ -1,8 +1,8 @@
 // The opcode layout table: the one place that says where each opcode's fields lie.
 //
-// Sources: fact sheet section 1 (bit layouts from UMD grdefs.7: "0 010 10x xBA ZVH WCC" for LWM,
-// "0 010 11x xxx SSL LEE" for LUM, "0 011 10x xxI SSL LEE" for SLU, "0 100 0Wx AAA AAA AAA" for
-// the register loads) and section 2 (base words).
+// Sources: docs/reference/gmr27-sources.md, "Word format" (the bit layouts of UMD's grdefs.7
+// command summary: "0 010 10x xBA ZVH WCC" for LWM, "0 010 11x xxx SSL LEE" for LUM, "0 011 10x xxI
+// SSL LEE" for SLU, "0 100 0Wx AAA AAA AAA" for the register loads, and the base words).
 #include <grinnell/protocol/opcode.h>
 
 #include <cctype>

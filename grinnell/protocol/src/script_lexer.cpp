@@ -1,7 +1,8 @@
 // The word-script lexer and operand names.
 //
-// Sources: fact sheet sections 3.1-3.2 and 5.3-5.4 for the names (UMD grdefs.c, gparam, Utah
-// fb.h, PGPLOT letters).
+// Sources: docs/reference/gmr27-sources.md, "Write mode", "Update mode", "Peripheral map", "Lookup
+// table", "Independent cursors", "Zoom and pan" and "Byte unpacker" for the names (UMD grdefs.c,
+// gparam, Utah fb.h).
 #include "script_lexer.h"
 
 #include <cctype>

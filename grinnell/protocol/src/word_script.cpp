@@ -1,7 +1,7 @@
 // The word-script assembler: text lines to command words (docs/gmr27.md, "Word scripts").
 //
-// Sources: fact sheet sections 1-3 for the mnemonics, the symbol names (UMD grdefs.c, Utah fb.h,
-// PGPLOT letters) and the bit layouts.
+// Sources: docs/reference/gmr27-sources.md, "Word format", "Write mode" and "Update mode" for the
+// mnemonics, the symbol names (UMD grdefs.c, Utah fb.h) and the bit layouts.
 #include <grinnell/protocol/word_script.h>
 
 #include <optional>

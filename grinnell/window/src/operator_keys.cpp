@@ -1,7 +1,8 @@
 // The operator's keys as command words (see operator_keys.h and docs/live.md).
 //
 // Models: the operator driving the zoom/pan card, the cursor card and the video control.
-// Sources: fact sheet section 5.4; section 5.3 (SPD map).
+// Sources: docs/reference/gmr27-sources.md, "Zoom and pan", "Independent cursors", "Video control"
+// and "Peripheral map".
 // Not emulated: the trackball and ENTER as hardware.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>

@@ -8,9 +8,10 @@
 // of a register load (PGPLOT's four-word line), a chained outline under LUM EBA|LBA (it1.c's
 // border), characters by WAC in 7 x 9 cells advanced by LEB 7 (gwstr), all into the overlay
 // channel selected by LDC.
-// Sources: fact sheet sections 3.1 (LWM V, Z), 3.2 (LUM), 3.3 (the W bit), 3.4 (LDC, LSM as the
-// drawn colour), 4.3 (vectors: end (Ea+Eb, La+Lb) mod 512), 4.4 (characters), 5.1 (the overlay:
-// LDC bit 3 on the default unit, bit 2 on the Maryland one); design.md, Conventions (Device).
+// Sources: docs/reference/gmr27-sources.md, "Write mode" (LWM V, Z), "Update mode", "The W bit",
+// "Channels and subchannels" (LDC, LSM as the drawn colour), "Vectors and rectangles" (end (Ea+Eb,
+// La+Lb) mod 512), "Characters" and "Pixel stores" (the overlay: LDC bit 3 on the default unit,
+// bit 2 on the Maryland one); docs/renderer.md, "Screen conventions" (Device).
 // Not emulated: nothing; the 1984 program is not known to have drawn on the overlay
 // (FIDELITY: beyond 1984, for teaching).
 #include <string>

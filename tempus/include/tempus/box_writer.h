@@ -1,20 +1,22 @@
 #pragma once
 // The box writer: the one TEMPUS component that turns a finished buffer box into GMR-27 command
-// words (design.md, "One render, end to end" step 5). It is a sink of the renderer and writes
-// into a grinnell::protocol::WordSink: the device in process, a trace file, or a link.
+// words (docs/architecture.md, "One render, end to end" step 5). It is a sink of the renderer and
+// writes into a grinnell::protocol::WordSink: the device in process, a trace file, or a link.
 //
 // Models: the host's side of the frame buffer. Per frame a prologue (the colour maps, the video
 // path, an erase of the image region); per box a box mark, then for each colour channel the
 // channel select, write mode, update mode, element and line addresses, and one WID per pixel
-// with an SLU per row, from the box's bottom device line up (design.md, Conventions, "Boxes to
-// words"). The byte unpacker is an alternative encoding of the same pixels.
+// with an SLU per row, from the box's bottom device line up (docs/box-writer.md, "The words of one
+// box"). The byte unpacker is an alternative encoding of the same pixels.
 // Sources: the paper, "A Modified Depth-Buffer" ("When the intensity values of a buffer box have
-// been computed, they are sent to the display"); design.md, Conventions (Device, Colour, Boxes to
-// words, Default device configuration); fact sheet sections 3.1-3.2 (LWM, LUM, SLU), 4.1 (line 0
-// at the bottom), 4.2 (ULISP `make`), 5.2 and 5.4 (colour maps, video control, cursors, zoom,
-// byte unpacker), 7.9 (writing a 64 x 64 box).
+// been computed, they are sent to the display"); docs/renderer.md, "Screen conventions" (Device,
+// Colour); docs/gmr27.md, "Configurations"; docs/reference/gmr27-sources.md, "Box words" (writing
+// a 64 x 64 box), "Image loading" (ULISP `make`), "Write mode" and "Update mode" (LWM, LUM, SLU),
+// "Register loads" (line 0 at the bottom), "Lookup table", "Video control", "Independent
+// cursors", "Zoom and pan" and "Byte unpacker".
 // After the last box, when a zoomed view is asked for (options zoom, zoom-x, zoom-y), the zoom/pan
-// card's words: the pan point, then the factor with the zoom on (fact sheet 5.4, "Zoom/pan").
+// card's words: the pan point, then the factor with the zoom on (gmr27-sources.md, "Zoom and
+// pan").
 // Not emulated: the DR11-B transfer and its word-count limits (the words go straight into the
 // sink, one box at a time).
 //
@@ -47,14 +49,14 @@ enum class DeviceLayout {
 
 // The colour maps the host loads at the start of a frame.
 enum class ColourMapKind {
-  Identity,  // entry i shows i (design.md: "The host loads identity colour maps")
+  Identity,  // entry i shows i (docs/renderer.md, "Screen conventions": Colour)
   Gamma,     // entry i shows (i / max)^(1 / gamma), for a monitor with that gamma
   Invert,    // entry i shows max - i
 };
 
 // How a box's pixels are sent.
 enum class BoxEncoding {
-  PerPixel,      // one WID word per pixel (the design's form)
+  PerPixel,      // one WID word per pixel (the form of docs/box-writer.md)
   ByteUnpacker,  // two pixels per word through the byte unpacker (default configuration only)
 };
 
@@ -88,11 +90,13 @@ struct BoxWriterOptions {
   const IndexCoder* indexCoder = nullptr;
 };
 
-// The largest image side the device holds (fact sheet section 4.1: 512 x 512 memory).
+// The largest image side the device holds (gmr27-sources.md, "Pixel stores": 512 x 512 memory).
 inline constexpr int DEVICE_SIDE = 512;
-// The lines the Maryland unit shows (fact sheet section 5.2: "only the bottom 480 rows").
+// The lines the Maryland unit shows (gmr27-sources.md, "Video control": "only the bottom 480
+// rows").
 inline constexpr int MARYLAND_LINES = 480;
-// The byte unpacker takes at most 255 words (510 bytes) per LPR (fact sheet section 5.4).
+// The byte unpacker takes at most 255 words (510 bytes) per LPR (gmr27-sources.md, "Byte
+// unpacker").
 inline constexpr int UNPACKER_MAX_PIXELS = 510;
 
 // Why a width x height image cannot go through the device with these options, or nothing when

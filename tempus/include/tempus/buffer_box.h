@@ -9,10 +9,10 @@
 // darkness level. The screen "is divided into multiple buffer boxes (e.g. ... 64x64)" to overcome
 // memory limits, so a buffer is allocated per box in flight, never per frame.
 //
-// The records are stored as arrays per box and per light (design.md, "The modified depth buffer"):
-// a flags byte says whether the cell's Sf_i and Sb_i records exist; the Sf_i object and darkness
-// levels are counters beside it. A point source level is held as the number (the epoch) of the
-// point source that last set it: the level is 1 exactly when that is the light's current point
+// The records are stored as arrays per box and per light (docs/renderer.md, "The modified depth
+// buffer"): a flags byte says whether the cell's Sf_i and Sb_i records exist; the Sf_i object and
+// darkness levels are counters beside it. A point source level is held as the number (the epoch) of
+// the point source that last set it: the level is 1 exactly when that is the light's current point
 // source, so resetting every cell's level for a new point source is one increment.
 #include <cstdint>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The perspective camera and the screen conventions every tempus stage shares (design.md,
+// The perspective camera and the screen conventions every tempus stage shares (docs/renderer.md,
 // Conventions: Camera, Image, Depth).
 //
 // Pixel (X, Y) counts X from the left and Y from the top; every sample is taken at the pixel

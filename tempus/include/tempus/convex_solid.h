@@ -1,6 +1,6 @@
 #pragma once
 // A convex polyhedron held as a closed mesh with shared vertices, cut down by half-spaces. Shadow
-// volumes are built this way (design.md, "The shadow volume of one (object, point source)",
+// volumes are built this way (docs/renderer.md, "The shadow volume of one (object, point source)",
 // step 3): the scene's enlarged bounding box is clipped by the volume's side planes, the caster's
 // lit faces and the near plane. Every cut shares its new vertices between the faces that meet
 // there and closes the solid with a cap in the cutting plane, so the result stays convex, closed

@@ -1,5 +1,6 @@
 #pragma once
-// The one place an intensity becomes an 8-bit code (design.md, Conventions: Colour). The box
+// The one place an intensity becomes an 8-bit code (docs/renderer.md, "Screen conventions":
+// Colour). The box
 // writer and the file sink that bypasses the device both call it; no other code converts.
 #include <cmath>
 #include <cstdint>

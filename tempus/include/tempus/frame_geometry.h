@@ -1,8 +1,8 @@
 #pragma once
 // Everything a frame computes once before its boxes: the scene's polygons projected to the screen
 // for tiling, and the shadow volume of every (caster, light, point source), built in world space,
-// clipped as solids, projected and bounded on the screen (design.md, "One render, end to end",
-// step 3). Boxes only read it, so they can be rendered in any order and on any thread.
+// clipped as solids, projected and bounded on the screen (docs/architecture.md, "One render, end to
+// end", step 3). Boxes only read it, so they can be rendered in any order and on any thread.
 #include <vector>
 
 #include "tempus/raster.h"

@@ -42,10 +42,10 @@ std::vector<std::pair<std::string, bool>> recordChannels(const Scene& scene);
 void cellRecordValues(const Scene& scene, const BufferBox& box, std::size_t cell,
                       std::vector<LightReach>& reach, std::uint32_t* out);
 
-// The frame's records with exactly the channels design.md lists: Z, P.x, P.y, P.z, N.x, N.y, N.z,
-// object, face (background: object -1, Z infinite), light<i>.dl and light<i>.n per light, and
-// under the union fusion light<i>.set<k> (32 point sources' blocked bits each, point 32k + b in
-// bit b).
+// The frame's records with exactly the channels docs/renderer.md lists ("Records and the
+// inspector"): Z, P.x, P.y, P.z, N.x, N.y, N.z, object, face (background: object -1, Z infinite),
+// light<i>.dl and light<i>.n per light, and under the union fusion light<i>.set<k> (32 point
+// sources' blocked bits each, point 32k + b in bit b).
 class RecordsSink : public BoxSink {
  public:
   void beginFrame(const Scene& scene, const std::vector<BoxPlace>& order) override;

@@ -1,7 +1,8 @@
 #pragma once
 // Scan conversion of convex screen polygons, shared by the tiler and the shadow-volume renderer so
-// that both use one gap-free fill rule (design.md: "Rasterize shadow faces with the same gap-free
-// fill rule as the tiler, or T-cracks leave lit lines through an umbra").
+// that both use one gap-free fill rule (docs/renderer.md, "Screen conventions": rasterize shadow
+// faces with the same gap-free fill rule as the tiler, or T-cracks leave lit lines through an
+// umbra").
 //
 // The fill rule: a pixel centre belongs to a polygon when it is strictly inside every edge, or lies
 // exactly on an edge whose inward direction points to +x (or, for a horizontal edge, to +y): the
@@ -131,7 +132,8 @@ inline bool rowSpan(const ScreenPolygon& poly, const PixelRect& r, int y, int& x
 }
 
 // Calls span(y, xs, xe) for every row of `clip` where the polygon owns the centres of pixels xs to
-// xe; the inverse depth at pixel x of the row is poly.depth.a * (x + 0.5) + poly.depth.row(y + 0.5).
+// xe; the inverse depth at pixel x of the row is poly.depth.a * (x + 0.5) + poly.depth.row(y +
+// 0.5).
 template <class Span>
 void rasterizeSpans(const ScreenPolygon& poly, const PixelRect& clip, Span&& span) {
   const PixelRect r = poly.bounds.intersect(clip);

@@ -4,7 +4,7 @@
 // and the lights with their point-source sets.
 //
 // Sources: the paper, "A Modified Depth-Buffer", "Light Source Model", "Shadow Computation By
-// Superposition"; design.md, "One render, end to end" steps 1 and 2.
+// Superposition"; docs/architecture.md, "One render, end to end" steps 1 and 2.
 #include <cstdint>
 #include <optional>
 #include <string>

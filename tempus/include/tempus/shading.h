@@ -4,7 +4,7 @@
 // Sources: the paper, "Shadow Computation By Superposition" (I_att = (I/n)(n - dl)) and the
 // formula after the pseudo-code,
 //   I = Ia ka + Sum (I_att / (c + d)) (kd (L . N) + W(theta) (R . E)^n),
-// with design.md's reading (Conventions: Shading formula): the object colour C multiplies the
+// with this project's reading (docs/renderer.md, "Shading"): the object colour C multiplies the
 // ambient and diffuse terms, max(0, .) clamps both dot products, the specular term is 0 where
 // L . N <= 0, W is a constant per material, the glossiness exponent is called `glossiness` here
 // (the paper's n, a name kept for the point-set size), d is the distance to a point source or to a

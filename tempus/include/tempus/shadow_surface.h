@@ -10,7 +10,7 @@
 // zero. Counting behind the cell needs nothing between the eye and the cell, so it holds with the
 // eye inside a volume and with volumes crossing the near plane.
 // Sources: the paper, "Conclusions" (its method "depends upon the objects being convex, closed
-// surfaces"); design.md, "Faithful first, then beyond".
+// surfaces"); docs/conformance.md, "Beyond 1984: options".
 //
 // Faces are kept in homogeneous coordinates (the extruded vertices have w = 0), clipped against the
 // near plane and a guard band around the image, and projected. A face at infinity has inverse

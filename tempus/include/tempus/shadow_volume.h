@@ -6,7 +6,7 @@
 // light source position".
 // Sources: the paper, "Shadow Computation By Superposition" ("each point source in the set 'sees'
 // a different silhouette and a different shadow volume is generated from each silhouette");
-// design.md, "The shadow volume of one (object, point source)", steps 1 to 3 and 6.
+// docs/renderer.md, "The shadow volume of one (object, point source)", steps 1 to 3 and 6.
 //
 // For a convex closed caster O and a point source p outside it the volume is the set of points x
 // whose segment to p crosses O, beyond O's lit faces: the intersection of the half-spaces behind

@@ -2,8 +2,8 @@
 // The paper's shadow algorithm, step by step, over one buffer box.
 //
 // Sources: the paper, "Mathematical Model Of The Penumbra Effect", its Pascal pseudo-code
-// ("Rendering:"), and design.md, "The shadow volume of one (object, point source)" steps 4 and 5.
-// The steps, with the paper's names:
+// ("Rendering:"), and docs/renderer.md, "The shadow volume of one (object, point source)" steps 4
+// and 5. The steps, with the paper's names:
 //   for each object o (every caster, whether or not visible in the box or the frame)
 //     (1) resetObjectLevels: "Reset object level of all Sf/Sb for all light sources"
 //     for each light source i, for each point source ps in light source i
@@ -19,11 +19,12 @@
 //     (6) updateDarknessLevels: "Darkness level of light source i = Max(Darkness level of light
 //         source i, Object level of light source i)"
 //
-// Where the paper is silent (design.md): a cell lying on a shadow face, within a relative
-// inverse-depth tolerance of SHADOW_DEPTH_TOLERANCE, counts as outside it; the caster's own cells
-// are decided by their face's orientation to ps (dark faces in shadow, lit faces not), which is
-// what exact arithmetic gives for a convex closed caster and avoids ties between its lit faces and
-// the near cap lying on them; cells where nothing was tiled get no records.
+// Where the paper is silent (docs/renderer.md, "The shadow volume of one (object, point source)"):
+// a cell lying on a shadow face, within a relative inverse-depth tolerance of
+// SHADOW_DEPTH_TOLERANCE, counts as outside it; the caster's own cells are decided by their face's
+// orientation to ps (dark faces in shadow, lit faces not), which is what exact arithmetic gives for
+// a convex closed caster and avoids ties between its lit faces and the near cap lying on them;
+// cells where nothing was tiled get no records.
 //
 // Work is kept to the cells a volume can reach: a point source level is the epoch of the point
 // source that set it, so step (2) is one increment; the back faces, which come after the front

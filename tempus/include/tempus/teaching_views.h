@@ -12,7 +12,7 @@
 // visible point that is described by a record" ("A Modified Depth-Buffer"); the darkness level
 // and the umbra and penumbra of "Mathematical Model Of The Penumbra Effect"; the point source
 // levels of one volume, set by the test of step (4).
-// Sources: the paper as above; fact sheet section 5.4 (the colour maps).
+// Sources: the paper as above; docs/reference/gmr27-sources.md, "Lookup table" (the colour maps).
 // Not emulated: the 1984 system had no such views (FIDELITY: beyond 1984, for teaching).
 #include <cstddef>
 #include <memory>

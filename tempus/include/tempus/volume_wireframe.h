@@ -4,9 +4,9 @@
 // device coordinates for box_overlay.h's vectors.
 //
 // Models: Crow's shadow volume as the paper draws it in its Figure 1, seen from the eye.
-// Sources: the paper, Figure 1 ("Shadow Volume") and "Shadow Computation By Superposition"
-// ("a different shadow volume is generated from each silhouette"); design.md, Conventions
-// (Camera, Image, Device).
+// Sources: the paper, Figure 1 ("Shadow Volume") and "Shadow Computation By Superposition" ("a
+// different shadow volume is generated from each silhouette"); docs/renderer.md, "Screen
+// conventions" (Camera, Image, Device).
 // Not emulated: nothing of 1984 (FIDELITY: a teaching view).
 #include <vector>
 

@@ -1,7 +1,9 @@
 // The chart as GMR-27 words (see chart_words.h).
 //
 // Models: palette loading, erase, vectors, rectangles and characters of the default unit.
-// Sources: fact sheet sections 3.1-3.4, 4.3, 4.4, 5.1, 5.4, 7.3.
+// Sources: docs/reference/gmr27-sources.md, "Write mode", "Update mode", "The W bit", "Channels and
+// subchannels", "Vectors and rectangles", "Characters", "Pixel stores", "Lookup table" and "Write
+// rules".
 // Not emulated: nothing of 1984 (FIDELITY: a chart tool of this project, drawn as a host would).
 #include "perfplot/chart_words.h"
 

@@ -9,10 +9,11 @@
 // chained by LUM EBA|LBA; frame, ticks and text in the white overlay, characters by WAC in
 // 7 x 9 cells advanced by LEB 7 under LUM EBA, additive (A) so a cell's background leaves what
 // is beneath, the title at double size (H and W).
-// Sources: fact sheet sections 3.1 (LWM R A Z V H W), 3.2 (LUM), 3.3 (the W bit), 3.4 (LDC, LSM
-// as the drawn colour), 4.3 (vectors and rectangles), 4.4 (characters), 5.1 (the default unit's
-// channels: LDC 01 red, 02 green, 04 blue, 010 overlay), 5.4 (colour maps, video control,
-// cursors, zoom); design.md, Conventions (Device).
+// Sources: docs/reference/gmr27-sources.md, "Write mode" (LWM R A Z V H W), "Update mode", "The W
+// bit", "Channels and subchannels" (LDC, LSM as the drawn colour), "Vectors and rectangles",
+// "Characters", "Pixel stores" (the default unit's channels: LDC 01 red, 02 green, 04 blue, 010
+// overlay), "Lookup table", "Video control", "Independent cursors" and "Zoom and pan";
+// docs/renderer.md, "Screen conventions" (Device).
 // Not emulated: nothing of 1984; TEMPUS drew no charts (FIDELITY: a tool of this project).
 #include <vector>
 

@@ -5,8 +5,9 @@
 //
 // Models: LPR operand `TT S Y DDD DDD DD`: TT 0x image, 10 graphic, 11 alphanumeric; S = low byte
 // first; Y = ignore the last byte of the last word; N = 0-255 words.
-// Sources: fact sheet section 5.4 "Byte unpacker" (it1.c byte orders, ODDBYT; Utah 510-byte
-// limit; PGPLOT's 256 x NON "cancel byte mode"), section 7.9 (byte-unpacker box form).
+// Sources: docs/reference/gmr27-sources.md, "Byte unpacker" (it1.c's byte orders and ODDBYT; Utah's
+// 510-byte limit; PGPLOT's 256 x NON "cancel byte mode") and "Box words" (the byte-unpacker box
+// form).
 // Not emulated: the DR11-B word-count checks of the host drivers.
 #include <cstdint>
 

@@ -4,9 +4,10 @@
 //
 // Models: LPA (map select and index), LPD (write, then index+1), RPD (read 0100000|value, then
 // index+1), LPR register 0 bit 0 (bypass).
-// Sources: fact sheet section 5.4 "Lookup table" (UMD gwtab/grtab: SPD 120040, LPA|addr,
+// Sources: docs/reference/gmr27-sources.md, "Lookup table" (UMD gwtab/grtab: SPD 120040, LPA|addr,
 // n x LPD, LPR|1 bypasses, RPD reads `10dddd`; Utah SelectRedMap 0, SelectGreenMap 02000,
-// SelectBlueMap 04000, SelectWriteAll 06000, 8-bit entries), section 4.5 (LUT readback format).
+// SelectBlueMap 04000, SelectWriteAll 06000, 8-bit entries) and "Readback" (the table's readback
+// format).
 // Not emulated: the GMR-270's routing registers (LPR 4 "lookup table routing").
 #include <cstdint>
 #include <string>

@@ -3,9 +3,9 @@
 // them, which card answers each SPD bit, and the documented switches for what the sources leave
 // open (each an UNVERIFIED guess, listed in docs/conformance.md).
 //
-// Sources: design.md, Conventions ("Default device configuration": the Utah unit, fact sheet
-// section 5.1); fact sheet sections 5.1-5.3 (the Maryland unit: 12 bits 4:4:4, 4096-entry table,
-// overlay, 480 lines shown) and section 9 (what is missing).
+// Sources: docs/reference/gmr27-sources.md, "Pixel stores" (the Utah unit, the default here, and
+// the Maryland unit: 12 bits 4:4:4, overlay), "Lookup table" (4096 entries, or three maps), "Video
+// control" (480 lines shown), "Peripheral map" and "LSM and pixel writes".
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -15,7 +15,7 @@
 
 namespace grinnell::device {
 
-inline constexpr int MEMORY_SIZE = 512;  // elements per line and lines (fact sheet section 4.1)
+inline constexpr int MEMORY_SIZE = 512;  // elements per line and lines ("Register loads")
 inline constexpr int MAX_CHANNELS = 12;  // LDC bits 11-0
 
 // What a channel holds, and so how the video path shows it.
@@ -36,7 +36,7 @@ struct ChannelSpec {
   int shift = 0;
 };
 
-// The cards that can answer an SPD bit (fact sheet section 5.3).
+// The cards that can answer an SPD bit (gmr27-sources.md, "Peripheral map").
 enum class Peripheral : std::uint8_t {
   None,
   Digitizer,       // TV camera digitizer: accepted, not emulated
@@ -90,7 +90,7 @@ struct Config {
   // H and W double WID pixels (2x1, 1x2 or 2x2), as gxap's "double size I/O" suggests.
   bool doubleSizeWid = true;
 
-  // The design's default: the Utah unit's three 8-bit channels R, G, B (LDC bits 0, 1, 2), a
+  // The default configuration: the Utah unit's three 8-bit channels R, G, B (LDC bits 0, 1, 2), a
   // 1-bit white overlay at LDC bit 3, three 256-entry maps chosen by LPA bits 11-10, the zoom/pan
   // card at SPD 0200, all 512 lines shown.
   static Config standard();

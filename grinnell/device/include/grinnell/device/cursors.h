@@ -5,8 +5,8 @@
 // Models: LPA = 2 * cursor + (0 element, 1 line); LPD relative 9-bit move, or absolute with bit
 // 11 (ABSMOV), then address+1; LPR register 0 = visible bits, register 4 = white bits; RPD reads
 // `0 00F 0CL AAA AAA AAA` and reading a line word resets F.
-// Sources: fact sheet section 5.4 "Independent cursors", section 4.5 (cursor readback), ULISP
-// `130000, 154037 x2, 154077 x2, 140017, 144017`, gwcur.
+// Sources: docs/reference/gmr27-sources.md, "Independent cursors" (ULISP `130000, 154037 x2, 154077
+// x2, 140017, 144017`, gwcur) and "Readback" (cursor readback).
 // Not emulated: the TRACK switch and the trackball hardware (the host moves cursor 1 through
 // Device::trackball), and cursors 2 and 3 in readback bits 10-9 beyond the two the library used.
 #include <array>

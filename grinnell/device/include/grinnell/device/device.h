@@ -7,7 +7,8 @@
 // rectangles, erase, scroll), the refresh memory, and the peripheral cards of the configuration
 // (colour maps, video control, cursors, zoom/pan, memory readback, byte unpacker, interrupts,
 // self-test), selected by SPD and driven by LPA, LPR, LPD and RPD.
-// Sources: fact sheet sections 1-5 and 7; design.md Conventions (default configuration).
+// Sources: docs/reference/gmr27-sources.md, "Word format", "Write rules", "Peripheral map", "Host
+// interface"; docs/gmr27.md, "Configurations".
 // Not emulated: command timing (no figures survive), the TV digitizer (accepted, no effect), the
 // DR11-B's quirks, internal tests 2 and 3, blinking.
 //

@@ -6,8 +6,8 @@
 // The device always does what the hardware plausibly did and goes on; a handler can log each
 // event, and strict mode stops the device at the first error (never at a note).
 //
-// Sources: docs/architecture.md, "Bad command words" (count and log, strict mode for tests);
-// docs/reference/gmr27-sources.md, "Internal self-test" and "Interrupt reads" (the notes).
+// Sources: docs/architecture.md, "Errors" (bad command words: count and log, strict mode for
+// tests); docs/reference/gmr27-sources.md, "Internal self-test" and "Interrupt reads" (the notes).
 #include <array>
 #include <cstdint>
 #include <string>

@@ -2,8 +2,8 @@
 // The character generator: 64 upper-case characters (ASCII 040-0137) in 7 x 9 cells, a font of
 // the project's own design (no GMR-27 glyph bitmap survives).
 //
-// Sources: fact sheet section 2 (WAC "7-bit ASCII upper case only", "standard ASCII 64 character
-// set", "7X9 box"), section 4.4 (the emulator must supply its own 5x7-in-7x9 font).
+// Sources: docs/reference/gmr27-sources.md, "Characters" (WAC "7-bit ASCII upper case only", a
+// 64-character set, 7 x 9 cells; no glyphs survive, so the project supplies its own 5 x 7 font).
 #include <cstdint>
 
 namespace grinnell::device {

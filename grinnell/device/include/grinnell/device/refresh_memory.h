@@ -3,8 +3,9 @@
 // line * 512 + element, line 0 at the bottom.
 //
 // Models: the pixel store and the masked pixel write shared by WID, graphics and erase.
-// Sources: fact sheet section 3.4 (LDC enables channels, LSM selects subchannels), section 4.1
-// (origin lower left), section 5.1 (pixel stores), section 7.3-7.4 (write rules).
+// Sources: docs/reference/gmr27-sources.md, "Channels and subchannels" (LDC enables channels, LSM
+// selects subchannels), "Register loads" (origin lower left), "Pixel stores", "Write rules" and
+// "LSM and pixel writes".
 // Not emulated: memory timing, refresh, the 13th-bit wiring of the Maryland overlay.
 //
 // Each write carries a 12-bit data value D and a 12-bit subchannel mask M. A channel stores

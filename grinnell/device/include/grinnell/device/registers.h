@@ -1,8 +1,9 @@
 #pragma once
 // The display processor's registers, as the host sees them.
 //
-// Sources: fact sheet section 0 (register list), section 4.1 (six 9-bit address registers, all
-// arithmetic modulo 512), section 7.1 (state).
+// Sources: docs/reference/gmr27-sources.md, "Register loads" (six 9-bit address registers, all
+// arithmetic modulo 512), "Write mode", "Update mode", "Channels and subchannels" and "Peripheral
+// map".
 #include <cstdint>
 
 namespace grinnell::device {

@@ -5,8 +5,8 @@
 // maps (or the 4096-entry table), the video control's colour or grey mode, the white overlay
 // (when the video control shows it), then the write cursor, the independent cursors and the zoom
 // cross-hair.
-// Sources: fact sheet section 5.2 (memory -> lookup table -> video control -> overlay and
-// cursors), section 7.8 (display), section 5.4 (cursors, zoom/pan).
+// Sources: docs/reference/gmr27-sources.md, "Lookup table" and "Video control" (memory -> lookup
+// table -> video control -> overlay and cursors), "Independent cursors" and "Zoom and pan".
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>

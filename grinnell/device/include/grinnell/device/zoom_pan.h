@@ -4,8 +4,8 @@
 //
 // Models: LPR register 0 = ZCURSON 040, ZCBLINK 020, ZOOMON 010, ZWRAP 04, factor bits 1-0;
 // LPA 0, LPD x, LPD y sets the point (address 0 = x, 1 = y, then +1).
-// Sources: fact sheet section 5.4 "Zoom/pan" (Utah fb.h bits, PGPLOT 0xC020 / 0xC004 / 0xC000,
-// GR273 initial LPA 0, LPD 0xFF, LPD 0xFF).
+// Sources: docs/reference/gmr27-sources.md, "Zoom and pan" (Utah fb.h bits; PGPLOT 0xC020, LPA 0,
+// LPD x, LPD y).
 // Not emulated: cursor blinking (no clock; the cursor shows steadily), Utah's "zoom cursor is 4
 // pixels above mark" bug.
 #include <grinnell/protocol/word.h>

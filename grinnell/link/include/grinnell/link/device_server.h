@@ -5,7 +5,8 @@
 //
 // Models: a device shared by programs that take turns on its link (UMD gr.4: the state is
 // global, every program re-establishes what it needs).
-// Sources: fact sheet section 6 (the DR11-B link: words written by DMA, readback after RPD).
+// Sources: docs/reference/gmr27-sources.md, "Host interface" (the DR11-B link: words written by
+// DMA) and "Readback" (after RPD).
 // Not emulated: the link's timing and its quirks (the Utah note of a "2nd word" eaten).
 //
 // Behaviour:

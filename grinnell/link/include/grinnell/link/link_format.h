@@ -14,8 +14,8 @@
 // in any order; the server answers each READ with one READBACK before it reads further. Either
 // side may close at any time: the server keeps every word it received.
 //
-// Models: the DR11-B link of 1984, where each DMA write carried command words to the device and
-// a read after an RPD brought readback words back (fact sheet section 6).
+// Models: the DR11-B link of 1984, where each DMA write carried command words to the device and a
+// read after an RPD brought readback words back (gmr27-sources.md, "Readback").
 // FIDELITY: the 1984 link was a parallel DMA interface owned by one process; here a socket
 // carries the same words, with box marks for the presenter, and the server lets programs take
 // turns while the device keeps its picture.

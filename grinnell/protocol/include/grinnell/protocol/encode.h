@@ -1,9 +1,9 @@
 #pragma once
-// Encoders named by mnemonic: each returns the one word that commands it. Operands are cut to
-// their field's width, so a negative 9-bit value passed as unsigned (e.g. LEB(-1u)) gives its
-// two's complement 0777, as the sources send it (fact sheet section 4.1).
+// Encoders named by mnemonic: each returns the one word that commands it. Operands are cut to their
+// field's width, so a negative 9-bit value passed as unsigned (e.g. LEB(-1u)) gives its two's
+// complement 0777, as the sources send it (gmr27-sources.md, "Register loads").
 //
-// Sources: fact sheet section 2 (base words) and section 3.3 (the W bit, 002000).
+// Sources: docs/reference/gmr27-sources.md, "Word format" (base words) and "The W bit" (002000).
 #include <grinnell/protocol/word.h>
 
 namespace grinnell::protocol::encode {

@@ -1,7 +1,7 @@
 #pragma once
 // A decoded command word: its opcode and operands, as the command table names them.
 //
-// Sources: fact sheet sections 1 and 2.
+// Sources: docs/reference/gmr27-sources.md, "Word format".
 #include <grinnell/protocol/opcode.h>
 #include <grinnell/protocol/word.h>
 

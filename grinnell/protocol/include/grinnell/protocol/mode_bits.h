@@ -1,9 +1,10 @@
 #pragma once
 // Named bits of the mode words and of the default configuration's peripheral map.
 //
-// Sources: fact sheet section 3.1 (LWM bits, UMD grdefs.c names and PGPLOT letters), section 3.2
-// (LUM and SLU fields), section 5.3 (SPD peripheral bits, UMD and Utah agree on 020, 040, 0400,
-// 01000, 04000), section 5.4 (colour map select, cursor and unpacker register words).
+// Sources: docs/reference/gmr27-sources.md, "Write mode" (LWM bits, UMD grdefs.c names), "Update
+// mode" (LUM and SLU fields), "Peripheral map" (SPD bits: UMD and Utah agree on 020, 040, 0400,
+// 01000, 04000), "Lookup table", "Independent cursors", "Zoom and pan" and "Byte unpacker"
+// (register words).
 namespace grinnell::protocol {
 
 // LWM operand bits 7-0: B A Z V H W C C.

@@ -1,9 +1,9 @@
 #pragma once
 // The GMR-27 opcodes, named with the sources' mnemonics, and each one's word layout.
 //
-// Sources: fact sheet section 1 (opcode map) and section 2 (command table). Every one of the
-// 65,536 word values is exactly one of these opcodes: bits 15-12 choose a group, and in groups
-// 02, 03 and 04-07 bits 11-10 or bit 11 choose within it.
+// Sources: docs/reference/gmr27-sources.md, "Word format" (opcode map and command summary). Every
+// one of the 65,536 word values is exactly one of these opcodes: bits 15-12 choose a group, and in
+// groups 02, 03 and 04-07 bits 11-10 or bit 11 choose within it.
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -67,7 +67,7 @@ std::string_view mnemonic(Opcode op);
 // The opcode of a mnemonic, upper or lower case; nothing for an unknown name.
 std::optional<Opcode> opcodeNamed(std::string_view name);
 
-// The opcode of any word (fact sheet section 1).
+// The opcode of any word (gmr27-sources.md, "Word format").
 constexpr Opcode opcodeOf(Word w) {
   constexpr std::array<Opcode, 4> group02{Opcode::WGD, Opcode::WAC, Opcode::LWM, Opcode::LUM};
   constexpr std::array<Opcode, 4> group03{Opcode::ERS, Opcode::ERL, Opcode::SLU, Opcode::EGW};

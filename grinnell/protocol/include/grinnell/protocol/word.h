@@ -1,8 +1,8 @@
 #pragma once
 // The GMR-27 command word and access to its bit fields.
 //
-// Sources: fact sheet section 1 ("Bits 15-12 are the opcode. The operand fields are 12 bits, or 9
-// bits for coordinates"). Bits are numbered as the sources number them: 15 is the most
+// Sources: docs/reference/gmr27-sources.md, "Word format" (bits 15-12 are the opcode; operands are
+// 12 bits, or 9 for coordinates). Bits are numbered as the sources number them: 15 is the most
 // significant, 0 the least; field<11, 0>(w) is the 12-bit operand of WID, LSM, LDC, SPD, LPA, LPD.
 #include <cstdint>
 

@@ -4,8 +4,9 @@
 // itself never changes a pixel.
 //
 // Models: an operator at the GMR-27's console driving its peripheral cards.
-// Sources: fact sheet section 5.4 (zoom/pan LPR bits and LPA 0 / LPD x / LPD y; the cursor card's
-// LPA 2c + L and relative LPD; the video control), section 5.3 (the SPD map).
+// Sources: docs/reference/gmr27-sources.md, "Zoom and pan" (LPR bits and LPA 0 / LPD x / LPD y),
+// "Independent cursors" (the cursor card's LPA 2c + L and relative LPD), "Video control" and
+// "Peripheral map".
 // Not emulated: the trackball and the ENTER button as hardware (the keys use the cursor card's
 // words instead).
 //
@@ -67,6 +68,7 @@ inline constexpr unsigned PAN_STEP = 32;
 inline constexpr unsigned PAN_FAR = 256;
 inline constexpr unsigned CURSOR_STEP = 1;
 inline constexpr unsigned CURSOR_FAR = 16;
-inline constexpr int OPERATOR_CURSOR = 1;  // "The trackball moves cursor 1" (fact sheet 5.4)
+// The cursor the trackball moves (gmr27-sources.md, "Independent cursors").
+inline constexpr int OPERATOR_CURSOR = 1;
 
 }  // namespace grinnell::window
