@@ -168,6 +168,26 @@ if(TARGET gmr27)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
   set_tests_properties(grinnell.program.disasm_odd_bytes PROPERTIES LABELS grinnell)
 
+  # grinnell_expect(NAME EXIT code [STDERR re] [STDOUT re] [ABSENT file] [STDOUT_FILE file]
+  #                 [FIXTURES fixture] ARGS gmr27 arguments...): one gmr27 run, its exit code,
+  #                 output and files checked by expect_run.cmake.
+  function(grinnell_expect name)
+    cmake_parse_arguments(E "" "EXIT;STDERR;STDOUT;ABSENT;STDOUT_FILE;FIXTURES" "ARGS" ${ARGN})
+    string(JOIN "$<SEMICOLON>" _command $<TARGET_FILE:gmr27> ${E_ARGS})
+    set(_defs "-DCOMMAND=${_command}" -DEXIT=${E_EXIT})
+    foreach(_key STDERR STDOUT ABSENT STDOUT_FILE)
+      if(DEFINED E_${_key})
+        list(APPEND _defs "-D${_key}=${E_${_key}}")
+      endif()
+    endforeach()
+    add_test(NAME grinnell.program.${name}
+             COMMAND ${CMAKE_COMMAND} ${_defs} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+    set_tests_properties(grinnell.program.${name} PROPERTIES LABELS grinnell)
+    if(E_FIXTURES)
+      set_tests_properties(grinnell.program.${name} PROPERTIES FIXTURES_REQUIRED ${E_FIXTURES})
+    endif()
+  endfunction()
+
   # Raw words everywhere: run executes what asm writes by default (the picture equals the trace's
   # replay); an odd length is an error at the last byte; replay and run each say what to use for
   # the other's input; text is a script unless --raw says it is words.
@@ -175,41 +195,27 @@ if(TARGET gmr27)
   set_tests_properties(grinnell.program.run_raw PROPERTIES FIXTURES_REQUIRED raw_words FIXTURES_SETUP raw_png LABELS grinnell)
   add_test(NAME grinnell.program.run_raw_pixels COMMAND gmr27_test_tool check ${_o}/boxes_raw.png ${_p}/boxes.expected)
   set_tests_properties(grinnell.program.run_raw_pixels PROPERTIES FIXTURES_REQUIRED raw_png LABELS grinnell)
-  add_test(NAME grinnell.program.run_odd_bytes
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};run;${_p}/odd_length.words;-o;${_o}/odd.png" -DEXIT=2
-                   "-DSTDERR=odd_length.words: the last byte \\(byte 2, word offset 1\\) is half a word: raw words take an even number of bytes, not 3"
-                   -DABSENT=${_o}/odd.png -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  add_test(NAME grinnell.program.replay_raw
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};replay;${_o}/boxes.words;-o;${_o}/replay_raw.png" -DEXIT=2
-                   "-DSTDERR=boxes.words holds raw words, not a trace: run them with gmr27 run .*boxes.words"
-                   -DABSENT=${_o}/replay_raw.png -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  set_tests_properties(grinnell.program.replay_raw PROPERTIES FIXTURES_REQUIRED raw_words)
-  add_test(NAME grinnell.program.replay_script
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};replay;${_p}/picture.gws" -DEXIT=2
-                   "-DSTDERR=picture.gws holds a word script, not a trace: run it with gmr27 run"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  add_test(NAME grinnell.program.run_trace
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};run;${_o}/boxes.gmr" -DEXIT=2
-                   "-DSTDERR=boxes.gmr is a trace: replay it with gmr27 replay" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  set_tests_properties(grinnell.program.run_trace PROPERTIES FIXTURES_REQUIRED boxes_trace)
-  add_test(NAME grinnell.program.text_is_a_script
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};run;${_p}/text_words.bin" -DEXIT=2
-                   "-DSTDERR=text_words.bin:1:1: error: unknown mnemonic 'AB'\n.*text_words.bin: note: read as a word script because it is text; --raw reads it as raw words"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+  grinnell_expect(run_odd_bytes EXIT 2 ABSENT ${_o}/odd.png ARGS run ${_p}/odd_length.words -o ${_o}/odd.png
+    STDERR "odd_length.words: the last byte \\(byte 2, word offset 1\\) is half a word: raw words take an even number of bytes, not 3")
+  grinnell_expect(replay_raw EXIT 2 ABSENT ${_o}/replay_raw.png FIXTURES raw_words
+    ARGS replay ${_o}/boxes.words -o ${_o}/replay_raw.png
+    STDERR "boxes.words holds raw words, not a trace: run them with gmr27 run .*boxes.words")
+  grinnell_expect(replay_script EXIT 2 ARGS replay ${_p}/picture.gws
+    STDERR "picture.gws holds a word script, not a trace: run it with gmr27 run")
+  grinnell_expect(run_trace EXIT 2 FIXTURES boxes_trace ARGS run ${_o}/boxes.gmr
+    STDERR "boxes.gmr is a trace: replay it with gmr27 replay")
+  grinnell_expect(text_is_a_script EXIT 2 ARGS run ${_p}/text_words.bin
+    STDERR "text_words.bin:1:1: error: unknown mnemonic 'AB'\n.*text_words.bin: note: read as a word script because it is text; --raw reads it as raw words")
   # "AB" as a word: 0x4241 = LER 0101 with bit 9 (01000) set.
-  add_test(NAME grinnell.program.raw_forced
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};run;--raw;--strict;${_p}/text_words.bin" -DEXIT=2
-                   "-DSTDERR=text_words.bin: strict mode: word 0 \\(041101 LER 0101 \\+01000\\): bits 01000 of LER are unused \\[reserved-bits\\]"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+  grinnell_expect(raw_forced EXIT 2 ARGS run --raw --strict ${_p}/text_words.bin
+    STDERR "text_words.bin: strict mode: word 0 \\(041101 LER 0101 \\+01000\\): bits 01000 of LER are unused \\[reserved-bits\\]")
   # Byte-unpacker data listed as data: it1.c's character words in both byte orders.
   add_test(NAME grinnell.program.asm_unpacker COMMAND gmr27 asm ${_p}/unpacker_text.gws -o ${_o}/unpacker_text.words)
   set_tests_properties(grinnell.program.asm_unpacker PROPERTIES FIXTURES_SETUP unpacker_words LABELS grinnell)
-  add_test(NAME grinnell.program.disasm_unpacker_data
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};disasm;${_o}/unpacker_text.words" -DEXIT=0
-                   "-DSTDOUT=^LDC 01\nSPD 05000\nLPR 6 01\n.word 043522 +; characters 'G' 'R' \\(0107 0122\\)\nLPR 7 0401\n.word 046507 +; characters 'G' \\(0107, 0115 dropped by ODDBYT\\)\nNOP\n$"
-                   -DSTDOUT_FILE=${_o}/unpacker_listing.gws -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  set_tests_properties(grinnell.program.disasm_unpacker_data PROPERTIES FIXTURES_REQUIRED unpacker_words
-                       FIXTURES_SETUP unpacker_listing LABELS grinnell)
+  grinnell_expect(disasm_unpacker_data EXIT 0 FIXTURES unpacker_words STDOUT_FILE ${_o}/unpacker_listing.gws
+    ARGS disasm ${_o}/unpacker_text.words
+    STDOUT "^LDC 01\nSPD 05000\nLPR 6 01\n.word 043522 +; characters 'G' 'R' \\(0107 0122\\)\nLPR 7 0401\n.word 046507 +; characters 'G' \\(0107, 0115 dropped by ODDBYT\\)\nNOP\n$")
+  set_tests_properties(grinnell.program.disasm_unpacker_data PROPERTIES FIXTURES_SETUP unpacker_listing)
   add_test(NAME grinnell.program.asm_unpacker_listing COMMAND gmr27 asm ${_o}/unpacker_listing.gws -o ${_o}/unpacker_again.words)
   set_tests_properties(grinnell.program.asm_unpacker_listing PROPERTIES FIXTURES_REQUIRED unpacker_listing
                        FIXTURES_SETUP unpacker_again LABELS grinnell)
@@ -219,35 +225,20 @@ if(TARGET gmr27)
 
   # Events: --events summarises (each kind, its count, its first word), --events=all lists each;
   # strict mode fails on errors but reports notes.
-  add_test(NAME grinnell.program.events_summary
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};run;${_s}/events.gws;--events" -DEXIT=0
-                   "-DSTDERR=^[^\n]*events.gws:3:1: events: reserved-bits \\(error\\): 1, the first at word 1\n.*events.gws:29:1: events: readback-unavailable \\(error\\): 2, the first at word 15\n.*events.gws:38:1: events: self-test \\(note\\): 1, the first at word 19\n$"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  add_test(NAME grinnell.program.events_all
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};run;${_s}/events.gws;--events=all" -DEXIT=0
-                   "-DSTDERR=events.gws:8:1: warning: word 3 \\(022161 WAC 0161\\): character code 0161 is outside the 64-character set 040-0137 \\[character-outside-set\\]\n.*events.gws:38:1: note: word 19 \\(0130002 LPA 02\\): internal test 3 is shown as its initial screen only \\[self-test\\]"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  add_test(NAME grinnell.program.events_none
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};replay;${_o}/boxes.gmr;--events" -DEXIT=0
-                   "-DSTDERR=^[^\n]*boxes.gmr: events: none\n$" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  set_tests_properties(grinnell.program.events_none PROPERTIES FIXTURES_REQUIRED boxes_trace)
-  add_test(NAME grinnell.program.strict_note
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};run;--strict;${_p}/self_test_note.gws" -DEXIT=0
-                   "-DSTDERR=self_test_note.gws:5:1: note: word 1 \\(0130001 LPA 01\\): internal test 2 is shown as its initial screen only \\[self-test\\]"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  add_test(NAME grinnell.program.events_bad_value
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};run;${_p}/picture.gws;--events=some" -DEXIT=2
-                   "-DSTDERR=--events takes no value \\(a summary\\) or =all" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  # One device for a run's programs: a later script for another configuration is refused.
-  add_test(NAME grinnell.program.sequence_config
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};run;${_p}/default_only.gws;${_p}/maryland_only.gws;-o;${_o}/seq.png" -DEXIT=2
-                   "-DSTDERR=maryland_only.gws: written for the maryland configuration, but the device of this run is default"
-                   -DABSENT=${_o}/seq.png -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
-  set_tests_properties(grinnell.program.run_odd_bytes grinnell.program.replay_raw grinnell.program.replay_script
-                       grinnell.program.run_trace grinnell.program.text_is_a_script grinnell.program.raw_forced
-                       grinnell.program.events_summary grinnell.program.events_all grinnell.program.events_none
-                       grinnell.program.strict_note grinnell.program.events_bad_value grinnell.program.sequence_config
-                       PROPERTIES LABELS grinnell)
+  grinnell_expect(events_summary EXIT 0 ARGS run ${_s}/events.gws --events
+    STDERR "^[^\n]*events.gws:3:1: events: reserved-bits \\(error\\): 1, the first at word 1\n.*events.gws:29:1: events: readback-unavailable \\(error\\): 2, the first at word 15\n.*events.gws:38:1: events: self-test \\(note\\): 1, the first at word 19\n$")
+  grinnell_expect(events_all EXIT 0 ARGS run ${_s}/events.gws --events=all
+    STDERR "events.gws:8:1: warning: word 3 \\(022161 WAC 0161\\): character code 0161 is outside the 64-character set 040-0137 \\[character-outside-set\\]\n.*events.gws:38:1: note: word 19 \\(0130002 LPA 02\\): internal test 3 is shown as its initial screen only \\[self-test\\]")
+  grinnell_expect(events_none EXIT 0 FIXTURES boxes_trace ARGS replay ${_o}/boxes.gmr --events
+    STDERR "^[^\n]*boxes.gmr: events: none\n$")
+  grinnell_expect(strict_note EXIT 0 ARGS run --strict ${_p}/self_test_note.gws
+    STDERR "self_test_note.gws:5:1: note: word 1 \\(0130001 LPA 01\\): internal test 2 is shown as its initial screen only \\[self-test\\]")
+  grinnell_expect(events_bad_value EXIT 2 ARGS run ${_p}/picture.gws --events=some
+    STDERR "--events takes no value \\(a summary\\) or =all")
+  # One device for a run's programs: scripts that ask for different configurations are refused.
+  grinnell_expect(sequence_config EXIT 2 ABSENT ${_o}/seq.png
+    ARGS run ${_p}/default_only.gws ${_p}/maryland_only.gws -o ${_o}/seq.png
+    STDERR "maryland_only.gws: written for the maryland configuration, but the device of this run is default")
 
   # Bad input: messages with file:line:col, exit codes, no output file.
   add_test(NAME grinnell.program.bad_script
