@@ -1,5 +1,5 @@
-// gmr27 send: a trace, a word script or raw words to a device server over the link, with its box marks and
-// host reads; each read's words are printed (docs/live.md).
+// gmr27 send: a trace, a word script or raw words to a device server over the link, with its box
+// marks and host reads; each read's words are printed (docs/live.md).
 #include <chrono>
 #include <iostream>
 #include <sstream>

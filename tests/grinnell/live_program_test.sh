@@ -7,6 +7,7 @@
 #                   picture), tempus render --device unix:PATH, SIGTERM: -o written, socket gone,
 #                   the server's picture the same as a local render's
 #   serve_busy      a busy device (--no-wait), a waiting client, a missing socket, a second server
+#   serve_events    raw words sent to a server with --events, its summary when stopped
 #   window_replay   (Xvfb) gmr27 replay --window --screenshot equals its -o picture, at scale 1
 #                   and 2; with no display the message and the file
 #   window_serve    (Xvfb) gmr27 serve --window with a client, stopped by SIGTERM
@@ -143,6 +144,17 @@ window_render)
   ! grep -q "without a window" out.txt || fail "tempus render --window opened no window: $(cat out.txt)"
   expect 0 "" "$TEMPUS" render "$SOURCE/tests/programs/scenes/colour_room.surf" --quiet -o plain.png
   "$TOOL" inset live.png plain.png 1 || fail "tempus render --window wrote another picture"
+  ;;
+serve_events)
+  # Raw words sent to a server with --events: the summary when it stops names each kind, its
+  # count and its first word (strict_event.gws: the WGD with bits 9-8 set is word 2).
+  "$GMR27" asm "$SOURCE/tests/grinnell/programs/strict_event.gws" -o event.words || fail "asm strict_event.gws"
+  start_server --events
+  expect 0 "" "$GMR27" send event.words --device "unix:$SOCK"
+  wait_log "client 1: done"
+  stop_server
+  grep -qF "gmr27 serve: the device: events: reserved-bits (error): 1, the first at word 2" serve.log \
+    || fail "no event summary in the log"
   ;;
 *)
   fail "unknown case '$CASE'"

@@ -11,7 +11,8 @@ namespace grinnell::device {
 
 void ByteUnpacker::LPR(unsigned reg, unsigned data) {
   // reg = bits 11-9 = T T S; data = bits 8-0 = Y and the count.
-  // UNVERIFIED: TT = 01 (bit 10 without bit 11) is image data too ("0x").
+  // TT = 01 (bit 10 without bit 11) is image data too: grdefs.7 writes image pairs as "0x" and
+  // Utah's loader sends UnpackImageData 03000.
   const unsigned tt = reg >> 1;
   m_kind = tt == 3 ? Kind::Alpha : tt == 2 ? Kind::Graphic : Kind::Image;
   m_lowFirst = (reg & 1u) != 0;
