@@ -1,7 +1,8 @@
 // libFuzzer target: random word streams into the GMR-27 device, in strict and lax modes, both
 // configurations, with host reads between. Checks the device's invariants: it never crashes,
 // registers stay 9 bits, pixels stay within their channel's width, the span fast path does
-// exactly what word-by-word execution does, a strict device stops at its first event.
+// exactly what word-by-word execution does, a strict device stops at its first error (a note never
+// stops it).
 //
 // Input: byte 0 chooses the configuration (bit 0), strict mode (bit 1), whether reads happen
 // (bit 2) and whether the video output is made (bit 3); the rest are little-endian words. A word 0xE000-0xEFFF (RPD) is followed by a read of
@@ -83,10 +84,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!strict) {
     require(fast.counters().words == words.size());
   } else if (fast.halted()) {
-    // The device stopped at the word of its first event and executed nothing after it.
+    // The device stopped at the word of its first error and executed nothing after it.
     require(fast.counters().words == fast.haltEvent()->wordOffset + 1);
   } else {
-    require(fast.counters().totalEvents() == 0);
+    for (int k = 0; k < grinnell::device::EVENT_KIND_COUNT; ++k) {
+      const auto kind = grinnell::device::EventKind(k);
+      if (grinnell::device::severityOf(kind) == grinnell::device::Severity::Error) {
+        require(fast.counters().eventsOf(kind) == 0);
+      }
+    }
   }
   for (int ch = 0; ch < fast.memory().channelCount(); ++ch) {
     const auto a = fast.memory().plane(ch), b = slow.memory().plane(ch);
