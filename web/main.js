@@ -5,6 +5,11 @@
 // ?preset=fig15&order=serpentine&pace=vax:0.05&outlines=1&scale=2&play=0
 // &option=fusion=union&points=1024&sampling=stratified&box=32&config=default&lut=identity
 // (&scene=FILE.surf renders another file of scenes/ instead of a preset).
+//
+// The knobs, once turned, replace the URL's edits: each light's n, sampling and seed, the fusion
+// rule, the box size, the device and its colour map. A click on the picture asks for that cell's
+// record (tempus inspect's text) and selects its box for the words panel; the scene.surf text
+// area renders the page's own scene, its errors shown as surfsup check prints them.
 'use strict';
 
 const params = new URLSearchParams(location.search);
@@ -16,7 +21,8 @@ const worker = new Worker('worker.js');
 // What the page reports, for its users and its tests: the worker's last state, the frames drawn,
 // the last box drawn, the render's time and the module's memory.
 const tempusPage = { state: { phase: 'starting', delivered: 0, total: 0, scheduled: false },
-                     frames: 0, box: null, loaded: null, error: null, events: 0 };
+                     frames: 0, box: null, loaded: null, error: null, events: 0,
+                     record: null, words: null, diagnostics: null, loads: 0 };
 window.tempusPage = tempusPage;
 // For docs/performance.md, by hand: times `repeats` frames of the loaded scene in the worker.
 tempusPage.timeFrames = (repeats) => worker.postMessage({ type: 'timeFrames', repeats });
@@ -24,14 +30,24 @@ tempusPage.timeFrames = (repeats) => worker.postMessage({ type: 'timeFrames', re
 let figures = [];
 let current = null;
 let sceneOverride = params.get('scene');  // the URL's scene, until a figure is picked
+let knobs = null;       // the knobs' edits once one is turned; until then the URL's
+let ownText = null;     // the scene.surf text while it is the scene rendered
+let wordsBox = null;    // the box the words panel shows
 
-function edits() {
+function urlEdits() {
   const options = params.getAll('option').map((o) => {
     const eq = o.indexOf('=');
     return eq > 0 ? [o.slice(0, eq), o.slice(eq + 1)] : [o, ''];
   });
   return { options, points: Number(params.get('points') || 0), sampling: params.get('sampling') || '',
            box: Number(params.get('box') || 0) };
+}
+
+function edits() {
+  if (!knobs) return urlEdits();
+  const options = urlEdits().options.filter(([n]) => n !== 'fusion');
+  options.push(['fusion', knobs.fusion]);
+  return { options, points: 0, sampling: '', box: knobs.box, lights: knobs.lights };
 }
 
 function setPhase(phase) {
@@ -47,6 +63,7 @@ function showFigure(figure) {
 }
 
 function describeEdits(e) {
+  if (knobs) return '';  // said after the render, against the scene file (describeKnobs)
   const words = e.options.map(([n, v]) => `--option ${n}=${v}`);
   if (e.points) words.push(`--points ${e.points}`);
   if (e.sampling) words.push(`--sampling ${e.sampling}`);
@@ -55,16 +72,80 @@ function describeEdits(e) {
   return words.concat(other).join(' ');
 }
 
+// What the knobs changed from the scene file, as tempus render's options when one light is
+// distributed (the figures), or light by light.
+function describeKnobs(scene) {
+  const words = [];
+  const changed = scene.lights.filter((l) => l.distributed &&
+    (l.points !== l.filePoints || l.sampling !== l.fileSampling || l.seed !== l.fileSeed));
+  const one = scene.lights.filter((l) => l.distributed).length === 1;
+  for (const l of changed) {
+    const prefix = one ? '' : `(light ${l.name}) `;
+    if (l.points !== l.filePoints) words.push(`${prefix}--points ${l.points}`);
+    if (l.sampling !== l.fileSampling) words.push(`${prefix}--sampling ${l.sampling}`);
+    if (l.seed !== l.fileSeed) words.push(`${prefix}--seed ${l.seed}`);
+  }
+  if (scene.fusion !== 'max') words.push(`--option fusion=${scene.fusion}`);
+  if (knobs.boxChanged) words.push(`--box ${scene.boxSize}`);
+  if (knobs.config !== 'default') words.push(`--config ${knobs.config}`);
+  if (knobs.lut !== 'identity') words.push(`--lut ${knobs.lut}`);
+  return words.join(' ');
+}
+
+// The knobs as the render left them, and beside them the scene file's own numbers (for a
+// figure, the paper's).
+function showKnobs(scene) {
+  const box = $('light-knobs');
+  box.textContent = '';
+  scene.lights.forEach((l, i) => {
+    const div = document.createElement('div');
+    div.className = 'light-knob';
+    if (!l.distributed) {
+      div.textContent = `light ${i} '${l.name}': one point source`;
+    } else {
+      div.innerHTML = `<div>light ${i} '${l.name}'</div>
+        <label>point sources n <input type="number" min="1" max="65536" id="points-${i}"></label>
+        <label>sampling <select id="sampling-${i}"><option>random</option><option>lattice</option>
+        <option>stratified</option></select></label>
+        <label>seed <input type="text" inputmode="numeric" id="seed-${i}"></label>`;
+    }
+    box.append(div);
+    if (l.distributed) {
+      $(`points-${i}`).value = l.points;
+      $(`sampling-${i}`).value = l.sampling;
+      $(`seed-${i}`).value = l.seed;
+      for (const id of [`points-${i}`, `sampling-${i}`, `seed-${i}`]) $(id).onchange = turnKnob;
+    }
+  });
+  $('fusion').value = scene.fusion;
+  select('box', String(scene.boxSize));
+  const file = scene.lights.filter((l) => l.distributed)
+    .map((l) => `${l.name}: n = ${l.filePoints}, ${l.fileSampling}, seed ${l.fileSeed}`);
+  $('paper').textContent = `The scene file: ${file.length ? file.join('; ') : 'no distributed light'}; ` +
+    `${scene.width} x ${scene.height}, boxes of ${scene.fileBoxSize}, fusion ${scene.fileFusion}.` +
+    (current && !sceneOverride && !ownText ? ' The figure\'s caption and notes give the paper\'s numbers.' : '');
+}
+
+// A knob turned: every knob's value becomes the render's edits.
+function turnKnob() {
+  const lights = tempusPage.loaded.scene.lights.map((l, i) => (l.distributed
+    ? { points: Number($(`points-${i}`).value), sampling: $(`sampling-${i}`).value, seed: $(`seed-${i}`).value.trim() }
+    : { points: 0, sampling: '', seed: '' }));
+  const boxChanged = (knobs && knobs.boxChanged) || Number($('box').value) !== tempusPage.loaded.scene.fileBoxSize;
+  knobs = { lights, fusion: $('fusion').value, box: Number($('box').value), boxChanged,
+            config: $('config').value, lut: $('lut').value };
+  load(true);
+}
+
 function load(play) {
   const e = edits();
-  const scene = sceneOverride || current.scene;
-  const request = { scene, ...e, order: $('order').value, config: params.get('config') || 'default',
-                    lut: params.get('lut') || 'identity' };
+  const scene = ownText !== null ? 'scene.surf' : sceneOverride || current.scene;
+  const request = { scene, ...e, order: $('order').value, config: $('config').value, lut: $('lut').value };
+  if (ownText !== null) request.text = ownText;
   const what = describeEdits(e);
   $('edits').textContent = what ? `beyond the scene file: ${what}` : '';
-  tempusPage.loaded = null;
   tempusPage.error = null;
-  tempusPage.frames = 0;
+  tempusPage.diagnostics = null;
   setPhase('rendering');
   $('status').textContent = `Rendering ${scene}\u2026`;
   $('timing').textContent = '';
@@ -105,6 +186,26 @@ worker.onmessage = (event) => {
   const m = event.data;
   if (m.type === 'loaded') {
     tempusPage.loaded = m;
+    tempusPage.frames = 0;
+    tempusPage.loads += 1;
+    tempusPage.diagnostics = m.diagnostics;
+    $('diagnostics').textContent = m.diagnostics;
+    if (m.source !== null) $('scene-text').value = m.source;
+    showKnobs(m.scene);
+    if (knobs) $('edits').textContent = describeKnobs(m.scene) ? `beyond the scene file: ${describeKnobs(m.scene)}` : '';
+    if (tempusPage.record) pick(tempusPage.record.x, tempusPage.record.y);
+    showWords(wordsBox === null ? 0 : Math.min(wordsBox, m.boxes - 1));
+  } else if (m.type === 'record') {
+    tempusPage.record = { x: m.x, y: m.y, text: m.text };
+    $('record').textContent = m.text;
+    return;
+  } else if (m.type === 'words') {
+    tempusPage.words = m;
+    $('words-summary').textContent = m.cost
+      ? `${m.count} command words; the VAX-11/780 model: ${m.cost.text}. The frame: ${tempusPage.loaded.vaxSummary}`
+      : `no box ${m.index}`;
+    $('word-listing').textContent = m.listing;
+    return;
   } else if (m.type === 'frame') {
     drawFrame(m);
     tempusPage.frames += 1;
@@ -115,6 +216,11 @@ worker.onmessage = (event) => {
     return;
   } else if (m.type === 'error') {
     tempusPage.error = m.text;
+    if (m.scene) {
+      // The scene's diagnostics; the last good picture stays on the device.
+      tempusPage.diagnostics = m.text;
+      $('diagnostics').textContent = m.text;
+    }
     $('status').textContent = m.text;
     setPhase('error');
     return;
@@ -130,6 +236,30 @@ worker.onerror = (event) => {
   setPhase('error');
 };
 
+// The cell under canvas pixel (cx, cy): the image sits at the bottom left of the device's video
+// output (device line 0 is the bottom line), so image row y is cy - (video height - image height).
+function cellAt(cx, cy) {
+  const scene = tempusPage.loaded && tempusPage.loaded.scene;
+  if (!scene) return null;
+  return { x: cx, y: cy - (canvas.height - Math.min(scene.height, canvas.height)) };
+}
+
+// Asks for cell (x, y)'s record and shows its box's words.
+function pick(x, y) {
+  worker.postMessage({ type: 'inspect', x, y });
+  const scene = tempusPage.loaded.scene;
+  if (x >= 0 && y >= 0 && x < scene.width && y < scene.height) {
+    const across = Math.ceil(scene.width / scene.boxSize);
+    showWords(Math.floor(y / scene.boxSize) * across + Math.floor(x / scene.boxSize));
+  }
+}
+
+function showWords(index) {
+  wordsBox = index;
+  $('box-number').value = index;
+  worker.postMessage({ type: 'words', index });
+}
+
 function select(id, value) {
   if (value !== null && [...$(id).options].some((o) => o.value === value)) $(id).value = value;
 }
@@ -137,6 +267,8 @@ function select(id, value) {
 function wire() {
   $('preset').onchange = () => {
     sceneOverride = null;
+    ownText = null;
+    knobs = null;
     current = figures.find((f) => f.id === $('preset').value);
     showFigure(current);
     load(true);
@@ -151,6 +283,26 @@ function wire() {
   };
   $('step').onclick = () => worker.postMessage({ type: 'step' });
   $('restart').onclick = () => worker.postMessage({ type: 'restart', play: tempusPage.state.phase === 'playing' });
+  for (const id of ['fusion', 'box', 'config', 'lut']) $(id).onchange = turnKnob;
+  canvas.onclick = (event) => {
+    const r = canvas.getBoundingClientRect();
+    const cx = Math.floor((event.clientX - r.left) * canvas.width / r.width);
+    const cy = Math.floor((event.clientY - r.top) * canvas.height / r.height);
+    if (tempusPage.loaded && tempusPage.loaded.scene.zoom > 1 && tempusPage.state.phase === 'done') {
+      $('record').textContent = 'The device shows this figure zoomed: pick a cell before the last box (Restart), ' +
+                                'or in the unzoomed figure.';
+      return;
+    }
+    const cell = cellAt(cx, cy);
+    if (cell) pick(cell.x, cell.y);
+  };
+  $('box-number').onchange = () => showWords(Number($('box-number').value));
+  $('render-own').onclick = () => {
+    ownText = $('scene-text').value;
+    sceneOverride = null;
+    $('scene').textContent = 'scene.surf (the text below)';
+    load(true);
+  };
 }
 
 fetch('figures.json').then((r) => r.json()).then((notes) => {
@@ -165,6 +317,8 @@ fetch('figures.json').then((r) => r.json()).then((notes) => {
   select('order', params.get('order'));
   select('pace', params.get('pace'));
   select('scale', params.get('scale'));
+  select('config', params.get('config'));
+  select('lut', params.get('lut'));
   $('outlines').checked = params.get('outlines') === '1';
   current = figures.find((f) => f.id === $('preset').value);
   showFigure(sceneOverride ? { title: sceneOverride, caption: '', notes: [], scene: sceneOverride } : current);

@@ -18,12 +18,14 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <grinnell/device/config.h>
 #include <grinnell/device/device.h>
 #include <grinnell/device/device_sink.h>
+#include <grinnell/protocol/disassembler.h>
 #include <grinnell/protocol/word_sink.h>
 #include <surfsup/options.h>
 #include <surfsup/reader.h>
@@ -31,6 +33,7 @@
 #include <tempus/box_stats.h>
 #include <tempus/box_writer.h>
 #include <tempus/frame_geometry.h>
+#include <tempus/inspect.h>
 #include <tempus/renderer.h>
 #include <tempus/scene.h>
 #include <tempus/vax_model.h>
@@ -97,23 +100,76 @@ class Page {
   // does for the programs run from the repository) and applies the page's edits, an object whose
   // fields are tempus render's scene edits: options [[NAME, VALUE], ...] (--option), points and
   // sampling for every distributed light (--points, --sampling; 0 and "" leave them), box
-  // (--box; 0 leaves the scene's). Returns the diagnostics as the programs print them; the scene
-  // is usable when scene() is true.
+  // (--box; 0 leaves the scene's), and lights, one entry per light of the scene in its order,
+  // {points, sampling, seed}, the same edits for that light alone (0, "" and "" leave them; a
+  // seed is what --seed takes). With a string `text`, that text is the file `path` (the page's
+  // own scene, scene.surf) and only the files it includes are read from the folder. Returns the
+  // diagnostics as the programs print them; the scene is usable when ok() is true. A scene that
+  // fails leaves the last good one (its frame, records and words) as it was.
   std::string load(const std::string& path, val edits) {
+    Loaded last{std::move(m_table), std::move(m_scene), std::move(m_geometry), std::move(m_boxes),
+                std::move(m_fileLights), m_fileFusion};
+    std::string diagnostics = read(path, edits);
+    m_ok = m_scene.has_value();
+    if (!m_ok) {
+      m_table = std::move(last.table);
+      m_scene = std::move(last.scene);
+      m_geometry = std::move(last.geometry);
+      m_boxes = std::move(last.boxes);
+      m_fileLights = std::move(last.fileLights);
+      m_fileFusion = last.fileFusion;
+    }
+    return diagnostics;
+  }
+  bool ok() const { return m_ok; }
+
+ private:
+  struct Loaded {
+    surfsup::SymbolTable table;
+    std::optional<tempus::Scene> scene;
+    std::unique_ptr<tempus::FrameGeometry> geometry;
+    std::vector<RecordedBox> boxes;
+    std::vector<surfsup::Light> fileLights;
+    std::string fileFusion;
+  };
+  std::string read(const std::string& path, val edits) {
     m_scene.reset();
     m_geometry.reset();
     m_boxes.clear();
     m_table = surfsup::SymbolTable{};
+    m_fileLights.clear();
     surfsup::Diagnostics diagnostics;
-    const bool read = surfsup::load(path, m_table, diagnostics);
-    if (!read || diagnostics.hasErrors()) return diagnostics.str();
-    const std::string edited = applyEdits(edits["options"], edits["points"].as<int>(), edits["sampling"].as<std::string>());
+    const val text = edits["text"];
+    bool read = false;
+    if (text.isString()) {
+      const std::string own = text.as<std::string>();
+      const surfsup::FileReader disk = surfsup::diskReader();
+      const surfsup::FileReader reader = [&](const std::string& file, std::string& error) -> std::optional<std::string> {
+        if (file == path) return own;
+        return disk(file, error);
+      };
+      read = surfsup::load(path, reader, m_table, diagnostics);
+    } else {
+      read = surfsup::load(path, m_table, diagnostics);
+    }
+    if (!read) {
+      // What surfsup check prints on standard error for the file: the diagnostics and the count.
+      const int n = diagnostics.errorCount();
+      return diagnostics.str() + path + ": " + std::to_string(n) + (n == 1 ? " error\n" : " errors\n");
+    }
+    if (diagnostics.hasErrors()) return diagnostics.str();
+    m_fileLights = m_table.lights;
+    m_fileFusion = m_table.option("fusion");
+    std::string edited = applyEdits(edits["options"], edits["points"].as<int>(), edits["sampling"].as<std::string>());
+    if (edits["lights"].isArray()) edited += applyLightEdits(edits["lights"]);
     if (!edited.empty()) return diagnostics.str() + edited;
     tempus::SceneOverrides overrides;
     if (const int box = edits["box"].as<int>(); box > 0) overrides.boxSize = box;
     m_scene = tempus::buildScene(m_table, overrides, diagnostics);
     return diagnostics.str();
   }
+
+ public:
   bool scene() const { return m_scene.has_value(); }
 
   // Renders the loaded scene as tempus render would with `settings`: order (--order), config
@@ -143,6 +199,7 @@ class Page {
     m_prologueEnd = recorder.prologueEnd;
     m_boxes = std::move(recorder.boxes);
     m_setupSeconds = tempus::vaxFrameSetupTime(tempus::countFrameOperations(*m_scene, *m_geometry)).setup;
+    m_setupOnly = m_setupSeconds;
     tempus::BoxStats prologue;
     prologue.words = tempus::BoxWriter::prologueWords(m_options);
     m_setupSeconds += tempus::vaxBoxTime(prologue).display;
@@ -197,6 +254,8 @@ class Page {
     out.set("height", m_scene->height);
     out.set("boxSize", m_scene->boxSize);
     out.set("fusion", m_table.option("fusion"));
+    out.set("fileFusion", m_fileFusion);
+    out.set("fileBoxSize", m_table.boxSize);
     val lights = val::array();
     for (const surfsup::Light& l : m_table.lights) {
       val light = val::object();
@@ -204,10 +263,80 @@ class Page {
       light.set("distributed", l.kind == surfsup::LightKind::Distributed);
       light.set("points", l.points);
       light.set("sampling", lightSampling(l.sampling));
+      light.set("seed", std::to_string(l.seed));
+      // As the scene file has it, before the page's edits: the paper's numbers for a figure.
+      const surfsup::Light& f = m_fileLights.at(lights["length"].as<std::size_t>());
+      light.set("filePoints", f.points);
+      light.set("fileSampling", lightSampling(f.sampling));
+      light.set("fileSeed", std::to_string(f.seed));
       lights.call<void>("push", light);
     }
     out.set("lights", lights);
+    out.set("zoom", int(m_options.zoom.factor));
     return out;
+  }
+
+  // The record of cell (X, Y) (Y from the top) exactly as `tempus inspect SCENE X Y` prints it
+  // with the same edits: the cell rendered alone (renderCell) and printed (printCellRecord).
+  std::string inspect(int x, int y) const {
+    if (!m_scene || !m_geometry) return "no frame is rendered\n";
+    if (x < 0 || y < 0 || x >= m_scene->width || y >= m_scene->height) {
+      return "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
+             std::to_string(m_scene->width) + "x" + std::to_string(m_scene->height) + " image\n";
+    }
+    const tempus::BufferBox cell = tempus::renderCell(*m_scene, *m_geometry, x, y);
+    std::ostringstream out;
+    tempus::printCellRecord(out, *m_scene, cell, x, y);
+    return out.str();
+  }
+
+  // Box k's words as `gmr27 disasm` lists them in a trace: its box mark as a comment, then one
+  // disassembled word a line (the page's box writer never selects the byte unpacker, so every
+  // word is a command).
+  std::string boxListing(int k) const {
+    const RecordedBox& b = m_boxes.at(std::size_t(k));
+    const tempus::PixelRect& r = b.place.rect;
+    std::string out = "; box " + std::to_string(b.place.index) + ": x " + std::to_string(r.x0) + " y " +
+                      std::to_string(r.y0) + " w " + std::to_string(r.x1 - r.x0) + " h " +
+                      std::to_string(r.y1 - r.y0) + "\n";
+    for (std::size_t i = b.begin; i < b.end; ++i) out += grinnell::protocol::disassemble(m_words.words[i]) + "\n";
+    return out;
+  }
+
+  // What the VAX-11/780 model gives box k (its own words, without an outline's) by stage, as
+  // the program adds it up for --pace vax, and the frame's whole figure in the words the program
+  // prints (tempus::vaxModelSummary).
+  val boxCost(int k) const {
+    const RecordedBox& b = m_boxes.at(std::size_t(k));
+    tempus::BoxStats stats = b.stats;
+    stats.words = b.end - b.begin;
+    const tempus::VaxTime t = tempus::vaxBoxTime(stats);
+    val out = val::object();
+    out.set("tiling", t.tiling);
+    out.set("shadows", t.shadows);
+    out.set("shading", t.shading);
+    out.set("display", t.display);
+    out.set("total", t.total());
+    out.set("text", "box " + std::to_string(b.place.index) + ": " + tempus::formatDuration(t.total()) +
+                        " (tiling " + tempus::formatDuration(t.tiling) + ", shadows " +
+                        tempus::formatDuration(t.shadows) + ", shading " + tempus::formatDuration(t.shading) +
+                        ", display " + tempus::formatDuration(t.display) + ")");
+    return out;
+  }
+  std::string frameCost() const {
+    tempus::VaxTime sum;
+    sum.setup = m_setupOnly;
+    sum.display = m_setupSeconds - m_setupOnly;
+    for (const RecordedBox& b : m_boxes) {
+      tempus::BoxStats stats = b.stats;
+      stats.words = b.end - b.begin;
+      const tempus::VaxTime t = tempus::vaxBoxTime(stats);
+      sum.tiling += t.tiling;
+      sum.shadows += t.shadows;
+      sum.shading += t.shading;
+      sum.display += t.display;
+    }
+    return tempus::vaxModelSummary(sum, int(m_boxes.size()));
   }
 
   // The milliseconds of `repeats` frames of the loaded scene timed as the native benchmark
@@ -289,6 +418,39 @@ class Page {
     return errors;
   }
 
+  // One edit per light, in the scene's order; checked as tempus render checks --points,
+  // --sampling and --seed. Returns "" or the errors, one a line.
+  std::string applyLightEdits(val lights) {
+    std::string errors;
+    const std::size_t count = lights["length"].as<std::size_t>();
+    for (std::size_t l = 0; l < count && l < m_table.lights.size(); ++l) {
+      surfsup::Light& light = m_table.lights[l];
+      const val e = lights[l];
+      const std::string where = "page: error: light " + std::to_string(l) + " '" + light.name + "': ";
+      const int points = e["points"].isNumber() ? e["points"].as<int>() : 0;
+      const std::string sampling = e["sampling"].isString() ? e["sampling"].as<std::string>() : "";
+      const std::string seed = e["seed"].isString() ? e["seed"].as<std::string>() : "";
+      if (points < 0 || points > surfsup::MAX_POINTS_PER_LIGHT) errors += where + "points " + std::to_string(points) + ": expected 1 to 65536\n";
+      std::uint64_t seedValue = 0;
+      bool seedOk = true;
+      if (!seed.empty()) {
+        seedOk = seed.find_first_not_of("0123456789") == std::string::npos && seed.size() <= 19;
+        if (seedOk) seedValue = std::stoull(seed);
+        else errors += where + "seed '" + seed + "': expected a whole number of at most 19 digits\n";
+      }
+      if (!sampling.empty() && sampling != "random" && sampling != "lattice" && sampling != "stratified") {
+        errors += where + "sampling '" + sampling + "': expected random, lattice or stratified\n";
+      }
+      if (light.kind != surfsup::LightKind::Distributed) continue;
+      if (points > 0) light.points = points;
+      if (sampling == "random") light.sampling = surfsup::Sampling::Random;
+      if (sampling == "lattice") light.sampling = surfsup::Sampling::Lattice;
+      if (sampling == "stratified") light.sampling = surfsup::Sampling::Stratified;
+      if (!seed.empty() && seedOk) light.seed = seedValue;
+    }
+    return errors;
+  }
+
   surfsup::SymbolTable m_table;
   std::optional<tempus::Scene> m_scene;
   std::unique_ptr<tempus::FrameGeometry> m_geometry;
@@ -296,7 +458,11 @@ class Page {
   grinnell::protocol::WordBuffer m_words;
   std::size_t m_prologueEnd = 0;
   std::vector<RecordedBox> m_boxes;
-  double m_setupSeconds = 0.0;
+  double m_setupSeconds = 0.0;  // the frame's set-up and the prologue's words
+  double m_setupOnly = 0.0;     // the set-up alone
+  std::vector<surfsup::Light> m_fileLights;  // the lights as read, before the edits
+  std::string m_fileFusion;                  // the fusion rule as read
+  bool m_ok = false;                         // the last load succeeded
   std::unique_ptr<grinnell::device::Device> m_device;
   std::uint64_t m_events = 0;
   std::vector<std::uint8_t> m_rgba;
@@ -314,6 +480,7 @@ EMSCRIPTEN_BINDINGS(tempus_page) {
       .constructor<>()
       .function("load", &Page::load)
       .function("scene", &Page::scene)
+      .function("ok", &Page::ok)
       .function("render", &Page::render)
       .function("restart", &Page::restart)
       .function("deliver", &Page::deliver)
@@ -321,6 +488,10 @@ EMSCRIPTEN_BINDINGS(tempus_page) {
       .function("boxCount", &Page::boxCount)
       .function("box", &Page::box)
       .function("describe", &Page::describe)
+      .function("inspect", &Page::inspect)
+      .function("boxListing", &Page::boxListing)
+      .function("boxCost", &Page::boxCost)
+      .function("frameCost", &Page::frameCost)
       .function("video", &Page::video)
       .function("videoWidth", &Page::videoWidth)
       .function("videoHeight", &Page::videoHeight)

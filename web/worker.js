@@ -53,8 +53,9 @@ function load(message) {
   outlines = message.outlines;
   player.setPace(message.pace);
   const diagnostics = page.load(request.scene, request);
-  if (!page.scene()) {
-    postMessage({ type: 'error', text: diagnostics || 'the scene could not be read' });
+  if (!page.ok()) {
+    // The last good frame stays: its picture on the device, its records and its words.
+    postMessage({ type: 'error', scene: true, text: diagnostics || 'the scene could not be read' });
     return;
   }
   const start = performance.now();
@@ -67,9 +68,30 @@ function load(message) {
   let vaxSeconds = 0;
   for (let k = 0; k < page.boxCount(); ++k) vaxSeconds += page.box(k, outlines).seconds;
   postMessage({ type: 'loaded', diagnostics, scene: page.describe(), boxes: page.boxCount(),
-                renderMs, vaxSeconds, memory: memory() });
+                renderMs, vaxSeconds, vaxSummary: page.frameCost(), memory: memory(),
+                source: request.text === undefined ? readScene(request.scene) : null });
   restart();
   if (message.play) player.play();
+}
+
+// A file of the module's scenes/ folder as text (what the scene.surf text area starts from).
+function readScene(name) {
+  try {
+    return module.FS.readFile(name, { encoding: 'utf8' });
+  } catch (error) {
+    return null;
+  }
+}
+
+// The box numbered `index` (as the outlines number them, 0 at the top-left): its words as gmr27
+// disasm lists them, their count and the VAX model's cost.
+function boxWords(index) {
+  let k = 0;
+  while (k < page.boxCount() && page.box(k, false).index !== index) ++k;
+  if (k === page.boxCount()) return { type: 'words', index, listing: '', count: 0, cost: null };
+  const listing = page.boxListing(k);
+  const count = listing.split('\n').filter((l) => l !== '' && !l.startsWith(';')).length;
+  return { type: 'words', index, listing, count, cost: page.boxCost(k) };
 }
 
 const actions = {
@@ -80,6 +102,8 @@ const actions = {
   restart: (m) => { restart(); if (m.play) player.play(); },
   pace: (m) => { player.setPace(m.pace); if (player.playing) player.schedule(); },
   outlines: (m) => { outlines = m.on; },
+  inspect: (m) => postMessage({ type: 'record', x: m.x, y: m.y, text: page.inspect(m.x, m.y) }),
+  words: (m) => postMessage(boxWords(m.index)),
   timeFrames: (m) => postMessage({ type: 'timed', milliseconds: page.timeFrames(m.repeats) }),
 };
 

@@ -285,12 +285,6 @@ bool TeachingSession::finish(fileio::OutputFile* frameList, fileio::OutputFile* 
   return true;
 }
 
-std::string TeachingSession::modelSummary() const {
-  const VaxTime& t = m_modelled;
-  return "VAX-11/780 model: " + formatDuration(t.total()) + " for " + std::to_string(m_delivered) +
-         " boxes (set-up " + formatDuration(t.setup) + ", tiling " + formatDuration(t.tiling) +
-         ", shadows " + formatDuration(t.shadows) + ", shading " + formatDuration(t.shading) +
-         ", display " + formatDuration(t.display) + "; docs/vax-pace.md)";
-}
+std::string TeachingSession::modelSummary() const { return vaxModelSummary(m_modelled, m_delivered); }
 
 }  // namespace tempus::app

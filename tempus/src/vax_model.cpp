@@ -135,4 +135,11 @@ std::string formatDuration(double seconds) {
   return buf;
 }
 
+std::string vaxModelSummary(const VaxTime& t, int boxes) {
+  return "VAX-11/780 model: " + formatDuration(t.total()) + " for " + std::to_string(boxes) +
+         " boxes (set-up " + formatDuration(t.setup) + ", tiling " + formatDuration(t.tiling) +
+         ", shadows " + formatDuration(t.shadows) + ", shading " + formatDuration(t.shading) +
+         ", display " + formatDuration(t.display) + "; docs/vax-pace.md)";
+}
+
 }  // namespace tempus

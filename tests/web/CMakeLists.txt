@@ -15,7 +15,7 @@ set_tests_properties(web.build PROPERTIES FIXTURES_SETUP web_page TIMEOUT 1800 L
 function(web_test name)
   add_test(NAME web.${name} COMMAND ${TEMPUS_NODE} ${PROJECT_SOURCE_DIR}/web/test/cases.mjs ${ARGN})
   set_tests_properties(web.${name} PROPERTIES FIXTURES_REQUIRED web_page LABELS web ENVIRONMENT
-    "TEMPUS_PAGE_DIR=${_page};TEMPUS_PROGRAM=$<TARGET_FILE:tempus>;GMR27_PROGRAM=$<TARGET_FILE:gmr27>;TEMPUS_SOURCE_DIR=${PROJECT_SOURCE_DIR};TEMPUS_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work/${name}")
+    "TEMPUS_PAGE_DIR=${_page};TEMPUS_PROGRAM=$<TARGET_FILE:tempus>;GMR27_PROGRAM=$<TARGET_FILE:gmr27>;SURFSUP_PROGRAM=$<TARGET_FILE:surfsup>;TEMPUS_SOURCE_DIR=${PROJECT_SOURCE_DIR};TEMPUS_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work/${name}")
 endfunction()
 web_test(pixels.fig07 pixels fig07)
 web_test(pixels.fig15 pixels fig15)
@@ -31,3 +31,6 @@ web_test(pause_step_restart pause)
 web_test(fig15_union_1024_memory union1024)
 web_test(obj_import_error obj)
 web_test(screenshot_golden screenshot)
+# One page load: the knobs (n, sampling, fusion), the records of lit, penumbra and umbra cells of
+# Figures 7 and 15, the words panel, the VAX model and the page's own scene with an error.
+web_test(knobs_records_words_own_scene knobs)

@@ -1,6 +1,7 @@
 // The browser tests, one CTest entry each: node cases.mjs CASE [ARG]. tests/web/CMakeLists.txt
 // lists them. Each prints "PASS ..." and exits 0, or prints "FAIL: ..." and exits 1.
-import { copyFileSync, existsSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { copyFileSync, existsSync, mkdirSync, readFileSync, symlinkSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { canvasChange, canvasPixels, changedRegion, check, comparePixels, env, fail, readPng, run, traceMarks,
          waitFor, withPage } from './harness.mjs';
@@ -142,7 +143,149 @@ async function screenshot() {
   console.log('PASS the page screenshot equals docs/images/teaching-page.png');
 }
 
+// The darkness level of light 0 in a record's text, and its n (lit: no Sf record, or level 0).
+function region(record) {
+  const m = /darkness level (\d+) of n = (\d+)/.exec(record);
+  if (!m || m[1] === '0') return 'lit';
+  return m[1] === m[2] ? 'umbra' : 'penumbra';
+}
+
+// Clicks canvas pixel (x, y) (the canvas at 1x) and returns the record the page shows for it.
+async function clickCell(page, x, y) {
+  const before = await page.evaluate(() => window.tempusPage.record);
+  await page.evaluate(() => { window.tempusPage.record = null; });
+  const r = await page.evaluate(() => {
+    const b = document.getElementById('screen').getBoundingClientRect();
+    return { left: b.left, top: b.top };
+  });
+  // The browser gives the click whole CSS pixels: the first whole one inside the cell.
+  await page.mouse.click(Math.ceil(r.left + x), Math.ceil(r.top + y));
+  await waitFor(page, (p) => p.record !== null, `the record of (${x}, ${y})`);
+  const record = await page.evaluate(() => window.tempusPage.record);
+  check(record.x === x && record.y === y, `clicked (${x}, ${y}) at canvas (${r.left}, ${r.top}), the page picked (${record.x}, ${record.y}) (before: ${JSON.stringify(before)})`);
+  const shown = await page.$eval('#record', (e) => e.textContent);
+  check(shown === record.text, 'the record panel shows the record');
+  return record.text;
+}
+
+// Cells of each figure in its lit part, its penumbra and its umbra (the native record says which).
+const CELLS = { fig07: [[300, 360, 'lit'], [200, 330, 'penumbra'], [250, 300, 'umbra']],
+                fig15: [[100, 450, 'lit'], [180, 360, 'penumbra'], [250, 300, 'umbra']] };
+
+async function checkRecords(page, figure, args, what) {
+  for (const [x, y, kind] of CELLS[figure]) {
+    const native = run(env.tempus, ['inspect', `scenes/${figure}.surf`, String(x), String(y), ...args]);
+    check(region(native) === kind, `${what}: tempus inspect (${x}, ${y}) is ${region(native)}, expected ${kind}`);
+    const shown = await clickCell(page, x, y);
+    check(shown === native, `${what}: the page's record of (${x}, ${y}) differs from tempus inspect's:\n${shown}\n--- tempus inspect:\n${native}`);
+  }
+}
+
+// Waits for the render that follows a change: `loads` renders more than `before`, all boxes in.
+async function rendered(page, before, what) {
+  await page.waitForFunction((n) => window.tempusPage.loads > n || window.tempusPage.error !== null,
+                             { polling: 25, timeout: 300000 }, before);
+  await waitFor(page, (p) => p.state.phase === 'done' && p.frames === p.state.total + 1, what);
+}
+
+// The knobs, the cell records, the words panel, the VAX figures and the page's own scene, in one
+// page load, each against the native programs.
+async function knobs() {
+  const trace = join(env.work, 'fig15.gmr'), png15 = join(env.work, 'fig15.png');
+  const vax = spawnSync(env.tempus, ['render', 'scenes/fig15.surf', '--pace', 'vax:0.000001', '--trace', trace, '-o', png15],
+                        { cwd: env.source, encoding: 'utf8' });
+  check(vax.status === 0, `tempus render --pace vax exited ${vax.status}: ${vax.stderr}`);
+  const summary = /^tempus: (VAX-11\/780 model: .*)$/m.exec(vax.stderr);
+  check(summary, `no model line in tempus render --pace vax's output: ${vax.stderr}`);
+  const listing = run(env.gmr27, ['disasm', trace]).split('\n');
+  await withPage(async (page, url) => {
+    await finished(page, `${url}?preset=fig15&pace=0`, 'fig15');
+    // The records of fig15's lit, penumbra and umbra cells.
+    await checkRecords(page, 'fig15', [], 'fig15');
+    // The words panel shows the picked cell's box: (250, 300) is box 35 (row 4, column 3).
+    await waitFor(page, (p) => p.words !== null && p.words.index === 35, 'the words of box 35');
+    const words = await page.evaluate(() => window.tempusPage.words);
+    const start = listing.indexOf(listing.find((l) => l.startsWith('; box 35:')));
+    let end = start + 1;
+    while (end < listing.length && !listing[end].startsWith(';') && listing[end] !== '') ++end;
+    const native = listing.slice(start, end).join('\n') + '\n';
+    check(words.listing === native, `box 35's words differ from gmr27 disasm of the trace (${words.listing.length} and ${native.length} characters)`);
+    check(words.count === end - start - 1, `the words panel counts ${words.count} words, the trace has ${end - start - 1}`);
+    check((await page.$eval('#word-listing', (e) => e.textContent)) === native, 'the panel shows the listing');
+    const loaded = await page.evaluate(() => window.tempusPage.loaded);
+    check(loaded.vaxSummary === summary[1], `the page's model: ${loaded.vaxSummary}\ntempus render's: ${summary[1]}`);
+    check(words.cost.total > 0 && words.cost.text.startsWith('box 35: ') &&
+          (await page.$eval('#words-summary', (e) => e.textContent)).includes(summary[1]), `box 35's cost: ${JSON.stringify(words.cost)}`);
+    console.log(`PASS fig15: 3 records, box 35's ${words.count} words and the model (${summary[1]}) as the programs give them`);
+
+    // n = 64 stratified: the knobs of light 0, then the picture and the records.
+    let loads = await page.evaluate(() => window.tempusPage.loads);
+    await page.evaluate(() => {
+      document.getElementById('points-0').value = '64';
+      const s = document.getElementById('sampling-0');
+      s.value = 'stratified';
+      s.dispatchEvent(new Event('change'));
+    });
+    await rendered(page, loads, 'fig15 n = 64 stratified');
+    const stratified = ['--points', '64', '--sampling', 'stratified'];
+    const png64 = join(env.work, 'fig15-64-stratified.png');
+    run(env.tempus, ['render', 'scenes/fig15.surf', ...stratified, '-o', png64]);
+    comparePixels(await canvasPixels(page), readPng(png64), 'the knobs n = 64 stratified against tempus render');
+    const edits = await page.$eval('#edits', (e) => e.textContent);
+    check(edits === 'beyond the scene file: --points 64 --sampling stratified', `the edits line: ${edits}`);
+    check((await page.$eval('#paper', (e) => e.textContent)).includes('lamp: n = 30, random, seed 15'),
+          'the scene file\'s numbers stay beside the knobs');
+    await checkRecords(page, 'fig15', stratified, 'fig15 n = 64 stratified');
+
+    // And the exact union.
+    loads = await page.evaluate(() => window.tempusPage.loads);
+    await page.select('#fusion', 'union');
+    await rendered(page, loads, 'fig15 n = 64 stratified, union');
+    const union = [...stratified, '--option', 'fusion=union'];
+    const pngUnion = join(env.work, 'fig15-64-stratified-union.png');
+    run(env.tempus, ['render', 'scenes/fig15.surf', ...union, '-o', pngUnion]);
+    comparePixels(await canvasPixels(page), readPng(pngUnion), 'the knobs n = 64 stratified, fusion union against tempus render');
+    await checkRecords(page, 'fig15', union, 'fig15 n = 64 stratified, union');
+    console.log('PASS the knobs n = 64 stratified and fusion union: the program\'s pixels and records');
+
+    // Figure 7's cells.
+    loads = await page.evaluate(() => window.tempusPage.loads);
+    await page.select('#preset', 'fig07');
+    await rendered(page, loads, 'fig07');
+    await checkRecords(page, 'fig07', [], 'fig07');
+    console.log('PASS fig07: 3 records as tempus inspect prints them');
+
+    // The page's own scene: an error is shown as surfsup check shows it, the picture stays;
+    // the text fixed renders again.
+    const good = await page.$eval('#scene-text', (e) => e.value);
+    check(good === readFileSync(join(env.source, 'scenes/fig07.surf'), 'utf8'), 'the text area holds scenes/fig07.surf');
+    const bad = good.replace(/points 10/, 'points 0 bogus');
+    check(bad !== good, 'fig07.surf has "points 10"');
+    const own = join(env.work, 'own');
+    mkdirSync(own, { recursive: true });
+    writeFileSync(join(own, 'scene.surf'), bad);
+    if (!existsSync(join(own, 'figures'))) symlinkSync(join(env.source, 'scenes/figures'), join(own, 'figures'));
+    const checked = spawnSync(env.surfsup, ['check', 'scene.surf'], { cwd: own, encoding: 'utf8' });
+    check(checked.status === 2 && /scene\.surf:\d+:\d+: error: /.test(checked.stderr), `surfsup check: ${checked.status} ${checked.stderr}`);
+    const picture = await canvasPixels(page);
+    await page.$eval('#scene-text', (e, t) => { e.value = t; }, bad);
+    await page.click('#render-own');
+    await page.waitForFunction(() => window.tempusPage.error !== null, { polling: 25, timeout: 300000 });
+    const shown = await page.$eval('#diagnostics', (e) => e.textContent);
+    check(shown === checked.stderr, `the page's errors:\n${shown}\nsurfsup check's:\n${checked.stderr}`);
+    check(changedRegion(picture, await canvasPixels(page)) === null, 'the last good picture stays');
+    loads = await page.evaluate(() => window.tempusPage.loads);
+    await page.$eval('#scene-text', (e, t) => { e.value = t; }, good);
+    await page.click('#render-own');
+    await rendered(page, loads, 'scene.surf fixed');
+    const png07 = join(env.work, 'fig07.png');
+    run(env.tempus, ['render', 'scenes/fig07.surf', '-o', png07]);
+    comparePixels(await canvasPixels(page), readPng(png07), 'scene.surf (fig07\'s text) against tempus render');
+    console.log('PASS scene.surf: its errors as surfsup check prints them, the picture kept; fixed, it renders');
+  });
+}
+
 const cases = { pixels: () => pixels(arg, arg2), order: () => order(arg), pause: pauseAndRestart,
-                union1024, obj: objImport, screenshot };
+                union1024, obj: objImport, screenshot, knobs };
 if (!cases[name]) fail(`unknown case '${name}'`);
 cases[name]().catch((e) => fail(e.stack || String(e)));

@@ -14,6 +14,7 @@ export const env = {
   pageDir: process.env.TEMPUS_PAGE_DIR,
   tempus: process.env.TEMPUS_PROGRAM,
   gmr27: process.env.GMR27_PROGRAM,
+  surfsup: process.env.SURFSUP_PROGRAM,
   source: process.env.TEMPUS_SOURCE_DIR,
   work: process.env.TEMPUS_WORK_DIR,
 };

@@ -67,4 +67,8 @@ VaxTime vaxFrameSetupTime(const FrameStats& stats, const VaxOperationTimes& time
 // "4 min 12 s", "12.5 s", "0.31 s".
 std::string formatDuration(double seconds);
 
+// "VAX-11/780 model: 2 min 28 s for 64 boxes (set-up ..., tiling ..., shadows ..., shading ...,
+// display ...; docs/vax-pace.md)": a frame's modelled time as tempus render prints it.
+std::string vaxModelSummary(const VaxTime& t, int boxes);
+
 }  // namespace tempus
