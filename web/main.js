@@ -202,7 +202,7 @@ worker.onmessage = (event) => {
   } else if (m.type === 'words') {
     tempusPage.words = m;
     $('words-summary').textContent = m.cost
-      ? `${m.count} command words; the VAX-11/780 model: ${m.cost.text}. The frame: ${tempusPage.loaded.vaxSummary}`
+      ? `${m.count} command words\nVAX-11/780 model, ${m.cost.text}\nthe frame: ${tempusPage.loaded.vaxSummary.replace(/^VAX-11\/780 model: /, '')}`
       : `no box ${m.index}`;
     $('word-listing').textContent = m.listing;
     return;

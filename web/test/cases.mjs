@@ -118,17 +118,20 @@ async function objImport() {
   console.log('PASS an OBJ object in the page is an error that says OBJ import is not in this build');
 }
 
-// The page with Figure 15 finished, as docs/images/teaching-page.png shows it (decoded pixels,
-// exactly). TEMPUS_UPDATE_GOLDEN=1 writes the golden instead.
+// The page with Figure 15 finished, a penumbra cell picked and its box's words shown, as
+// docs/images/teaching-page.png shows it (decoded pixels, exactly). TEMPUS_UPDATE_GOLDEN=1 writes
+// the golden instead.
 async function screenshot() {
   const golden = join(env.source, 'docs/images/teaching-page.png');
   const actual = join(env.work, 'teaching-page.png');
   await withPage(async (page, url) => {
     await finished(page, `${url}?preset=fig15&outlines=1&pace=0`, 'fig15');
+    await clickCell(page, 180, 360);
+    await waitFor(page, (p) => p.words !== null && p.words.index === 42, 'the words of box 42');
     // The render's time is the one line that changes from run to run.
     await page.addStyleTag({ content: '#timing { visibility: hidden; }' });
     await page.screenshot({ path: actual });
-  }, { width: 1400, height: 760 });
+  }, { width: 1400, height: 1300 });
   if (process.env.TEMPUS_UPDATE_GOLDEN === '1') {
     copyFileSync(actual, golden);
     console.log(`PASS wrote ${golden}`);
@@ -215,7 +218,7 @@ async function knobs() {
     const loaded = await page.evaluate(() => window.tempusPage.loaded);
     check(loaded.vaxSummary === summary[1], `the page's model: ${loaded.vaxSummary}\ntempus render's: ${summary[1]}`);
     check(words.cost.total > 0 && words.cost.text.startsWith('box 35: ') &&
-          (await page.$eval('#words-summary', (e) => e.textContent)).includes(summary[1]), `box 35's cost: ${JSON.stringify(words.cost)}`);
+          (await page.$eval('#words-summary', (e) => e.textContent)).includes(summary[1].replace('VAX-11/780 model: ', '')), `box 35's cost: ${JSON.stringify(words.cost)}`);
     console.log(`PASS fig15: 3 records, box 35's ${words.count} words and the model (${summary[1]}) as the programs give them`);
 
     // n = 64 stratified: the knobs of light 0, then the picture and the records.
