@@ -278,6 +278,7 @@ class Page {
 
   // The record of cell (X, Y) (Y from the top) exactly as `tempus inspect SCENE X Y` prints it
   // with the same edits: the cell rendered alone (renderCell) and printed (printCellRecord).
+  // FIDELITY: beyond 1984, for teaching (a 1984 host read the cursor back from the device).
   std::string inspect(int x, int y) const {
     if (!m_scene || !m_geometry) return "no frame is rendered\n";
     if (x < 0 || y < 0 || x >= m_scene->width || y >= m_scene->height) {
@@ -290,6 +291,7 @@ class Page {
     return out.str();
   }
 
+  // FIDELITY: beyond 1984, for teaching: the box's words listed and costed.
   // Box k's words as `gmr27 disasm` lists them in a trace: its box mark as a comment, then one
   // disassembled word a line (the page's box writer never selects the byte unpacker, so every
   // word is a command).
