@@ -68,7 +68,7 @@ function describeEdits(e) {
   if (e.points) words.push(`--points ${e.points}`);
   if (e.sampling) words.push(`--sampling ${e.sampling}`);
   if (e.box) words.push(`--box ${e.box}`);
-  const other = ['config', 'lut'].filter((k) => params.get(k)).map((k) => `--${k} ${params.get(k)}`);
+  const other = ['config', 'lut', 'view'].filter((k) => params.get(k)).map((k) => `--${k} ${params.get(k)}`);
   return words.concat(other).join(' ');
 }
 
@@ -89,6 +89,7 @@ function describeKnobs(scene) {
   if (knobs.boxChanged) words.push(`--box ${scene.boxSize}`);
   if (knobs.config !== 'default') words.push(`--config ${knobs.config}`);
   if (knobs.lut !== 'identity') words.push(`--lut ${knobs.lut}`);
+  if (knobs.view) words.push(`--view ${knobs.view}`);
   return words.join(' ');
 }
 
@@ -126,6 +127,20 @@ function showKnobs(scene) {
     (current && !sceneOverride && !ownText ? ' The figure\'s caption and notes give the paper\'s numbers.' : '');
 }
 
+// The view's colours and what each means (the module's legend), or nothing for the picture.
+function showLegend(entries) {
+  const list = $('legend');
+  list.textContent = '';
+  for (const e of entries) {
+    const item = document.createElement('li');
+    const swatch = document.createElement('span');
+    swatch.className = 'swatch';
+    swatch.style.background = `rgb(${e.r}, ${e.g}, ${e.b})`;
+    item.append(swatch, ` ${e.index}: ${e.meaning}`);
+    list.append(item);
+  }
+}
+
 // A knob turned: every knob's value becomes the render's edits.
 function turnKnob() {
   const lights = tempusPage.loaded.scene.lights.map((l, i) => (l.distributed
@@ -133,14 +148,15 @@ function turnKnob() {
     : { points: 0, sampling: '', seed: '' }));
   const boxChanged = (knobs && knobs.boxChanged) || Number($('box').value) !== tempusPage.loaded.scene.fileBoxSize;
   knobs = { lights, fusion: $('fusion').value, box: Number($('box').value), boxChanged,
-            config: $('config').value, lut: $('lut').value };
+            config: $('config').value, lut: $('lut').value, view: $('view').value };
   load(true);
 }
 
 function load(play) {
   const e = edits();
   const scene = ownText !== null ? 'scene.surf' : sceneOverride || current.scene;
-  const request = { scene, ...e, order: $('order').value, config: $('config').value, lut: $('lut').value };
+  const request = { scene, ...e, order: $('order').value, config: $('config').value, lut: $('lut').value,
+                    view: $('view').value };
   if (ownText !== null) request.text = ownText;
   const what = describeEdits(e);
   $('edits').textContent = what ? `beyond the scene file: ${what}` : '';
@@ -192,6 +208,7 @@ worker.onmessage = (event) => {
     $('diagnostics').textContent = m.diagnostics;
     if (m.source !== null) $('scene-text').value = m.source;
     showKnobs(m.scene);
+    showLegend(m.legend);
     if (knobs) $('edits').textContent = describeKnobs(m.scene) ? `beyond the scene file: ${describeKnobs(m.scene)}` : '';
     if (tempusPage.record) pick(tempusPage.record.x, tempusPage.record.y);
     showWords(wordsBox === null ? 0 : Math.min(wordsBox, m.boxes - 1));
@@ -283,7 +300,7 @@ function wire() {
   };
   $('step').onclick = () => worker.postMessage({ type: 'step' });
   $('restart').onclick = () => worker.postMessage({ type: 'restart', play: tempusPage.state.phase === 'playing' });
-  for (const id of ['fusion', 'box', 'config', 'lut']) $(id).onchange = turnKnob;
+  for (const id of ['fusion', 'box', 'config', 'lut', 'view']) $(id).onchange = turnKnob;
   canvas.onclick = (event) => {
     const r = canvas.getBoundingClientRect();
     const cx = Math.floor((event.clientX - r.left) * canvas.width / r.width);
@@ -319,6 +336,7 @@ fetch('figures.json').then((r) => r.json()).then((notes) => {
   select('scale', params.get('scale'));
   select('config', params.get('config'));
   select('lut', params.get('lut'));
+  select('view', params.get('view'));
   $('outlines').checked = params.get('outlines') === '1';
   current = figures.find((f) => f.id === $('preset').value);
   showFigure(sceneOverride ? { title: sceneOverride, caption: '', notes: [], scene: sceneOverride } : current);

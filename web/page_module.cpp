@@ -15,6 +15,7 @@
 // in a worker that cannot be interrupted while it renders.
 #include <emscripten/bind.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -36,6 +37,7 @@
 #include <tempus/inspect.h>
 #include <tempus/renderer.h>
 #include <tempus/scene.h>
+#include <tempus/teaching_views.h>
 #include <tempus/vax_model.h>
 
 namespace {
@@ -173,8 +175,9 @@ class Page {
   bool scene() const { return m_scene.has_value(); }
 
   // Renders the loaded scene as tempus render would with `settings`: order (--order), config
-  // (--config: default, maryland) and lut (--lut: identity, gamma, invert). Returns "" or why the
-  // frame cannot go through the device.
+  // (--config: default, maryland), lut (--lut: identity, gamma, invert) and view (--view: "" for
+  // the picture, or objects, darkness[:LIGHT], regions[:LIGHT], flags:OBJECT[:LIGHT[:POINT]]).
+  // Returns "" or why the frame cannot go through the device.
   std::string render(val settings) {
     const std::string order = settings["order"].as<std::string>();
     const std::string config = settings["config"].as<std::string>();
@@ -186,8 +189,24 @@ class Page {
     if (!tempus::parseDeviceLayout(config, m_options.layout)) return "unknown configuration '" + config + "'";
     if (!tempus::parseColourMapKind(lut, m_options.colourMap)) return "unknown colour map '" + lut + "'";
     m_options.zoom = tempus::displayZoom(m_table);
+    m_options.indexCoder = nullptr;
+    m_coder.reset();
+    m_view.reset();
     if (const auto refusal = tempus::boxWriterRefusal(m_scene->width, m_scene->height, m_options)) return *refusal;
     m_geometry = std::make_unique<tempus::FrameGeometry>(tempus::prepareFrame(*m_scene));
+    const std::string view = settings["view"].isString() ? settings["view"].as<std::string>() : "";
+    if (!view.empty()) {
+      // As tempus render --view makes it: the view's coder in the box writer (teaching_views.h).
+      tempus::ViewSpec spec;
+      std::string error;
+      if (!tempus::parseViewSpec(view, spec, error)) return "--view: " + error;
+      const std::size_t mapSize = m_options.layout == tempus::DeviceLayout::Default ? 256 : 4096;
+      m_coder = tempus::makeViewCoder(spec, *m_scene, *m_geometry, mapSize, error);
+      if (!m_coder) return "--view: " + error;
+      m_options.indexCoder = m_coder.get();
+      m_view = spec;
+      if (const auto refusal = tempus::boxWriterRefusal(m_scene->width, m_scene->height, m_options)) return *refusal;
+    }
     m_words = grinnell::protocol::WordBuffer{};
     FrameRecorder recorder(*m_scene, *m_geometry, m_words, m_options);
     tempus::RenderOptions options;
@@ -341,6 +360,69 @@ class Page {
     return tempus::vaxModelSummary(sum, int(m_boxes.size()));
   }
 
+  // The legend of the frame's view: each index the view uses with its palette colour and what it
+  // means (docs/teaching.md, "Views for teaching"); empty for the picture.
+  val legend() const {
+    val out = val::array();
+    if (!m_coder || !m_view) return out;
+    const std::vector<tempus::PaletteColour>& palette = m_coder->palette();
+    const auto entry = [&](std::size_t index, const std::string& meaning) {
+      if (index >= palette.size()) return;
+      val e = val::object();
+      e.set("index", int(index));
+      e.set("r", int(palette[index].r));
+      e.set("g", int(palette[index].g));
+      e.set("b", int(palette[index].b));
+      e.set("meaning", meaning);
+      out.call<void>("push", e);
+    };
+    namespace vi = tempus::view_index;
+    const std::size_t last = palette.size() - 1;
+    switch (m_view->kind) {
+      case tempus::ViewKind::Objects:
+        entry(0, "nothing tiled");
+        for (std::size_t k = 0; k < m_scene->objects.size(); ++k) entry(k + 1, "object " + std::to_string(k) + " '" + m_scene->objects[k].name + "'");
+        break;
+      case tempus::ViewKind::Regions:
+        entry(vi::LIT, "lit (dl = 0)");
+        entry(vi::PENUMBRA, "penumbra (0 < dl < n)");
+        entry(vi::UMBRA, "umbra (dl = n)");
+        entry(last, "nothing tiled");
+        break;
+      case tempus::ViewKind::Flags:
+        entry(vi::NO_FLAGS, "neither level set");
+        entry(vi::SF_ONLY, "Sf only");
+        entry(vi::SB_ONLY, "Sb only");
+        entry(vi::BOTH, "both: inside the volume");
+        entry(vi::CASTER_DARK, "the caster's own face, dark");
+        entry(vi::CASTER_LIT, "the caster's own face, lit");
+        entry(last, "nothing tiled");
+        break;
+      case tempus::ViewKind::Darkness: {
+        std::string error;
+        int n = 0;
+        if (m_view->light.empty()) {
+          for (const tempus::SceneLight& l : m_scene->lights) n += l.n();
+        } else if (const auto l = tempus::findLight(*m_scene, m_view->light, error)) {
+          n = m_scene->lights[std::size_t(*l)].n();
+        }
+        // Beyond the map's levels the view scales dl (docs/teaching.md); the legend then names
+        // the map's entries.
+        const std::size_t levels = std::min<std::size_t>(std::size_t(n), last - 1);
+        const std::size_t step = std::max<std::size_t>(1, levels / 16);
+        const auto name = [&](std::size_t i) {
+          if (levels == std::size_t(n)) return "dl " + std::to_string(i);
+          return "dl about " + std::to_string((i * std::size_t(n) + levels / 2) / levels) + " (scaled)";
+        };
+        for (std::size_t i = 0; i <= levels; i += step) entry(i, name(i));
+        if (levels % step != 0) entry(levels, name(levels));
+        entry(last, "nothing tiled");
+        break;
+      }
+    }
+    return out;
+  }
+
   // The milliseconds of `repeats` frames of the loaded scene timed as the native benchmark
   // frame/<scene>_1thread times them: prepareFrame and renderFrame on one thread, boxes kept in a
   // pool between frames, nothing done with them. For docs/performance.md, by hand.
@@ -464,6 +546,8 @@ class Page {
   double m_setupOnly = 0.0;     // the set-up alone
   std::vector<surfsup::Light> m_fileLights;  // the lights as read, before the edits
   std::string m_fileFusion;                  // the fusion rule as read
+  std::unique_ptr<tempus::IndexCoder> m_coder;  // the frame's view, when one is asked for
+  std::optional<tempus::ViewSpec> m_view;
   bool m_ok = false;                         // the last load succeeded
   std::unique_ptr<grinnell::device::Device> m_device;
   std::uint64_t m_events = 0;
@@ -494,6 +578,7 @@ EMSCRIPTEN_BINDINGS(tempus_page) {
       .function("boxListing", &Page::boxListing)
       .function("boxCost", &Page::boxCost)
       .function("frameCost", &Page::frameCost)
+      .function("legend", &Page::legend)
       .function("video", &Page::video)
       .function("videoWidth", &Page::videoWidth)
       .function("videoHeight", &Page::videoHeight)

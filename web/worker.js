@@ -68,7 +68,7 @@ function load(message) {
   let vaxSeconds = 0;
   for (let k = 0; k < page.boxCount(); ++k) vaxSeconds += page.box(k, outlines).seconds;
   postMessage({ type: 'loaded', diagnostics, scene: page.describe(), boxes: page.boxCount(),
-                renderMs, vaxSeconds, vaxSummary: page.frameCost(), memory: memory(),
+                renderMs, vaxSeconds, vaxSummary: page.frameCost(), memory: memory(), legend: page.legend(),
                 source: request.text === undefined ? readScene(request.scene) : null });
   restart();
   if (message.play) player.play();

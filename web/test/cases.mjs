@@ -285,6 +285,18 @@ async function knobs() {
     run(env.tempus, ['render', 'scenes/fig07.surf', '-o', png07]);
     comparePixels(await canvasPixels(page), readPng(png07), 'scene.surf (fig07\'s text) against tempus render');
     console.log('PASS scene.surf: its errors as surfsup check prints them, the picture kept; fixed, it renders');
+
+    // A false-colour view with its legend: the regions of Figure 7 (scene.surf holds its text).
+    loads = await page.evaluate(() => window.tempusPage.loads);
+    await page.select('#view', 'regions');
+    await rendered(page, loads, 'scene.surf --view regions');
+    const pngRegions = join(env.work, 'fig07-regions.png');
+    run(env.tempus, ['render', 'scenes/fig07.surf', '--view', 'regions', '-o', pngRegions]);
+    comparePixels(await canvasPixels(page), readPng(pngRegions), 'the view regions against tempus render --view regions');
+    const legend = await page.$$eval('#legend li', (items) => items.map((i) => i.textContent.trim()));
+    check(legend.length === 4 && legend[0] === '0: lit (dl = 0)' && legend[1] === '1: penumbra (0 < dl < n)' &&
+          legend[2] === '2: umbra (dl = n)' && legend[3] === '255: nothing tiled', `the legend: ${JSON.stringify(legend)}`);
+    console.log('PASS --view regions: the program\'s pixels, and its legend');
   });
 }
 
