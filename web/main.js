@@ -3,7 +3,7 @@
 //
 // The URL can set what the controls set, and the edits tempus render takes on its command line:
 // ?preset=fig15&order=serpentine&pace=vax:0.05&outlines=1&scale=2&play=0
-// &option=fusion=union&points=1024&sampling=stratified&box=32&config=default&lut=identity
+// &option=fusion=union&points=1024&sampling=stratified&box=32&config=default&lut=identity&view=regions
 // (&scene=FILE.surf renders another file of scenes/ instead of a preset).
 //
 // The knobs, once turned, replace the URL's edits: each light's n, sampling and seed, the fusion
