@@ -4,5 +4,6 @@ tempus_library(grinnell_link grinnell::link
   src/device_server.cpp
   src/link_format.cpp
   src/link_sink.cpp
+  src/server_clock.cpp
   src/socket_io.cpp)
 target_link_libraries(grinnell_link PUBLIC grinnell::device)

@@ -16,7 +16,10 @@
 #include <optional>
 #include <thread>
 
+#include <dirent.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/un.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -24,6 +27,7 @@
 #include <grinnell/link/device_server.h>
 #include <grinnell/link/link_format.h>
 #include <grinnell/link/link_sink.h>
+#include <grinnell/link/server_clock.h>
 
 #include "device_helpers.h"
 
@@ -79,6 +83,29 @@ void sendBytes(int fd, const std::vector<std::uint8_t>& bytes) {
     if (n <= 0) return;
     at += std::size_t(n);
   }
+}
+
+// A raw client that has said HELLO and read the server's first answer (READY or WAITING).
+int helloClient(const std::string& path, MessageType& answer) {
+  const int fd = rawConnect(path);
+  if (fd < 0) return -1;
+  sendBytes(fd, hello());
+  std::uint8_t header[link::HEADER_SIZE];
+  std::size_t got = 0;
+  while (got < sizeof header) {
+    const ssize_t n = ::recv(fd, header + got, sizeof header - got, 0);
+    if (n <= 0) return fd;
+    got += std::size_t(n);
+  }
+  answer = MessageType(header[5]);
+  std::vector<std::uint8_t> text(link::getU32(header + 8));
+  std::size_t have = 0;
+  while (have < text.size()) {
+    const ssize_t n = ::recv(fd, text.data() + have, text.size() - have, 0);
+    if (n <= 0) break;
+    have += std::size_t(n);
+  }
+  return fd;
 }
 
 // Reads exactly `size` bytes; false at the end of the stream or on an error.
@@ -141,6 +168,7 @@ class LinkTest : public ::testing::Test {
     m_path = m_dir + "/gmr27.sock";
     m_address = "unix:" + m_path;
     link::ServerOptions options;
+    tune(options);
     options.log = [this](const std::string& line) {
       std::lock_guard lock(m_mutex);
       m_log.push_back(line);
@@ -153,6 +181,9 @@ class LinkTest : public ::testing::Test {
     std::string error;
     ASSERT_TRUE(m_server->listen(m_path, error)) << error;
   }
+
+  // A fixture that needs other options than the defaults sets them here.
+  virtual void tune(link::ServerOptions&) {}
 
   void TearDown() override {
     stopServing();
@@ -196,6 +227,15 @@ class LinkTest : public ::testing::Test {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     return false;
+  }
+
+  // Index of the first log line containing `text`, or -1.
+  int logIndex(const std::string& text) {
+    std::lock_guard lock(m_mutex);
+    for (std::size_t i = 0; i < m_log.size(); ++i) {
+      if (m_log[i].find(text) != std::string::npos) return int(i);
+    }
+    return -1;
   }
 
   std::string logText() {
@@ -496,6 +536,284 @@ TEST_F(LinkTest, TheServerRemovesItsSocket) {
   EXPECT_TRUE(std::filesystem::exists(m_path));
   m_server.reset();
   EXPECT_FALSE(std::filesystem::exists(m_path));
+}
+
+}  // namespace
+
+namespace {
+
+// The clock of the deadlines, driven by a source the test sets.
+TEST(ServerClockTest, PausedTimeCountsForNothing) {
+  double t = 100.0;
+  link::ServerClock clock([&] { return t; });
+  EXPECT_EQ(clock.now(), 0.0);
+  t = 102.5;
+  EXPECT_EQ(clock.now(), 2.5);
+  clock.pause();
+  EXPECT_TRUE(clock.paused());
+  t = 110.0;
+  EXPECT_EQ(clock.now(), 2.5);
+  clock.pause();  // a second pause does not move the start of the span
+  t = 120.0;
+  EXPECT_EQ(clock.now(), 2.5);
+  clock.resume();
+  EXPECT_FALSE(clock.paused());
+  EXPECT_EQ(clock.now(), 2.5);
+  t = 121.0;
+  EXPECT_EQ(clock.now(), 3.5);
+  clock.resume();  // a resume while running changes nothing
+  t = 122.0;
+  EXPECT_EQ(clock.now(), 4.5);
+}
+
+// Short deadlines, so that a test waits little; they assert what happens in which order.
+class LinkDeadlineTest : public LinkTest {
+ protected:
+  void tune(link::ServerOptions& o) override {
+    o.helloTimeout = 0.2;
+    o.idleTimeout = 0.2;
+    o.replyTimeout = 0.2;
+    o.maxConnecting = 3;
+  }
+};
+
+TEST_F(LinkDeadlineTest, AConnectionThatSaysNoHelloIsDroppedAndTheNextServed) {
+  startServing();
+  const int silent = rawConnect(m_path);
+  ASSERT_GE(silent, 0);
+  // It is told why, then closed; nobody had to wait for it.
+  EXPECT_EQ(drain(silent), std::vector<MessageType>{MessageType::Error});
+  ::close(silent);
+  ASSERT_TRUE(logged("client 1: said no HELLO within 0.2 s"));
+  std::unique_ptr<LinkSink> next = connect();
+  ASSERT_TRUE(next);
+  EXPECT_EQ(readLine(*next, 0, 0, 1)[0], Word(0));
+}
+
+TEST_F(LinkDeadlineTest, PastTheCapConnectionsAreRefusedAndTheHolderServed) {
+  // Deadlines long enough that only the cap acts here.
+  stopServing();
+  m_server.reset();
+  link::ServerOptions o;
+  o.maxConnecting = 3;
+  o.log = [this](const std::string& line) {
+    std::lock_guard lock(m_mutex);
+    m_log.push_back(line);
+  };
+  m_server = std::make_unique<DeviceServer>(m_device, o);
+  std::string error;
+  ASSERT_TRUE(m_server->listen(m_path, error)) << error;
+  startServing();
+  std::unique_ptr<LinkSink> holder = connect();
+  ASSERT_TRUE(holder);
+  std::vector<int> silent;
+  for (int i = 0; i < 3; ++i) silent.push_back(rawConnect(m_path));
+  ASSERT_TRUE(logged("client 4: connected"));
+  for (int i = 0; i < 3; ++i) {
+    const int late = rawConnect(m_path);
+    ASSERT_GE(late, 0);
+    EXPECT_EQ(drain(late), std::vector<MessageType>{MessageType::Busy});  // at once, then closed
+    ::close(late);
+  }
+  ASSERT_TRUE(logged("client 7: refused at once: the server has 3 connections that have not said HELLO"));
+  // A host is told why.
+  LinkOptions wait;
+  EXPECT_FALSE(LinkSink::connect(m_address, wait, error));
+  EXPECT_EQ(error, "device busy: the server at '" + m_path + "' has 3 connections that have not said HELLO");
+  // The holder was served all along.
+  holder->write(lineWords(3, 20));
+  const std::vector<Word> got = readLine(*holder, 0, 3, 20);
+  for (unsigned i = 0; i < 20; ++i) EXPECT_EQ(got[i], Word((7 * i + 1) & 0377u));
+  ASSERT_TRUE(holder->finish(error)) << error;
+  for (int fd : silent) ::close(fd);
+}
+
+TEST_F(LinkDeadlineTest, AtTheDescriptorLimitConnectionsAreRefusedAndTheHolderServed) {
+  startServing();
+  std::unique_ptr<LinkSink> holder = connect();
+  ASSERT_TRUE(holder);
+  // Sockets made now and connected once no descriptor is left.
+  std::vector<int> later;
+  for (int i = 0; i < 4; ++i) later.push_back(::socket(AF_UNIX, SOCK_STREAM, 0));
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_NOFILE, &saved), 0);
+  std::vector<int> filler;  // every free descriptor below the limit, taken
+  int highest = 0;
+  if (DIR* d = ::opendir("/proc/self/fd")) {
+    while (const dirent* e = ::readdir(d)) highest = std::max(highest, std::atoi(e->d_name));
+    ::closedir(d);
+  }
+  rlimit low = saved;
+  low.rlim_cur = rlim_t(highest + 1);
+  ASSERT_EQ(::setrlimit(RLIMIT_NOFILE, &low), 0);
+  for (int fd; (fd = ::dup(0)) >= 0;) filler.push_back(fd);
+  std::vector<std::vector<MessageType>> replies;
+  for (int fd : later) {
+    sockaddr_un sa{};
+    sa.sun_family = AF_UNIX;
+    std::snprintf(sa.sun_path, sizeof sa.sun_path, "%s", m_path.c_str());
+    replies.push_back(::connect(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa) == 0 ? drain(fd)
+                                                                                      : std::vector<MessageType>{});
+  }
+  // The holder is served while the server has no descriptor to spare.
+  holder->write(lineWords(4, 20));
+  const std::vector<Word> got = readLine(*holder, 0, 4, 20);
+  for (int fd : filler) ::close(fd);
+  ASSERT_EQ(::setrlimit(RLIMIT_NOFILE, &saved), 0);
+  for (int fd : later) ::close(fd);
+  for (const auto& r : replies) EXPECT_EQ(r, std::vector<MessageType>{MessageType::Busy});
+  for (unsigned i = 0; i < 20; ++i) EXPECT_EQ(got[i], Word((7 * i + 1) & 0377u));
+  EXPECT_TRUE(logged("refused at once: the server has no file descriptor left for another connection"))
+      << logText();
+  std::string error;
+  ASSERT_TRUE(holder->finish(error)) << error;
+}
+
+TEST_F(LinkDeadlineTest, AnIdleHolderLosesTheDeviceToTheNextClient) {
+  startServing();
+  std::unique_ptr<LinkSink> a = connect();
+  ASSERT_TRUE(a);
+  a->write(lineWords(6, 10));
+  a->flush();
+  std::unique_ptr<LinkSink> b;
+  std::thread other([&] { b = connect(); });
+  other.join();  // served once the idle holder is dropped
+  ASSERT_TRUE(b);
+  const int dropped = logIndex("client 1: sent nothing for 0.2 s; the device goes to the next client; 17 words");
+  const int served = logIndex("client 2: served");
+  ASSERT_GE(dropped, 0) << logText();
+  EXPECT_LT(dropped, served) << logText();
+  // The second sees what the first sent before it went idle.
+  const std::vector<Word> got = readLine(*b, 0, 6, 10);
+  for (unsigned i = 0; i < 10; ++i) EXPECT_EQ(got[i], Word((7 * i + 1) & 0377u));
+  // The first learns why at its next read.
+  std::vector<Word> out(1);
+  EXPECT_EQ(a->read(out), 0u);
+  EXPECT_NE(a->error().find("dropped this client: sent nothing for 0.2 s"), std::string::npos) << a->error();
+}
+
+TEST_F(LinkDeadlineTest, WhileTheClockIsPausedNoDeadlinePasses) {
+  m_server->clock().pause();
+  startServing();
+  std::unique_ptr<LinkSink> a = connect();
+  ASSERT_TRUE(a);
+  const int silent = rawConnect(m_path);
+  ASSERT_GE(silent, 0);
+  ASSERT_TRUE(logged("client 2: connected"));
+  // Many times the deadlines go by; paused, they count for nothing.
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  EXPECT_EQ(logIndex("said no HELLO"), -1) << logText();
+  EXPECT_EQ(logIndex("sent nothing"), -1) << logText();
+  EXPECT_EQ(readLine(*a, 0, 0, 1)[0], Word(0));  // still served
+  m_server->clock().resume();
+  EXPECT_TRUE(logged("client 2: said no HELLO within 0.2 s"));
+  EXPECT_TRUE(logged("client 1: sent nothing for 0.2 s"));
+  ::close(silent);
+}
+
+TEST_F(LinkDeadlineTest, AClientThatTakesItsRepliesSlowlyIsDroppedByTheWholeReplysDeadline) {
+  startServing();
+  MessageType answer = MessageType::Error;
+  const int slow = helloClient(m_path, answer);
+  ASSERT_GE(slow, 0);
+  ASSERT_EQ(answer, MessageType::Ready);
+  // Eight READs of 65,536 words: a megabyte of replies, more than the socket holds.
+  std::vector<std::uint8_t> reads;
+  for (int i = 0; i < 8; ++i) {
+    const auto r = message(MessageType::Read, {0, 0, 1, 0});
+    reads.insert(reads.end(), r.begin(), r.end());
+  }
+  sendBytes(slow, reads);
+  std::unique_ptr<LinkSink> next;
+  std::thread other([&] { next = connect(); });  // waits while the server tries to reply
+  // It reads on, a kilobyte at a time: each send() of the server moves, no reply ends in time.
+  std::vector<std::uint8_t> buffer(1024);
+  for (;;) {
+    const ssize_t n = ::recv(slow, buffer.data(), buffer.size(), 0);
+    if (n <= 0) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ::close(slow);
+  other.join();
+  ASSERT_TRUE(next);
+  const int dropped = logIndex("client 1: did not take its 65536 readback words (not taken within 0.2 s)");
+  ASSERT_GE(dropped, 0) << logText();
+  EXPECT_LT(dropped, logIndex("client 2: served")) << logText();
+}
+
+TEST_F(LinkTest, WhenStoppedEveryWordAlreadySentIsExecuted) {
+  startServing();
+  // The served client, a waiting one, and one whose HELLO and words the server has not read yet:
+  // each has sent all its words (send() returned) before the stop.
+  MessageType answer = MessageType::Error;
+  const int a = helloClient(m_path, answer);
+  ASSERT_EQ(answer, MessageType::Ready);
+  const int b = helloClient(m_path, answer);
+  ASSERT_EQ(answer, MessageType::Waiting);
+  std::vector<std::uint8_t> words;
+  for (int i = 0; i < 50; ++i) {
+    const auto m = message(MessageType::Words, wordBytes(lineWords(unsigned(i), 93)));
+    words.insert(words.end(), m.begin(), m.end());
+  }
+  sendBytes(a, words);
+  sendBytes(b, words);
+  const int c = rawConnect(m_path);
+  sendBytes(c, hello());
+  sendBytes(c, words);
+  stopServing();  // as gmr27 serve does on SIGTERM: the loop ends, then the server drains
+  m_server->drain();
+  EXPECT_EQ(m_device.counters().words, 3u * 50u * 100u) << logText();
+  const int aDone = logIndex("client 1: the server stops; everything it sent was executed; 5000 words");
+  const int bDone = logIndex("client 2: the server stops; everything it sent was executed; 5000 words");
+  const int cDone = logIndex("client 3: the server stops; everything it sent was executed; 5000 words");
+  ASSERT_GE(aDone, 0) << logText();
+  EXPECT_LT(aDone, bDone) << logText();
+  EXPECT_LT(bDone, cDone) << logText();
+  for (int fd : {a, b, c}) ::close(fd);
+}
+
+TEST_F(LinkTest, TheSocketIsTheOwnersAloneWhateverTheUmask) {
+  const mode_t saved = ::umask(0);
+  Device other;
+  DeviceServer open(other, {});
+  std::string error;
+  const std::string path = m_dir + "/open.sock";
+  const bool listening = open.listen(path, error);
+  ::umask(saved);
+  ASSERT_TRUE(listening) << error;
+  struct stat st {};
+  ASSERT_EQ(::stat(path.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0600u);
+  EXPECT_EQ(st.st_uid, ::geteuid());
+  // Shared with a group, as asked.
+  link::ServerOptions shared;
+  shared.socketMode = 0660;
+  shared.socketGroup = ::getegid();
+  DeviceServer group(other, shared);
+  const std::string groupPath = m_dir + "/group.sock";
+  ASSERT_TRUE(group.listen(groupPath, error)) << error;
+  ASSERT_EQ(::stat(groupPath.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0660u);
+  EXPECT_EQ(st.st_gid, ::getegid());
+}
+
+TEST_F(LinkTest, ASocketOfAnotherUsersIsNotReplaced) {
+  if (::geteuid() != 0) GTEST_SKIP() << "only root can make a socket of another user's";
+  const std::string stale = m_dir + "/theirs.sock";
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  sockaddr_un sa{};
+  sa.sun_family = AF_UNIX;
+  std::snprintf(sa.sun_path, sizeof sa.sun_path, "%s", stale.c_str());
+  ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa), 0);
+  ::close(fd);
+  ASSERT_EQ(::chown(stale.c_str(), 65534, 65534), 0);
+  Device other;
+  DeviceServer server(other, {});
+  std::string error;
+  EXPECT_FALSE(server.listen(stale, error));
+  EXPECT_EQ(error, "'" + stale + "' is a socket of another user's (uid 65534; this server runs as uid 0); "
+                   "choose another --socket path");
+  EXPECT_TRUE(std::filesystem::exists(stale));
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 
 #include <array>
 #include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include <fcntl.h>
@@ -26,11 +28,26 @@ using protocol::Word;
 
 namespace {
 
-constexpr std::size_t CHUNK = 65536;      // bytes received from the served client per poll
-constexpr int SEND_TIMEOUT_SECONDS = 10;  // a client that takes no reply for this long is dropped
+constexpr std::size_t CHUNK = 65536;  // bytes received from the served client per poll
+constexpr int SEND_SLICE_MS = 50;     // a reply waits this long at most between looks at the clock
 
 std::string plural(std::uint64_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+std::string seconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g s", s);
+  return text;
+}
+
+// One attempt at the bytes a socket takes now: the bytes sent, or -1 (errno set; EAGAIN: full).
+ssize_t sendSome(int fd, const std::uint8_t* p, std::size_t size) {
+  for (;;) {
+    const ssize_t n = ::send(fd, p, size, MSG_NOSIGNAL | MSG_DONTWAIT);
+    if (n < 0 && errno == EINTR) continue;
+    return n;
+  }
 }
 
 }  // namespace
@@ -49,6 +66,7 @@ struct DeviceServer::Client {
   std::uint8_t oddByte = 0;          // the low byte of a word split between two receives
   bool haveOdd = false;
   std::uint64_t messageStart = 0;    // byte offset of the current message in this connection
+  double deadline = 0.0;             // on the server's clock: HELLO (greeting) or idle (served)
   // What the connection carried.
   std::uint64_t bytes = 0;
   std::uint64_t words = 0;
@@ -62,10 +80,12 @@ struct DeviceServer::Client {
 
 DeviceServer::DeviceServer(device::Device& device, ServerOptions options)
     : m_device(device), m_options(std::move(options)), m_chunk(CHUNK) {
+  m_clock = m_options.clock ? m_options.clock : std::make_shared<ServerClock>();
   int fds[2];
   if (::pipe2(fds, O_NONBLOCK | O_CLOEXEC) == 0) {
     m_wakeRead = fds[0];
     m_wakeWrite = fds[1];
+    m_reserve = ::fcntl(m_wakeRead, F_DUPFD_CLOEXEC, 0);
   }
 }
 
@@ -77,6 +97,7 @@ DeviceServer::~DeviceServer() {
   if (m_ownsPath) ::unlink(m_path.c_str());
   if (m_wakeRead >= 0) ::close(m_wakeRead);
   if (m_wakeWrite >= 0) ::close(m_wakeWrite);
+  if (m_reserve >= 0) ::close(m_reserve);
 }
 
 void DeviceServer::log(const std::string& line) const {
@@ -106,6 +127,11 @@ bool DeviceServer::listen(const std::string& path, std::string& error) {
       error = "'" + path + "' exists and is not a socket; choose another --socket path";
       return false;
     }
+    if (st.st_uid != ::geteuid()) {
+      error = "'" + path + "' is a socket of another user's (uid " + std::to_string(st.st_uid) +
+              "; this server runs as uid " + std::to_string(::geteuid()) + "); choose another --socket path";
+      return false;
+    }
     // A socket file: a live server, or one left by a server that was killed.
     const int probe = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
     const bool live = probe >= 0 && ::connect(probe, reinterpret_cast<const sockaddr*>(&sa), size) == 0;
@@ -129,6 +155,16 @@ bool DeviceServer::listen(const std::string& path, std::string& error) {
   }
   m_path = path;
   m_ownsPath = true;
+  // Before listen(): until then nobody can connect, whatever mode bind() gave the file.
+  if (::chmod(path.c_str(), m_options.socketMode) != 0) {
+    error = "cannot set the mode of the socket '" + path + "': " + detail::errnoText(errno);
+    return false;
+  }
+  if (m_options.socketGroup != gid_t(-1) && ::chown(path.c_str(), uid_t(-1), m_options.socketGroup) != 0) {
+    error = "cannot give the socket '" + path + "' to group " + std::to_string(m_options.socketGroup) + ": " +
+            detail::errnoText(errno);
+    return false;
+  }
   if (::listen(m_listen, 16) != 0) {
     error = "cannot listen at '" + path + "': " + detail::errnoText(errno);
     return false;
@@ -136,11 +172,43 @@ bool DeviceServer::listen(const std::string& path, std::string& error) {
   return true;
 }
 
+// The caller's timeout, shortened to the nearest deadline (none while the clock is paused).
+int DeviceServer::waitMs(int timeoutMs) const {
+  if (m_clock->paused()) return timeoutMs;
+  double next = -1.0;
+  auto consider = [&](const Client& c) {
+    if (next < 0.0 || c.deadline < next) next = c.deadline;
+  };
+  for (const auto& c : m_greeting) consider(*c);
+  if (m_active) consider(*m_active);
+  if (next < 0.0) return timeoutMs;
+  const double left = next - m_clock->now();
+  const int ms = left <= 0.0 ? 0 : int(std::min(std::ceil(left * 1000.0), 3.6e6));
+  return timeoutMs < 0 ? ms : std::min(ms, timeoutMs);
+}
+
+// Drops the connections whose deadline passed.
+void DeviceServer::expire() {
+  const double now = m_clock->now();
+  for (std::size_t i = m_greeting.size(); i-- > 0;) {
+    if (m_greeting[i]->deadline > now) continue;
+    std::unique_ptr<Client> c = std::move(m_greeting[i]);
+    m_greeting.erase(m_greeting.begin() + std::ptrdiff_t(i));
+    drop(*c, "said no HELLO within " + seconds(m_options.helloTimeout), true);
+  }
+  if (m_active && m_active->deadline <= now) {
+    drop(*m_active, "sent nothing for " + seconds(m_options.idleTimeout) + "; the device goes to the next client",
+         true);
+  }
+}
+
 void DeviceServer::poll(int timeoutMs) {
   if (m_stop.load()) return;
+  if (m_reserve < 0) m_reserve = ::fcntl(m_wakeRead, F_DUPFD_CLOEXEC, 0);
+  if (m_reserve >= 0) m_listenPaused = false;  // a descriptor was freed: listen again
   std::vector<pollfd> fds;
   fds.push_back({m_wakeRead, POLLIN, 0});
-  fds.push_back({m_listen, POLLIN, 0});
+  fds.push_back({m_listen, short(m_listenPaused ? 0 : POLLIN), 0});
   const std::size_t greetingAt = fds.size();
   for (const auto& c : m_greeting) fds.push_back({c->fd, POLLIN, 0});
   const std::size_t waitingAt = fds.size();
@@ -151,9 +219,14 @@ void DeviceServer::poll(int timeoutMs) {
 
   int n;
   do {
-    n = ::poll(fds.data(), nfds_t(fds.size()), timeoutMs);
+    n = ::poll(fds.data(), nfds_t(fds.size()), waitMs(timeoutMs));
   } while (n < 0 && errno == EINTR && !m_stop.load());
-  if (n <= 0 || m_stop.load()) return;
+  if (m_stop.load()) return;
+  if (n <= 0) {
+    expire();
+    promote();
+    return;
+  }
 
   if (fds[0].revents) {
     char drain[64];
@@ -177,26 +250,101 @@ void DeviceServer::poll(int timeoutMs) {
   }
   for (Client* c : greeting) handshake(*c);
   if (fds[1].revents & POLLIN) accept();
+  expire();
   promote();
 }
 
-void DeviceServer::accept() {
+void DeviceServer::drain() {
+  accept();  // connections made before the stop, still in the backlog
+  promote();
+  std::vector<Client*> greeting;
+  for (const auto& c : m_greeting) greeting.push_back(c.get());
+  for (Client* c : greeting) handshake(*c);  // a whole HELLO queues it; else it stays
   for (;;) {
-    const int fd = ::accept4(m_listen, nullptr, nullptr, SOCK_CLOEXEC);
+    promote();
+    if (!m_active) break;
+    Client* c = m_active.get();
+    while (m_active.get() == c) {
+      const std::uint64_t before = c->bytes;
+      if (!receive(*c)) break;        // it closed, or was dropped
+      if (c->bytes == before) break;  // its socket would block: all it sent is executed
+    }
+    if (m_active.get() == c) drop(*c, "the server stops; everything it sent was executed", false);
+  }
+}
+
+void DeviceServer::accept() {
+  if (m_listen < 0) return;
+  for (;;) {
+    const int fd = ::accept4(m_listen, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
     if (fd < 0) {
       if (errno == EINTR) continue;
+      if ((errno == EMFILE || errno == ENFILE) && m_reserve >= 0) {
+        // At the descriptor limit: the spare makes room to take the connection and refuse it, so
+        // that it does not stay in the backlog and wake every poll.
+        ::close(m_reserve);
+        m_reserve = -1;
+        const int late = ::accept4(m_listen, nullptr, nullptr, SOCK_CLOEXEC | SOCK_NONBLOCK);
+        if (late >= 0) refuse(late, "has no file descriptor left for another connection");
+        m_reserve = ::fcntl(m_wakeRead, F_DUPFD_CLOEXEC, 0);
+        if (late >= 0) continue;
+      }
+      if ((errno == EMFILE || errno == ENFILE) && m_reserve < 0) {
+        m_listenPaused = true;  // polled again when a connection closes
+        log("no file descriptor left: new connections wait until one closes");
+      }
       return;  // EAGAIN: no more; other errors: the peer went before we took it
     }
-    // Replies go out blocking, but a client that takes none for this long is dropped rather
-    // than stall the server.
-    timeval tv{SEND_TIMEOUT_SECONDS, 0};
-    ::setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &tv, sizeof tv);
+    if (m_greeting.size() >= m_options.maxConnecting) {
+      refuse(fd, "has " + std::to_string(m_greeting.size()) + " connections that have not said HELLO");
+      continue;
+    }
     auto c = std::make_unique<Client>();
     c->fd = fd;
     c->id = m_nextId++;
+    c->deadline = m_clock->now() + m_options.helloTimeout;
     log(describe(*c) + ": connected");
     m_greeting.push_back(std::move(c));
   }
+}
+
+// BUSY at once (one attempt, never waiting) and closed; the connection is counted, not kept.
+void DeviceServer::refuse(int fd, const std::string& why) {
+  const std::uint64_t id = m_nextId++;
+  const auto header = encodeHeader(MessageType::Busy, std::uint32_t(why.size()));
+  std::vector<std::uint8_t> bytes(header.begin(), header.end());
+  bytes.insert(bytes.end(), why.begin(), why.end());
+  const ssize_t ignored = sendSome(fd, bytes.data(), bytes.size());
+  static_cast<void>(ignored);  // a client that cannot take even this learns it from the close
+  ::close(fd);
+  log("client " + std::to_string(id) + ": refused at once: the server " + why);
+}
+
+// One whole message within the reply deadline, or false (errno ETIMEDOUT when it ran out).
+bool DeviceServer::reply(Client& c, MessageType type, const void* payload, std::size_t length) {
+  const auto header = encodeHeader(type, std::uint32_t(length));
+  std::vector<std::uint8_t> bytes(header.begin(), header.end());
+  const auto* p = static_cast<const std::uint8_t*>(payload);
+  bytes.insert(bytes.end(), p, p + length);
+  const double deadline = m_clock->now() + m_options.replyTimeout;
+  std::size_t at = 0;
+  while (at < bytes.size()) {
+    const ssize_t n = sendSome(c.fd, bytes.data() + at, bytes.size() - at);
+    if (n > 0) {
+      at += std::size_t(n);
+      continue;
+    }
+    if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK) return false;
+    const double left = deadline - m_clock->now();
+    if (left <= 0.0) {
+      errno = ETIMEDOUT;
+      return false;
+    }
+    pollfd pfd{c.fd, POLLOUT, 0};
+    const int ms = int(std::min<double>(std::ceil(left * 1000.0), SEND_SLICE_MS));
+    if (::poll(&pfd, 1, ms) < 0 && errno != EINTR) return false;
+  }
+  return true;
 }
 
 // Reads the HELLO, and no byte past it: words a client sends early stay in its socket. The bytes
@@ -249,11 +397,12 @@ void DeviceServer::handshake(Client& c) {
 void DeviceServer::admit(std::unique_ptr<Client> c) {
   const std::string spec = m_device.config().spec();
   if (!m_active) {
-    if (!detail::sendMessage(c->fd, MessageType::Ready, spec.data(), spec.size())) {
+    if (!reply(*c, MessageType::Ready, spec.data(), spec.size())) {
       log(describe(*c) + ": went away before READY");
       return;
     }
     ++m_served;
+    c->deadline = m_clock->now() + m_options.idleTimeout;
     log(describe(*c) + ": served");
     m_active = std::move(c);
     return;
@@ -268,13 +417,13 @@ void DeviceServer::admit(std::unique_ptr<Client> c) {
            " clients waiting already";
   }
   if (!busy.empty()) {
-    detail::sendMessage(c->fd, MessageType::Busy, busy.data(), busy.size());
+    reply(*c, MessageType::Busy, busy.data(), busy.size());
     log(describe(*c) + ": told the device is busy: the server " + busy);
     return;
   }
   const std::string text = describe(*c) + " waits behind " + describe(*m_active) + " (position " +
                            std::to_string(m_waiting.size() + 1) + ")";
-  if (!detail::sendMessage(c->fd, MessageType::Waiting, text.data(), text.size())) {
+  if (!reply(*c, MessageType::Waiting, text.data(), text.size())) {
     log(describe(*c) + ": went away before its turn");
     return;
   }
@@ -315,6 +464,7 @@ bool DeviceServer::receive(Client& c) {
     return false;
   }
   c.bytes += std::uint64_t(n);
+  c.deadline = m_clock->now() + m_options.idleTimeout;
   return handle(c, m_chunk.data(), std::size_t(n));
 }
 
@@ -405,11 +555,13 @@ bool DeviceServer::finishMessage(Client& c) {
         bytes[2 * k + 1] = std::uint8_t(out[k] >> 8);
       }
       c.readback += count;
-      if (!detail::sendMessage(c.fd, MessageType::Readback, bytes.data(), bytes.size())) {
-        drop(c, "did not take its " + plural(count, "readback word", "readback words") + " (" +
-                    detail::errnoText(errno) + ")", false);
+      if (!reply(c, MessageType::Readback, bytes.data(), bytes.size())) {
+        const std::string why = errno == ETIMEDOUT ? "not taken within " + seconds(m_options.replyTimeout)
+                                                   : detail::errnoText(errno);
+        drop(c, "did not take its " + plural(count, "readback word", "readback words") + " (" + why + ")", false);
         return false;
       }
+      c.deadline = m_clock->now() + m_options.idleTimeout;  // the time it took is not idleness
       return true;
     }
     default: return true;  // the header check admits no other type from a client
@@ -417,7 +569,16 @@ bool DeviceServer::finishMessage(Client& c) {
 }
 
 void DeviceServer::drop(Client& c, const std::string& why, bool tellClient) {
-  if (tellClient) detail::sendMessage(c.fd, MessageType::Error, why.data(), why.size());
+  if (tellClient) {
+    // One attempt, never waiting: a client being dropped for taking nothing would only stall
+    // the server again.
+    const auto header = encodeHeader(MessageType::Error, std::uint32_t(why.size()));
+    std::vector<std::uint8_t> bytes(header.begin(), header.end());
+    bytes.insert(bytes.end(), why.begin(), why.end());
+    const ssize_t ignored = sendSome(c.fd, bytes.data(), bytes.size());
+    static_cast<void>(ignored);
+  }
+
   log(describe(c) + ": " + why + "; " + plural(c.words, "word", "words") + ", " +
       plural(c.marks, "box mark", "box marks") + ", " +
       plural(c.readback, "readback word", "readback words"));

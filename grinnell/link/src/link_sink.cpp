@@ -72,14 +72,18 @@ std::unique_ptr<LinkSink> LinkSink::connect(std::string_view address, const Link
 
   std::uint8_t flags[4];
   putU32(flags, options.wait ? 0u : HELLO_NO_WAIT);
+  // A server that refuses a connection at once (BUSY) may close it before the HELLO arrives: the
+  // reply is read all the same.
+  std::string sendError;
   if (!detail::sendMessage(fd, MessageType::Hello, flags, sizeof flags)) {
-    return closeWith("the device server at '" + path + "' closed the connection: " +
-                     detail::errnoText(errno));
+    sendError = "the device server at '" + path + "' closed the connection: " + detail::errnoText(errno);
+    if (errno != EPIPE && errno != ECONNRESET) return closeWith(sendError);
   }
   for (;;) {
     detail::Message m;
     std::string why;
     const int r = detail::receiveMessage(fd, m, why);
+    if (r != 1 && !sendError.empty()) return closeWith(sendError);
     if (r == 0) return closeWith("the device server at '" + path + "' closed the connection before it was ready");
     if (r < 0) return closeWith("the device server at '" + path + "' sent a broken reply: " + why);
     switch (m.type) {
