@@ -1,9 +1,15 @@
 // gmr27 serve: the device behind a UNIX socket, serving host programs one at a time, shown live
 // in a window when asked, its picture written to a file when it stops (docs/live.md).
+#include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 
+#include <grp.h>
+
+#include <fileio/output_file.h>
 #include <grinnell/link/device_server.h>
+#include <imageio/image_io.h>
 
 #include "commands.h"
 #include "event_report.h"
@@ -26,6 +32,49 @@ extern "C" void onStopSignal(int signal) {
 
 void note(const std::string& line) { std::cerr << "gmr27 serve: " << line << "\n"; }
 
+// --mode: octal permission bits that keep the owner's read and write (a client must write to
+// connect) and name nothing beyond read and write.
+bool parseMode(const std::string& text, mode_t& mode, std::string& error) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long v = text.empty() ? 0 : std::strtoul(text.c_str(), &end, 8);
+  if (text.empty() || errno != 0 || *end != '\0' || (v & ~0666ul) != 0 || (v & 0600ul) != 0600ul) {
+    error = "--mode '" + text + "' is not a socket mode (octal, read and write bits only, at least 0600: "
+            "0600, 0660 or 0666)";
+    return false;
+  }
+  mode = mode_t(v);
+  return true;
+}
+
+// --group: a group name or number.
+bool parseGroup(const std::string& text, gid_t& gid, std::string& error) {
+  if (const group* g = ::getgrnam(text.c_str())) {
+    gid = g->gr_gid;
+    return true;
+  }
+  char* end = nullptr;
+  const unsigned long v = text.empty() ? 0 : std::strtoul(text.c_str(), &end, 10);
+  if (!text.empty() && *end == '\0' && v < 0xffffffffu) {
+    gid = gid_t(v);
+    return true;
+  }
+  error = "--group '" + text + "' names no group";
+  return false;
+}
+
+// The -o file can be written: its folder exists and takes a file, and its format is known. A
+// picture of one pixel goes into a temporary that is then given up, so nothing is left behind.
+bool checkOutput(const std::string& path, std::string& error) {
+  std::unique_ptr<fileio::OutputFile> out = fileio::OutputFile::create(path, error);
+  if (!out) return false;
+  imageio::Image probe;
+  probe.width = probe.height = 1;
+  probe.channels = 3;
+  probe.pixels.assign(3, 0);
+  return imageio::writeImage(*out, probe, error);  // not committed: the destructor removes it
+}
+
 }  // namespace
 
 int serveCommand(const ServeOptions& o) {
@@ -45,6 +94,17 @@ int serveCommand(const ServeOptions& o) {
     printError(error);
     return EXIT_BAD_INPUT;
   }
+  mode_t socketMode = 0600;
+  gid_t socketGroup = gid_t(-1);
+  if (!parseMode(o.mode, socketMode, error) || (!o.group.empty() && !parseGroup(o.group, socketGroup, error))) {
+    printError(error);
+    return EXIT_BAD_INPUT;
+  }
+  // Found now, not when the clients' picture is to be written.
+  if (!o.output.empty() && !checkOutput(o.output, error)) {
+    printError(error + "; the server did not start");
+    return EXIT_RUNTIME;
+  }
   dev::Device device(*config);
   EventReport events(mode, false, "gmr27 serve: ");
   device.setEventHandler([&](const dev::Event& e) { events.add(e, "the device"); });
@@ -52,6 +112,12 @@ int serveCommand(const ServeOptions& o) {
   std::unique_ptr<LiveWindow> window;
   grinnell::link::ServerOptions options;
   options.queue = !o.noQueue;
+  options.helloTimeout = o.helloTimeout;
+  options.idleTimeout = o.idleTimeout;
+  options.replyTimeout = o.replyTimeout;
+  options.maxConnecting = std::size_t(o.maxConnecting);
+  options.socketMode = socketMode;
+  options.socketGroup = socketGroup;
   if (!o.quiet) options.log = note;
   // Each box is shown as it begins, so the picture grows box by box as in 1984.
   options.onMark = [&](const grinnell::protocol::BoxMark&) {
@@ -86,6 +152,7 @@ int serveCommand(const ServeOptions& o) {
       }
     }
   }
+  server.drain();  // whatever clients sent before the stop is executed before the picture is written
   g_server = nullptr;
   if (g_signal != 0) note(std::string("stopped by ") + (g_signal == SIGINT ? "SIGINT" : "SIGTERM"));
   events.summarise("the device");

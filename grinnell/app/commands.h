@@ -57,6 +57,13 @@ struct ServeOptions {
   bool noQueue = false;  // a client arriving while another is served is told the device is busy
   std::string events;    // "": off; "summary"; "all" (event_report.h)
   bool quiet = false;    // no line per client
+  // Deadlines in seconds and the cap on connections without HELLO (docs/live.md, "The server").
+  double helloTimeout = 5.0;
+  double idleTimeout = 60.0;
+  double replyTimeout = 10.0;
+  int maxConnecting = 64;
+  std::string mode = "0600";  // the socket's permission bits, octal
+  std::string group;          // the socket's group (name or number); empty: the server's own
 };
 int serveCommand(const ServeOptions& options);
 

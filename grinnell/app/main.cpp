@@ -7,7 +7,8 @@
 //   gmr27 replay TRACE [-o FILE] [--pace SECONDS_PER_BOX] [--strict] [--window [--scale N]
 //                [--hold SECONDS] [--screenshot FILE]]
 //   gmr27 serve --socket PATH [--config SPEC] [-o FILE] [--size WxH] [--window [--scale N]]
-//               [--no-queue] [--events] [--quiet]
+//               [--no-queue] [--events] [--quiet] [--hello-timeout S] [--idle-timeout S]
+//               [--reply-timeout S] [--max-connecting N] [--mode OCTAL] [--group GROUP]
 //   gmr27 send [FILE] --device unix:PATH [--no-wait] [--pace SECONDS_PER_BOX]
 //
 // Exit codes: 0 success; 1 a file could not be read or written, or the link failed (no server, a
@@ -78,8 +79,9 @@ int main(int argc, char** argv) {
   CLI::App* serveCmd = app.add_subcommand(
       "serve", "Serve the device on a UNIX socket: host programs in turn, the picture kept (docs/live.md)");
   serveCmd->footer("Exit codes: 0 stopped by SIGINT, SIGTERM or the window (the -o file written, the socket "
-                   "removed); 1 the socket cannot be made (a server already listens there, or the path is "
-                   "not a socket) or the file cannot be written; 2 usage or an unknown --config.");
+                   "removed); 1 the socket cannot be made (a server already listens there, the path is not "
+                   "a socket or not this user's, the mode or group cannot be set), or the -o file cannot be "
+                   "written (checked at the start, and when stopped); 2 usage or an unknown --config.");
   serveCmd->add_option("--socket", serve.socket, "The socket to create (a stale one is replaced)")->required();
   serveCmd->add_option("--config", serve.config, "Device configuration: default or maryland, with switches");
   serveCmd->add_option("-o,--output", serve.output, "When stopped (SIGINT, SIGTERM, Escape), write the video output to FILE");
@@ -91,6 +93,22 @@ int main(int argc, char** argv) {
   serveCmd->add_flag("--events{summary}", serve.events,
                      "Summarise the device's events when stopped; --events=all lists each as it happens");
   serveCmd->add_flag("--quiet", serve.quiet, "No line per client");
+  serveCmd->add_option("--hello-timeout", serve.helloTimeout,
+                       "Seconds a new connection has to say HELLO before it is dropped")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  serveCmd->add_option("--idle-timeout", serve.idleTimeout,
+                       "Seconds the served client may send nothing before the next client is served")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  serveCmd->add_option("--reply-timeout", serve.replyTimeout,
+                       "Seconds a client has to take one whole reply (READBACK ...) before it is dropped")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  serveCmd->add_option("--max-connecting", serve.maxConnecting,
+                       "Connections that have not said HELLO; more are told the device is busy at once")
+      ->check(CLI::Range(1, 4096))->capture_default_str();
+  serveCmd->add_option("--mode", serve.mode,
+                       "The socket's permission bits, octal, at least 0600 (0660: the group may connect too)")
+      ->capture_default_str();
+  serveCmd->add_option("--group", serve.group, "The socket's group, a name or a number (with --mode 0660)");
 
   gmr27::SendOptions send;
   CLI::App* sendCmd = app.add_subcommand("send", "Send a trace or a word script to a device server; print each read's words");

@@ -6,7 +6,12 @@
 //   gmr27_test_tool inset SHOT PICTURE S a window screenshot SHOT shows PICTURE at its bottom
 //                                        left, each pixel as an S x S square (S = 1 and the same
 //                                        size: the same pixels)
-// Exit 0 when the check holds (or the copy was made), 1 otherwise.
+//   gmr27_test_tool hold-send SOCKET RAW a raw link client: HELLO and the raw words of RAW in WORDS
+//                                        messages, sent without waiting for READY; prints "sent"
+//                                        once every send() returned, then holds the connection
+//                                        open until the server closes it
+// Exit 0 when the check holds (or the copy was made, or the words were sent), 1 otherwise.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -15,9 +20,61 @@
 #include <string>
 #include <vector>
 
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
+
 #include <imageio/image_io.h>
 
 namespace {
+
+// The link's framing (docs/live.md, "The link protocol"), written out here on purpose: this
+// client knows only the documented bytes.
+void putHeader(std::vector<unsigned char>& out, int type, std::size_t length) {
+  const unsigned char h[12] = {'G', '2', '7', 'L', 1, static_cast<unsigned char>(type), 0, 0,
+                               static_cast<unsigned char>(length & 0xff), static_cast<unsigned char>((length >> 8) & 0xff),
+                               static_cast<unsigned char>((length >> 16) & 0xff), static_cast<unsigned char>(length >> 24)};
+  out.insert(out.end(), h, h + 12);
+}
+
+int holdSend(const std::string& socketPath, const std::string& rawPath) {
+  std::ifstream in(rawPath, std::ios::binary);
+  const std::vector<unsigned char> words((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.is_open() || in.bad() || words.size() % 2 != 0) {
+    std::cerr << "cannot read " << rawPath << " as raw words\n";
+    return 1;
+  }
+  std::vector<unsigned char> bytes;
+  putHeader(bytes, 1, 4);  // HELLO, flags 0
+  bytes.insert(bytes.end(), 4, 0);
+  for (std::size_t at = 0; at < words.size(); at += 2 * 65536) {
+    const std::size_t n = std::min<std::size_t>(words.size() - at, 2 * 65536);
+    putHeader(bytes, 4, n);  // WORDS
+    bytes.insert(bytes.end(), words.begin() + std::ptrdiff_t(at), words.begin() + std::ptrdiff_t(at + n));
+  }
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
+  sockaddr_un sa{};
+  sa.sun_family = AF_UNIX;
+  std::snprintf(sa.sun_path, sizeof sa.sun_path, "%s", socketPath.c_str());
+  if (fd < 0 || ::connect(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa) != 0) {
+    std::cerr << "cannot connect to " << socketPath << "\n";
+    return 1;
+  }
+  for (std::size_t at = 0; at < bytes.size();) {
+    const ssize_t n = ::send(fd, bytes.data() + at, bytes.size() - at, MSG_NOSIGNAL);
+    if (n <= 0) {
+      std::cerr << "the server closed the connection while the words were sent\n";
+      return 1;
+    }
+    at += std::size_t(n);
+  }
+  std::cout << "sent" << std::endl;
+  char sink[4096];
+  while (::recv(fd, sink, sizeof sink, 0) > 0) {
+  }
+  ::close(fd);
+  return 0;
+}
 
 int check(const std::string& imagePath, const std::string& specPath) {
   std::string error;
@@ -141,6 +198,7 @@ bool spit(const std::string& path, const std::string& bytes) {
 int main(int argc, char** argv) {
   const std::vector<std::string> a(argv + 1, argv + argc);
   if (a.size() == 3 && a[0] == "check") return check(a[1], a[2]);
+  if (a.size() == 3 && a[0] == "hold-send") return holdSend(a[1], a[2]);
   if (a.size() == 4 && a[0] == "truncate") {
     const std::string bytes = slurp(a[1]);
     return spit(a[2], bytes.substr(0, std::stoul(a[3]))) ? 0 : 1;

@@ -8,6 +8,8 @@
 #                   the server's picture the same as a local render's
 #   serve_busy      a busy device (--no-wait), a waiting client, a missing socket, a second server
 #   serve_events    raw words sent to a server with --events, its summary when stopped
+#   serve_guards    -o checked at the start, bad --mode and --group, the socket 0600 under umask
+#                   000, and SIGTERM executing every word a queued raw client had sent
 #   window_replay   (Xvfb) gmr27 replay --window --screenshot equals its -o picture, at scale 1
 #                   and 2; with no display the message and the file
 #   window_serve    (Xvfb) gmr27 serve --window with a client, stopped by SIGTERM
@@ -155,6 +157,42 @@ serve_events)
   stop_server
   grep -qF "gmr27 serve: the device: events: reserved-bits (error): 1, the first at word 2" serve.log \
     || fail "no event summary in the log"
+  ;;
+serve_guards)
+  # -o is checked when the server starts: nothing is served, no socket is made.
+  expect 1 "gmr27: cannot write '$WORK/none/x.png': .*; the server did not start" \
+    "$GMR27" serve --socket "$SOCK" -o "$WORK/none/x.png"
+  [ ! -e "$SOCK" ] || fail "a server that did not start made its socket"
+  expect 1 "the server did not start" "$GMR27" serve --socket "$SOCK" -o "$WORK/x.nosuchformat"
+  [ -z "$(ls -A "$WORK" | grep -v -e '^boxes.gmr$' -e '^out.txt$')" ] || fail "the -o check left a file: $(ls -A)"
+  expect 2 "--mode '0755' is not a socket mode" "$GMR27" serve --socket "$SOCK" --mode 0755
+  expect 2 "--mode '0400' is not a socket mode" "$GMR27" serve --socket "$SOCK" --mode 0400
+  expect 2 "--group 'no-such-group-here' names no group" "$GMR27" serve --socket "$SOCK" --group no-such-group-here
+  # Whatever the umask, the socket is its owner's alone.
+  umask 000
+  start_server -o drained.png --size 128x64
+  umask 022
+  [ "$(stat -c %a "$SOCK")" = 600 ] || fail "the socket's mode is $(stat -c %a "$SOCK") under umask 000"
+  # The holder sends box 0 and would wait a minute before box 1. A raw client, queued behind it,
+  # sends all its words without waiting for READY and holds the connection open. SIGTERM comes
+  # once every send() has returned: the picture written has every word of the queued client.
+  "$GMR27" send boxes.gmr --device "unix:$SOCK" --pace 60 > holder.txt 2>&1 &
+  HOLDER=$!
+  wait_log "client 1: served"
+  "$GMR27" asm "$SOURCE/tests/grinnell/programs/boxes.gws" -o boxes.words || fail "asm boxes.gws"
+  "$TOOL" hold-send "$SOCK" boxes.words > hold.txt 2>&1 &
+  HOLD=$!
+  wait_log "client 2: waiting (position 1)"
+  for _ in $(seq 1 1000); do grep -q "^sent$" hold.txt && break; sleep 0.02; done
+  grep -q "^sent$" hold.txt || fail "the raw client did not send its words: $(cat hold.txt)"
+  stop_server
+  wait "$HOLD" || fail "the raw client failed: $(cat hold.txt)"
+  kill "$HOLDER" 2> /dev/null
+  grep -q "client 1: the server stops; everything it sent was executed" serve.log || fail "the holder was not drained"
+  grep -q "client 2: served" serve.log || fail "the queued client was not served when the server stopped"
+  grep -q "client 2: the server stops; everything it sent was executed" serve.log || fail "no drain in the log"
+  "$GMR27" run boxes.words -o local.png --size 128x64 || fail "run boxes.words"
+  "$TOOL" inset drained.png local.png 1 || fail "words sent before SIGTERM are missing from the picture"
   ;;
 *)
   fail "unknown case '$CASE'"
