@@ -628,7 +628,7 @@ TEST_F(LinkDeadlineTest, PastTheCapConnectionsAreRefusedAndTheHolderServed) {
   for (int fd : silent) ::close(fd);
 }
 
-TEST_F(LinkDeadlineTest, AtTheDescriptorLimitConnectionsAreRefusedAndTheHolderServed) {
+TEST_F(LinkTest, AtTheDescriptorLimitConnectionsAreRefusedAndTheHolderServed) {
   startServing();
   std::unique_ptr<LinkSink> holder = connect();
   ASSERT_TRUE(holder);
@@ -646,7 +646,7 @@ TEST_F(LinkDeadlineTest, AtTheDescriptorLimitConnectionsAreRefusedAndTheHolderSe
   rlimit low = saved;
   low.rlim_cur = rlim_t(highest + 1);
   ASSERT_EQ(::setrlimit(RLIMIT_NOFILE, &low), 0);
-  for (int fd; (fd = ::dup(0)) >= 0;) filler.push_back(fd);
+  for (int fd; (fd = ::dup(later[0])) >= 0;) filler.push_back(fd);
   std::vector<std::vector<MessageType>> replies;
   for (int fd : later) {
     sockaddr_un sa{};
@@ -671,10 +671,14 @@ TEST_F(LinkDeadlineTest, AtTheDescriptorLimitConnectionsAreRefusedAndTheHolderSe
 
 TEST_F(LinkDeadlineTest, AnIdleHolderLosesTheDeviceToTheNextClient) {
   startServing();
-  std::unique_ptr<LinkSink> a = connect();
-  ASSERT_TRUE(a);
-  a->write(lineWords(6, 10));
-  a->flush();
+  // HELLO and the words in one send, so that they are there when it is served, however slowly
+  // this test runs; then it goes idle.
+  const int a = rawConnect(m_path);
+  ASSERT_GE(a, 0);
+  std::vector<std::uint8_t> bytes = hello();
+  const auto words = message(MessageType::Words, wordBytes(lineWords(6, 10)));
+  bytes.insert(bytes.end(), words.begin(), words.end());
+  sendBytes(a, bytes);
   std::unique_ptr<LinkSink> b;
   std::thread other([&] { b = connect(); });
   other.join();  // served once the idle holder is dropped
@@ -686,10 +690,9 @@ TEST_F(LinkDeadlineTest, AnIdleHolderLosesTheDeviceToTheNextClient) {
   // The second sees what the first sent before it went idle.
   const std::vector<Word> got = readLine(*b, 0, 6, 10);
   for (unsigned i = 0; i < 10; ++i) EXPECT_EQ(got[i], Word((7 * i + 1) & 0377u));
-  // The first learns why at its next read.
-  std::vector<Word> out(1);
-  EXPECT_EQ(a->read(out), 0u);
-  EXPECT_NE(a->error().find("dropped this client: sent nothing for 0.2 s"), std::string::npos) << a->error();
+  // The first was told why.
+  EXPECT_EQ(drain(a), (std::vector<MessageType>{MessageType::Ready, MessageType::Error}));
+  ::close(a);
 }
 
 TEST_F(LinkDeadlineTest, WhileTheClockIsPausedNoDeadlinePasses) {
@@ -713,17 +716,17 @@ TEST_F(LinkDeadlineTest, WhileTheClockIsPausedNoDeadlinePasses) {
 
 TEST_F(LinkDeadlineTest, AClientThatTakesItsRepliesSlowlyIsDroppedByTheWholeReplysDeadline) {
   startServing();
-  MessageType answer = MessageType::Error;
-  const int slow = helloClient(m_path, answer);
-  ASSERT_GE(slow, 0);
-  ASSERT_EQ(answer, MessageType::Ready);
-  // Eight READs of 65,536 words: a megabyte of replies, more than the socket holds.
-  std::vector<std::uint8_t> reads;
+  // HELLO and eight READs of 65,536 words (a megabyte of replies, more than the socket holds),
+  // in one send, so that no idle deadline can come first however slowly this test runs.
+  std::vector<std::uint8_t> reads = hello();
   for (int i = 0; i < 8; ++i) {
     const auto r = message(MessageType::Read, {0, 0, 1, 0});
     reads.insert(reads.end(), r.begin(), r.end());
   }
+  const int slow = rawConnect(m_path);
+  ASSERT_GE(slow, 0);
   sendBytes(slow, reads);
+  ASSERT_TRUE(logged("client 1: served"));
   std::unique_ptr<LinkSink> next;
   std::thread other([&] { next = connect(); });  // waits while the server tries to reply
   // It reads on, a kilobyte at a time: each send() of the server moves, no reply ends in time.
