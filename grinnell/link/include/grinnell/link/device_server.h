@@ -99,7 +99,9 @@ class DeviceServer {
   // has ended (stopped, or the window closed), before it writes the picture.
   void drain();
 
-  // The clock of the deadlines (a window pauses it while it holds the picture).
+  // The clock of the deadlines (a window pauses it while it holds the picture). While it is
+  // paused no deadline passes, a reply's included: a loop that pauses it on its own thread
+  // should not poll() until it resumes it, or a client that takes no reply holds that poll.
   ServerClock& clock() { return *m_clock; }
 
   // A client is being served (its words may still be in flight).
