@@ -81,7 +81,8 @@ int main(int argc, char** argv) {
   serveCmd->footer("Exit codes: 0 stopped by SIGINT, SIGTERM or the window (the -o file written, the socket "
                    "removed); 1 the socket cannot be made (a server already listens there, the path is not "
                    "a socket or not this user's, the mode or group cannot be set), or the -o file cannot be "
-                   "written (checked at the start, and when stopped); 2 usage or an unknown --config.");
+                   "written (checked at the start, and when stopped); 2 usage (a bad --mode or --group) or an "
+                   "unknown --config.");
   serveCmd->add_option("--socket", serve.socket, "The socket to create (a stale one is replaced)")->required();
   serveCmd->add_option("--config", serve.config, "Device configuration: default or maryland, with switches");
   serveCmd->add_option("-o,--output", serve.output, "When stopped (SIGINT, SIGTERM, Escape), write the video output to FILE");
