@@ -29,7 +29,7 @@ using protocol::Word;
 namespace {
 
 constexpr std::size_t CHUNK = 65536;  // bytes received from the served client per poll
-constexpr int SEND_SLICE_MS = 50;     // a reply waits this long at most between looks at the clock
+constexpr int CLOCK_SLICE_MS = 50;     // a wait this long at most between looks at the clock
 
 std::string plural(std::uint64_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
@@ -172,9 +172,10 @@ bool DeviceServer::listen(const std::string& path, std::string& error) {
   return true;
 }
 
-// The caller's timeout, shortened to the nearest deadline (none while the clock is paused).
+// The caller's timeout, shortened to the nearest deadline. While the clock is paused no deadline
+// comes, but the wait is cut into slices so that the deadlines count again soon after a resume.
 int DeviceServer::waitMs(int timeoutMs) const {
-  if (m_clock->paused()) return timeoutMs;
+  if (m_clock->paused()) return timeoutMs < 0 ? CLOCK_SLICE_MS : std::min(timeoutMs, CLOCK_SLICE_MS);
   double next = -1.0;
   auto consider = [&](const Client& c) {
     if (next < 0.0 || c.deadline < next) next = c.deadline;
@@ -341,7 +342,7 @@ bool DeviceServer::reply(Client& c, MessageType type, const void* payload, std::
       return false;
     }
     pollfd pfd{c.fd, POLLOUT, 0};
-    const int ms = int(std::min<double>(std::ceil(left * 1000.0), SEND_SLICE_MS));
+    const int ms = int(std::min<double>(std::ceil(left * 1000.0), CLOCK_SLICE_MS));
     if (::poll(&pfd, 1, ms) < 0 && errno != EINTR) return false;
   }
   return true;

@@ -10,7 +10,7 @@
 // Not emulated: the link's timing and its quirks (the Utah note of a "2nd word" eaten).
 // FIDELITY: the 1984 link had one owner and needed no guard; the deadlines, the cap on
 // connections, the drain on a stop and the socket's permissions are this re-creation's, for a
-// device that many programs share (docs/conformance.md, "the host link").
+// device that many programs share (docs/conformance.md, "Grinnell GMR-27": the host link).
 //
 // Behaviour:
 // - Each connection says HELLO. With no client being served it gets READY and is served; else
