@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(tempus_recreated VERSION 0.1.0 LANGUAGES CXX
+project(tempus_recreated VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "TEMPUS, SurfsUp and the Grinnell GMR-27, re-created from Shapiro and Badler (1984)")
 
 # Options. The window presenter and the benchmarks can be left out; everything else is core.
@@ -43,9 +43,14 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ProjectOptions)
 include(Dependencies)
+# The commit the build is made from, for --version (docs/testing.md, "Versions and releases").
+include(TempusCommit)
+tempus_commit(TEMPUS_COMMIT ${PROJECT_SOURCE_DIR})
+tempus_commit_configure_depends(${PROJECT_SOURCE_DIR})
 
 add_subdirectory(fpmath)
 add_subdirectory(fileio)
+add_subdirectory(version)
 add_subdirectory(surfsup)
 add_subdirectory(grinnell)
 if(NOT TEMPUS_WEB)

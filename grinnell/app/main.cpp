@@ -18,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fileio/standard_output.h>
+#include <tempus_version/version.h>
 
 #include "commands.h"
 #include "host_io.h"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
                "Exit codes: 0 success, 1 a file could not be read or written or the link failed "
                "(no server, device busy, server gone), 2 bad input (usage, script or trace errors, "
                "failed checks, strict-mode events)."};
+  app.set_version_flag("--version", tempus_version::line("gmr27"));
   app.require_subcommand(1);
 
   gmr27::RunOptions run;
@@ -127,6 +129,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     gmr27::printError(e.what());

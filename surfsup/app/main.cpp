@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 #include <fileio/output_file.h>
 #include <fileio/standard_output.h>
+#include <tempus_version/version.h>
 
 #include "surfsup/formatter.h"
 #include "surfsup/print.h"
@@ -123,6 +124,7 @@ int main(int argc, char** argv) {
   fileio::checkStandardOutputAtExit("surfsup: error: ");
   CLI::App app{"surfsup: checks and formats SurfsUp data files (.surf)"};
   app.footer(EXIT_CODES);
+  app.set_version_flag("--version", tempus_version::line("surfsup"));
   app.require_subcommand(1);
 
   std::vector<std::string> checkFiles;
@@ -147,6 +149,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);

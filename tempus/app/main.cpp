@@ -27,6 +27,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fileio/standard_output.h>
+#include <tempus_version/version.h>
 
 #include "commands.h"
 #include "teaching_cli.h"
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
                "shadows from distributed light sources.\n"
                "Exit codes: 0 success, 1 environment failure (e.g. unwritable output or trace), 2 "
                "bad input (usage, scene errors, an image the device cannot hold)."};
+  app.set_version_flag("--version", tempus_version::line("tempus"));
   app.require_subcommand(1);
 
   tempus::app::RenderArgs render;

@@ -23,6 +23,7 @@
 #include <fileio/commit_group.h>
 #include <fileio/same_file.h>
 #include <fileio/standard_output.h>
+#include <tempus_version/version.h>
 #include <grinnell/device/device.h>
 #include <grinnell/trace/trace_writer.h>
 #include <imageio/image_io.h>
@@ -218,6 +219,7 @@ int main(int argc, char** argv) {
       "is written)."};
   app.footer("Example: perfplot scaling.json -o points.png --title 'Point sources' --log-x --log-y "
              "--series 'one thread=^pointSources/[0-9]+/1/' --series 'two threads=^pointSources/[0-9]+/2/'");
+  app.set_version_flag("--version", tempus_version::line("perfplot"));
   Args args;
   app.add_option("RESULTS", args.input, "Google Benchmark JSON output ('-': standard input)")->required();
   app.add_option("-o,--output", args.output, "The image file (PNG; the format follows the extension)")->required();

@@ -1,0 +1,28 @@
+# cmake -DSOURCE_DIR=... -DWORK=dir -P commit_without_git.cmake: tempus_commit names the source
+# tree's commit as `git rev-parse` does, and names none for a tree outside git (a release archive,
+# here an empty folder that git may not search above).
+cmake_minimum_required(VERSION 3.25)
+include(${SOURCE_DIR}/cmake/TempusCommit.cmake)
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}/archive")
+set(ENV{GIT_CEILING_DIRECTORIES} "${WORK}")
+tempus_commit(none "${WORK}/archive")
+if(NOT none STREQUAL "")
+  message(FATAL_ERROR "a tree outside git got the commit '${none}', expected none")
+endif()
+unset(ENV{GIT_CEILING_DIRECTORIES})
+find_package(Git REQUIRED)
+execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse HEAD WORKING_DIRECTORY ${SOURCE_DIR}
+                OUTPUT_VARIABLE head OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE result)
+if(NOT result EQUAL 0)
+  message("skipped: the source tree is not a git work tree")
+  return()
+endif()
+tempus_commit(named "${SOURCE_DIR}")
+if(NOT named MATCHES "^g([0-9a-f]+)(-dirty)?$")
+  message(FATAL_ERROR "the source tree's commit is '${named}', expected g<hash>")
+endif()
+string(FIND "${head}" "${CMAKE_MATCH_1}" at)
+if(NOT at EQUAL 0)
+  message(FATAL_ERROR "the commit '${named}' is not HEAD (${head})")
+endif()
