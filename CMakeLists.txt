@@ -63,6 +63,12 @@ else()
   add_subdirectory(tools)
 endif()
 
+# Install rules, the CMake package and the man pages (README, "Install").
+if(NOT TEMPUS_WEB)
+  include(TempusPackage)
+  include(TempusManPages)
+endif()
+
 if(TEMPUS_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -19,7 +19,9 @@ endif()
 function(tempus_library name alias)
   add_library(${name} STATIC ${ARGN})
   add_library(${alias} ALIAS ${name})
-  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  # The headers from include/ here, or from the installed package's include/ (cmake/TempusPackage.cmake).
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:include>
                                      PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   set_property(GLOBAL APPEND PROPERTY TEMPUS_LIBRARY_TARGETS ${name})
   set_property(GLOBAL APPEND PROPERTY TEMPUS_LIBRARY_ALIASES "${alias}>${name}")

@@ -16,6 +16,7 @@
 #include "contact_sheet.h"
 #include "device_output.h"
 #include "device_route.h"
+#include "installed_data.h"
 #include "render_outputs.h"
 #include "teaching.h"
 
@@ -136,9 +137,16 @@ int runReproduce(const ReproduceArgs& args) {
     std::cerr << "tempus: error: " << error << "\n";
     return EXIT_BAD_INPUT;
   }
-  const std::vector<fs::path> scenes = figureScenes(args.scenes);
+  std::string sceneDir = args.scenes;
+  if (sceneDir.empty()) {
+    sceneDir = "scenes";
+    if (!fs::is_directory(sceneDir)) {
+      if (const auto installed = installedData("scenes")) sceneDir = installed->string();
+    }
+  }
+  const std::vector<fs::path> scenes = figureScenes(sceneDir);
   if (scenes.empty()) {
-    std::cerr << "tempus: error: no figure scenes (fig*.surf) in '" << args.scenes
+    std::cerr << "tempus: error: no figure scenes (fig*.surf) in '" << sceneDir
               << "': run from the repository's top folder or give --scenes DIR\n";
     return EXIT_BAD_INPUT;
   }

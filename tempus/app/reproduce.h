@@ -11,7 +11,7 @@ namespace tempus::app {
 
 struct ReproduceArgs {
   std::string out = "out/figures";
-  std::string scenes = "scenes";
+  std::string scenes;  // empty: ./scenes, else the scenes installed with tempus (installed_data.h)
   bool noWindow = false;
   std::string pace;           // as tempus render --pace (the window's pace; 0 s per box by default)
   bool outlines = false;      // box outlines and numbers on the overlay, in the window and the files

@@ -33,7 +33,9 @@ CLI::App* addReproduceCommand(CLI::App& app, ReproduceArgs& args) {
               "no figure scenes, a scene with errors). docs/teaching.md.");
   cmd->add_option("--out", args.out, "The folder for the figures and contact-sheet.png")
       ->capture_default_str();
-  cmd->add_option("--scenes", args.scenes, "The folder holding fig*.surf")->capture_default_str();
+  cmd->add_option("--scenes", args.scenes,
+                  "The folder holding fig*.surf (default: scenes, else the scenes installed with "
+                  "tempus, in share/tempus/scenes beside its bin/)");
   cmd->add_flag("--no-window", args.noWindow, "Never open a window, even with a display");
   cmd->add_option("--pace", args.pace,
                   "Seconds per box, or vax / vax:SCALE (docs/vax-pace.md); default 0");
