@@ -25,6 +25,7 @@ foreach(_prog IN LISTS TEMPUS_PROGRAMS)
               -DWORK=${PROJECT_BINARY_DIR}/man/wrappers
               -P ${PROJECT_SOURCE_DIR}/cmake/make_man_page.cmake
       DEPENDS ${_prog} ${PROJECT_SOURCE_DIR}/cmake/make_man_page.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/man-see-also.h2m
       COMMENT "Man page ${_page}.1" VERBATIM)
     list(APPEND _pages ${TEMPUS_MAN_DIR}/${_page}.1)
   endforeach()

@@ -26,6 +26,11 @@ foreach(_lib IN LISTS _package_libraries)
   get_target_property(_dir ${_lib} SOURCE_DIR)
   install(DIRECTORY ${_dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
+# A library built with the sanitizers needs their runtime wherever it is linked: say so to users.
+if(TEMPUS_SANITIZE)
+  set_property(TARGET ${_package_libraries} APPEND PROPERTY INTERFACE_LINK_OPTIONS
+               $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+endif()
 install(TARGETS ${_package_libraries} EXPORT TempusTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 set(_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/Tempus)

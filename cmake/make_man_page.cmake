@@ -49,6 +49,7 @@ string(SUBSTRING "${description}" 0 1 first)
 string(TOLOWER "${first}" first)
 string(SUBSTRING "${description}" 1 -1 rest)
 execute_process(COMMAND "${HELP2MAN}" --no-info --section=1 "--name=${first}${rest}"
+                        "--include=${CMAKE_CURRENT_LIST_DIR}/man-see-also.h2m"
                         "--output=${OUT}.tmp" "${run}"
                 RESULT_VARIABLE code ERROR_VARIABLE err)
 if(NOT code EQUAL 0)

@@ -4,9 +4,9 @@
 # CTest entry each (tests/programs/run_steps.cmake). docs/testing.md lists the classes of failure.
 tempus_gtest(fileio_tests
   SOURCES output_file_test.cpp commit_group_test.cpp same_file_test.cpp standard_output_test.cpp
-  LIBS fileio::fileio LABELS fileio)
+  LIBS Tempus::fileio LABELS fileio)
 add_executable(fileio_check fileio_check.cpp)
-target_link_libraries(fileio_check PRIVATE fileio::fileio)
+target_link_libraries(fileio_check PRIVATE Tempus::fileio)
 
 if(NOT (TARGET tempus AND TARGET gmr27 AND TARGET surfsup AND TARGET imageio))
   return()

@@ -1,12 +1,12 @@
 # Tests of grinnell: the protocol, the device, traces (unit tests, no image files), and the gmr27
 # program on the word scripts in scripts/ (CTest entries that run the program).
-tempus_gtest(grinnell_protocol_tests SOURCES protocol_test.cpp LIBS grinnell::protocol LABELS grinnell)
+tempus_gtest(grinnell_protocol_tests SOURCES protocol_test.cpp LIBS Tempus::grinnell_protocol LABELS grinnell)
 tempus_gtest(grinnell_device_tests
   SOURCES device_registers_test.cpp device_wid_test.cpp device_graphics_test.cpp
           device_peripherals_test.cpp device_video_test.cpp device_config_test.cpp
           device_events_test.cpp device_sequences_test.cpp
-  LIBS grinnell::device LABELS grinnell)
-tempus_gtest(grinnell_trace_tests SOURCES trace_test.cpp LIBS grinnell::trace LABELS grinnell)
+  LIBS Tempus::grinnell_device LABELS grinnell)
+tempus_gtest(grinnell_trace_tests SOURCES trace_test.cpp LIBS Tempus::grinnell_trace LABELS grinnell)
 # The link and the device server over real UNIX sockets (docs/live.md).
 tempus_gtest(grinnell_link_tests SOURCES link_test.cpp LIBS grinnell::link LABELS live)
 # The window: the operator's keys as words (no display needed), and the window itself under the
@@ -16,7 +16,7 @@ if(TARGET grinnell::window)
                LABELS live)
   # As tempus_gtest, with LeakSanitizer's leak check off for Mesa's own leak.
   add_executable(grinnell_window_tests window_test.cpp)
-  target_link_libraries(grinnell_window_tests PRIVATE grinnell::window grinnell::trace GTest::gtest_main GTest::gmock)
+  target_link_libraries(grinnell_window_tests PRIVATE grinnell::window Tempus::grinnell_trace GTest::gtest_main GTest::gmock)
   target_include_directories(grinnell_window_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(grinnell_window_tests PRIVATE
     TEMPUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TEMPUS_BINARY_DIR="${PROJECT_BINARY_DIR}")

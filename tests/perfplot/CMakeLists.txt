@@ -6,7 +6,7 @@ if(NOT TARGET perfplot::core)
 endif()
 tempus_gtest(perfplot_tests
   SOURCES json_test.cpp axis_test.cpp series_test.cpp chart_test.cpp
-  LIBS perfplot::core grinnell::device LABELS perfplot)
+  LIBS perfplot::core Tempus::grinnell_device LABELS perfplot)
 
 if(NOT TARGET perfplot)
   return()

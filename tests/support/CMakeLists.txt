@@ -11,7 +11,7 @@ add_library(test_support STATIC
   visible_fraction.cpp)
 add_library(tests::support ALIAS test_support)
 target_include_directories(test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(test_support PUBLIC surfsup::surfsup glm::glm)
+target_link_libraries(test_support PUBLIC Tempus::surfsup glm::glm)
 
 tempus_gtest(support_tests
   SOURCES convex2d_test.cpp raycast_test.cpp shadow_planes_test.cpp visible_fraction_test.cpp

@@ -1,5 +1,5 @@
 # SurfsUp tests: one executable per concept, every case its own CTest entry.
-set(SURFSUP_TEST_LIBS surfsup::surfsup)
+set(SURFSUP_TEST_LIBS Tempus::surfsup)
 tempus_gtest(surfsup_validation_test SOURCES validation_test.cpp LIBS ${SURFSUP_TEST_LIBS})
 tempus_gtest(surfsup_primitives_test SOURCES primitives_test.cpp LIBS ${SURFSUP_TEST_LIBS})
 tempus_gtest(surfsup_transform_test SOURCES transform_test.cpp LIBS ${SURFSUP_TEST_LIBS})

@@ -3,11 +3,11 @@
 # programs as subprocesses, one CTest entry each: the arrival frames, the GIF, outlines, views and
 # volumes through the device, pacing, errors, tempus reproduce and the gallery's images, and the
 # window under the tests' own Xvfb when there is one.
-if(TARGET grinnell::device)
+if(TARGET Tempus::grinnell_device)
   tempus_gtest(teaching_tests
     SOURCES stats_model_test.cpp overlay_test.cpp views_test.cpp cursor_pick_test.cpp
             ${PROJECT_SOURCE_DIR}/tempus/app/cursor_inspect.cpp
-    LIBS tempus::tempus grinnell::device LABELS teaching)
+    LIBS Tempus::tempus_core Tempus::grinnell_device LABELS teaching)
   target_include_directories(teaching_tests PRIVATE ${PROJECT_SOURCE_DIR}/tempus/app)
 endif()
 
