@@ -2,7 +2,7 @@
 # is missing. Idempotent and quiet when everything is present.
 TEMPUS_PACKAGES=(cmake make g++ pkg-config libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
   libglm-dev libopenimageio-dev openimageio-tools libtinyobjloader-dev libglfw3-dev
-  libgl1-mesa-dri xvfb xauth help2man)
+  libgl1-mesa-dri xvfb xauth help2man xdotool)
 
 tempus_install_deps() {
   local missing=()

@@ -40,7 +40,7 @@ function(steps_test prefix label name)
 endfunction()
 
 add_subdirectory(layering)
-foreach(sub fpmath fileio support surfsup grinnell tempus programs figures scale teaching perfplot web docs package)
+foreach(sub fpmath fileio cli support surfsup grinnell tempus programs live figures scale teaching perfplot web docs package)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -1,11 +1,14 @@
 // gmr27 replay: execute a trace on the device (paced by its box marks), show it live in a window
 // when asked, and write the video output.
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <thread>
 
+#include <cli/run_gate.h>
+#include <cli/stop_signals.h>
 #include <grinnell/device/device_sink.h>
 #include <grinnell/trace/trace_reader.h>
 
@@ -24,13 +27,15 @@ namespace trc = grinnell::trace;
 namespace {
 
 // The device behind a sink that waits at each box mark until `pace` seconds have passed since
-// the previous one, so the boxes arrive as they would from a renderer. With a window, the wait
-// keeps the window alive and its keys working, the picture is shown as each box begins, and
-// Escape stops the replay (the words after it are not executed).
+// the previous one, so the boxes arrive as they would from a renderer. The run's gate sits at
+// each mark (cli/run_gate.h): Space pauses there, N lets one more box through, and Escape, the
+// window closed, SIGINT or SIGTERM stop the replay (the words after it are not executed). With a
+// window, every wait keeps it alive and its keys working, and the picture is shown as each box
+// begins.
 class PacedDevice : public dev::DeviceSink {
  public:
-  PacedDevice(dev::Device& device, double pace, LiveWindow* window)
-      : dev::DeviceSink(device), m_pace(pace), m_window(window) {}
+  PacedDevice(dev::Device& device, double pace, LiveWindow* window, cli::RunGate& gate)
+      : dev::DeviceSink(device), m_pace(pace), m_window(window), m_gate(gate) {}
   using dev::DeviceSink::write;
   void write(std::span<const proto::Word> words) override {
     if (stopped()) return;
@@ -39,32 +44,47 @@ class PacedDevice : public dev::DeviceSink {
   }
   void mark(const proto::BoxMark&) override {
     if (stopped()) return;
-    if (m_pace > 0.0) {
-      if (m_started) {
-        const auto until = m_last + std::chrono::duration<double>(m_pace);
-        if (m_window) {
-          const std::chrono::duration<double> left = until - std::chrono::steady_clock::now();
-          if (left.count() > 0.0) m_window->waitFor(left.count(), true);
-        } else {
-          std::this_thread::sleep_until(until);
-        }
-      }
-      m_last = std::chrono::steady_clock::now();
-      m_started = true;
+    // Mark k begins box k: the k boxes before it are complete.
+    if (m_marks > 0) m_gate.afterBox(m_marks);
+    if (m_pace > 0.0 && m_marks > 0) {
+      const std::chrono::duration<double> since = std::chrono::steady_clock::now() - m_last;
+      m_gate.pace(m_pace - since.count());
     }
+    if (!m_gate.beforeBox(m_marks)) {
+      m_stopped = true;
+      return;
+    }
+    m_last = std::chrono::steady_clock::now();
+    ++m_marks;
     if (m_window) m_window->show();
+  }
+  // The trace has ended: its last box is complete.
+  void end() {
+    if (m_marks > 0 && !stopped()) m_gate.afterBox(m_marks);
   }
   std::size_t read(std::span<proto::Word> out) override {
     if (stopped()) return 0;
     return dev::DeviceSink::read(out);
   }
-  bool stopped() const { return m_window && m_window->quit(); }
+  bool stopped() const { return m_stopped || m_gate.stopRequested(); }
 
  private:
   double m_pace;
   LiveWindow* m_window;
-  bool m_started = false;
+  cli::RunGate& m_gate;
+  int m_marks = 0;
+  bool m_stopped = false;
   std::chrono::steady_clock::time_point m_last{};
+};
+
+// The box marks of a trace body (the replay's "box N of M").
+class MarkCounter : public proto::WordSink {
+ public:
+  using proto::WordSink::write;
+  void write(std::span<const proto::Word>) override {}
+  void mark(const proto::BoxMark&) override { ++marks; }
+  std::size_t read(std::span<proto::Word> out) override { return out.size(); }
+  int marks = 0;
 };
 
 // The window's pixels into an output of their own, committed later with the video output.
@@ -117,6 +137,20 @@ int replayCommand(const ReplayOptions& o) {
     printError(error);
     return EXIT_BAD_INPUT;
   }
+  if (o.output.empty() && o.events.empty() && !o.window && !o.strict) {
+    printError("nothing to do: add -o FILE or --check");
+    return EXIT_BAD_INPUT;
+  }
+  // The boxes to come, for the status lines: one pass over the body counting its marks.
+  int boxes = 0;
+  if (o.window) {
+    MarkCounter counter;
+    static_cast<void>(trc::readTraceBody(*in, head, counter));
+    boxes = counter.marks;
+    in->clear();
+    in->seekg(0);
+    static_cast<void>(trc::readTraceHeader(*in));
+  }
   dev::Device device(*config);
   device.setStrict(o.strict);
   EventReport events(mode, o.strict);
@@ -126,13 +160,41 @@ int replayCommand(const ReplayOptions& o) {
     window = LiveWindow::open(device, o.scale, error);
     if (!window) printError(error + "; replaying without a window");
   }
-  PacedDevice sink(device, o.pace, window.get());
+  cli::catchStopSignals();
+  LiveWindow* view = window.get();
+  cli::RunGate gate(
+      "gmr27",
+      [view](double s) {
+        if (view && s > 0.0) {
+          view->waitFor(s, true);
+        } else if (view) {
+          view->service(true);
+        } else if (s > 0.0) {
+          std::this_thread::sleep_for(std::chrono::duration<double>(s));
+        }
+      },
+      [view] { return view && view->quit(); });
+  if (o.paused) {
+    if (!window) {
+      printError("--paused needs the window");
+      return EXIT_BAD_INPUT;
+    }
+    gate.startPaused();
+  }
+  if (window) window->setRunKeys(gate);
+  const std::string traceName = name == "<stdin>" ? name : std::filesystem::path(name).filename().string();
+  gate.begin(traceName, boxes);
+  PacedDevice sink(device, o.pace, window.get(), gate);
   const trc::TraceReadResult body = trc::readTraceBody(*in, head, sink);
+  sink.end();
+  if (sink.stopped()) {
+    // A stop before the trace's end writes nothing: the picture is not complete.
+    std::cerr << "gmr27: " << gate.stopLine() << "; nothing written\n";
+    return gate.stopExitCode();
+  }
   std::unique_ptr<fileio::OutputFile> shot;
   if (window) {
-    if (sink.stopped()) {
-      printError("replay stopped in the window after " + std::to_string(device.counters().words) + " words");
-    }
+    gate.complete(o.hold != 0.0);
     window->show();
     if (!o.screenshot.empty() && !(shot = takeScreenshot(*window, o.screenshot, error))) {
       printError(error);

@@ -1,6 +1,7 @@
 // gmr27 run: execute word scripts or raw words on the device, one after another on the same
 // device (which keeps its state between them, as the real one did between programs), and write
 // its video output.
+#include <algorithm>
 #include <iostream>
 
 #include <grinnell/device/script_runner.h>
@@ -126,6 +127,11 @@ int runCommand(const RunOptions& o) {
     return EXIT_BAD_INPUT;
   }
 
+  const bool anyStrict = o.strict || std::find(strict.begin(), strict.end(), true) != strict.end();
+  if (o.output.empty() && !o.check && o.events.empty() && !anyStrict) {
+    printError("nothing to do: add -o FILE or --check");
+    return EXIT_BAD_INPUT;
+  }
   dev::Device device(config);
   EventReport events(mode, o.strict);
   for (std::size_t i = 0; i < programs.size(); ++i) {

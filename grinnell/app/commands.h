@@ -44,6 +44,7 @@ struct ReplayOptions {
   int scale = 1;           // window pixels per device pixel
   double hold = -1.0;      // after the trace: keep the window this long (negative: until Escape)
   std::string screenshot;  // after the trace: the window's pixels to this image file
+  bool paused = false;     // with --window: start paused (Space resumes, N steps)
 };
 int replayCommand(const ReplayOptions& options);
 

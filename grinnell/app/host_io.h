@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <cli/exit_codes.h>
 #include <fileio/output_file.h>
 #include <fileio/same_file.h>
 
@@ -14,12 +15,10 @@
 
 namespace gmr27 {
 
-// Exit codes (docs/gmr27.md): 0 success, 1 runtime or environment failure (a file that cannot
-// be read or written), 2 bad input (usage, a script or trace with errors, a failed check, a
-// strict-mode event).
-inline constexpr int EXIT_OK = 0;
-inline constexpr int EXIT_RUNTIME = 1;
-inline constexpr int EXIT_BAD_INPUT = 2;
+// The exit codes: the one table of all four programs (cli/exit_codes.h).
+using cli::EXIT_OK;
+inline constexpr int EXIT_RUNTIME = cli::EXIT_ENVIRONMENT;
+using cli::EXIT_BAD_INPUT;
 
 // The whole of `path` ("-" for standard input), or nothing with `error` set.
 std::optional<std::string> readInput(const std::string& path, std::string& error);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <iostream>
 
+#include <cli/stop_signals.h>
 #include <imageio/image_io.h>
 
 #ifdef GRINNELL_HAVE_WINDOW
@@ -34,9 +35,19 @@ void LiveWindow::show() { m_impl->view->show(); }
 void LiveWindow::waitFor(double seconds, bool hostReading) { m_impl->view->waitFor(seconds, hostReading); }
 bool LiveWindow::quit() const { return m_impl->view->quit(); }
 
+void LiveWindow::setRunKeys(cli::RunGate& gate) {
+  m_impl->view->setRunKeys([&gate](grinnell::window::OperatorAction action) {
+    if (action == grinnell::window::OperatorAction::Pause) {
+      gate.pauseKey();
+      return true;
+    }
+    return gate.stepKey();
+  });
+}
+
 void LiveWindow::hold(double seconds) {
   const auto start = std::chrono::steady_clock::now();
-  while (!quit()) {
+  while (!quit() && cli::stopSignal() == 0) {
     double step = 0.05;
     if (seconds >= 0.0) {
       const double left = seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -71,6 +82,7 @@ void LiveWindow::show() {}
 void LiveWindow::waitFor(double, bool) {}
 bool LiveWindow::quit() const { return false; }
 void LiveWindow::hold(double) {}
+void LiveWindow::setRunKeys(cli::RunGate&) {}
 bool LiveWindow::screenshot(fileio::OutputFile&, std::string& error) {
   error = "no window to take a screenshot of";
   return false;

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include <cli/run_gate.h>
 #include <fileio/output_file.h>
 #include <grinnell/device/device.h>
 
@@ -20,6 +21,8 @@ class LiveWindow {
   void show();                                    // the picture now
   void waitFor(double seconds, bool hostReading);  // pacing that keeps the window alive
   bool quit() const;                              // Escape, or the window was closed
+  // Space, N and Shift+Right (while paused) go to the run's gate (cli/run_gate.h).
+  void setRunKeys(cli::RunGate& gate);
   // Keeps the window up until Escape or close, or for `seconds` when that is not negative.
   void hold(double seconds);
   // The window's pixels as presented, as an image into `out` (its content ended, not committed).

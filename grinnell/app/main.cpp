@@ -11,12 +11,11 @@
 //               [--reply-timeout S] [--max-connecting N] [--mode OCTAL] [--group GROUP]
 //   gmr27 send [FILE] --device unix:PATH [--no-wait] [--pace SECONDS_PER_BOX]
 //
-// Exit codes: 0 success; 1 a file could not be read or written, or the link failed (no server, a
-// busy device, a server that went away); 2 bad input (usage, a script or trace with errors, a
-// failed check, a strict-mode event).
+// Each subcommand's --help ends with its exit codes, from the one table (cli/exit_codes.h).
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <cli/exit_codes.h>
 #include <fileio/standard_output.h>
 #include <tempus_version/version.h>
 
@@ -26,9 +25,7 @@
 int main(int argc, char** argv) {
   fileio::checkStandardOutputAtExit("gmr27: ");
   CLI::App app{"gmr27: the Grinnell GMR-27 display generator, emulated.\n"
-               "Exit codes: 0 success, 1 a file could not be read or written or the link failed "
-               "(no server, device busy, server gone), 2 bad input (usage, script or trace errors, "
-               "failed checks, strict-mode events)."};
+               "Each subcommand's --help lists its exit codes."};
   app.set_version_flag("--version", tempus_version::line("gmr27"));
   app.require_subcommand(1);
 
@@ -71,7 +68,9 @@ int main(int argc, char** argv) {
   repCmd->add_flag("--strict", rep.strict, "Fail at the first error event (a word a correct program would not send); notes are printed");
   repCmd->add_flag("--events{summary}", rep.events,
                    "Summarise the device's events (each kind's count and first word); --events=all lists each");
-  repCmd->add_flag("--window", rep.window, "Show the video output live in a window (keys: H)");
+  repCmd->add_flag("--window", rep.window,
+                   "Show the video output live in a window (keys: H; Space pauses, N steps, Escape stops)");
+  repCmd->add_flag("--paused", rep.paused, "With --window: start paused, before the first box");
   repCmd->add_option("--scale", rep.scale, "Window pixels per device pixel, 1 to 4")->check(CLI::Range(1, 4));
   repCmd->add_option("--hold", rep.hold,
                      "After the trace, keep the window SECONDS (default: until Escape or closed)");
@@ -80,11 +79,6 @@ int main(int argc, char** argv) {
   gmr27::ServeOptions serve;
   CLI::App* serveCmd = app.add_subcommand(
       "serve", "Serve the device on a UNIX socket: host programs in turn, the picture kept (docs/live.md)");
-  serveCmd->footer("Exit codes: 0 stopped by SIGINT, SIGTERM or the window (the -o file written, the socket "
-                   "removed); 1 the socket cannot be made (a server already listens there, the path is not "
-                   "a socket or not this user's, the mode or group cannot be set), or the -o file cannot be "
-                   "written (checked at the start, and when stopped); 2 usage (a bad --mode or --group) or an "
-                   "unknown --config.");
   serveCmd->add_option("--socket", serve.socket, "The socket to create (a stale one is replaced)")->required();
   serveCmd->add_option("--config", serve.config, "Device configuration: default or maryland, with switches");
   serveCmd->add_option("-o,--output", serve.output, "When stopped (SIGINT, SIGTERM, Escape), write the video output to FILE");
@@ -115,8 +109,6 @@ int main(int argc, char** argv) {
 
   gmr27::SendOptions send;
   CLI::App* sendCmd = app.add_subcommand("send", "Send a trace or a word script to a device server; print each read's words");
-  sendCmd->footer("Exit codes: 0 sent; 1 the link failed (no server at the socket, device busy with "
-                  "--no-wait, the server went away); 2 usage, a script with errors, a damaged trace.");
   sendCmd->add_option("FILE", send.input, "Trace, word script or raw words ('-' or nothing: standard input)");
   sendCmd->add_flag("--raw", send.raw, "Read the input as raw 16-bit little-endian words");
   sendCmd->add_option("--device", send.device, "The server: unix:PATH")->required();
@@ -124,6 +116,9 @@ int main(int argc, char** argv) {
   sendCmd->add_option("--pace", send.pace, "Seconds to spend on each box (paced by the box marks)")
       ->check(CLI::NonNegativeNumber);
 
+  for (CLI::App* cmd : {runCmd, asmCmd, disCmd, repCmd, serveCmd, sendCmd}) {
+    cmd->footer(cli::footerFor("gmr27 " + cmd->get_name()));
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

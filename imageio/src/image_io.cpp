@@ -52,7 +52,7 @@ std::optional<Image> readImage(const std::string& path, std::string& error) {
 }
 
 bool writeGif(fileio::OutputFile& out, const std::vector<Image>& frames, int delayCentiseconds,
-              std::string& error) {
+              std::string& error, const std::function<bool(int, int)>& frameDone) {
   if (frames.empty()) {
     out.fail("no frames");
     error = out.error();
@@ -70,6 +70,12 @@ bool writeGif(fileio::OutputFile& out, const std::vector<Image>& frames, int del
     spec.attribute("oiio:LoopCount", 0);
     ok = encoder->open(out.path(), spec, i == 0 ? ImageOutput::Create : ImageOutput::AppendSubimage) &&
          encoder->write_image(TypeDesc::UINT8, f.pixels.data());
+    if (ok && frameDone && !frameDone(int(i) + 1, int(frames.size()))) {
+      encoder->close();
+      out.fail("stopped");
+      error = "stopped";
+      return false;
+    }
   }
   return detail::finishEncoder(*encoder, ok, out, error);
 }

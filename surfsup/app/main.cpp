@@ -3,9 +3,7 @@
 //   surfsup check FILE...            prints each file's symbol table and every diagnostic
 //   surfsup format [--check] FILE... rewrites each file in the canonical layout
 //
-// Exit codes: 0 success; 1 environment failure (a file that cannot be written, an I/O error);
-// 2 bad input (a usage error, a missing file, any error in a data file, or with --check a file
-// that is not in the canonical layout). When both 1 and 2 apply, 1.
+// Each subcommand's --help ends with its exit codes, from the one table (cli/exit_codes.h).
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -16,6 +14,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <cli/exit_codes.h>
 #include <fileio/output_file.h>
 #include <fileio/standard_output.h>
 #include <tempus_version/version.h>
@@ -26,13 +25,9 @@
 
 namespace {
 
-constexpr int EXIT_ENVIRONMENT = 1;
-constexpr int EXIT_BAD_INPUT = 2;
+using cli::EXIT_BAD_INPUT;
+using cli::EXIT_ENVIRONMENT;
 
-const char* const EXIT_CODES =
-    "Exit codes: 0 success; 1 environment failure (e.g. a file that cannot be written); 2 bad "
-    "input (usage, a missing file, an error in a data file, or with 'format --check' a file "
-    "that would change). When both 1 and 2 apply, 1. Grammar: docs/surfsup-format.md.";
 
 struct Status {
   bool environment = false;
@@ -123,7 +118,7 @@ int format(const std::vector<std::string>& files, bool checkOnly) {
 int main(int argc, char** argv) {
   fileio::checkStandardOutputAtExit("surfsup: error: ");
   CLI::App app{"surfsup: checks and formats SurfsUp data files (.surf)"};
-  app.footer(EXIT_CODES);
+  app.footer("Grammar: docs/surfsup-format.md. Each subcommand's --help lists its exit codes.");
   app.set_version_flag("--version", tempus_version::line("surfsup"));
   app.require_subcommand(1);
 
@@ -132,7 +127,7 @@ int main(int argc, char** argv) {
       app.add_subcommand("check", "Read each file with its includes; print the symbol table "
                                   "(objects, statistics, validation) and every diagnostic");
   checkCommand->add_option("FILE", checkFiles, "data files to check")->required();
-  checkCommand->footer(EXIT_CODES);
+  checkCommand->footer(cli::footerFor("surfsup check"));
 
   std::vector<std::string> formatFiles;
   bool checkOnly = false;
@@ -142,7 +137,7 @@ int main(int argc, char** argv) {
   formatCommand->add_option("FILE", formatFiles, "data files to format")->required();
   formatCommand->add_flag("--check", checkOnly,
                           "Write nothing; report each file that would change (exit 2 if any)");
-  formatCommand->footer(EXIT_CODES);
+  formatCommand->footer(cli::footerFor("surfsup format"));
 
   try {
     app.parse(argc, argv);

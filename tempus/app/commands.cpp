@@ -11,6 +11,9 @@
 
 #include <unistd.h>
 
+#include <cli/progress.h>
+#include <cli/run_gate.h>
+#include <cli/stop_signals.h>
 #include <grinnell/device/device_sink.h>
 #include <grinnell/trace/trace_writer.h>
 #include <imageio/image_io.h>
@@ -152,11 +155,11 @@ imageio::ChannelImage toChannelImage(const RecordsSink& records) {
 // bypassed it and its picture and records were streamed. False with the error printed.
 bool commitRender(RenderOutputs& outputs, const grinnell::device::Device* device, const Scene& scene,
                   StreamImageSink& streamImage, StreamRecordsSink& streamRecords, const RecordsSink& records,
-                  grinnell::trace::TraceWriter* trace, TeachingSession* session) {
+                  grinnell::trace::TraceWriter* trace, TeachingSession* session, const cli::RunGate& gate) {
   // The teaching files first: a frame that failed during the render is the first error to report.
   std::string error;
   bool ok = !session || session->finish(outputs.frameList(), outputs.gif(), error);
-  if (ok) {
+  if (ok && outputs.hasImage()) {
     ok = device ? imageio::writeImage(outputs.image(), videoWindow(*device, scene.width, scene.height), error)
                 : streamImage.finish(error);
   }
@@ -165,7 +168,7 @@ bool commitRender(RenderOutputs& outputs, const grinnell::device::Device* device
   }
   if (ok && trace) ok = trace->finish(error);
   if (ok) ok = outputs.commit(error);
-  if (!ok) std::cerr << "tempus: error: " << error << "\n";
+  if (!ok && !gate.stopRequested()) std::cerr << "tempus: error: " << error << "\n";
   return ok;
 }
 
@@ -214,8 +217,11 @@ int runRender(const RenderArgs& args) {
   if (!planDevice(args, plan)) return EXIT_BAD_INPUT;
   TeachingPlan teaching;
   std::string error;
-  if (!planTeaching(args.teaching, teaching, error) || (args.inspect && !args.window)) {
-    std::cerr << "tempus: error: " << (error.empty() ? "--inspect needs --window" : error) << "\n";
+  if (!planTeaching(args.teaching, teaching, error) || (args.inspect && !args.window) ||
+      (args.paused && !args.window)) {
+    std::cerr << "tempus: error: "
+              << (!error.empty() ? error : args.inspect && !args.window ? "--inspect needs --window" : "--paused needs --window")
+              << "\n";
     return EXIT_BAD_INPUT;
   }
   surfsup::SymbolTable table;
@@ -248,7 +254,8 @@ int runRender(const RenderArgs& args) {
     return EXIT_BAD_INPUT;
   }
 
-  const std::string output = args.output.empty() ? defaultOutput(args.scene) : args.output;
+  // Without -o: <scene>.png, except with --window, where the user only asked to look.
+  const std::string output = !args.output.empty() ? args.output : args.window ? "" : defaultOutput(args.scene);
   if (refuseSameFiles(args, output, table, scene->boxCount())) return EXIT_BAD_INPUT;
   // The geometry before the writer: a teaching view's coder (teaching.h) needs it.
   const FrameGeometry geometry = prepareFrame(*scene, teaching.frameOptions());
@@ -316,9 +323,25 @@ int runRender(const RenderArgs& args) {
       sinks.push_back(&streamRecords);
     }
   }
+  // Space, N and Escape in the window, SIGINT and SIGTERM: the gate before each box
+  // (cli/run_gate.h); the progress line leaves paused time out. The signals are caught from here
+  // on: before, a Ctrl-C (while waiting for a busy server, say) ends the program at once.
+  cli::catchStopSignals();
+  cli::Progress progress("tempus", cli::Progress::modeFor(args.quiet));
+  cli::RunGate gate("tempus", [&route](double s) { route.serve(s); }, [&route] { return route.windowQuit(); },
+                    &progress);
+  if (args.paused) gate.startPaused();
+  route.setRunKeys(gate);
+  const std::string name = std::filesystem::path(args.scene).stem().string();
   if (teaching.active()) {
     // The session around the picture's sink: the pace before each box, the overlay after it.
-    session.attach(*sinks.front(), words, device, [&route](double s) { route.wait(s); });
+    session.attach(*sinks.front(), words, device, [&gate](double s) { gate.pace(s); });
+    session.onGifFrame([&](int done, int total) {
+      if (done == 1) progress.begin(name + " GIF", total, "frame");
+      progress.update(done);
+      route.serve(0.0);
+      return !gate.stopRequested();
+    });
     sinks.front() = &session;
   }
   // Open surfaces light passes through are said out loud (a watch that reads the boxes only).
@@ -329,14 +352,19 @@ int runRender(const RenderArgs& args) {
   options.threads = args.threads > 0 ? args.threads : hardwareThreads();
   options.order = order;
   options.exactRecords = teaching.exactRecords();
-  const bool terminal = !args.quiet && ::isatty(STDERR_FILENO);
-  if (terminal) {
-    options.progress = [](int done, int total) {
-      std::fprintf(stderr, "\rbox %d/%d", done, total);
-      if (done == total) std::fprintf(stderr, "\n");
-    };
+  options.proceed = [&gate](int delivered, int) { return gate.beforeBox(delivered); };
+  options.progress = [&](int done, int) {
+    gate.afterBox(done);
+    progress.update(done);
+  };
+  progress.begin(name, scene->boxCount(), "box");
+  gate.begin(name, scene->boxCount());
+  if (!renderFrame(*scene, geometry, tee, options)) {
+    // A stop before the picture is complete: no output is committed, so none is left.
+    progress.clear();
+    std::cerr << "tempus: " << gate.stopLine() << "; nothing written\n";
+    return gate.stopExitCode();
   }
-  renderFrame(*scene, geometry, tee, options);
   surfsup::Diagnostics notes;
   openSurfaces.report(notes);
   std::cerr << notes.str();
@@ -355,15 +383,24 @@ int runRender(const RenderArgs& args) {
               << firstEvent << "\n";
   }
   if (!commitRender(outputs, throughDevice ? &device : nullptr, *scene, streamImage, streamRecords, records,
-                    trace.get(), teaching.active() ? &session : nullptr)) {
+                    trace.get(), teaching.active() ? &session : nullptr, gate)) {
+    if (gate.stopRequested()) {
+      progress.clear();
+      std::cerr << "tempus: " << gate.stopLine() << " while its files were being made; nothing written\n";
+      return gate.stopExitCode();
+    }
     return EXIT_ENVIRONMENT;
   }
+  progress.finish(outputs.any() ? "wrote " + outputs.names() + " (" + std::to_string(scene->boxCount()) + " boxes)"
+                                : "rendered " + name + " (" + std::to_string(scene->boxCount()) +
+                                      " boxes); nothing written (no -o)");
+  if (route.windowOpen()) gate.complete(true);
   if (teaching.pace.kind == Pace::Kind::Vax) std::cerr << "tempus: " << session.modelSummary() << "\n";
   if (args.inspect) {
     // ENTER in the window prints the record under cursor 1, until Escape.
     grinnell::device::DeviceSink pickSink(device);
     WordTee pickWords(route.sinks(pickSink, nullptr));
-    while (route.windowOpen()) {
+    while (route.windowOpen() && cli::stopSignal() == 0) {
       route.wait(0.05);
       if (const auto pick = readCursorPick(pickWords, device, scene->width, scene->height)) {
         printPick(std::cout, *pick, *scene, geometry, false);

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <cli/exit_codes.h>
 #include <surfsup/diagnostics.h>
 #include <surfsup/symbol_table.h>
 #include <tempus/scene.h>
@@ -13,9 +14,12 @@
 
 namespace tempus::app {
 
-inline constexpr int EXIT_OK = 0;
-inline constexpr int EXIT_ENVIRONMENT = 1;
-inline constexpr int EXIT_BAD_INPUT = 2;
+// The exit codes: the one table of all four programs (cli/exit_codes.h).
+using cli::EXIT_OK;
+using cli::EXIT_ENVIRONMENT;
+using cli::EXIT_BAD_INPUT;
+using cli::EXIT_INTERRUPTED;
+using cli::EXIT_TERMINATED;
 
 // Changes to the scene as read, from the command line: a render option (the scene file's
 // `option NAME VALUE`, checked against the same table), and the sampling and size of every
@@ -48,6 +52,7 @@ struct RenderArgs {
   double hold = -1.0;              // after the render, keep the window this long (negative: until Escape)
   TeachingArgs teaching;           // --pace, --outlines, --frames, --gif, --view, --volumes (teaching.h)
   bool inspect = false;            // with --window: ENTER prints the record under cursor 1
+  bool paused = false;             // with --window: start paused (Space resumes, N steps)
 };
 
 struct PointsArgs {

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <thread>
 
+#include <cli/stop_signals.h>
 #include <grinnell/link/link_sink.h>
 #ifdef GRINNELL_HAVE_WINDOW
 #include <grinnell/window/live_view.h>
@@ -102,7 +103,7 @@ void DeviceRoute::hold(double seconds) {
 #ifdef GRINNELL_HAVE_WINDOW
   if (!m_parts->view) return;
   const auto start = std::chrono::steady_clock::now();
-  while (!m_parts->view->quit()) {
+  while (!m_parts->view->quit() && cli::stopSignal() == 0) {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (seconds >= 0.0 && elapsed >= seconds) break;
     m_parts->view->waitFor(seconds >= 0.0 ? std::min(0.05, seconds - elapsed) : 0.05, false);
@@ -121,6 +122,43 @@ void DeviceRoute::wait(double seconds) {
   }
 #endif
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+}
+
+bool DeviceRoute::windowQuit() const {
+#ifdef GRINNELL_HAVE_WINDOW
+  return m_parts->view && m_parts->view->quit();
+#else
+  return false;
+#endif
+}
+
+void DeviceRoute::serve(double seconds) {
+#ifdef GRINNELL_HAVE_WINDOW
+  if (windowOpen()) {
+    if (seconds > 0.0) {
+      m_parts->view->waitFor(seconds);
+    } else {
+      m_parts->view->service();
+    }
+    return;
+  }
+#endif
+  if (seconds > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+}
+
+void DeviceRoute::setRunKeys(cli::RunGate& gate) {
+#ifdef GRINNELL_HAVE_WINDOW
+  if (!m_parts->view) return;
+  m_parts->view->setRunKeys([&gate](grinnell::window::OperatorAction action) {
+    if (action == grinnell::window::OperatorAction::Pause) {
+      gate.pauseKey();
+      return true;
+    }
+    return gate.stepKey();
+  });
+#else
+  static_cast<void>(gate);
+#endif
 }
 
 bool DeviceRoute::windowOpen() const {

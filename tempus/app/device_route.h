@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <cli/run_gate.h>
 #include <grinnell/device/device.h>
 #include <grinnell/protocol/word_sink.h>
 #include <tempus/box_writer.h>
@@ -38,6 +39,13 @@ class DeviceRoute {
   void wait(double seconds);
   // Whether a window is open and its user has not closed it.
   bool windowOpen() const;
+  // A window was opened and its user pressed Escape or closed it.
+  bool windowQuit() const;
+  // Waits up to `seconds` serving the window's events and keys (0: those pending), or sleeps
+  // without a window: the run gate's wait (cli/run_gate.h).
+  void serve(double seconds);
+  // Space, N and Shift+Right in the window go to `gate`.
+  void setRunKeys(cli::RunGate& gate);
 
  private:
   struct Parts;

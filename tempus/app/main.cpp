@@ -14,9 +14,7 @@
 // `render` sends every box through the emulated GMR-27 (box writer, device, video output) and
 // writes the device's picture; an image wider or taller than 512 bypasses the device.
 //
-// Exit codes: 0 success; 1 a failure of the environment (an unwritable output or trace path, a
-// library failure); 2 bad input (usage, a scene with errors, each reported as file:line:col:
-// error:, or an image the chosen device cannot hold).
+// Each subcommand's --help ends with its exit codes, from the one table (cli/exit_codes.h).
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -26,6 +24,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cli/exit_codes.h>
 #include <fileio/standard_output.h>
 #include <tempus_version/version.h>
 
@@ -50,8 +49,7 @@ int main(int argc, char** argv) {
   fileio::checkStandardOutputAtExit("tempus: error: ");
   CLI::App app{"tempus: the TEMPUS renderer of Shapiro and Badler (1984), with umbra and penumbra "
                "shadows from distributed light sources.\n"
-               "Exit codes: 0 success, 1 environment failure (e.g. unwritable output or trace), 2 "
-               "bad input (usage, scene errors, an image the device cannot hold)."};
+               "Each subcommand's --help lists its exit codes."};
   app.set_version_flag("--version", tempus_version::line("tempus"));
   app.require_subcommand(1);
 
@@ -60,13 +58,10 @@ int main(int argc, char** argv) {
       "render",
       "Render a scene through the emulated GMR-27 and write its video output to an image file "
       "(an image larger than 512x512 bypasses the device)");
-  renderCmd->footer("Exit codes: 0 success; 1 an output, trace or records file could not be written "
-                    "(no partial file is left); 2 bad input: usage, scene errors, an unknown "
-                    "--config, --lut or --device, or an image the chosen device cannot hold "
-                    "(docs/box-writer.md).");
   renderCmd->add_option("scene", render.scene, "The .surf scene file")->required();
   renderCmd->add_option("-o,--output", render.output,
-                        "The image file (PNG by default; the format follows the extension)");
+                        "The image file (the format follows the extension); without it <scene>.png, "
+                        "or with --window nothing");
   renderCmd->add_option("--records", render.records,
                         "Also write the frame's cell records as a multichannel OpenEXR file");
   renderCmd->add_option("--size", render.size, "Image size WxH, overriding the scene's");
@@ -77,7 +72,7 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--seed", render.seed, "Replace every distributed light's seed");
   renderCmd->add_option("--order", render.order,
                         "Box order: rows (default), bottom-up, serpentine, columns, centre-out");
-  renderCmd->add_flag("--quiet", render.quiet, "No progress line");
+  renderCmd->add_flag("--quiet", render.quiet, "No progress and no final line");
   renderCmd->add_option("--config", render.config,
                         "Device configuration: default (Utah, 3 x 8 bits) or maryland (4:4:4, 480 "
                         "lines)");
@@ -90,7 +85,9 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--device", render.device,
                         "Where the device is: local (in this process) or unix:PATH (a gmr27 serve "
                         "socket; readback goes over the link, the file still comes from these words)");
-  renderCmd->add_flag("--window", render.window, "Show the boxes arriving in a window (keys: H)");
+  renderCmd->add_flag("--window", render.window,
+                      "Show the boxes arriving in a window (keys: H; Space pauses, N steps, Escape stops)");
+  renderCmd->add_flag("--paused", render.paused, "With --window: start paused, before the first box");
   renderCmd->add_option("--hold", render.hold,
                         "After the render, keep the window SECONDS (default: until Escape or closed)");
   addEditOptions(*renderCmd, render.edits);
@@ -118,6 +115,9 @@ int main(int argc, char** argv) {
   inspectCmd->add_option("--seed", inspect.seed, "Replace every distributed light's seed");
   addEditOptions(*inspectCmd, inspect.edits);
 
+  for (CLI::App* cmd : {renderCmd, reproduceCmd, pointsCmd, inspectCmd}) {
+    cmd->footer(cli::footerFor("tempus " + cmd->get_name()));
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

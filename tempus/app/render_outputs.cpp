@@ -67,6 +67,18 @@ bool RenderOutputs::create(const RenderArgs& args, const std::string& image, std
          open(args.teaching.gif, m_gif, error) && open(frameListPath(args.teaching.frames), m_frameList, error);
 }
 
+bool RenderOutputs::any() const { return !names().empty(); }
+
+std::string RenderOutputs::names() const {
+  std::string out;
+  for (const fileio::OutputFile* o : {m_image.get(), m_records.get(), m_trace.get(), m_gif.get(), m_frameList.get()}) {
+    if (!o) continue;
+    if (!out.empty()) out += ", ";
+    out += o->path();
+  }
+  return out;
+}
+
 bool RenderOutputs::commit(std::string& error) {
   fileio::CommitGroup group;
   for (fileio::OutputFile* o : {m_image.get(), m_records.get(), m_trace.get(), m_gif.get(), m_frameList.get()}) {

@@ -42,6 +42,10 @@ class RenderOutputs {
   void keepsFramesOf(const TeachingSession& session) { m_session = &session; }
 
   fileio::OutputFile& image() { return *m_image; }
+  bool hasImage() const { return m_image != nullptr; }
+  // Whether any output was asked for, and their paths ("a.png, a.gmr").
+  bool any() const;
+  std::string names() const;
   fileio::OutputFile* records() { return m_records.get(); }
   fileio::OutputFile* trace() { return m_trace.get(); }
   fileio::OutputFile* gif() { return m_gif.get(); }

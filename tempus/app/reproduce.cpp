@@ -7,6 +7,9 @@
 #include <iostream>
 #include <thread>
 
+#include <cli/progress.h>
+#include <cli/run_gate.h>
+#include <cli/stop_signals.h>
 #include <grinnell/device/device_sink.h>
 #include <tempus/box_writer.h>
 #include <tempus/frame_geometry.h>
@@ -64,10 +67,14 @@ struct Figure {
   imageio::Image image;
 };
 
-// One figure through the shared device: 0, or the exit code of its failure (reported).
+// A figure stopped by the run gate before it was complete (not an exit code).
+constexpr int FIGURE_STOPPED = -1;
+
+// One figure through the shared device: 0, FIGURE_STOPPED, or the exit code of its failure
+// (reported).
 int renderFigure(const fs::path& scenePath, const fs::path& outDir, const ReproduceArgs& args,
                  BoxOrder order, grinnell::device::Device& device, DeviceRoute& route, Figure& figure,
-                 BoxPool& pool) {
+                 BoxPool& pool, cli::RunGate& gate, cli::Progress& progress, const std::string& counting) {
   BoxWriterOptions writerOptions;
   surfsup::SymbolTable table;
   auto scene = loadScene(scenePath.string(), SceneOverrides{}, &table);
@@ -99,13 +106,21 @@ int renderFigure(const fs::path& scenePath, const fs::path& outDir, const Reprod
   grinnell::device::DeviceSink deviceSink(device);
   WordTee words(route.sinks(deviceSink, nullptr));
   BoxWriter writer(words, writerOptions);
-  session.attach(writer, words, device, [&route](double s) { route.wait(s); });
+  session.attach(writer, words, device, [&gate](double s) { gate.pace(s); });
   RenderOptions options;
   options.pool = &pool;  // every figure reuses the boxes of the one before
   options.threads = args.threads > 0 ? args.threads : std::max(1, int(std::thread::hardware_concurrency()));
   options.order = order;
   options.exactRecords = plan.exactRecords();
-  renderFrame(*scene, geometry, session, options);
+  options.proceed = [&gate](int delivered, int) { return gate.beforeBox(delivered); };
+  options.progress = [&](int done, int) {
+    gate.afterBox(done);
+    progress.update(done);
+  };
+  const std::string stem = scenePath.stem().string();
+  progress.begin(stem + " (" + counting + ")", scene->boxCount(), "box");
+  gate.begin(stem, scene->boxCount());
+  if (!renderFrame(*scene, geometry, session, options)) return FIGURE_STOPPED;
   if (!writer.ok()) {
     std::cerr << "tempus: error: " << scenePath.string() << ": the box writer stopped: " << writer.error() << "\n";
     return EXIT_BAD_INPUT;
@@ -116,6 +131,7 @@ int renderFigure(const fs::path& scenePath, const fs::path& outDir, const Reprod
     std::cerr << "tempus: error: " << error << "\n";
     return EXIT_ENVIRONMENT;
   }
+  progress.clear();
   std::printf("wrote %s  %dx%d, %d boxes; %s\n", output.string().c_str(), scene->width, scene->height,
               scene->boxCount(), session.modelSummary().c_str());
   std::fflush(stdout);
@@ -174,20 +190,42 @@ int runReproduce(const ReproduceArgs& args) {
   }
 
   if (route.windowOpen()) {
-    std::printf("showing each figure in the window as its boxes arrive (H lists the keys, Escape closes it)\n");
+    std::printf("showing each figure in the window as its boxes arrive (H lists the keys, Space pauses, N "
+                "steps, Escape stops)\n");
+  } else if (args.paused) {
+    std::cerr << "tempus: error: --paused needs the window (a display, and no --no-window)\n";
+    return EXIT_BAD_INPUT;
   }
-  int worst = EXIT_OK;
+  // Space, N and Escape in the window, SIGINT and SIGTERM: the gate before each box.
+  cli::catchStopSignals();
+  cli::Progress progress("tempus", cli::Progress::modeFor(args.quiet));
+  cli::RunGate gate("tempus", [&route](double s) { route.serve(s); }, [&route] { return route.windowQuit(); },
+                    &progress);
+  if (args.paused) gate.startPaused();
+  route.setRunKeys(gate);
   std::vector<SheetEntry> sheet;
+  // A stop: the figures finished are kept, the one in progress and the sheet are not written.
+  const auto stopped = [&](const std::string& where) {
+    progress.clear();
+    std::cerr << "tempus: " << where << "; no contact sheet\n";
+    noteKeptFigures(sheet.size(), args.out);
+    return gate.stopExitCode();
+  };
+  int worst = EXIT_OK;
   BoxPool pool;
-  for (const fs::path& scene : scenes) {
+  for (std::size_t k = 0; k < scenes.size(); ++k) {
+    const fs::path& scene = scenes[k];
     Figure figure;
-    const int result = renderFigure(scene, args.out, args, order, device, route, figure, pool);
+    const std::string counting = "figure " + std::to_string(k + 1) + " of " + std::to_string(scenes.size());
+    const int result = renderFigure(scene, args.out, args, order, device, route, figure, pool, gate, progress, counting);
+    if (result == FIGURE_STOPPED) return stopped(gate.stopLine() + "; it is not written");
     if (result != EXIT_OK) {
       worst = std::max(worst, result);
       continue;
     }
     sheet.push_back({figureLabel(figure.stem), std::move(figure.image)});
-    if (route.windowOpen()) route.wait(args.hold);
+    if (route.windowOpen()) gate.pace(args.hold);
+    if (gate.stopRequested()) return stopped("stopped after " + figure.stem);
   }
   if (worst != EXIT_OK) {
     std::cerr << "tempus: error: " << scenes.size() - sheet.size() << " of " << scenes.size()
@@ -198,6 +236,7 @@ int runReproduce(const ReproduceArgs& args) {
   grinnell::device::DeviceSink deviceSink(device);
   WordTee words(route.sinks(deviceSink, nullptr));
   const imageio::Image contact = composeContactSheet(sheet, words, device);
+  if (gate.stopRequested()) return stopped("stopped before the contact sheet");
   const fs::path sheetPath = fs::path(args.out) / "contact-sheet.png";
   if (!imageio::writeImage(sheetPath.string(), contact, error)) {
     std::cerr << "tempus: error: " << error << "\n";
@@ -206,6 +245,8 @@ int runReproduce(const ReproduceArgs& args) {
   }
   std::printf("wrote %s  %dx%d, %zu figures\n", sheetPath.string().c_str(), contact.width,
               contact.height, sheet.size());
+  std::fflush(stdout);
+  progress.finish("wrote " + std::to_string(sheet.size()) + " figures and the contact sheet in '" + args.out + "'");
   if (events > 0) {
     std::cerr << "tempus: warning: the device reported " << events << " event(s); the first: "
               << firstEvent << "\n";
@@ -214,7 +255,12 @@ int runReproduce(const ReproduceArgs& args) {
     std::cerr << "tempus: error: " << error << "\n";
     return EXIT_ENVIRONMENT;
   }
-  if (route.windowOpen()) route.wait(args.hold);
+  if (route.windowOpen()) {
+    gate.complete(false);
+    std::cerr << "tempus: every figure is complete: the window closes in " << args.hold
+              << " s (Escape or closing it: at once)\n";
+    route.hold(args.hold);
+  }
   return EXIT_OK;
 }
 

@@ -18,6 +18,8 @@ struct ReproduceArgs {
   std::string order = "rows";
   int threads = 0;
   double hold = 1.0;          // seconds each finished figure stays in the window
+  bool paused = false;        // start paused in the window (Space resumes, N steps)
+  bool quiet = false;         // no progress and no final line
 };
 
 int runReproduce(const ReproduceArgs& args);

@@ -280,7 +280,7 @@ bool TeachingSession::finish(fileio::OutputFile* frameList, fileio::OutputFile* 
     // The finished picture (with any wireframe and zoom) held for about a second and a half.
     const imageio::Image last = videoWindow(*m_device, m_scene.width, m_scene.height);
     for (int k = std::max(1, 150 / delay); k > 0; --k) m_gif.push_back(last);
-    if (!imageio::writeGif(*gif, m_gif, delay, error)) return false;
+    if (!imageio::writeGif(*gif, m_gif, delay, error, m_gifFrame)) return false;
   }
   return true;
 }

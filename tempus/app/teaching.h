@@ -95,6 +95,9 @@ class TeachingSession : public BoxSink {
   const VaxTime& modelled() const { return m_modelled; }
   // "tempus: VAX-11/780 model: ..." for standard error.
   std::string modelSummary() const;
+  // Called after each GIF frame is encoded (done, total); false stops the encoding, and finish
+  // then fails with "stopped".
+  void onGifFrame(std::function<bool(int, int)> frameDone) { m_gifFrame = std::move(frameDone); }
   // The first error while writing frames, or empty.
   const std::string& error() const { return m_error; }
 
@@ -111,6 +114,7 @@ class TeachingSession : public BoxSink {
   grinnell::protocol::WordSink* m_words = nullptr;
   const grinnell::device::Device* m_device = nullptr;
   std::function<void(double)> m_wait;
+  std::function<bool(int, int)> m_gifFrame;
   VaxTime m_modelled;
   int m_delivered = 0, m_total = 0, m_framesWritten = 0;
   std::vector<std::string> m_frameLines;  // frames.txt

@@ -29,8 +29,6 @@ CLI::App* addReproduceCommand(CLI::App& app, ReproduceArgs& args) {
       "reproduce",
       "Render every figure of the paper (scenes/fig*.surf, then scenes/workstation.surf) through "
       "the GMR-27 into DIR, with a labelled contact sheet; in a window when a display is present");
-  cmd->footer("Exit codes: 0 success; 1 a file or folder could not be written; 2 bad input (usage, "
-              "no figure scenes, a scene with errors). docs/teaching.md.");
   cmd->add_option("--out", args.out, "The folder for the figures and contact-sheet.png")
       ->capture_default_str();
   cmd->add_option("--scenes", args.scenes,
@@ -44,6 +42,8 @@ CLI::App* addReproduceCommand(CLI::App& app, ReproduceArgs& args) {
                   "Box order: rows (default), bottom-up, serpentine, columns, centre-out");
   cmd->add_option("--threads", args.threads, "Threads computing boxes (0: one per core)")
       ->check(CLI::Range(0, 256));
+  cmd->add_flag("--paused", args.paused, "Start paused in the window, before the first box (Space resumes, N steps)");
+  cmd->add_flag("--quiet", args.quiet, "No progress and no final line");
   cmd->add_option("--hold", args.hold, "Seconds each finished figure stays in the window")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 3600.0));

@@ -102,7 +102,7 @@ std::size_t BoxPool::kept() const {
   return m_boxes.size();
 }
 
-void renderFrame(const Scene& scene, const FrameGeometry& geometry, BoxSink& sink,
+bool renderFrame(const Scene& scene, const FrameGeometry& geometry, BoxSink& sink,
                  const RenderOptions& options) {
   const std::vector<BoxPlace> order = boxOrder(scene, options.order);
   const int total = int(order.size());
@@ -124,6 +124,7 @@ void renderFrame(const Scene& scene, const FrameGeometry& geometry, BoxSink& sin
   std::condition_variable boxDone;   // a helper finished the box the caller waits for
   std::condition_variable roomMade;  // the caller delivered a box: a helper may take another
   int next = 0, delivered = 0;
+  bool stopping = false;  // proceed said no: helpers take no further box
   bool callerWaiting = false;
   int helpersWaiting = 0;
   // Takes the next box, renders it with the lock released, and puts it in its slot; returns it.
@@ -141,12 +142,12 @@ void renderFrame(const Scene& scene, const FrameGeometry& geometry, BoxSink& sin
   const auto helper = [&] {
     std::unique_lock lock(mutex);
     for (;;) {
-      while (next < total && next >= delivered + window) {
+      while (!stopping && next < total && next >= delivered + window) {
         ++helpersWaiting;
         roomMade.wait(lock);
         --helpersWaiting;
       }
-      if (next >= total) return;
+      if (stopping || next >= total) return;
       const int k = renderNext(lock);
       if (callerWaiting && k == delivered) boxDone.notify_one();
     }
@@ -159,6 +160,16 @@ void renderFrame(const Scene& scene, const FrameGeometry& geometry, BoxSink& sin
       const std::size_t slot = std::size_t(delivered % window);
       if (ready[slot] == delivered) {
         const int k = delivered;
+        if (options.proceed) {
+          lock.unlock();
+          const bool go = options.proceed(k, total);
+          lock.lock();
+          if (!go) {
+            stopping = true;
+            roomMade.notify_all();
+            break;
+          }
+        }
         std::unique_ptr<BufferBox> box = std::move(slots[slot]);
         ready[slot] = -1;
         lock.unlock();
@@ -178,7 +189,9 @@ void renderFrame(const Scene& scene, const FrameGeometry& geometry, BoxSink& sin
     }
   }
   for (std::thread& t : helpers) t.join();
+  if (stopping) return false;
   sink.endFrame();
+  return true;
 }
 
 }  // namespace tempus

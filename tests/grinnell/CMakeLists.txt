@@ -264,7 +264,7 @@ if(TARGET gmr27)
                    "-DSTDERR=gmr27: unknown configuration 'utah' \\(expected default or maryland\\)"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
   add_test(NAME grinnell.program.help
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};--help" -DEXIT=0 "-DSTDOUT=Exit codes: 0 success, 1"
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${_gmr27};--help" -DEXIT=0 "-DSTDOUT=Each subcommand's --help lists its exit codes"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
   # The live programs (docs/live.md): the server with its clients, and the window under xvfb-run
   # (skipped, exit 77, only when xvfb-run is not installed). Mesa leaks a little inside the

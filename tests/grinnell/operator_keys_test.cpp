@@ -128,6 +128,13 @@ TEST(OperatorKeys, KeysAndCharacters) {
   EXPECT_TRUE(keyForCode(GLFW_KEY_LEFT, GLFW_MOD_SHIFT)->far);
   EXPECT_FALSE(keyForCode(GLFW_KEY_A, 0));  // letters arrive as characters
   EXPECT_NE(keyList().find("Escape        quit"), std::string::npos);
+  // The run keys send no words; the live view gives them to the run's gate.
+  EXPECT_EQ(keyForChar(' ')->action, OperatorAction::Pause);
+  EXPECT_EQ(keyForChar('n')->action, OperatorAction::Step);
+  EXPECT_EQ(keyForChar('N')->action, OperatorAction::Step);
+  grinnell::device::Device device;
+  EXPECT_TRUE(operatorWords(*keyForChar(' '), device).words.empty());
+  EXPECT_NE(keyList().find("Space         pause or resume"), std::string::npos);
 }
 
 }  // namespace

@@ -37,6 +37,7 @@ endforeach()
 foreach(_d surfsup tempus/include tempus/src grinnell)
   check_dir(${_d} "${_inc}OpenImageIO/" "only imageio may use OpenImageIO")
 endforeach()
+check_dir(cli "${_inc}(surfsup|tempus|grinnell|imageio|perfplot|fileio|OpenImageIO|GLFW|glm|CLI)/" "cli depends on the standard library and POSIX only")
 check_dir(fileio "${_inc}(surfsup|tempus|grinnell|imageio|perfplot|OpenImageIO|GLFW|glm|CLI)/" "fileio depends on the standard library and POSIX only")
 check_dir(web "${_inc}(imageio/|grinnell/(trace|link|window)/|GLFW/|OpenImageIO/|CLI/|tiny_obj_loader|\\.\\./)" "the page runs the four libraries only, never the programs' code")
 

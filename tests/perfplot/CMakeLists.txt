@@ -79,7 +79,7 @@ perfplot_test(usage_errors
   EXIT4 2 STDERR4 "--series takes LABEL=REGEX, not 'nolabel'")
 perfplot_test(help_gives_the_exit_codes
   STEP1 "${P}|--help"
-  STDOUT1 "Exit codes: 0 success, 1 a file could not be read or written, 2 bad input")
+  STDOUT1 "Exit codes \\(the README's table.*2 +bad input")
 # Files that cannot be read or written: exit 1.
 perfplot_test(unreadable_and_unwritable
   STEP1 "${P}|missing.json|-o|plot.png"

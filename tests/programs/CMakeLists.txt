@@ -85,8 +85,8 @@ program_test(device_bad_address
   EXIT1 2 STDERR1 "--device: 'localhost:7027' is not a device address \\(expected unix:PATH\\) or local"
   ABSENT1 "${_work}/device_bad_address/a.png")
 program_test(help_names_exit_codes
-  STEP1 "${T}|render|--help" STDOUT1 "--config.*--lut.*--trace.*--unpacker.*--device.*Exit codes: 0 success. 1 an output"
-  STEP2 "${T}|--help" STDOUT2 "Exit codes: 0 success, 1 environment failure")
+  STEP1 "${T}|render|--help" STDOUT1 "--config.*--lut.*--trace.*--unpacker.*--device.*Exit codes \\(the README's table.*130 +stopped by Escape"
+  STEP2 "${T}|--help" STDOUT2 "Each subcommand's --help lists its exit codes")
 
 # The scene as read, changed on the command line: --option is the file's `option` line,
 # --sampling and --points change every distributed light's set; bad edits are bad input.

@@ -18,7 +18,7 @@ if(TARGET surfsup)
              COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:surfsup> ${ARGN}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_surfsup.cmake)
   endfunction()
-  surfsup_cli(help -DARGS=--help -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=Exit codes: 0 success")
+  surfsup_cli(help -DARGS=--help -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=Each subcommand's --help lists its exit codes")
   surfsup_cli(no_command -DARGS= -DEXPECT_EXIT=2)
   surfsup_cli(unknown_flag "-DARGS=check|--frobnicate" -DEXPECT_EXIT=2)
   surfsup_cli(check_good "-DARGS=check|${PROJECT_SOURCE_DIR}/scenes/primitives.surf" -DEXPECT_EXIT=0

@@ -14,5 +14,5 @@ tempus_library(perfplot_core perfplot::core
 target_link_libraries(perfplot_core PUBLIC grinnell::protocol)
 
 add_executable(perfplot main.cpp)
-target_link_libraries(perfplot PRIVATE tempus::version perfplot::core grinnell::device grinnell::trace imageio::imageio fileio::fileio
+target_link_libraries(perfplot PRIVATE tempus::version perfplot::core grinnell::device grinnell::trace imageio::imageio fileio::fileio cli::cli
                       CLI11::CLI11)

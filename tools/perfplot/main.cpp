@@ -20,6 +20,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <cli/exit_codes.h>
 #include <fileio/commit_group.h>
 #include <fileio/same_file.h>
 #include <fileio/standard_output.h>
@@ -36,9 +37,9 @@
 
 namespace {
 
-constexpr int EXIT_OK = 0;
-constexpr int EXIT_RUNTIME = 1;
-constexpr int EXIT_BAD_INPUT = 2;
+using cli::EXIT_BAD_INPUT;
+using cli::EXIT_OK;
+constexpr int EXIT_RUNTIME = cli::EXIT_ENVIRONMENT;
 
 struct Args {
   std::string input;
@@ -213,12 +214,10 @@ int main(int argc, char** argv) {
       "repetitions; real_time and cpu_time are shown in the first plotted run's time unit. "
       "Series colours in order: red, blue, green, amber, violet, cyan, orange, pink (at most 8), "
       "with markers: filled square, hollow square, plus, cross. Text is upper case, as the "
-      "device writes it.\n"
-      "Exit codes: 0 success, 1 a file could not be read or written, 2 bad input (usage, JSON "
-      "errors reported as file:line:col: error:, runs or series that cannot be plotted; no file "
-      "is written)."};
+      "device writes it."};
   app.footer("Example: perfplot scaling.json -o points.png --title 'Point sources' --log-x --log-y "
-             "--series 'one thread=^pointSources/[0-9]+/1/' --series 'two threads=^pointSources/[0-9]+/2/'");
+             "--series 'one thread=^pointSources/[0-9]+/1/' --series 'two threads=^pointSources/[0-9]+/2/'\n" +
+             cli::footerFor("perfplot"));
   app.set_version_flag("--version", tempus_version::line("perfplot"));
   Args args;
   app.add_option("RESULTS", args.input, "Google Benchmark JSON output ('-': standard input)")->required();

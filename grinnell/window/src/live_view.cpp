@@ -38,6 +38,11 @@ void LiveView::press(const OperatorKey& key) {
     m_quit = true;
     return;
   }
+  if (key.action == OperatorAction::Pause || key.action == OperatorAction::Step) {
+    if (m_runKeys) m_runKeys(key.action);
+    return;
+  }
+  if (key.action == OperatorAction::PanRight && key.far && m_runKeys && m_runKeys(OperatorAction::Step)) return;
   if (key.action == OperatorAction::Help) {
     m_console << keyList() << std::flush;
     return;

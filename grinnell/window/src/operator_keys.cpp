@@ -51,6 +51,8 @@ std::optional<OperatorKey> keyForChar(unsigned c) {
     case 'o': return OperatorKey{OperatorAction::Overlay, false};
     case 'h':
     case '?': return OperatorKey{OperatorAction::Help, false};
+    case ' ': return OperatorKey{OperatorAction::Pause, false};
+    case 'n': return OperatorKey{OperatorAction::Step, false};
     default: return std::nullopt;
   }
 }
@@ -181,7 +183,9 @@ OperatorWords operatorWords(const OperatorKey& key, const device::Device& d) {
       return {onCard(unsigned(bit), d, {enc::LPR(1, show ? 1u : 0u)}), show ? "overlay shown" : "overlay hidden"};
     }
     case OperatorAction::Help:
-    case OperatorAction::Quit: break;
+    case OperatorAction::Quit:
+    case OperatorAction::Pause:
+    case OperatorAction::Step: break;
   }
   return {{}, ""};
 }
@@ -199,8 +203,10 @@ std::string keyList() {
          "                                             (SPD 04, LPA 2, LPD dx, LPD dy, LPA back, SPD back)\n"
          "  C             cursor 1 shown or hidden     (SPD 04, LPR 0 visible bits, SPD back)\n"
          "  O             white overlay shown or hidden (SPD 020, LPR 1 1 or 0, SPD back)\n"
+         "  Space         pause or resume the boxes' arrival (render, reproduce, replay)\n"
+         "  N             while paused: exactly one more box (Shift+Right too)\n"
          "  H or ?        this list\n"
-         "  Escape        quit\n";
+         "  Escape        quit (a picture not yet complete is not written)\n";
 }
 
 }  // namespace grinnell::window

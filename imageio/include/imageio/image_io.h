@@ -8,6 +8,7 @@
 // never leaves a partial file behind. The functions that take an OutputFile end its content but
 // do not commit it: a run with several outputs commits them together (fileio/commit_group.h).
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,8 +38,10 @@ bool writeImage(const std::string& path, const Image& image, std::string& error)
 std::optional<Image> readImage(const std::string& path, std::string& error);
 
 // An animated GIF, one frame per image (all the same size), each shown `delayCentiseconds`.
+// `frameDone(done, total)`, when given, is called after each frame; false stops the encoding
+// (the output fails, `error` is "stopped").
 bool writeGif(fileio::OutputFile& out, const std::vector<Image>& frames, int delayCentiseconds,
-              std::string& error);
+              std::string& error, const std::function<bool(int, int)>& frameDone = {});
 
 // One channel of a multichannel OpenEXR file: FLOAT or UINT, width * height values, row 0 first.
 struct Channel {

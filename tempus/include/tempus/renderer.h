@@ -60,13 +60,19 @@ struct RenderOptions {
   BoxPool* pool = nullptr;
   // Called from the delivering thread after each box.
   std::function<void(int delivered, int total)> progress;
+  // Called from the delivering thread before each box is delivered, with the number delivered so
+  // far; it may wait there (a paused run: the threads stop when the boxes in flight are done).
+  // False ends the frame at once: no further box is delivered or started, and the sink's
+  // endFrame is not called. None: every box goes.
+  std::function<bool(int delivered, int total)> proceed;
 };
 
 // Renders one box of the frame into `box` (allocated here).
 void renderBox(const Scene& scene, const FrameGeometry& geometry, const PixelRect& rect,
                BufferBox& box, ShadowTrace* trace = nullptr);
 
-void renderFrame(const Scene& scene, const FrameGeometry& geometry, BoxSink& sink,
+// True when every box was delivered; false when options.proceed ended the frame.
+bool renderFrame(const Scene& scene, const FrameGeometry& geometry, BoxSink& sink,
                  const RenderOptions& options);
 
 }  // namespace tempus

@@ -40,6 +40,10 @@ class LiveView {
 
   // A key as if it were pressed: queued, then sent by service().
   void press(const OperatorKey& key);
+  // Where Space and N go (a run's gate, cli/run_gate.h), and Shift+Right while the handler takes
+  // it as a step (it returns whether it took the key; otherwise Shift+Right pans). Without a
+  // handler Space and N do nothing.
+  void setRunKeys(std::function<bool(OperatorAction)> handler) { m_runKeys = std::move(handler); }
   // Escape was pressed or the window was closed.
   bool quit() const;
 
@@ -59,6 +63,7 @@ class LiveView {
   device::VideoFrame m_frame;
   std::deque<OperatorKey> m_keys;
   std::vector<protocol::Word> m_keyWords;
+  std::function<bool(OperatorAction)> m_runKeys;
   bool m_quit = false;
   bool m_toldWaiting = false;
   std::uint64_t m_shown = ~std::uint64_t(0);

@@ -40,6 +40,8 @@ enum class OperatorAction {
   Overlay,        // O: the white overlay shown or hidden
   Help,           // H or ?: list the keys on standard output
   Quit,           // Escape
+  Pause,          // Space: pause or resume a run's boxes (a run that has the gate; no words)
+  Step,           // N, or Shift+Right while paused: exactly one more box (no words)
 };
 
 struct OperatorKey {
