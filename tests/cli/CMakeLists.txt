@@ -4,7 +4,7 @@
 if(NOT (TARGET tempus AND TARGET gmr27 AND TARGET surfsup AND TARGET perfplot))
   return()
 endif()
-tempus_gtest(cli_tests SOURCES exit_codes_test.cpp progress_test.cpp LIBS cli::cli LABELS docs)
+tempus_gtest(cli_tests SOURCES exit_codes_test.cpp progress_test.cpp run_gate_test.cpp LIBS cli::cli LABELS docs)
 target_compile_definitions(cli_tests PRIVATE
   TEMPUS_PROGRAM="$<TARGET_FILE:tempus>" GMR27_PROGRAM="$<TARGET_FILE:gmr27>"
   SURFSUP_PROGRAM="$<TARGET_FILE:surfsup>" PERFPLOT_PROGRAM="$<TARGET_FILE:perfplot>")

@@ -191,5 +191,50 @@ TEST(Invariance, ShadowsOffIsExactlyTheUnshadowedShading) {
   EXPECT_NE(withShadows.image.rgb(), noShadows.image.rgb());
 }
 
+// RenderOptions::proceed ends a frame at once (a stopped run): exactly the boxes it allowed are
+// delivered, in order, endFrame is not called, and the boxes delivered are those of a whole
+// frame, byte for byte, whatever the thread count.
+class CountingSink : public BoxSink {
+ public:
+  void deliver(const BoxPlace& place, const BufferBox& box) override {
+    indices.push_back(place.index);
+    intensities.push_back(box.intensity[box.index(place.rect.x0, place.rect.y0)]);
+  }
+  void endFrame() override { ended = true; }
+  std::vector<int> indices;
+  std::vector<Vec3> intensities;
+  bool ended = false;
+};
+
+TEST(Invariance, AFrameEndedByProceedDeliversExactlyTheBoxesAllowed) {
+  SceneFixture fx = busyScene();
+  const Scene scene = fx.build();
+  const FrameGeometry geometry = prepareFrame(scene);
+  CountingSink whole;
+  RenderOptions all;
+  EXPECT_TRUE(renderFrame(scene, geometry, whole, all));
+  ASSERT_EQ(whole.indices.size(), 6u);  // 160 x 120 in 64 x 64 boxes
+  EXPECT_TRUE(whole.ended);
+  for (int threads : {1, 2, 4}) {
+    CountingSink part;
+    RenderOptions ro;
+    ro.threads = threads;
+    std::vector<int> asked;
+    ro.proceed = [&](int delivered, int total) {
+      EXPECT_EQ(total, 6);
+      asked.push_back(delivered);
+      return delivered < 3;
+    };
+    EXPECT_FALSE(renderFrame(scene, geometry, part, ro)) << threads << " threads";
+    EXPECT_EQ(asked, (std::vector<int>{0, 1, 2, 3})) << threads << " threads";
+    ASSERT_EQ(part.indices.size(), 3u) << threads << " threads";
+    EXPECT_FALSE(part.ended);
+    for (std::size_t k = 0; k < 3; ++k) {
+      EXPECT_EQ(part.indices[k], whole.indices[k]);
+      EXPECT_EQ(std::memcmp(&part.intensities[k], &whole.intensities[k], sizeof(Vec3)), 0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace tempus

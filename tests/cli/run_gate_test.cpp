@@ -1,0 +1,78 @@
+// The run gate (cli/run_gate.h) with a stand-in window: its event wait is where the keys are
+// pressed, as a window's would be, so nothing here depends on time.
+#include <cli/run_gate.h>
+
+#include <functional>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct FakeWindow {
+  std::function<void()> onWait;  // a key pressed during the next wait
+  int waits = 0;
+  bool quit = false;
+};
+
+TEST(RunGate, PausedTheGateHoldsUntilAStepThenLetsExactlyOneBoxThrough) {
+  FakeWindow w;
+  cli::RunGate gate("tempus", [&](double) {
+    ++w.waits;
+    if (w.onWait) {
+      auto f = w.onWait;
+      w.onWait = nullptr;
+      f();
+    }
+  }, [&] { return w.quit; });
+  gate.startPaused();
+  testing::internal::CaptureStderr();
+  gate.begin("fig07", 5);
+  int waitsBefore = 0;
+  w.onWait = [&] { EXPECT_TRUE(gate.stepKey()); };
+  ASSERT_TRUE(gate.beforeBox(0));
+  EXPECT_GE(w.waits, 1) << "the gate let a box through before the key";
+  waitsBefore = w.waits;
+  gate.pace(1000.0);  // a stepped box goes at once: no wait
+  EXPECT_EQ(w.waits, waitsBefore);
+  gate.afterBox(1);
+  // Two steps asked for at once: two boxes, then the gate holds again.
+  w.onWait = [&] {
+    EXPECT_TRUE(gate.stepKey());
+    EXPECT_TRUE(gate.stepKey());
+  };
+  ASSERT_TRUE(gate.beforeBox(1));
+  gate.afterBox(2);
+  ASSERT_TRUE(gate.beforeBox(2));
+  gate.afterBox(3);
+  w.onWait = [&] { gate.pauseKey(); };  // Space: resumed
+  ASSERT_TRUE(gate.beforeBox(3));
+  EXPECT_FALSE(gate.paused());
+  EXPECT_FALSE(gate.stepKey()) << "N does nothing when not paused";
+  gate.afterBox(4);
+  const std::string lines = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(lines,
+            "tempus: paused at box 0 of 5 of fig07\n"
+            "tempus: step: box 1 of 5\n"
+            "tempus: step: box 2 of 5\n"
+            "tempus: step: box 3 of 5\n"
+            "tempus: resumed at box 3 of 5\n");
+}
+
+TEST(RunGate, TheWindowClosedStopsThePausedGateAndThePace) {
+  FakeWindow w;
+  cli::RunGate gate("gmr27", [&](double) {
+    ++w.waits;
+    if (w.waits == 3) w.quit = true;
+  }, [&] { return w.quit; });
+  gate.begin("room.gmr", 6);
+  ASSERT_TRUE(gate.beforeBox(0));
+  gate.afterBox(1);
+  gate.pace(1.0e9);  // ends when the window closes, not after its time
+  EXPECT_TRUE(gate.stopRequested());
+  EXPECT_FALSE(gate.beforeBox(1));
+  EXPECT_EQ(gate.stopExitCode(), 130);
+  EXPECT_EQ(gate.stopLine(), "stopped at box 1 of 6 of room.gmr");
+}
+
+}  // namespace
