@@ -67,14 +67,14 @@ bool RunGate::beforeBox(int delivered) {
   }
 }
 
-void RunGate::pace(double seconds) {
+bool RunGate::pace(double seconds) {
   double left = seconds;
   while (left > 0.0 && !m_stepping && !stopRequested()) {
     if (m_paused) {
       if (m_steps > 0) {
         --m_steps;
         m_stepping = true;
-        return;
+        return true;
       }
       waitPaused();
       continue;
@@ -83,6 +83,7 @@ void RunGate::pace(double seconds) {
     m_serve(left < SLICE ? left : SLICE);
     if (!m_paused) left -= std::chrono::duration<double>(Clock::now() - start).count();
   }
+  return !stopRequested();
 }
 
 void RunGate::afterBox(int delivered) {

@@ -335,7 +335,7 @@ int runRender(const RenderArgs& args) {
   const std::string name = std::filesystem::path(args.scene).stem().string();
   if (teaching.active()) {
     // The session around the picture's sink: the pace before each box, the overlay after it.
-    session.attach(*sinks.front(), words, device, [&gate](double s) { gate.pace(s); });
+    session.attach(*sinks.front(), words, device, [&gate](double s) { return gate.pace(s); });
     session.onGifFrame([&](int done, int total) {
       if (done == 1) progress.begin(name + " GIF", total, "frame");
       progress.update(done);

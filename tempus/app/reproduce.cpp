@@ -106,7 +106,7 @@ int renderFigure(const fs::path& scenePath, const fs::path& outDir, const Reprod
   grinnell::device::DeviceSink deviceSink(device);
   WordTee words(route.sinks(deviceSink, nullptr));
   BoxWriter writer(words, writerOptions);
-  session.attach(writer, words, device, [&gate](double s) { gate.pace(s); });
+  session.attach(writer, words, device, [&gate](double s) { return gate.pace(s); });
   RenderOptions options;
   options.pool = &pool;  // every figure reuses the boxes of the one before
   options.threads = args.threads > 0 ? args.threads : std::max(1, int(std::thread::hardware_concurrency()));

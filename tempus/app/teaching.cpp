@@ -27,8 +27,9 @@ bool parseNumber(const std::string& text, double& out) {
   return end == text.c_str() + text.size() && std::isfinite(out);
 }
 
-void sleepFor(double seconds) {
+bool sleepFor(double seconds) {
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  return true;
 }
 
 }  // namespace
@@ -189,7 +190,7 @@ bool TeachingSession::bind(bool throughDevice, BoxWriterOptions& writer, std::st
 }
 
 void TeachingSession::attach(BoxSink& writer, grinnell::protocol::WordSink& words,
-                             const grinnell::device::Device& device, std::function<void(double)> wait) {
+                             const grinnell::device::Device& device, std::function<bool(double)> wait) {
   m_inner = &writer;
   m_words = &words;
   m_device = &device;
@@ -227,7 +228,7 @@ void TeachingSession::deliver(const BoxPlace& place, const BufferBox& box) {
     m_modelled.display += t.display;
     if (m_plan.pace.kind == Pace::Kind::Vax) wait = (before + t.total()) * m_plan.pace.scale;
   }
-  if (wait > 0.0) m_wait(wait);
+  if (wait > 0.0 && !m_wait(wait)) return;  // the run was stopped during the wait: the box does not go
   m_inner->deliver(place, box);
   if (!outline.empty()) m_words->write(outline);
   ++m_delivered;

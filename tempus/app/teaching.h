@@ -77,9 +77,10 @@ class TeachingSession : public BoxSink {
   // directory that cannot be made).
   bool bind(bool throughDevice, BoxWriterOptions& writer, std::string& error, int& exitCode);
   // What the session drives: the box writer, the words after each box, the device whose picture
-  // is recorded, and how to wait (default: sleep).
+  // is recorded, and how to wait (default: sleep); a wait that returns false (the run was
+  // stopped) keeps the box from the writer.
   void attach(BoxSink& writer, grinnell::protocol::WordSink& words,
-              const grinnell::device::Device& device, std::function<void(double)> wait = {});
+              const grinnell::device::Device& device, std::function<bool(double)> wait = {});
 
   void beginFrame(const Scene& scene, const std::vector<BoxPlace>& order) override;
   void deliver(const BoxPlace& place, const BufferBox& box) override;
@@ -113,7 +114,7 @@ class TeachingSession : public BoxSink {
   BoxSink* m_inner = nullptr;
   grinnell::protocol::WordSink* m_words = nullptr;
   const grinnell::device::Device* m_device = nullptr;
-  std::function<void(double)> m_wait;
+  std::function<bool(double)> m_wait;
   std::function<bool(int, int)> m_gifFrame;
   VaxTime m_modelled;
   int m_delivered = 0, m_total = 0, m_framesWritten = 0;

@@ -33,7 +33,7 @@ TEST(RunGate, PausedTheGateHoldsUntilAStepThenLetsExactlyOneBoxThrough) {
   ASSERT_TRUE(gate.beforeBox(0));
   EXPECT_GE(w.waits, 1) << "the gate let a box through before the key";
   waitsBefore = w.waits;
-  gate.pace(1000.0);  // a stepped box goes at once: no wait
+  EXPECT_TRUE(gate.pace(1000.0));  // a stepped box goes at once: no wait
   EXPECT_EQ(w.waits, waitsBefore);
   gate.afterBox(1);
   // Two steps asked for at once: two boxes, then the gate holds again.
@@ -68,7 +68,7 @@ TEST(RunGate, TheWindowClosedStopsThePausedGateAndThePace) {
   gate.begin("room.gmr", 6);
   ASSERT_TRUE(gate.beforeBox(0));
   gate.afterBox(1);
-  gate.pace(1.0e9);  // ends when the window closes, not after its time
+  EXPECT_FALSE(gate.pace(1.0e9));  // ends when the window closes, not after its time
   EXPECT_TRUE(gate.stopRequested());
   EXPECT_FALSE(gate.beforeBox(1));
   EXPECT_EQ(gate.stopExitCode(), 130);

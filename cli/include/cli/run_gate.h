@@ -33,8 +33,8 @@ class RunGate {
   // Before the box after `delivered` boxes: waits while paused; false when the run must stop.
   bool beforeBox(int delivered);
   // A paced wait of `seconds` of time not paused; returns early when the run must stop or the
-  // box was let through by a step (a stepped box goes at once).
-  void pace(double seconds);
+  // box was let through by a step (a stepped box goes at once). False when the run must stop.
+  bool pace(double seconds);
   // After a box: `delivered` boxes are on the device; a stepped box is acknowledged.
   void afterBox(int delivered);
   // The picture is complete: says so, with how to quit when a window is open.
