@@ -683,6 +683,8 @@ TEST_F(LinkDeadlineTest, AnIdleHolderLosesTheDeviceToTheNextClient) {
   std::thread other([&] { b = connect(); });
   other.join();  // served once the idle holder is dropped
   ASSERT_TRUE(b);
+  // READY reaches the client before the server logs the line, so wait for the line itself.
+  ASSERT_TRUE(logged("client 2: served")) << logText();
   const int dropped = logIndex("client 1: sent nothing for 0.2 s; the device goes to the next client; 17 words");
   const int served = logIndex("client 2: served");
   ASSERT_GE(dropped, 0) << logText();
@@ -739,6 +741,7 @@ TEST_F(LinkDeadlineTest, AClientThatTakesItsRepliesSlowlyIsDroppedByTheWholeRepl
   ::close(slow);
   other.join();
   ASSERT_TRUE(next);
+  ASSERT_TRUE(logged("client 2: served")) << logText();
   const int dropped = logIndex("client 1: did not take its 65536 readback words (not taken within 0.2 s)");
   ASSERT_GE(dropped, 0) << logText();
   EXPECT_LT(dropped, logIndex("client 2: served")) << logText();
