@@ -196,6 +196,10 @@ TEST_F(WindowTest, APacedReplayAfterBoxKShowsTheVideoOutputAfterBoxK) {
   for (std::size_t k = 0; k + 1 < shots.size(); ++k) EXPECT_NE(firstDifference(shots[k], shots[k + 1]), "");
 }
 
+// What the first zoom key prints: its words, disassembled.
+const char* const ZOOM_ECHO =
+    "zoom x2 on the picture's middle (96, 64): SPD 0200 LPA 0 LPD 0140 LPD 0100 LPA 0 LPR 0 011 SPD 0\n";
+
 // Presses a key in the view and screenshots the result; the reference device gets the words the
 // documentation gives for that key, directly.
 VideoFrame afterKey(LiveView& view, OperatorKey key) {
@@ -216,15 +220,20 @@ TEST_F(WindowTest, AZoomKeyChangesThePictureExactlyAsTheZoomWordsDo) {
   const VideoFrame before = view->window().screenshot();
   EXPECT_EQ(firstDifference(before, ref.video()), "");
 
+  // The first zoom centres on the picture's middle (cursor 1 is hidden; the six boxes are a
+  // 192 x 128 picture): the pan point, then x2.
+  view->setPictureCentre({96, 64});
+  console.str("");
   const VideoFrame zoomed = afterKey(*view, {OperatorAction::ZoomIn, false});
-  run(ref, {enc::SPD(spd::ZOOM), enc::LPR(0, 011), enc::SPD(0)});  // ZOOMON | x2
+  run(ref, {enc::SPD(spd::ZOOM), enc::LPA(0), enc::LPD(96), enc::LPD(64), enc::LPA(0), enc::LPR(0, 011),
+            enc::SPD(0)});  // ZOOMON | x2
   EXPECT_EQ(firstDifference(zoomed, ref.video()), "");
   EXPECT_NE(firstDifference(zoomed, before), "");
-  EXPECT_EQ(console.str(), "zoom x2: SPD 0200 LPR 0 011 SPD 0\n");
+  EXPECT_EQ(console.str(), ZOOM_ECHO);
 
   // Pan the x2 view right: the point moves 32 / 2 = 16 elements.
   const VideoFrame panned = afterKey(*view, {OperatorAction::PanRight, false});
-  run(ref, {enc::SPD(spd::ZOOM), enc::LPA(0), enc::LPD(16), enc::LPD(0), enc::LPA(0), enc::SPD(0)});
+  run(ref, {enc::SPD(spd::ZOOM), enc::LPA(0), enc::LPD(112), enc::LPD(64), enc::LPA(0), enc::SPD(0)});
   EXPECT_EQ(firstDifference(panned, ref.video()), "");
   EXPECT_NE(firstDifference(panned, zoomed), "");
 
@@ -236,7 +245,7 @@ TEST_F(WindowTest, AZoomKeyChangesThePictureExactlyAsTheZoomWordsDo) {
             enc::SPD(0), enc::SPD(spd::CURSOR), enc::LPA(2), enc::LPD(16), enc::LPD(0), enc::LPA(0),
             enc::SPD(0)});
   EXPECT_EQ(firstDifference(last, ref.video()), "");
-  EXPECT_EQ(view->keyWords().size(), 3u + 6u + 3u + 3u + 6u);
+  EXPECT_EQ(view->keyWords().size(), 7u + 6u + 3u + 3u + 6u);
 }
 
 TEST_F(WindowTest, KeysWaitWhileTheUnpackerExpectsData) {
@@ -247,19 +256,143 @@ TEST_F(WindowTest, KeysWaitWhileTheUnpackerExpectsData) {
   ASSERT_TRUE(view) << error;
   // The host starts a 2-word image-byte transfer (low byte first) and has sent one word of it.
   run(d, {enc::LDC(1), enc::LUM(lum::EBA), enc::LEB(1), enc::SPD(spd::UNPACK), Word(0141002), Word(0x0102)});
+  console.str("");
   view->press({OperatorAction::ZoomIn, false});
   view->service(true);
   EXPECT_TRUE(view->keyWords().empty());
   EXPECT_EQ(console.str(), "key waits: the byte unpacker expects more data words\n");
   run(d, {Word(0x0304)});
   view->service(true);
-  EXPECT_EQ(view->keyWords(), (std::vector<Word>{0120200, 0140011, 0121000}));
+  EXPECT_EQ(view->keyWords(), (std::vector<Word>{0120200, 0130000, 0150400, 0150400, 0130000, 0140011, 0121000}));
   EXPECT_TRUE(d.zoomPan().enabled());
   // The host's bytes 2, 1, 4, 3 landed at elements 0-3, none of the key's words among them.
   EXPECT_EQ(px(d, 0, 0, 0), 2u);
   EXPECT_EQ(px(d, 0, 1, 0), 1u);
   EXPECT_EQ(px(d, 0, 2, 0), 4u);
   EXPECT_EQ(px(d, 0, 3, 0), 3u);
+}
+
+// Events until the window has the framebuffer size asked for (the window system's answer to a
+// resize arrives as an event); false if it never comes.
+bool resizedTo(Window& w, int width, int height) {
+  w.resize(width, height);
+  for (int i = 0; i < 2000; ++i) {
+    w.waitEvents(0.01);
+    int fw = 0, fh = 0;
+    const VideoFrame shot = w.screenshot();
+    fw = shot.width;
+    fh = shot.height;
+    if (fw == width && fh == height) return true;
+  }
+  return false;
+}
+
+// The expected window: black, with the frame at (left, top) enlarged `scale` times.
+VideoFrame placed(const VideoFrame& frame, int width, int height, int left, int top, int scale) {
+  VideoFrame out;
+  out.width = width;
+  out.height = height;
+  out.rgb.assign(std::size_t(width) * std::size_t(height) * 3, 0);
+  for (int r = 0; r < frame.height * scale; ++r) {
+    for (int c = 0; c < frame.width * scale; ++c) {
+      const std::uint8_t* src = frame.pixel(c / scale, r / scale);
+      std::copy(src, src + 3, out.rgb.begin() + std::ptrdiff_t(3 * ((top + r) * width + left + c)));
+    }
+  }
+  return out;
+}
+
+TEST_F(WindowTest, AResizedWindowCentresThePictureAtTheLargestWholeScale) {
+  Device d;
+  d.execute(sixBoxes().words);
+  const VideoFrame frame = d.video();
+  std::string error;
+  std::unique_ptr<Window> w = Window::open(frame.width, frame.height, {}, error);
+  ASSERT_TRUE(w) << error;
+  w->present(frame);
+  // 1100 x 700: x1 fits (x2 would need 1024 lines), centred at (294, 94).
+  ASSERT_TRUE(resizedTo(*w, 1100, 700));
+  EXPECT_EQ(w->scale(), 1);
+  EXPECT_EQ(firstDifference(w->screenshot(), placed(frame, 1100, 700, 294, 94, 1)), "");
+  int column = -1, row = -1;
+  EXPECT_TRUE(w->frameAt(294 + 10.5, 94 + 20.5, column, row));
+  EXPECT_EQ(column, 10);
+  EXPECT_EQ(row, 20);
+  EXPECT_FALSE(w->frameAt(293.5, 100, column, row));  // the black border is off the frame
+  // 1200 x 1090: x2 fits, centred at (88, 33).
+  ASSERT_TRUE(resizedTo(*w, 1200, 1090));
+  EXPECT_EQ(w->scale(), 2);
+  EXPECT_EQ(firstDifference(w->screenshot(), placed(frame, 1200, 1090, 88, 33, 2)), "");
+  EXPECT_TRUE(w->frameAt(88 + 2 * 300 + 1, 33 + 2 * 7, column, row));
+  EXPECT_EQ(column, 300);
+  EXPECT_EQ(row, 7);
+  // Smaller than the frame: x1 at the top-left, the rest cut off.
+  EXPECT_EQ(grinnell::window::placeFrame(512, 512, 300, 200).scale, 1);
+}
+
+TEST_F(WindowTest, TheTitleFollowsTheState) {
+  Device d;
+  std::ostringstream console;
+  std::string error;
+  std::unique_ptr<LiveView> view = LiveView::open(d, {}, console, error);
+  ASSERT_TRUE(view) << error;
+  view->setName("fig07", 64);
+  EXPECT_EQ(view->window().title(), "fig07");
+  grinnell::window::LiveViewSink sink(*view);
+  WordBuffer b = sixBoxes();
+  std::size_t at = 0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    sink.write(std::span<const Word>(b.words.data() + at, b.marks[k].wordOffset - at));
+    sink.mark(b.marks[k].box);
+    at = b.marks[k].wordOffset;
+  }
+  EXPECT_EQ(view->window().title(), "fig07 - box 2/64");
+  view->done();
+  EXPECT_EQ(view->window().title(), "fig07 - done");
+}
+
+TEST_F(WindowTest, SnapshotIsTheVideoOutputAfterTheKeysBeforeIt) {
+  Device d;
+  d.execute(sixBoxes().words);
+  std::ostringstream console;
+  std::string error;
+  WindowOptions o;
+  o.scale = 2;
+  std::unique_ptr<LiveView> view = LiveView::open(d, o, console, error);
+  ASSERT_TRUE(view) << error;
+  VideoFrame kept;
+  view->setSnapshotHandler([&](const VideoFrame& f) {
+    kept = f;
+    return std::string("kept");
+  });
+  Device ref = d;
+  view->press({OperatorAction::Overlay, false});
+  view->press({OperatorAction::Snapshot, false});
+  view->service(false);
+  run(ref, {enc::SPD(spd::VCNTRL), enc::LPR(1, 0), enc::SPD(0)});
+  // The device's frame (512 x 512, not the x2 window), with the overlay key's words applied.
+  EXPECT_EQ(firstDifference(kept, ref.video()), "");
+  // The overlay key's 3 words are not the host's.
+  EXPECT_NE(console.str().find("kept, after " + std::to_string(d.counters().words - 3) + " host words\n"),
+            std::string::npos)
+      << console.str();
+}
+
+TEST_F(WindowTest, EnterPressesTheDevicesButton) {
+  Device d;
+  std::ostringstream console;
+  std::string error;
+  std::unique_ptr<LiveView> view = LiveView::open(d, {}, console, error);
+  ASSERT_TRUE(view) << error;
+  view->press(grinnell::window::clickAt(40, 500));
+  view->press({OperatorAction::Enter, false});
+  view->service(false);
+  EXPECT_TRUE(d.interruptPending());
+  EXPECT_TRUE(d.cursors().enterFlag());
+  EXPECT_EQ(d.cursors().cursor(1).x, 40u);
+  EXPECT_EQ(d.cursors().cursor(1).y, 11u);
+  EXPECT_NE(console.str().find("cursor 1 at (40, 11): SPD 04 LPA 02 LPD 04050 LPD 04013"), std::string::npos) << console.str();
+  EXPECT_NE(console.str().find("ENTER pressed\n"), std::string::npos) << console.str();
 }
 
 TEST_F(WindowTest, WithNoDisplayTheErrorSaysWhatToDo) {

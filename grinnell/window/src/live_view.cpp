@@ -19,7 +19,10 @@ std::unique_ptr<LiveView> LiveView::open(device::Device& device, const WindowOpt
   std::unique_ptr<Window> window = Window::open(frame.width, frame.height, options, error);
   if (!window) return nullptr;
   std::unique_ptr<LiveView> view(new LiveView(device, std::move(window), console));
+  view->m_name = options.title;
+  view->m_centre.line = unsigned(device.displayedLines()) / 2;
   view->show();
+  console << keyLine() << std::flush;
   return view;
 }
 
@@ -31,6 +34,31 @@ LiveView::LiveView(device::Device& device, std::unique_ptr<Window> window, std::
   m_window->setCharHandler([this](unsigned c) {
     if (const std::optional<OperatorKey> k = keyForChar(c)) press(*k);
   });
+  m_window->setClickHandler([this](int column, int row) { press(clickAt(column, row)); });
+}
+
+void LiveView::setName(const std::string& name, int boxes) {
+  m_name = name;
+  m_boxes = boxes;
+  m_shownBoxes = 0;
+  m_done = false;
+  m_window->setTitle(title());
+}
+
+void LiveView::boxShown() {
+  ++m_shownBoxes;
+  m_window->setTitle(title());
+}
+
+void LiveView::done() {
+  m_done = true;
+  m_window->setTitle(title());
+}
+
+std::string LiveView::title() const {
+  if (m_done) return m_name + " - done";
+  if (m_shownBoxes == 0) return m_name;
+  return m_name + " - box " + std::to_string(m_shownBoxes) + (m_boxes > 0 ? "/" + std::to_string(m_boxes) : "");
 }
 
 void LiveView::press(const OperatorKey& key) {
@@ -74,16 +102,39 @@ void LiveView::runKeys(bool hostReading) {
     m_toldWaiting = false;
     const OperatorKey key = m_keys.front();
     m_keys.pop_front();
-    const OperatorWords w = operatorWords(key, m_device);
-    m_console << w.what;
-    if (!w.words.empty()) {
-      m_device.execute(w.words);
-      m_keyWords.insert(m_keyWords.end(), w.words.begin(), w.words.end());
-      m_console << ":";
-      for (Word word : w.words) m_console << " " << protocol::disassemble(word);
-    }
-    m_console << "\n" << std::flush;
+    runKey(key);
   }
+}
+
+// One key, in its turn: its words, the ENTER button, or the snapshot of the video output as the
+// words before it left it.
+void LiveView::runKey(const OperatorKey& key) {
+  if (key.action == OperatorAction::Snapshot) {
+    if (!m_snapshot) {
+      m_console << "snapshot: this program keeps no snapshots\n" << std::flush;
+      return;
+    }
+    m_device.video(m_frame);
+    // The host's words so far (the keys' own words not counted): a replay of the host's first
+    // that many words shows the same frame, when no key changed the device before.
+    const std::uint64_t hostWords = m_device.counters().words - m_keyWords.size();
+    m_console << m_snapshot(m_frame) << ", after " << hostWords << " host words";
+    if (m_shownBoxes > 0) m_console << " (box " << m_shownBoxes << (m_boxes > 0 ? "/" + std::to_string(m_boxes) : "") << ")";
+    m_console << "\n" << std::flush;
+    return;
+  }
+  const OperatorWords w = operatorWords(key, m_device, m_centre);
+  m_console << w.what;
+  if (key.action == OperatorAction::Enter && m_device.config().peripheralBit(device::Peripheral::Cursors) >= 0) {
+    m_device.pressEnter();
+  }
+  if (!w.words.empty()) {
+    m_device.execute(w.words);
+    m_keyWords.insert(m_keyWords.end(), w.words.begin(), w.words.end());
+    m_console << ":";
+    for (Word word : w.words) m_console << " " << protocol::disassemble(word);
+  }
+  m_console << "\n" << std::flush;
 }
 
 void LiveView::service(bool hostReading) {

@@ -2,7 +2,8 @@
 //
 // The frame goes into an RGB8 texture as its bytes are (unpack alignment 1), and one
 // glBlitFramebuffer with GL_NEAREST copies it, flipped so that frame row 0 is the top, to the
-// default framebuffer at a whole-number scale. No sRGB framebuffer is asked for and
+// default framebuffer at a whole-number scale (the largest that fits the window, centred: a
+// resized window keeps whole device pixels). No sRGB framebuffer is asked for and
 // GL_FRAMEBUFFER_SRGB and dithering are off, so the window's pixels are the frame's bytes
 // (checked under Xvfb by tests/grinnell/window_test.cpp).
 //
@@ -16,6 +17,7 @@
 #include <grinnell/window/window.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -27,6 +29,15 @@ std::string g_glfwError;  // the last message from GLFW's error callback
 void onGlfwError(int, const char* description) { g_glfwError = description ? description : "unknown error"; }
 
 }  // namespace
+
+Placement placeFrame(int width, int height, int windowWidth, int windowHeight) {
+  Placement p;
+  if (width < 1 || height < 1) return p;
+  p.scale = std::max(1, std::min(windowWidth / width, windowHeight / height));
+  p.left = (windowWidth - width * p.scale) / 2;
+  p.top = (windowHeight - height * p.scale) / 2;
+  return p;
+}
 
 struct Window::Gl {
   GLFWwindow* window = nullptr;
@@ -50,7 +61,9 @@ std::unique_ptr<Window> Window::open(int width, int height, const WindowOptions&
     return nullptr;
   }
   glfwDefaultWindowHints();
-  glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  glfwWindowHintString(GLFW_X11_CLASS_NAME, options.className.c_str());
+  glfwWindowHintString(GLFW_X11_INSTANCE_NAME, options.className.c_str());
   glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);
   glfwWindowHint(GLFW_RED_BITS, 8);
   glfwWindowHint(GLFW_GREEN_BITS, 8);
@@ -72,7 +85,7 @@ std::unique_ptr<Window> Window::open(int width, int height, const WindowOptions&
   std::unique_ptr<Window> self(new Window());
   self->m_width = width;
   self->m_height = height;
-  self->m_scale = options.scale;
+  self->m_title = options.title;
   self->m_gl = std::make_unique<Gl>();
   Gl& gl = *self->m_gl;
   gl.window = win;
@@ -84,6 +97,18 @@ std::unique_ptr<Window> Window::open(int width, int height, const WindowOptions&
   glfwSetCharCallback(win, [](GLFWwindow* wnd, unsigned codepoint) {
     auto* me = static_cast<Window*>(glfwGetWindowUserPointer(wnd));
     if (me && me->m_onChar) me->m_onChar(codepoint);
+  });
+  glfwSetMouseButtonCallback(win, [](GLFWwindow* wnd, int button, int action, int) {
+    auto* me = static_cast<Window*>(glfwGetWindowUserPointer(wnd));
+    if (!me || !me->m_onClick || button != GLFW_MOUSE_BUTTON_LEFT || action != GLFW_PRESS) return;
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(wnd, &x, &y);
+    int column = 0, row = 0;
+    if (me->frameAt(x, y, column, row)) me->m_onClick(column, row);
+  });
+  glfwSetFramebufferSizeCallback(win, [](GLFWwindow* wnd, int, int) {
+    auto* me = static_cast<Window*>(glfwGetWindowUserPointer(wnd));
+    if (me) me->redraw();
   });
 
   glDisable(GL_DITHER);
@@ -134,21 +159,55 @@ void Window::present(const device::VideoFrame& frame) {
   glfwSwapBuffers(m_gl->window);
 }
 
+void Window::redraw() {
+  glfwMakeContextCurrent(m_gl->window);
+  draw();
+  glfwSwapBuffers(m_gl->window);
+}
+
+Placement Window::placement() const {
+  int w = 0, h = 0;
+  glfwGetFramebufferSize(m_gl->window, &w, &h);
+  return placeFrame(m_width, m_height, w, h);
+}
+
+bool Window::frameAt(double x, double y, int& column, int& row) const {
+  // The pointer is in screen coordinates; the picture is placed in framebuffer pixels.
+  int ww = 0, wh = 0, fw = 0, fh = 0;
+  glfwGetWindowSize(m_gl->window, &ww, &wh);
+  glfwGetFramebufferSize(m_gl->window, &fw, &fh);
+  if (ww > 0 && wh > 0) {
+    x *= double(fw) / double(ww);
+    y *= double(fh) / double(wh);
+  }
+  const Placement p = placement();
+  const double cx = std::floor((x - p.left) / p.scale), cy = std::floor((y - p.top) / p.scale);
+  if (cx < 0 || cy < 0 || cx >= m_width || cy >= m_height) return false;
+  column = int(cx);
+  row = int(cy);
+  return true;
+}
+
 void Window::draw() const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m_gl->framebuffer);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
   glDrawBuffer(GL_BACK);
+  int fw = 0, fh = 0;
+  glfwGetFramebufferSize(m_gl->window, &fw, &fh);
+  glViewport(0, 0, fw, fh);
   glClear(GL_COLOR_BUFFER_BIT);
-  const int w = m_width * m_scale, h = m_height * m_scale;
-  glBlitFramebuffer(0, 0, m_width, m_height, 0, h, w, 0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  // OpenGL's rows count from the bottom: the frame's top row goes to the placement's top.
+  const Placement p = placement();
+  const int x0 = p.left, x1 = p.left + m_width * p.scale;
+  const int yTop = fh - p.top, yBottom = yTop - m_height * p.scale;
+  glBlitFramebuffer(0, 0, m_width, m_height, x0, yTop, x1, yBottom, GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 // Mesa's front buffer reads back black under Xvfb, so the presented frame (the texture is
 // unchanged since present) is drawn again into the back buffer and read there, before any swap.
 device::VideoFrame Window::screenshot() const {
   device::VideoFrame shot;
-  shot.width = m_width * m_scale;
-  shot.height = m_height * m_scale;
+  glfwGetFramebufferSize(m_gl->window, &shot.width, &shot.height);
   shot.rgb.resize(std::size_t(shot.width) * std::size_t(shot.height) * 3);
   glfwMakeContextCurrent(m_gl->window);
   draw();
@@ -183,5 +242,15 @@ void Window::requestClose() { glfwSetWindowShouldClose(m_gl->window, GLFW_TRUE);
 void Window::setKeyHandler(std::function<void(int, int)> handler) { m_onKey = std::move(handler); }
 
 void Window::setCharHandler(std::function<void(unsigned)> handler) { m_onChar = std::move(handler); }
+
+void Window::setClickHandler(std::function<void(int, int)> handler) { m_onClick = std::move(handler); }
+
+void Window::resize(int width, int height) { glfwSetWindowSize(m_gl->window, width, height); }
+
+void Window::setTitle(const std::string& title) {
+  if (title == m_title) return;
+  m_title = title;
+  glfwSetWindowTitle(m_gl->window, m_title.c_str());
+}
 
 }  // namespace grinnell::window

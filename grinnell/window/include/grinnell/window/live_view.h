@@ -44,6 +44,22 @@ class LiveView {
   // it as a step (it returns whether it took the key; otherwise Shift+Right pans). Without a
   // handler Space and N do nothing.
   void setRunKeys(std::function<bool(OperatorAction)> handler) { m_runKeys = std::move(handler); }
+
+  // Where the host's picture is: the first zoom centres on its middle when cursor 1 is hidden
+  // (default: the middle of the displayed frame).
+  void setPictureCentre(const ZoomCentre& centre) { m_centre = centre; }
+  // What S does with the video output (before window scaling): the host writes it and returns
+  // what to print (the path written, or why not). Without a handler S says it cannot.
+  void setSnapshotHandler(std::function<std::string(const device::VideoFrame&)> handler) {
+    m_snapshot = std::move(handler);
+  }
+
+  // The title names what is shown and its state: "NAME - box K/N", "NAME - done".
+  void setName(const std::string& name, int boxes = 0);
+  void boxShown();   // one more box has arrived (the title's K)
+  void done();       // the picture is finished
+  // The title as the state stands ("NAME - box K/N", "NAME - done", or NAME alone).
+  std::string title() const;
   // Escape was pressed or the window was closed.
   bool quit() const;
 
@@ -55,6 +71,7 @@ class LiveView {
  private:
   LiveView(device::Device& device, std::unique_ptr<Window> window, std::ostream& console);
   void runKeys(bool hostReading);
+  void runKey(const OperatorKey& key);
   std::uint64_t generation() const;
 
   device::Device& m_device;
@@ -66,6 +83,11 @@ class LiveView {
   std::function<bool(OperatorAction)> m_runKeys;
   bool m_quit = false;
   bool m_toldWaiting = false;
+  ZoomCentre m_centre;
+  std::function<std::string(const device::VideoFrame&)> m_snapshot;
+  std::string m_name;
+  int m_boxes = 0, m_shownBoxes = 0;
+  bool m_done = false;
   std::uint64_t m_shown = ~std::uint64_t(0);
   std::chrono::steady_clock::time_point m_lastShow{};
 };
@@ -77,7 +99,10 @@ class LiveViewSink : public protocol::WordSink {
   explicit LiveViewSink(LiveView& view) : m_view(view) {}
   using protocol::WordSink::write;
   void write(std::span<const protocol::Word>) override { m_view.service(); }
-  void mark(const protocol::BoxMark&) override { m_view.show(); }
+  void mark(const protocol::BoxMark&) override {
+    m_view.boxShown();
+    m_view.show();
+  }
 
  private:
   LiveView& m_view;
