@@ -56,7 +56,10 @@ class PacedDevice : public dev::DeviceSink {
     }
     m_last = std::chrono::steady_clock::now();
     ++m_marks;
-    if (m_window) m_window->show();
+    if (m_window) {
+      m_window->boxArrived();
+      m_window->show();
+    }
   }
   // The trace has ended: its last box is complete.
   void end() {
@@ -157,7 +160,7 @@ int replayCommand(const ReplayOptions& o) {
   device.setEventHandler([&](const dev::Event& e) { events.add(e, name); });
   std::unique_ptr<LiveWindow> window;
   if (o.window) {
-    window = LiveWindow::open(device, o.scale, error);
+    window = LiveWindow::open(device, o.scale, "gmr27 replay " + std::filesystem::path(name).filename().string(), error);
     if (!window) printError(error + "; replaying without a window");
   }
   cli::catchStopSignals();
@@ -194,6 +197,7 @@ int replayCommand(const ReplayOptions& o) {
   }
   std::unique_ptr<fileio::OutputFile> shot;
   if (window) {
+    window->done();
     gate.complete(o.hold != 0.0);
     window->show();
     if (!o.screenshot.empty() && !(shot = takeScreenshot(*window, o.screenshot, error))) {

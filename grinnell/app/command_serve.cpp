@@ -121,7 +121,10 @@ int serveCommand(const ServeOptions& o) {
   if (!o.quiet) options.log = note;
   // Each box is shown as it begins, so the picture grows box by box as in 1984.
   options.onMark = [&](const grinnell::protocol::BoxMark&) {
-    if (window) window->show();
+    if (window) {
+      window->boxArrived();
+      window->show();
+    }
   };
   grinnell::link::DeviceServer server(device, options);
   if (!server.listen(o.socket, error)) {
@@ -129,7 +132,7 @@ int serveCommand(const ServeOptions& o) {
     return EXIT_RUNTIME;
   }
   if (o.window) {
-    window = LiveWindow::open(device, o.scale, error);
+    window = LiveWindow::open(device, o.scale, "gmr27 serve", error);
     if (!window) printError(error + "; serving without a window");
   }
 

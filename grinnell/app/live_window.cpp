@@ -6,6 +6,7 @@
 
 #include <cli/stop_signals.h>
 #include <imageio/image_io.h>
+#include <imageio/snapshot.h>
 
 #ifdef GRINNELL_HAVE_WINDOW
 #include <grinnell/window/live_view.h>
@@ -19,19 +20,26 @@ struct LiveWindow::Impl {
   std::unique_ptr<grinnell::window::LiveView> view;
 };
 
-std::unique_ptr<LiveWindow> LiveWindow::open(grinnell::device::Device& device, int scale, std::string& error) {
+std::unique_ptr<LiveWindow> LiveWindow::open(grinnell::device::Device& device, int scale, const std::string& name,
+                                             std::string& error) {
   grinnell::window::WindowOptions options;
   options.scale = scale;
-  options.title = "GMR-27 (" + device.config().spec() + ")";
+  options.title = name;
+  options.className = "gmr27";
   auto impl = std::make_unique<Impl>();
   impl->view = grinnell::window::LiveView::open(device, options, std::cout, error);
   if (!impl->view) return nullptr;
+  impl->view->setSnapshotHandler([](const grinnell::device::VideoFrame& frame) {
+    return imageio::writeSnapshot("gmr27", frame.width, frame.height, frame.rgb);
+  });
   std::cout << "The window shows the device; press H or ? for the keys, Escape to quit.\n" << std::flush;
   return std::unique_ptr<LiveWindow>(new LiveWindow(std::move(impl)));
 }
 
 void LiveWindow::service(bool hostReading) { m_impl->view->service(hostReading); }
 void LiveWindow::show() { m_impl->view->show(); }
+void LiveWindow::boxArrived() { m_impl->view->boxShown(); }
+void LiveWindow::done() { m_impl->view->done(); }
 void LiveWindow::waitFor(double seconds, bool hostReading) { m_impl->view->waitFor(seconds, hostReading); }
 bool LiveWindow::quit() const { return m_impl->view->quit(); }
 
@@ -72,13 +80,15 @@ bool LiveWindow::screenshot(fileio::OutputFile& out, std::string& error) {
 
 struct LiveWindow::Impl {};
 
-std::unique_ptr<LiveWindow> LiveWindow::open(grinnell::device::Device&, int, std::string& error) {
+std::unique_ptr<LiveWindow> LiveWindow::open(grinnell::device::Device&, int, const std::string&, std::string& error) {
   error = "this gmr27 was built without the window (TEMPUS_WINDOW=OFF); use -o FILE to write the picture";
   return nullptr;
 }
 
 void LiveWindow::service(bool) {}
 void LiveWindow::show() {}
+void LiveWindow::boxArrived() {}
+void LiveWindow::done() {}
 void LiveWindow::waitFor(double, bool) {}
 bool LiveWindow::quit() const { return false; }
 void LiveWindow::hold(double) {}

@@ -290,10 +290,13 @@ int runRender(const RenderArgs& args) {
   grinnell::device::DeviceSink deviceSink(device);
   DeviceRoute route;
   int routeExit = EXIT_OK;
+  route.setWindowScale(args.scale);
   if (throughDevice && !route.open(args.device, args.window, device, plan.writer.layout, error, routeExit)) {
     std::cerr << "tempus: error: " << error << "\n";
     return routeExit;
   }
+  route.nameWindow(std::filesystem::path(args.scene).stem().string(), scene->boxCount(), scene->width,
+                   scene->height);
   WordTee words(route.sinks(deviceSink, trace.get()));
   BoxWriter writer(words, plan.writer);
 
@@ -400,8 +403,10 @@ int runRender(const RenderArgs& args) {
     // ENTER in the window prints the record under cursor 1, until Escape.
     grinnell::device::DeviceSink pickSink(device);
     WordTee pickWords(route.sinks(pickSink, nullptr));
-    while (route.windowOpen() && cli::stopSignal() == 0) {
+    // A pick whose ENTER came just before Escape is still printed; a stop signal ends the loop.
+    for (bool open = route.windowOpen(); open && cli::stopSignal() == 0;) {
       route.wait(0.05);
+      open = route.windowOpen();
       if (const auto pick = readCursorPick(pickWords, device, scene->width, scene->height)) {
         printPick(std::cout, *pick, *scene, geometry, false);
       }

@@ -51,6 +51,7 @@ struct RenderArgs {
   bool window = false;             // show the boxes arriving in a window
   double hold = -1.0;              // after the render, keep the window this long (negative: until Escape)
   TeachingArgs teaching;           // --pace, --outlines, --frames, --gif, --view, --volumes (teaching.h)
+  int scale = 1;                   // with --window: window pixels per device pixel, 1 to 4
   bool inspect = false;            // with --window: ENTER prints the record under cursor 1
   bool paused = false;             // with --window: start paused (Space resumes, N steps)
 };

@@ -9,6 +9,7 @@
 #include <grinnell/link/link_sink.h>
 #ifdef GRINNELL_HAVE_WINDOW
 #include <grinnell/window/live_view.h>
+#include <imageio/snapshot.h>
 #endif
 
 #include "commands.h"
@@ -63,11 +64,14 @@ bool DeviceRoute::open(const std::string& device, bool window, grinnell::device:
   if (window) {
 #ifdef GRINNELL_HAVE_WINDOW
     grinnell::window::WindowOptions options;
-    options.title = "TEMPUS on the GMR-27";
+    options.title = "tempus";
+    options.className = "tempus";
+    options.scale = m_scale;
     std::string why;
     m_parts->view = grinnell::window::LiveView::open(local, options, std::cout, why);
     if (m_parts->view) {
       m_parts->viewSink = std::make_unique<grinnell::window::LiveViewSink>(*m_parts->view);
+      nameWindow("tempus", 0, 0, 0);
     } else {
       std::cerr << "tempus: warning: " << why << "; rendering without a window\n";
     }
@@ -78,6 +82,28 @@ bool DeviceRoute::open(const std::string& device, bool window, grinnell::device:
 #endif
   }
   return true;
+}
+
+void DeviceRoute::nameWindow(const std::string& name, int boxes, int width, int height) {
+#ifdef GRINNELL_HAVE_WINDOW
+  if (!m_parts->view) return;
+  m_parts->view->setName(name, boxes);
+  if (width > 0 && height > 0) m_parts->view->setPictureCentre({unsigned(width / 2), unsigned(height / 2)});
+  m_parts->view->setSnapshotHandler([name](const grinnell::device::VideoFrame& frame) {
+    return imageio::writeSnapshot(name, frame.width, frame.height, frame.rgb);
+  });
+#else
+  static_cast<void>(name);
+  static_cast<void>(boxes);
+  static_cast<void>(width);
+  static_cast<void>(height);
+#endif
+}
+
+void DeviceRoute::windowDone() {
+#ifdef GRINNELL_HAVE_WINDOW
+  if (m_parts->view) m_parts->view->done();
+#endif
 }
 
 std::vector<grinnell::protocol::WordSink*> DeviceRoute::sinks(grinnell::protocol::WordSink& local,
@@ -94,6 +120,7 @@ std::vector<grinnell::protocol::WordSink*> DeviceRoute::sinks(grinnell::protocol
 
 bool DeviceRoute::finish(std::string& error) {
 #ifdef GRINNELL_HAVE_WINDOW
+  windowDone();
   if (m_parts->view) m_parts->view->show();
 #endif
   return !m_parts->link || m_parts->link->finish(error);

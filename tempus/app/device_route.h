@@ -21,6 +21,13 @@ class DeviceRoute {
  public:
   DeviceRoute();
   ~DeviceRoute();
+  // The window's scale (1 to 4), before open().
+  void setWindowScale(int scale) { m_scale = scale; }
+  // What the window shows: its title ("NAME - box K/N", then "NAME - done"), where S's snapshot
+  // goes (NAME-NNN.png) and the picture (width x height at device (0, 0)) the first zoom centres on.
+  void nameWindow(const std::string& name, int boxes, int width, int height);
+  // The title says the picture is done (finish() says it too).
+  void windowDone();
   // Connects to the server (waiting while it serves another client) and checks that its device
   // has the layout the words are for; opens the window (without a display: a warning, no
   // window). False with `error` and the exit code when the link cannot be made.
@@ -50,6 +57,7 @@ class DeviceRoute {
  private:
   struct Parts;
   std::unique_ptr<Parts> m_parts;
+  int m_scale = 1;
 };
 
 }  // namespace tempus::app

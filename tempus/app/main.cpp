@@ -3,11 +3,11 @@
 //   tempus render SCENE [-o FILE] [--records FILE.exr] [--size WxH] [--box N] [--threads N]
 //                       [--no-shadows] [--seed N] [--order ORDER] [--config default|maryland]
 //                       [--lut identity|gamma|invert] [--trace FILE] [--unpacker]
-//                       [--device local|unix:PATH] [--window [--hold SECONDS] [--inspect]]
+//                       [--device local|unix:PATH] [--window [--scale N] [--hold SECONDS] [--inspect]]
 //                       [--pace SECONDS|vax[:SCALE]] [--outlines] [--frames DIR] [--gif FILE]
 //                       [--view VIEW] [--volumes OBJECT[:LIGHT[:POINT]]]
 //                       [--option NAME=VALUE]... [--sampling random|lattice|stratified] [--points N]
-//   tempus reproduce [--out DIR] [--no-window] [--pace SECONDS|vax] [--outlines]
+//   tempus reproduce [--out DIR] [--no-window] [--scale N] [--pace SECONDS|vax] [--outlines]
 //   tempus points SCENE [--seed N] [--option ...] [--sampling ...] [--points N]
 //   tempus inspect SCENE X Y [--trace] [--option ...] [--sampling ...] [--points N]
 //
@@ -88,6 +88,8 @@ int main(int argc, char** argv) {
   renderCmd->add_flag("--window", render.window,
                       "Show the boxes arriving in a window (keys: H; Space pauses, N steps, Escape stops)");
   renderCmd->add_flag("--paused", render.paused, "With --window: start paused, before the first box");
+  renderCmd->add_option("--scale", render.scale, "Window pixels per device pixel, 1 to 4 (the window can be resized)")
+      ->check(CLI::Range(1, 4));
   renderCmd->add_option("--hold", render.hold,
                         "After the render, keep the window SECONDS (default: until Escape or closed)");
   addEditOptions(*renderCmd, render.edits);

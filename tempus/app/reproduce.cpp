@@ -120,7 +120,9 @@ int renderFigure(const fs::path& scenePath, const fs::path& outDir, const Reprod
   const std::string stem = scenePath.stem().string();
   progress.begin(stem + " (" + counting + ")", scene->boxCount(), "box");
   gate.begin(stem, scene->boxCount());
+  route.nameWindow(stem, scene->boxCount(), scene->width, scene->height);
   if (!renderFrame(*scene, geometry, session, options)) return FIGURE_STOPPED;
+  route.windowDone();
   if (!writer.ok()) {
     std::cerr << "tempus: error: " << scenePath.string() << ": the box writer stopped: " << writer.error() << "\n";
     return EXIT_BAD_INPUT;
@@ -184,6 +186,7 @@ int runReproduce(const ReproduceArgs& args) {
   });
   DeviceRoute route;
   int code = EXIT_OK;
+  route.setWindowScale(args.scale);
   if (!args.noWindow && displayPresent() && !route.open("local", true, device, DeviceLayout::Default, error, code)) {
     std::cerr << "tempus: error: " << error << "\n";
     return code;

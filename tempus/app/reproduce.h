@@ -17,6 +17,7 @@ struct ReproduceArgs {
   bool outlines = false;      // box outlines and numbers on the overlay, in the window and the files
   std::string order = "rows";
   int threads = 0;
+  int scale = 1;              // window pixels per device pixel, 1 to 4
   double hold = 1.0;          // seconds each finished figure stays in the window
   bool paused = false;        // start paused in the window (Space resumes, N steps)
   bool quiet = false;         // no progress and no final line

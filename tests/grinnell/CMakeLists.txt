@@ -79,7 +79,7 @@ if(TARGET gmr27)
 
   # A helper that compares decoded pixels with hand-written descriptions (never file bytes).
   add_executable(gmr27_test_tool gmr27_test_tool.cpp)
-  target_link_libraries(gmr27_test_tool PRIVATE imageio::imageio)
+  target_link_libraries(gmr27_test_tool PRIVATE imageio::imageio grinnell::device grinnell::trace)
 
   set(_p ${CMAKE_CURRENT_SOURCE_DIR}/programs)
   set(_s ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
@@ -274,7 +274,8 @@ if(TARGET gmr27)
   if(TARGET tempus)
     list(APPEND _live_env "TEMPUS=$<TARGET_FILE:tempus>")
   endif()
-  foreach(_case serve_clients serve_busy serve_events serve_guards window_replay window_serve window_render)
+  foreach(_case serve_clients serve_busy serve_events serve_guards window_replay window_serve window_render
+                window_pick window_snapshot)
     add_test(NAME grinnell.live.${_case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_program_test.sh ${_case})
     set_tests_properties(grinnell.live.${_case} PROPERTIES LABELS live SKIP_RETURN_CODE 77
                          ENVIRONMENT "${_live_env};WORK=${_o}/live_${_case}")

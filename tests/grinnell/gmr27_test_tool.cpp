@@ -10,8 +10,11 @@
 //                                        messages, sent without waiting for READY; prints "sent"
 //                                        once every send() returned, then holds the connection
 //                                        open until the server closes it
+//   gmr27_test_tool videocut TRACE N OUT the device's whole video output after the first N words
+//                                        of the trace, written to OUT: a replay cut there
 // Exit 0 when the check holds (or the copy was made, or the words were sent), 1 otherwise.
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -20,6 +23,9 @@
 #include <string>
 #include <vector>
 
+#include <grinnell/device/device.h>
+#include <grinnell/device/device_sink.h>
+#include <grinnell/trace/trace_reader.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -182,6 +188,56 @@ int inset(const std::string& shotPath, const std::string& picturePath, int scale
   return wrong ? 1 : 0;
 }
 
+// A device sink that takes the first `cut` words only.
+class CutSink : public grinnell::device::DeviceSink {
+ public:
+  CutSink(grinnell::device::Device& d, std::uint64_t cut) : DeviceSink(d), m_left(cut) {}
+  using DeviceSink::write;
+  void write(std::span<const grinnell::protocol::Word> words) override {
+    const std::size_t n = std::size_t(std::min<std::uint64_t>(m_left, words.size()));
+    if (n > 0) DeviceSink::write(words.first(n));
+    m_left -= n;
+  }
+  std::size_t read(std::span<grinnell::protocol::Word> out) override { return m_left > 0 ? DeviceSink::read(out) : 0; }
+  std::uint64_t left() const { return m_left; }
+
+ private:
+  std::uint64_t m_left;
+};
+
+int videoCut(const std::string& tracePath, std::uint64_t cut, const std::string& outPath) {
+  std::ifstream in(tracePath, std::ios::binary);
+  const grinnell::trace::TraceReadResult head = grinnell::trace::readTraceHeader(in);
+  if (!head.headerOk) {
+    std::cerr << tracePath << ": " << head.error << "\n";
+    return 1;
+  }
+  std::string error;
+  const std::optional<grinnell::device::Config> config = grinnell::device::Config::parse(head.header.config, error);
+  if (!config) {
+    std::cerr << error << "\n";
+    return 1;
+  }
+  grinnell::device::Device device(*config);
+  CutSink sink(device, cut);
+  const grinnell::trace::TraceReadResult body = grinnell::trace::readTraceBody(in, head, sink);
+  if (!body.ok || sink.left() > 0) {
+    std::cerr << tracePath << ": " << (body.ok ? "fewer words than " + std::to_string(cut) : body.error) << "\n";
+    return 1;
+  }
+  const grinnell::device::VideoFrame frame = device.video();
+  imageio::Image image;
+  image.width = frame.width;
+  image.height = frame.height;
+  image.channels = 3;
+  image.pixels = frame.rgb;
+  if (!imageio::writeImage(outPath, image, error)) {
+    std::cerr << error << "\n";
+    return 1;
+  }
+  return 0;
+}
+
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -211,7 +267,8 @@ int main(int argc, char** argv) {
     return spit(a[2], bytes) ? 0 : 1;
   }
   if (a.size() == 4 && a[0] == "inset") return inset(a[1], a[2], std::stoi(a[3]));
+  if (a.size() == 4 && a[0] == "videocut") return videoCut(a[1], std::stoull(a[2]), a[3]);
   std::cerr << "usage: gmr27_test_tool check IMAGE SPEC | truncate IN OUT N | flip IN OUT OFFSET | "
-               "inset SHOT PICTURE SCALE\n";
+               "inset SHOT PICTURE SCALE | videocut TRACE N OUT\n";
   return 1;
 }

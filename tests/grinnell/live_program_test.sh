@@ -16,6 +16,13 @@
 #   window_render   (Xvfb) a scene rendered to a trace, replayed in a window: the screenshot
 #                   (SHOT_OUT, default WORK/window.png; scripts/window-screenshot writes the docs'
 #                   one) equals the render's picture; tempus render --window itself
+#   window_pick     (Xvfb, xdotool) real clicks and keys in tempus render --window --inspect:
+#                   a click and Return print what tempus inspect prints for that pixel (a lit, a
+#                   penumbra and an umbra cell of fig07), at scale 1 and 2, after a zoom, a pan
+#                   and a resize; the title and WM_CLASS; --scale 2's size
+#   window_snapshot (Xvfb, xdotool) S during a paced render writes fig07-001.png: the device's
+#                   video output, equal to a replay of the render's trace cut at the words the
+#                   snapshot names
 # Exit 0 when every check holds, 77 (skipped) when a window case finds no xvfb-run, 1 otherwise.
 set -uo pipefail
 CASE=$1
@@ -51,6 +58,29 @@ stop_server() {
 }
 XVFB=(xvfb-run -a -s "-screen 0 1280x1024x24")
 need_xvfb() { command -v xvfb-run > /dev/null || { echo "xvfb-run is not installed: skipped"; exit 77; }; }
+need_xdotool() {
+  command -v xdotool > /dev/null || { echo "xdotool is not installed (scripts/deps.sh installs it): skipped"; exit 77; }
+  [ -n "${TEMPUS:-}" ] || { echo "no tempus program: skipped"; exit 77; }
+}
+# The functions the window cases run inside xvfb-run: each action waits for the console lines
+# it prints (never for a time).
+cat > x_helpers.sh <<'HELPERS'
+fail() { echo "FAIL: $*" >&2; exit 1; }
+lines() { wc -l < console.txt; }
+# upto N: until console.txt has N lines (at most 20 s, then fail).
+upto() {
+  for _ in $(seq 1 1000); do [ "$(lines)" -ge "$1" ] && return 0; sleep 0.02; done
+  cat console.txt >&2
+  fail "the console never reached $1 lines"
+}
+# act N XDOTOOL-ARGS...: one real X action, then its N console lines.
+act() {
+  local n=$1; shift
+  local before; before=$(lines)
+  xdotool "$@" || fail "xdotool $*"
+  upto $((before + n))
+}
+HELPERS
 
 "$GMR27" asm "$SOURCE/tests/grinnell/programs/boxes.gws" --trace --size 128x64 -o boxes.gmr || fail "asm"
 
@@ -146,6 +176,97 @@ window_render)
   ! grep -q "without a window" out.txt || fail "tempus render --window opened no window: $(cat out.txt)"
   expect 0 "" "$TEMPUS" render "$SOURCE/tests/programs/scenes/colour_room.surf" --quiet -o plain.png
   "$TOOL" inset live.png plain.png 1 || fail "tempus render --window wrote another picture"
+  ;;
+window_pick)
+  need_xvfb
+  need_xdotool
+  FIG=fig07
+  cp "$SOURCE/scenes/$FIG.surf" . && cp -r "$SOURCE/scenes/figures" . || fail "copy the scene"
+  # A lit cell, an umbra cell under the block and a penumbra cell at its shadow's edge (image
+  # pixels of the 256 x 256 picture, y from the top), and what tempus inspect prints for each.
+  set -- L 40 200 U 80 152 P 70 140
+  while [ $# -gt 0 ]; do
+    "$TEMPUS" inspect $FIG.surf "$2" "$3" --size 256x256 > "want_$1.txt" || fail "inspect $1"
+    eval "$1X=$2 $1Y=$3"
+    shift 3
+  done
+  grep -q "object: 0 'floor'" want_L.txt && grep -q "Sf list: NIL" want_L.txt || fail "L is not lit floor: $(cat want_L.txt)"
+  grep -q "object: 0 'floor'" want_U.txt && grep -q "darkness level 10 of n = 10" want_U.txt ||
+    fail "U is not in the umbra: $(cat want_U.txt)"
+  grep -q "object: 0 'floor'" want_P.txt && grep -q "darkness level [1-9] of n = 10" want_P.txt ||
+    fail "P is not in the penumbra: $(cat want_P.txt)"
+  cat > pick_run.sh <<INNER
+. ./x_helpers.sh
+# The picture's pixel (x, y) is device element x, line 255 - y: frame row 256 + y.
+"$TEMPUS" render $FIG.surf --size 256x256 --quiet -o pick.png --window --inspect --scale \$SCALE > console.txt 2> err.txt &
+P=\$!
+upto 1
+W=\$(xdotool search --sync --name "^$FIG - done\$" | head -1)
+xprop -id "\$W" WM_CLASS | grep -q '"tempus", "tempus"' || fail "WM_CLASS: \$(xprop -id "\$W" WM_CLASS)"
+xdotool getwindowgeometry "\$W" | grep -q "Geometry: \$((512 * SCALE))x\$((512 * SCALE))" ||
+  fail "the window is not \$((512 * SCALE)) square: \$(xdotool getwindowgeometry "\$W")"
+s=\$SCALE
+pick() {  # pick NAME WINDOW_X WINDOW_Y [SUFFIX]: a click there, then Return, and the record kept
+  local n; n=\$(wc -l < "want_\$1.txt")
+  act 1 mousemove --window "\$W" "\$2" "\$3" click 1
+  act \$((n + 1)) key Return
+  tail -n "\$n" console.txt > "got_\$1_\$SCALE\$4.txt"
+}
+pick L \$((s * $LX + s / 2)) \$((s * (256 + $LY) + s / 2))
+pick U \$((s * $UX + s / 2)) \$((s * (256 + $UY) + s / 2))
+pick P \$((s * $PX + s / 2)) \$((s * (256 + $PY) + s / 2))
+if [ "\$SCALE" = 1 ]; then
+  # Cursor 1 stands at P: the first zoom (x2) centres on it, so the frame's middle shows P, and
+  # a pixel d away in memory is 2d away on the screen.
+  # (Frame row 255 is displayed line 256, the middle; memory lines grow upwards, image rows down.)
+  act 1 key plus
+  pick P 257 255 _zoom
+  pick U \$((256 + 2 * ($UX - $PX) + 1)) \$((255 + 2 * ($UY - $PY))) _zoom
+  # A pan right moves the point 32 / 2 = 16 elements: the same pixel is 32 screen pixels left.
+  act 1 key Right
+  pick L \$((256 + 2 * ($LX - $PX - 16) + 1)) \$((255 + 2 * ($LY - $PY))) _pan
+else
+  # Resized to 1100 x 700: x1 fits, the frame centred at (294, 94).
+  xdotool windowsize "\$W" 1100 700
+  pick U \$((294 + $UX)) \$((94 + 256 + $UY)) _resized
+fi
+xdotool key Escape
+wait \$P || fail "tempus render exited \$?: \$(cat err.txt)"
+INNER
+  for SCALE in 1 2; do
+    expect 0 "" env SCALE=$SCALE "${XVFB[@]}" bash pick_run.sh
+    cp console.txt "console_$SCALE.txt"
+  done
+  grep -q "^keys: click or J L I K cursor 1, Return ENTER" console_1.txt || fail "no line of keys: $(head -3 console_1.txt)"
+  for got in got_*.txt; do
+    name=${got#got_}
+    want=want_${name%%_*}.txt
+    diff -u "$want" "$got" || fail "$got differs from tempus inspect's record"
+  done
+  [ "$(ls got_*.txt | wc -l)" = 10 ] || fail "not every pick was made: $(ls got_*.txt)"
+  "$TEMPUS" render $FIG.surf --size 256x256 --quiet -o plain.png || fail "plain render"
+  "$TOOL" inset pick.png plain.png 1 || fail "the window's render wrote another picture"
+  ;;
+window_snapshot)
+  need_xvfb
+  need_xdotool
+  cat > snap_run.sh <<INNER
+. ./x_helpers.sh
+"$TEMPUS" render "$SOURCE/scenes/fig07.surf" --size 256x256 --quiet -o snap.png --trace snap.gmr --window \
+  --pace 0.3 --outlines --hold 0 > console.txt 2> err.txt &
+P=\$!
+upto 1
+W=\$(xdotool search --sync --name "^fig07 - box ([4-9]|1[0-5])/16\$" | head -1)
+[ -n "\$W" ] || fail "no window titled 'fig07 - box K/16'"
+act 1 mousemove --window "\$W" 100 100 key s
+wait \$P || fail "tempus render exited \$?: \$(cat err.txt)"
+INNER
+  expect 0 "" "${XVFB[@]}" bash snap_run.sh
+  line=$(grep "^snapshot: " console.txt) || fail "no snapshot line: $(cat console.txt)"
+  [[ $line =~ ^snapshot:\ wrote\ fig07-001.png\ \(512\ x\ 512\),\ after\ ([0-9]+)\ host\ words\ \(box\ [0-9]+/16\)$ ]] ||
+    fail "the snapshot line: $line"
+  "$TOOL" videocut snap.gmr "${BASH_REMATCH[1]}" cut.png || fail "videocut"
+  "$TOOL" inset fig07-001.png cut.png 1 || fail "the snapshot is not the replay cut at ${BASH_REMATCH[1]} words"
   ;;
 serve_events)
   # Raw words sent to a server with --events: the summary when it stops names each kind, its
