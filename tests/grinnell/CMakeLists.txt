@@ -275,7 +275,7 @@ if(TARGET gmr27)
     list(APPEND _live_env "TEMPUS=$<TARGET_FILE:tempus>")
   endif()
   foreach(_case serve_clients serve_busy serve_events serve_guards window_replay window_serve window_render
-                window_pick window_snapshot)
+                window_pick window_snapshot window_golden)
     add_test(NAME grinnell.live.${_case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_program_test.sh ${_case})
     set_tests_properties(grinnell.live.${_case} PROPERTIES LABELS live SKIP_RETURN_CODE 77
                          ENVIRONMENT "${_live_env};WORK=${_o}/live_${_case}")

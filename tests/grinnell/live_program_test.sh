@@ -23,6 +23,10 @@
 #   window_snapshot (Xvfb, xdotool) S during a paced render writes fig07-001.png: the device's
 #                   video output, equal to a replay of the render's trace cut at the words the
 #                   snapshot names
+#   window_golden   (Xvfb, xdotool) Figure 7 with its box outlines, a penumbra cell clicked and
+#                   picked, kept by S: equal to docs/images/window-pick.png (with
+#                   TEMPUS_UPDATE_GOLDEN=1 the file is written there instead), its record equal
+#                   to docs/images/window-pick.txt
 # Exit 0 when every check holds, 77 (skipped) when a window case finds no xvfb-run, 1 otherwise.
 set -uo pipefail
 CASE=$1
@@ -267,6 +271,39 @@ INNER
     fail "the snapshot line: $line"
   "$TOOL" videocut snap.gmr "${BASH_REMATCH[1]}" cut.png || fail "videocut"
   "$TOOL" inset fig07-001.png cut.png 1 || fail "the snapshot is not the replay cut at ${BASH_REMATCH[1]} words"
+  ;;
+window_golden)
+  need_xvfb
+  need_xdotool
+  GOLDEN=$SOURCE/docs/images/window-pick.png
+  RECORD=$SOURCE/docs/images/window-pick.txt
+  "$TEMPUS" inspect "$SOURCE/scenes/fig07.surf" 140 280 > want.txt || fail "inspect"
+  cat > golden_run.sh <<INNER
+. ./x_helpers.sh
+"$TEMPUS" render "$SOURCE/scenes/fig07.surf" --quiet -o golden.png --outlines --window --inspect > console.txt 2> err.txt &
+P=\$!
+upto 1
+W=\$(xdotool search --sync --name "^fig07 - done\$" | head -1)
+# Image pixel (140, 280) of the 512 x 512 picture is window pixel (140, 280) at scale 1.
+act 1 mousemove --window "\$W" 140 280 click 1
+act \$((\$(wc -l < want.txt) + 1)) key Return
+act 1 key s
+xdotool key Escape
+wait \$P || fail "tempus render exited \$?: \$(cat err.txt)"
+INNER
+  expect 0 "" "${XVFB[@]}" bash golden_run.sh
+  grep -q "^snapshot: wrote fig07-001.png (512 x 512)" console.txt || fail "no snapshot: $(cat console.txt)"
+  grep -A "$(($(wc -l < want.txt) - 1))" "^cell (140, 280)" console.txt > got.txt
+  diff -u want.txt got.txt || fail "the picked record differs from tempus inspect's"
+  if [ "${TEMPUS_UPDATE_GOLDEN:-}" = 1 ]; then
+    cp fig07-001.png "$GOLDEN" && cp got.txt "$RECORD" || fail "cannot write $GOLDEN"
+    echo "wrote $GOLDEN and $RECORD"
+  else
+    [ -f "$GOLDEN" ] || fail "the golden picture $GOLDEN is missing; make it with TEMPUS_UPDATE_GOLDEN=1"
+    "$TOOL" inset fig07-001.png "$GOLDEN" 1 ||
+      fail "the window differs from $GOLDEN (after a deliberate change, update it with TEMPUS_UPDATE_GOLDEN=1 and look at it)"
+    diff -u "$RECORD" got.txt || fail "the record differs from $RECORD"
+  fi
   ;;
 serve_events)
   # Raw words sent to a server with --events: the summary when it stops names each kind, its
