@@ -21,7 +21,8 @@ void addTeachingOptions(CLI::App& render, RenderArgs& args) {
                     "Draw the shadow volumes of OBJECT[:LIGHT[:POINT]] as a wireframe on the "
                     "overlay (default: every light, every point source)");
   render.add_flag("--inspect", args.inspect,
-                  "With --window: after the render, ENTER prints the cell record under cursor 1");
+                  "With --window: after the render, click a pixel and press Return (the device's ENTER): "
+                  "its cell record, as tempus inspect prints it");
 }
 
 CLI::App* addReproduceCommand(CLI::App& app, ReproduceArgs& args) {
