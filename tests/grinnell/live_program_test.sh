@@ -22,7 +22,7 @@
 #                   and a resize; the title and WM_CLASS; --scale 2's size
 #   window_snapshot (Xvfb, xdotool) S during a paced render writes fig07-001.png: the device's
 #                   video output, equal to a replay of the render's trace cut at the words the
-#                   snapshot names
+#                   snapshot names; the same in gmr27 replay (gmr27-001.png), its title and WM_CLASS
 #   window_golden   (Xvfb, xdotool) Figure 7 with its box outlines, a penumbra cell clicked and
 #                   picked, kept by S: equal to docs/images/window-pick.png (with
 #                   TEMPUS_UPDATE_GOLDEN=1 the file is written there instead), its record equal
@@ -271,6 +271,24 @@ INNER
     fail "the snapshot line: $line"
   "$TOOL" videocut snap.gmr "${BASH_REMATCH[1]}" cut.png || fail "videocut"
   "$TOOL" inset fig07-001.png cut.png 1 || fail "the snapshot is not the replay cut at ${BASH_REMATCH[1]} words"
+  # gmr27 replay: the title names the trace, WM_CLASS the program, S writes gmr27-001.png.
+  cat > replay_run.sh <<INNER
+. ./x_helpers.sh
+"$GMR27" replay snap.gmr --window --pace 0.3 --hold 0 > console.txt 2> err.txt &
+P=\$!
+upto 1
+W=\$(xdotool search --sync --name "^gmr27 replay snap.gmr - box ([4-9]|1[0-5])\$" | head -1)
+[ -n "\$W" ] || fail "no window titled 'gmr27 replay snap.gmr - box K'"
+xprop -id "\$W" WM_CLASS | grep -q '"gmr27", "gmr27"' || fail "WM_CLASS: \$(xprop -id "\$W" WM_CLASS)"
+act 1 mousemove --window "\$W" 100 100 key s
+wait \$P || fail "gmr27 replay exited \$?: \$(cat err.txt)"
+INNER
+  expect 0 "" "${XVFB[@]}" bash replay_run.sh
+  line=$(grep "^snapshot: " console.txt) || fail "no snapshot line: $(cat console.txt)"
+  [[ $line =~ ^snapshot:\ wrote\ gmr27-001.png\ \(512\ x\ 512\),\ after\ ([0-9]+)\ host\ words\ \(box\ [0-9]+\)$ ]] ||
+    fail "the replay's snapshot line: $line"
+  "$TOOL" videocut snap.gmr "${BASH_REMATCH[1]}" cut2.png || fail "videocut"
+  "$TOOL" inset gmr27-001.png cut2.png 1 || fail "the replay's snapshot is not the trace cut at ${BASH_REMATCH[1]} words"
   ;;
 window_golden)
   need_xvfb
