@@ -19,9 +19,11 @@
 #include <imageio/image_io.h>
 #include <surfsup/options.h>
 #include <surfsup/reader.h>
+#include <tempus/box_overlay.h>
 #include <tempus/box_writer.h>
 #include <tempus/frame_geometry.h>
 #include <tempus/frame_sinks.h>
+#include <tempus/index_coder.h>
 #include <tempus/inspect.h>
 #include <tempus/open_surfaces.h>
 #include <tempus/renderer.h>
@@ -201,6 +203,24 @@ bool planDevice(const RenderArgs& args, DevicePlan& plan) {
 
 }  // namespace
 
+namespace {
+
+// The legend as a table: each index, its colour (the palette's codes) and what it means.
+void printLegend(std::ostream& out, const std::string& view, const IndexCoder& coder,
+                 const std::vector<LegendEntry>& legend) {
+  out << "legend of --view " << view << ":\n";
+  char line[64];
+  for (const LegendEntry& e : legend) {
+    const PaletteColour c = e.index < coder.palette().size() ? coder.palette()[e.index] : PaletteColour{};
+    std::snprintf(line, sizeof line, "  index %4u  colour %3u %3u %3u  ", e.index, unsigned(c.r), unsigned(c.g),
+                  unsigned(c.b));
+    out << line << e.label << "\n";
+  }
+  out << std::flush;
+}
+
+}  // namespace
+
 int runRender(const RenderArgs& args) {
   SceneOverrides overrides;
   if (!parseSize(args.size, overrides)) return EXIT_BAD_INPUT;
@@ -222,6 +242,10 @@ int runRender(const RenderArgs& args) {
     std::cerr << "tempus: error: "
               << (!error.empty() ? error : args.inspect && !args.window ? "--inspect needs --window" : "--paused needs --window")
               << "\n";
+    return EXIT_BAD_INPUT;
+  }
+  if (args.teaching.legend && args.teaching.view.empty()) {
+    std::cerr << "tempus: error: --legend needs --view (it is the view's legend)\n";
     return EXIT_BAD_INPUT;
   }
   surfsup::SymbolTable table;
@@ -368,6 +392,14 @@ int runRender(const RenderArgs& args) {
     std::cerr << "tempus: " << gate.stopLine() << "; nothing written\n";
     return gate.stopExitCode();
   }
+  // A view's legend: listed on stdout; drawn through the device's words into the files with
+  // --legend, else only into the window after the files' picture is taken (below).
+  const IndexCoder* coder = teaching.active() ? session.viewCoder() : nullptr;
+  const std::vector<LegendEntry> legend = coder ? coder->legend() : std::vector<LegendEntry>{};
+  if (coder) printLegend(std::cout, args.teaching.view, *coder, legend);
+  if (!legend.empty() && throughDevice && args.teaching.legend) {
+    words.write(legendWords(legend, scene->width, scene->height, plan.writer.layout));
+  }
   surfsup::Diagnostics notes;
   openSurfaces.report(notes);
   std::cerr << notes.str();
@@ -399,6 +431,11 @@ int runRender(const RenderArgs& args) {
                                       " boxes); nothing written (no -o)");
   if (route.windowOpen()) gate.complete(true);
   if (teaching.pace.kind == Pace::Kind::Vax) std::cerr << "tempus: " << session.modelSummary() << "\n";
+  if (!legend.empty() && throughDevice && !args.teaching.legend && route.windowOpen()) {
+    grinnell::device::DeviceSink legendSink(device);
+    WordTee legendWordsTee(route.sinks(legendSink, nullptr));
+    legendWordsTee.write(legendWords(legend, scene->width, scene->height, plan.writer.layout));
+  }
   if (args.inspect) {
     // ENTER in the window prints the record under cursor 1, until Escape.
     grinnell::device::DeviceSink pickSink(device);

@@ -33,6 +33,7 @@ struct TeachingArgs {
   std::string frames;   // a directory for one image per box
   std::string gif;      // an animated GIF of the arrival
   std::string view;     // teaching_views.h
+  bool legend = false;  // the view's legend in the written files too (the window always has it)
   std::string volumes;  // OBJECT[:LIGHT[:POINT]]
 };
 
@@ -99,6 +100,8 @@ class TeachingSession : public BoxSink {
   // Called after each GIF frame is encoded (done, total); false stops the encoding, and finish
   // then fails with "stopped".
   void onGifFrame(std::function<bool(int, int)> frameDone) { m_gifFrame = std::move(frameDone); }
+  // The view's coder (--view), or null.
+  const IndexCoder* viewCoder() const { return m_coder.get(); }
   // The first error while writing frames, or empty.
   const std::string& error() const { return m_error; }
 

@@ -17,6 +17,9 @@ void addTeachingOptions(CLI::App& render, RenderArgs& args) {
   render.add_option("--view", t.view,
                     "A false-colour view as indices and a palette: objects, darkness[:LIGHT], "
                     "regions[:LIGHT] or flags:OBJECT[:LIGHT[:POINT]] (docs/teaching.md)");
+  render.add_flag("--legend", t.legend,
+                  "With --view: draw the legend (swatches and labels) into the written files too; "
+                  "the window shows it and stdout lists it either way");
   render.add_option("--volumes", t.volumes,
                     "Draw the shadow volumes of OBJECT[:LIGHT[:POINT]] as a wireframe on the "
                     "overlay (default: every light, every point source)");

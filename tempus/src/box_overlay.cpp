@@ -6,6 +6,8 @@
 // Not emulated: nothing of 1984 (FIDELITY: overlay drawings are for teaching).
 #include "tempus/box_overlay.h"
 
+#include <algorithm>
+
 #include <grinnell/protocol/encode.h>
 #include <grinnell/protocol/mode_bits.h>
 
@@ -89,6 +91,66 @@ std::vector<Word> textWords(const std::string& text, int x, int y, unsigned chan
   words.push_back(enc::LDC(channels));
   words.push_back(enc::LSM(07777));
   appendText(words, text, x, y);
+  return words;
+}
+
+namespace {
+
+// A w x h rectangle of `value` written pixel by pixel into `channels` (the box writer's pattern:
+// LUM EBA after each WID, SLU LBA|EC at each row's end), from line `bottom` up.
+void fillWords(std::vector<Word>& w, unsigned channels, int x, int bottom, int width, int height, unsigned value) {
+  if (width <= 0 || height <= 0) return;
+  w.push_back(enc::LDC(channels));
+  w.push_back(enc::LSM(07777));
+  w.push_back(enc::LWM(lwm::Z));
+  w.push_back(enc::LUM(lum::EBA));
+  w.push_back(enc::LEB(1));
+  w.push_back(enc::LLB(1));
+  w.push_back(enc::LEC(nine(x)));
+  w.push_back(enc::LEA(nine(x)));
+  w.push_back(enc::LLA(nine(bottom)));
+  for (int r = 0; r < height; ++r) {
+    for (int c = 0; c < width; ++c) w.push_back(enc::WID(value));
+    w.push_back(enc::SLU(lum::LBA | lum::EC));
+  }
+}
+
+constexpr int LEGEND_X = 2, LEGEND_PITCH = 11;
+
+}  // namespace
+
+PixelRect legendRect(const std::vector<LegendEntry>& entries, int imageWidth, int imageHeight) {
+  std::size_t longest = 0;
+  for (const LegendEntry& e : entries) longest = std::max(longest, e.label.size());
+  PixelRect r;
+  r.x0 = LEGEND_X;
+  r.y0 = 2;
+  r.x1 = std::min(imageWidth, LEGEND_X + 16 + 7 * int(longest) + 3);
+  r.y1 = std::min(imageHeight, 2 + LEGEND_PITCH * int(entries.size()) + 3);
+  if (r.x1 < r.x0) r.x1 = r.x0;
+  if (r.y1 < r.y0) r.y1 = r.y0;
+  return r;
+}
+
+std::vector<Word> legendWords(const std::vector<LegendEntry>& entries, int imageWidth, int imageHeight, DeviceLayout layout) {
+  std::vector<Word> words;
+  if (entries.empty()) return words;
+  const unsigned image = layout == DeviceLayout::Default ? 07u : 03u;
+  const PixelRect r = legendRect(entries, imageWidth, imageHeight);
+  // The backing: image rows r.y0 .. r.y1 - 1 are device lines H - r.y1 .. H - 1 - r.y0.
+  fillWords(words, image, r.x0, imageHeight - r.y1, r.x1 - r.x0, r.y1 - r.y0, entries.back().index);
+  const int top = imageHeight - 3;
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const int bottom = top - 10 - LEGEND_PITCH * int(k);
+    if (bottom < 0) break;
+    fillWords(words, image, LEGEND_X + 3, bottom, 9, 9, entries[k].index);
+  }
+  setUp(words, overlayChannel(layout), lwm::Z, lum::EBA);
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    const int bottom = top - 10 - LEGEND_PITCH * int(k);
+    if (bottom < 0) break;
+    appendText(words, entries[k].label, LEGEND_X + 16, bottom);
+  }
   return words;
 }
 

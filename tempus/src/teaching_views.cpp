@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <surfsup/colour.h>
 
@@ -48,6 +49,20 @@ unsigned darknessOf(const BufferBox& box, int light, std::size_t cell) {
   return (box.flags[r] & SF_EXISTS) ? box.darkness[r] : 0u;
 }
 
+// The legends' longest list (the rest of a ramp or of the objects is left out).
+constexpr std::size_t LEGEND_LINES = 12;
+
+// A name in the device's character set (040-0137): capitals, other characters as '?'.
+std::string capitals(const std::string& name) {
+  std::string out;
+  for (const char c : name) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    const unsigned char up = (u >= 'a' && u <= 'z') ? static_cast<unsigned char>(u - 'a' + 'A') : u;
+    out.push_back(up >= 040 && up <= 0137 ? char(up) : '?');
+  }
+  return out;
+}
+
 class ObjectsView : public IndexCoder {
  public:
   ObjectsView(const Scene& scene, std::size_t mapSize) : m_entries(mapSize - 1) {
@@ -56,9 +71,12 @@ class ObjectsView : public IndexCoder {
     for (std::size_t k = 0; k < shown; ++k) {
       // Hues a golden angle apart, so neighbouring objects differ.
       m_palette.push_back(code(surfsup::hsvToRgb(double(k) * 137.50776, 0.55, 0.9)));
+      if (k < LEGEND_LINES) m_legend.push_back({unsigned(k + 1), capitals(scene.objects[k].name)});
     }
+    m_legend.push_back({0, "NOTHING"});
   }
   const std::vector<PaletteColour>& palette() const override { return m_palette; }
+  std::vector<LegendEntry> legend() const override { return m_legend; }
   void indices(const BufferBox& box, const PixelRect& r, std::vector<unsigned>& out) const override {
     for (int y = r.y0; y < r.y1; ++y) {
       for (int x = r.x0; x < r.x1; ++x) {
@@ -71,6 +89,7 @@ class ObjectsView : public IndexCoder {
  private:
   std::size_t m_entries;
   std::vector<PaletteColour> m_palette;
+  std::vector<LegendEntry> m_legend;
 };
 
 // Darkness and regions: the chosen lights (one, or all).
@@ -92,6 +111,24 @@ class LevelsView : public IndexCoder {
     m_palette.push_back(rgb8(0, 0, 0));  // the background, the map's last entry
   }
   const std::vector<PaletteColour>& palette() const override { return m_palette; }
+  std::vector<LegendEntry> legend() const override {
+    std::vector<LegendEntry> out;
+    if (m_kind == ViewKind::Darkness) {
+      // Every level, or LEGEND_LINES - 1 evenly spaced steps of a longer ramp.
+      const unsigned steps = std::min(m_levels, unsigned(LEGEND_LINES) - 1);
+      for (unsigned j = 0; j <= steps; ++j) {
+        const unsigned i = steps ? unsigned(std::lround(double(j) * m_levels / steps)) : 0u;
+        const unsigned dl = m_levels == m_total ? i : unsigned(std::lround(double(i) * m_total / m_levels));
+        out.push_back({i, (m_levels == m_total ? "DL " : "DL ABOUT ") + std::to_string(dl)});
+      }
+    } else {
+      out = {{view_index::LIT, "LIT (DL 0)"},
+             {view_index::PENUMBRA, "PENUMBRA"},
+             {view_index::UMBRA, m_lights.size() == 1 ? "UMBRA (DL " + std::to_string(m_n[0]) + ")" : "UMBRA OF EVERY LIGHT"}};
+    }
+    out.push_back({m_background, "NOTHING"});
+    return out;
+  }
   void indices(const BufferBox& box, const PixelRect& r, std::vector<unsigned>& out) const override {
     for (int y = r.y0; y < r.y1; ++y) {
       for (int x = r.x0; x < r.x1; ++x) {
@@ -136,6 +173,15 @@ class FlagsView : public IndexCoder {
     m_palette.push_back(rgb8(0, 0, 0));
   }
   const std::vector<PaletteColour>& palette() const override { return m_palette; }
+  std::vector<LegendEntry> legend() const override {
+    return {{view_index::NO_FLAGS, "NO FLAG"},
+            {view_index::SF_ONLY, "SF ONLY"},
+            {view_index::SB_ONLY, "SB ONLY"},
+            {view_index::BOTH, "SF AND SB: IN THE VOLUME"},
+            {view_index::CASTER_DARK, "CASTER, FACING AWAY"},
+            {view_index::CASTER_LIT, "CASTER, FACING THE POINT"},
+            {m_background, "NOTHING"}};
+  }
   void indices(const BufferBox& box, const PixelRect& r, std::vector<unsigned>& out) const override {
     for (int y = r.y0; y < r.y1; ++y) {
       for (int x = r.x0; x < r.x1; ++x) out.push_back(cellIndex(box, x, y));

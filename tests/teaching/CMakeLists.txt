@@ -65,6 +65,17 @@ teaching_test(volumes_wireframe
 teaching_test(view_regions
   STEP1 "${_r}|-o|v.png|--view|regions|--records|r.exr"
   STEP2 "${K}|regions|v.png|r.exr|8" STDOUT2 "4 regions")
+# The legend: listed on stdout always, drawn into the file only with --legend (and then only
+# inside its rectangle at the top-left: 2..128 x 2..49 for the four lines of regions).
+teaching_test(view_legend
+  STEP1 "${_r}|-o|v.png|--view|regions"
+  STDOUT1 "legend of --view regions:.*index +0 +colour 240 230 190 +LIT .DL 0..*index +2 +colour +40 +50 140 +UMBRA .DL 8..*index +255 +colour +0 +0 +0 +NOTHING"
+  STEP2 "${_r}|-o|l.png|--view|regions|--legend"
+  STEP3 "${K}|within|v.png|l.png|2|2|128|49"
+  STEP4 "${_r}|-o|m.png|--view|regions:lamp|--legend|--config|maryland"
+  STEP5 "${_r}|-o|n.png|--view|regions:lamp|--config|maryland"
+  STEP6 "${K}|within|n.png|m.png|2|2|128|49"
+  STEP7 "${_r}|-o|x.png|--legend" EXIT7 2 STDERR7 "--legend needs --view")
 teaching_test(view_regions_maryland
   STEP1 "${_r}|-o|v.png|--view|regions:lamp|--records|r.exr|--config|maryland"
   STEP2 "${K}|regions|v.png|r.exr|8")

@@ -94,6 +94,56 @@ TEST(BoxOverlay, OutlineOnTheDeviceIsTheBoxPerimeterAndItsNumber) {
   EXPECT_EQ(digits, glyphPixels);
 }
 
+// A legend through the device: the backing holds the background's index in every image channel,
+// each swatch its entry's index, each label the device's glyphs on the overlay beside its
+// swatch; nothing outside the legend's rectangle changes.
+TEST(BoxOverlay, LegendSwatchesInImageMemoryLabelsOnTheOverlay) {
+  grinnell::device::Device d;
+  const std::vector<LegendEntry> legend = {{0, "LIT (DL 0)"}, {1, "PENUMBRA"}, {2, "UMBRA (DL 10)"}, {255, "NOTHING"}};
+  const int width = 200, height = 100;  // the image's top row is device line 99
+  d.execute(legendWords(legend, width, height, DeviceLayout::Default));
+  EXPECT_EQ(d.counters().totalEvents(), 0u);
+  const PixelRect r = legendRect(legend, width, height);
+  EXPECT_EQ(r.x0, 2);
+  EXPECT_EQ(r.y0, 2);
+  EXPECT_EQ(r.x1, 2 + 16 + 7 * 13 + 3);
+  EXPECT_EQ(r.y1, 2 + 11 * 4 + 3);
+  auto inside = [&](int x, int line) {
+    const int y = height - 1 - line;
+    return x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1;
+  };
+  for (int line = 0; line < 512; ++line) {
+    for (int x = 0; x < 512; ++x) {
+      if (inside(x, line)) continue;
+      for (int ch = 0; ch < 4; ++ch) ASSERT_EQ(d.memory().pixel(ch, unsigned(x), unsigned(line)), 0u) << x << ", " << line;
+    }
+  }
+  const int top = height - 3;
+  for (std::size_t k = 0; k < legend.size(); ++k) {
+    const int bottom = top - 10 - 11 * int(k);
+    for (int ch = 0; ch < 3; ++ch) {
+      // The swatch: elements 5-13, 9 lines; just beside it, the backing.
+      EXPECT_EQ(d.memory().pixel(ch, 5, unsigned(bottom)), legend[k].index) << k;
+      EXPECT_EQ(d.memory().pixel(ch, 13, unsigned(bottom + 8)), legend[k].index) << k;
+      EXPECT_EQ(d.memory().pixel(ch, 14, unsigned(bottom)), 255u) << k;
+      EXPECT_EQ(d.memory().pixel(ch, 4, unsigned(bottom + 4)), 255u) << k;
+    }
+    // The label's glyphs from element 18 on, in cells 7 wide.
+    for (std::size_t i = 0; i < legend[k].label.size(); ++i) {
+      bool inSet = false;
+      const unsigned cell = grinnell::device::characterCell(unsigned(legend[k].label[i]), inSet);
+      EXPECT_TRUE(inSet);
+      for (int row = 0; row < grinnell::device::CELL_HEIGHT; ++row) {
+        for (int col = 0; col < grinnell::device::CELL_WIDTH; ++col) {
+          const unsigned x = unsigned(18 + 7 * int(i) + col), line = unsigned(bottom + row);
+          EXPECT_EQ(d.memory().pixel(OVERLAY, x, line) != 0, grinnell::device::glyphPixel(cell, col, row))
+              << legend[k].label << " character " << i << " col " << col << " row " << row;
+        }
+      }
+    }
+  }
+}
+
 TEST(BoxOverlay, NumbersOnlyWhereTheyFit) {
   EXPECT_TRUE(boxNumberFits(9, 10, 12));
   EXPECT_FALSE(boxNumberFits(9, 9, 12));

@@ -15,6 +15,8 @@
 //       R's object is not -1
 //   teaching_check corner SHOT A     A equals the bottom-left A-sized corner of SHOT (a window's
 //       screenshot of the whole device frame, whose bottom-left is device (0, 0))
+//   teaching_check within A B X0 Y0 X1 Y1   A and B differ only inside the rectangle (x0 <= x < x1,
+//       y0 <= y < y1, rows from the top), and somewhere inside it
 //
 // Exit codes: 0 the check holds, 1 it does not (what differs is printed), 2 usage or a file that
 // cannot be read.
@@ -209,6 +211,22 @@ int whiteOnly(const imageio::Image& a, const imageio::Image& b) {
   return differ > 0 ? 0 : 1;
 }
 
+int within(const imageio::Image& a, const imageio::Image& b, Rect r) {
+  std::size_t inside = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      if (pixel(a, x, y) == pixel(b, x, y)) continue;
+      if (x < r.x0 || x >= r.x1 || y < r.y0 || y >= r.y1) {
+        std::cerr << "teaching_check: (" << x << ", " << y << ") differs outside the rectangle\n";
+        return 1;
+      }
+      ++inside;
+    }
+  }
+  std::cout << inside << " pixels differ inside\n";
+  return inside > 0 ? 0 : 1;
+}
+
 const imageio::Channel* channel(const imageio::ChannelImage& r, const std::string& name) {
   const imageio::Channel* c = r.find(name);
   if (!c) std::cerr << "teaching_check: no channel '" << name << "' in the records\n";
@@ -285,7 +303,7 @@ int corner(const imageio::Image& shot, const imageio::Image& a) {
 
 int usage() {
   std::cerr << "usage: teaching_check arrival DIR W H BOX ORDER | gif FILE W H N | overlay A B BOX | "
-               "whiteonly A B | regions V R N | levels V R CHANNEL | corner SHOT A\n";
+               "whiteonly A B | regions V R N | levels V R CHANNEL | corner SHOT A | within A B X0 Y0 X1 Y1\n";
   return 2;
 }
 
@@ -305,6 +323,11 @@ int main(int argc, char** argv) {
       return 1;
     }
     return a[0] == "overlay" ? overlay(*x, *y, num(3)) : whiteOnly(*x, *y);
+  }
+  if (a[0] == "within" && a.size() == 7) {
+    const auto x = load(a[1]), y = load(a[2]);
+    if (!x || !y || x->width != y->width || x->height != y->height) return 2;
+    return within(*x, *y, Rect{num(3), num(4), num(5), num(6)});
   }
   if (a[0] == "corner" && a.size() == 3) {
     const auto x = load(a[1]), y = load(a[2]);

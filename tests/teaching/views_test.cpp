@@ -91,6 +91,37 @@ TEST(TeachingViews, NamesAndNumbers) {
   EXPECT_EQ(e, "object 'floor' casts no shadow (it is not a caster)");
 }
 
+// Each view's legend names the indices it uses, the background last, in the device's characters.
+TEST(TeachingViews, LegendsNameTheIndices) {
+  const Rendered r(viewScene());
+  EXPECT_EQ(coder(r, "regions:lamp")->legend(),
+            (std::vector<LegendEntry>{{view_index::LIT, "LIT (DL 0)"}, {view_index::PENUMBRA, "PENUMBRA"},
+                                      {view_index::UMBRA, "UMBRA (DL 5)"}, {255, "NOTHING"}}));
+  EXPECT_EQ(coder(r, "regions")->legend()[2].label, "UMBRA OF EVERY LIGHT");
+  // Darkness of both lights: n = 5 + 1, every level dl 0..6 is its own index.
+  const auto dark = coder(r, "darkness")->legend();
+  ASSERT_EQ(dark.size(), 8u);
+  for (unsigned i = 0; i <= 6; ++i) EXPECT_EQ(dark[i], (LegendEntry{i, "DL " + std::to_string(i)}));
+  EXPECT_EQ(dark.back(), (LegendEntry{255, "NOTHING"}));
+  const auto objects = coder(r, "objects")->legend();
+  ASSERT_EQ(objects.size(), r.scene.objects.size() + 1);
+  EXPECT_EQ(objects[1], (LegendEntry{2, "NEAR"}));
+  EXPECT_EQ(objects.back(), (LegendEntry{0, "NOTHING"}));
+  const auto flags = coder(r, "flags:near")->legend();
+  ASSERT_EQ(flags.size(), 7u);
+  EXPECT_EQ(flags[view_index::BOTH].index, view_index::BOTH);
+  // Every entry a different colour of the palette.
+  for (const std::string spec : {"regions:lamp", "darkness", "objects", "flags:near"}) {
+    const auto c = coder(r, spec);
+    const auto l = c->legend();
+    for (std::size_t a = 0; a < l.size(); ++a) {
+      for (std::size_t b = a + 1; b < l.size(); ++b) {
+        EXPECT_FALSE(c->palette()[l[a].index] == c->palette()[l[b].index]) << spec << ": " << l[a].label << ", " << l[b].label;
+      }
+    }
+  }
+}
+
 TEST(TeachingViews, IndicesShowTheRecords) {
   const Rendered r(viewScene());
   const auto objects = coder(r, "objects");

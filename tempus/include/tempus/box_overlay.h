@@ -22,6 +22,7 @@
 
 #include "tempus/box_sink.h"
 #include "tempus/box_writer.h"
+#include "tempus/index_coder.h"
 
 namespace tempus {
 
@@ -51,5 +52,16 @@ std::vector<grinnell::protocol::Word> segmentWords(const std::vector<DeviceSegme
 // Characters outside the device's set (040-0137) are sent as they are and fold on the device.
 std::vector<grinnell::protocol::Word> textWords(const std::string& text, int x, int y,
                                                 unsigned channels);
+
+// A view's legend in the picture's top-left corner: a backing rectangle of the background's index
+// and a 9 x 9 swatch of each entry's index in the image channels (so the colour maps colour them
+// as they colour the view), and each label beside its swatch on the overlay in the device's
+// characters. Entry k's swatch covers elements 5-13 and lines top - 10 - 11k to top - 2 - 11k,
+// top = imageHeight - 3; the label starts at element 18. The last entry (the background) is
+// the backing's index.
+std::vector<grinnell::protocol::Word> legendWords(const std::vector<LegendEntry>& entries, int imageWidth, int imageHeight,
+                                                  DeviceLayout layout);
+// The legend's rectangle in image pixels (x0, y0 from the top; x1, y1 past the end).
+PixelRect legendRect(const std::vector<LegendEntry>& entries, int imageWidth, int imageHeight);
 
 }  // namespace tempus
