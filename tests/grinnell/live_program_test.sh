@@ -23,8 +23,8 @@
 #   window_snapshot (Xvfb, xdotool) S during a paced render writes fig07-001.png: the device's
 #                   video output, equal to a replay of the render's trace cut at the words the
 #                   snapshot names; the same in gmr27 replay (gmr27-001.png), its title and WM_CLASS
-#   window_golden   (Xvfb, xdotool) Figure 7 with its box outlines, a penumbra cell clicked and
-#                   picked, kept by S: equal to docs/images/window-pick.png (with
+#   window_golden   (Xvfb, xdotool) Figure 7's regions view with its legend and box outlines, a
+#                   penumbra cell clicked and picked, kept by S: equal to docs/images/window-pick.png (with
 #                   TEMPUS_UPDATE_GOLDEN=1 the file is written there instead), its record equal
 #                   to docs/images/window-pick.txt
 # Exit 0 when every check holds, 77 (skipped) when a window case finds no xvfb-run, 1 otherwise.
@@ -298,7 +298,8 @@ window_golden)
   "$TEMPUS" inspect "$SOURCE/scenes/fig07.surf" 140 280 > want.txt || fail "inspect"
   cat > golden_run.sh <<INNER
 . ./x_helpers.sh
-"$TEMPUS" render "$SOURCE/scenes/fig07.surf" --quiet -o golden.png --outlines --window --inspect > console.txt 2> err.txt &
+"$TEMPUS" render "$SOURCE/scenes/fig07.surf" --quiet -o golden.png --view regions --outlines --window --inspect \
+  > console.txt 2> err.txt &
 P=\$!
 upto 1
 W=\$(xdotool search --sync --name "^fig07 - done\$" | head -1)
