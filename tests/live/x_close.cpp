@@ -1,4 +1,4 @@
-// x_close TITLE: asks the X window named TITLE to close as a window manager's close button does,
+// x_close TITLE: asks the X window whose title begins with TITLE to close as a window manager's close button does,
 // with a WM_DELETE_WINDOW client message (the program sees a close request, not a key). Exit 0
 // when the message was sent, 1 when no such window exists or there is no display.
 #include <cstdio>
@@ -12,7 +12,7 @@ namespace {
 Window find(Display* display, Window root, const char* title) {
   char* name = nullptr;
   if (XFetchName(display, root, &name) && name) {
-    const bool same = std::strcmp(name, title) == 0;
+    const bool same = std::strncmp(name, title, std::strlen(title)) == 0;
     XFree(name);
     if (same) return root;
   }
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   }
   const Window window = find(display, DefaultRootWindow(display), argv[1]);
   if (!window) {
-    std::fprintf(stderr, "x_close: no window named '%s'\n", argv[1]);
+    std::fprintf(stderr, "x_close: no window whose title begins '%s'\n", argv[1]);
     XCloseDisplay(display);
     return 1;
   }
