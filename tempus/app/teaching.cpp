@@ -85,12 +85,7 @@ bool planTeaching(const TeachingArgs& args, TeachingPlan& plan, std::string& err
     plan.view = spec;
   }
   if (!args.volumes.empty()) {
-    plan.volumes = splitColons(args.volumes);
-    const bool blank = std::any_of(plan.volumes.begin(), plan.volumes.end(), [](const std::string& s) { return s.empty(); });
-    if (plan.volumes.size() > 3 || blank) {
-      error = "--volumes '" + args.volumes + "': expected OBJECT[:LIGHT[:POINT]]";
-      return false;
-    }
+    if (!parseVolumesSpec(args.volumes, plan.volumes, error)) return false;
   }
   return true;
 }
@@ -127,51 +122,9 @@ bool TeachingSession::bind(bool throughDevice, BoxWriterOptions& writer, std::st
     }
   }
   if (!m_plan.volumes.empty()) {
-    const auto object = findObject(m_scene, m_plan.volumes[0], error);
-    const auto caster = object ? findCaster(m_scene, m_geometry, *object, error) : std::nullopt;
-    if (!caster) {
-      error = "--volumes: " + error;
-      return false;
-    }
-    if (m_scene.volumes != VolumeMode::Paper) {
-      error = "--volumes draws the paper's shadow volumes, not counted ones (option volumes counting)";
-      return false;
-    }
-    std::vector<int> lights;
-    if (m_plan.volumes.size() >= 2) {
-      const auto light = findLight(m_scene, m_plan.volumes[1], error);
-      if (!light) {
-        error = "--volumes: " + error;
-        return false;
-      }
-      lights.push_back(*light);
-    } else {
-      for (std::size_t l = 0; l < m_scene.lights.size(); ++l) lights.push_back(int(l));
-    }
-    for (int l : lights) {
-      const SceneLight& light = m_scene.lights[std::size_t(l)];
-      int first = 0, last = light.n() - 1;
-      if (m_plan.volumes.size() == 3) {
-        double p = -1.0;
-        if (!parseNumber(m_plan.volumes[2], p) || p < 0.0 || p != std::floor(p) || p >= light.n()) {
-          error = "--volumes: no point source '" + m_plan.volumes[2] + "' of light '" + light.name +
-                  "': it has " + std::to_string(light.n()) + " (0 to " + std::to_string(light.n() - 1) + ")";
-          return false;
-        }
-        first = last = int(p);
-      }
-      for (int k = first; k <= last; ++k) {
-        const ShadowVolume& vol = m_geometry.solids[m_geometry.volumeIndex(*caster, l, k)];
-        for (const DeviceSegment& s : solidWireframe(vol.solid, m_scene.camera, m_scene.width, m_scene.height)) {
-          m_wireframe.push_back(s);
-        }
-        if (!light.atInfinity()) {
-          for (const DeviceSegment& s : pointMarker(light.points[std::size_t(k)], m_scene.camera, m_scene.width, m_scene.height)) {
-            m_wireframe.push_back(s);
-          }
-        }
-      }
-    }
+    auto wireframe = volumesWireframe(m_scene, m_geometry, m_plan.volumes, error);
+    if (!wireframe) return false;
+    m_wireframe = std::move(*wireframe);
     if (m_wireframe.empty()) {
       std::cerr << "tempus: note: --volumes " << a.volumes << ": no edge of the volume is in view\n";
     }

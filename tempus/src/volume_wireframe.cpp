@@ -8,8 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <utility>
+
+#include "tempus/teaching_views.h"
 
 namespace tempus {
 
@@ -87,6 +90,75 @@ std::vector<DeviceSegment> pointMarker(const Vec3& world, const Camera& camera, 
   const auto clampY = [&](int y) { return std::clamp(y, 0, height - 1); };
   return {{clampX(c.x0 - arm), c.y0, clampX(c.x0 + arm), c.y0},
           {c.x0, clampY(c.y0 - arm), c.x0, clampY(c.y0 + arm)}};
+}
+
+bool parseVolumesSpec(const std::string& text, std::vector<std::string>& parts, std::string& error) {
+  parts = splitColons(text);
+  const bool blank = std::any_of(parts.begin(), parts.end(), [](const std::string& s) { return s.empty(); });
+  if (parts.size() > 3 || blank) {
+    error = "--volumes '" + text + "': expected OBJECT[:LIGHT[:POINT]]";
+    return false;
+  }
+  return true;
+}
+
+std::optional<std::vector<DeviceSegment>> volumesWireframe(const Scene& scene, const FrameGeometry& geometry,
+                                                           const std::vector<std::string>& parts,
+                                                           std::string& error) {
+  if (parts.empty() || parts.size() > 3) {
+    error = "--volumes: expected OBJECT[:LIGHT[:POINT]]";
+    return std::nullopt;
+  }
+  const auto object = findObject(scene, parts[0], error);
+  const auto caster = object ? findCaster(scene, geometry, *object, error) : std::nullopt;
+  if (!caster) {
+    error = "--volumes: " + error;
+    return std::nullopt;
+  }
+  if (scene.volumes != VolumeMode::Paper) {
+    error = "--volumes draws the paper's shadow volumes, not counted ones (option volumes counting)";
+    return std::nullopt;
+  }
+  std::vector<int> lights;
+  if (parts.size() >= 2) {
+    const auto light = findLight(scene, parts[1], error);
+    if (!light) {
+      error = "--volumes: " + error;
+      return std::nullopt;
+    }
+    lights.push_back(*light);
+  } else {
+    for (std::size_t l = 0; l < scene.lights.size(); ++l) lights.push_back(int(l));
+  }
+  std::vector<DeviceSegment> out;
+  for (int l : lights) {
+    const SceneLight& light = scene.lights[std::size_t(l)];
+    int first = 0, last = light.n() - 1;
+    if (parts.size() == 3) {
+      const std::string& text = parts[2];
+      char* end = nullptr;
+      const double p = text.empty() ? -1.0 : std::strtod(text.c_str(), &end);
+      const bool number = !text.empty() && end == text.c_str() + text.size() && std::isfinite(p);
+      if (!number || p < 0.0 || p != std::floor(p) || p >= light.n()) {
+        error = "--volumes: no point source '" + text + "' of light '" + light.name + "': it has " +
+                std::to_string(light.n()) + " (0 to " + std::to_string(light.n() - 1) + ")";
+        return std::nullopt;
+      }
+      first = last = int(p);
+    }
+    for (int k = first; k <= last; ++k) {
+      const ShadowVolume& vol = geometry.solids[geometry.volumeIndex(*caster, l, k)];
+      for (const DeviceSegment& s : solidWireframe(vol.solid, scene.camera, scene.width, scene.height)) {
+        out.push_back(s);
+      }
+      if (!light.atInfinity()) {
+        for (const DeviceSegment& s : pointMarker(light.points[std::size_t(k)], scene.camera, scene.width, scene.height)) {
+          out.push_back(s);
+        }
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace tempus

@@ -8,6 +8,7 @@
 #include <tempus/shadows.h>
 #include <tempus/teaching_views.h>
 #include <tempus/tiling.h>
+#include <tempus/volume_wireframe.h>
 
 #include "tempus/scene_fixture.h"
 
@@ -272,6 +273,76 @@ TEST(TeachingViews, WriterRefusals) {
   o.encoding = BoxEncoding::PerPixel;
   o.colourMap = ColourMapKind::Gamma;
   EXPECT_EQ(boxWriterRefusal(64, 48, o), "a false-colour view loads its own palette into the colour maps (no --lut)");
+}
+
+// The --volumes wireframe (volume_wireframe.h) as the program and the page draw it: for each
+// light asked, each point source asked, the volume's edges and then its cross (none at infinity).
+TEST(VolumesWireframe, TheVolumesAskedForInOrder) {
+  const Scene scene = viewScene();
+  FrameOptions keep;
+  keep.keepSolids = true;
+  const FrameGeometry geometry = prepareFrame(scene, keep);
+  std::string error;
+  const auto object = findObject(scene, "near", error);
+  ASSERT_TRUE(object) << error;
+  const auto caster = findCaster(scene, geometry, *object, error);
+  ASSERT_TRUE(caster) << error;
+  const auto expected = [&](int light, int point) {
+    std::vector<DeviceSegment> out =
+        solidWireframe(geometry.solids[geometry.volumeIndex(*caster, light, point)].solid, scene.camera,
+                       scene.width, scene.height);
+    EXPECT_FALSE(out.empty());
+    const SceneLight& l = scene.lights[std::size_t(light)];
+    for (const DeviceSegment& s : pointMarker(l.points[std::size_t(point)], scene.camera, scene.width, scene.height)) {
+      out.push_back(s);
+    }
+    return out;
+  };
+  const auto same = [](const std::vector<DeviceSegment>& a, const std::vector<DeviceSegment>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (a[i].x0 != b[i].x0 || a[i].y0 != b[i].y0 || a[i].x1 != b[i].x1 || a[i].y1 != b[i].y1) return false;
+    }
+    return true;
+  };
+  std::vector<std::string> parts;
+  ASSERT_TRUE(parseVolumesSpec("near:lamp:2", parts, error)) << error;
+  auto one = volumesWireframe(scene, geometry, parts, error);
+  ASSERT_TRUE(one) << error;
+  EXPECT_TRUE(same(*one, expected(0, 2)));
+  // By number, and every point source of the light.
+  std::vector<DeviceSegment> lamp;
+  for (int k = 0; k < 5; ++k) {
+    for (const DeviceSegment& s : expected(0, k)) lamp.push_back(s);
+  }
+  auto all = volumesWireframe(scene, geometry, {"1", "0"}, error);
+  ASSERT_TRUE(all) << error;
+  EXPECT_TRUE(same(*all, lamp));
+  // Every light: the lamp's five, then the bulb's one.
+  std::vector<DeviceSegment> both = lamp;
+  for (const DeviceSegment& s : expected(1, 0)) both.push_back(s);
+  auto every = volumesWireframe(scene, geometry, {"near"}, error);
+  ASSERT_TRUE(every) << error;
+  EXPECT_TRUE(same(*every, both));
+}
+
+TEST(VolumesWireframe, WhatItRefuses) {
+  const Scene scene = viewScene();
+  FrameOptions keep;
+  keep.keepSolids = true;
+  const FrameGeometry geometry = prepareFrame(scene, keep);
+  std::vector<std::string> parts;
+  std::string error;
+  EXPECT_FALSE(parseVolumesSpec("near::0", parts, error));
+  EXPECT_EQ(error, "--volumes 'near::0': expected OBJECT[:LIGHT[:POINT]]");
+  EXPECT_FALSE(parseVolumesSpec("a:b:c:d", parts, error));
+  EXPECT_FALSE(volumesWireframe(scene, geometry, {"near", "lamp", "5"}, error));
+  EXPECT_EQ(error, "--volumes: no point source '5' of light 'lamp': it has 5 (0 to 4)");
+  EXPECT_FALSE(volumesWireframe(scene, geometry, {"near", "lamp", "1.5"}, error));
+  EXPECT_FALSE(volumesWireframe(scene, geometry, {"near", "sun"}, error));
+  EXPECT_EQ(error.rfind("--volumes: no light 'sun'", 0), 0u) << error;
+  EXPECT_FALSE(volumesWireframe(scene, geometry, {"floor"}, error));
+  EXPECT_EQ(error.rfind("--volumes: object 'floor' casts no shadow", 0), 0u) << error;
 }
 
 }  // namespace
