@@ -4,12 +4,14 @@
 // The URL can set what the controls set, and the edits tempus render takes on its command line:
 // ?preset=fig15&order=serpentine&pace=vax:0.05&outlines=1&scale=2&play=0
 // &option=fusion=union&points=1024&sampling=stratified&box=32&config=default&lut=identity&view=regions
-// (&scene=FILE.surf renders another file of scenes/ instead of a preset).
+// &volumes=parallelepiped:lamp:0 (&scene=FILE.surf renders another file of scenes/ instead of a preset).
 //
 // The knobs, once turned, replace the URL's edits: each light's n, sampling and seed, the fusion
 // rule, the box size, the device and its colour map. A click on the picture asks for that cell's
 // record (tempus inspect's text) and selects its box for the words panel; the scene.surf text
-// area renders the page's own scene, its errors shown as surfsup check prints them.
+// area renders the page's own scene, its errors shown as surfsup check prints them. The volumes
+// controls draw an object's shadow volumes (one point source's, a light's or every light's) as
+// tempus render --volumes draws them.
 'use strict';
 
 const params = new URLSearchParams(location.search);
@@ -33,6 +35,7 @@ let sceneOverride = params.get('scene');  // the URL's scene, until a figure is 
 let knobs = null;       // the knobs' edits once one is turned; until then the URL's
 let ownText = null;     // the scene.surf text while it is the scene rendered
 let wordsBox = null;    // the box the words panel shows
+let volumes = params.get('volumes') || '';  // --volumes OBJECT[:LIGHT[:POINT]], or '' for none
 
 function urlEdits() {
   const options = params.getAll('option').map((o) => {
@@ -69,6 +72,7 @@ function describeEdits(e) {
   if (e.sampling) words.push(`--sampling ${e.sampling}`);
   if (e.box) words.push(`--box ${e.box}`);
   const other = ['config', 'lut', 'view'].filter((k) => params.get(k)).map((k) => `--${k} ${params.get(k)}`);
+  if (volumes) other.push(`--volumes ${volumes}`);
   return words.concat(other).join(' ');
 }
 
@@ -90,6 +94,7 @@ function describeKnobs(scene) {
   if (knobs.config !== 'default') words.push(`--config ${knobs.config}`);
   if (knobs.lut !== 'identity') words.push(`--lut ${knobs.lut}`);
   if (knobs.view) words.push(`--view ${knobs.view}`);
+  if (volumes) words.push(`--volumes ${volumes}`);
   return words.join(' ');
 }
 
@@ -141,6 +146,52 @@ function showLegend(entries) {
   }
 }
 
+// The volumes controls as the render left them: the scene's casters and lights, and the spec
+// OBJECT[:LIGHT[:POINT]] drawn (a point source needs its light).
+function showVolumes(loaded) {
+  const scene = loaded.scene;
+  const fill = (id, first, names) => {
+    const s = $(id);
+    s.textContent = '';
+    for (const [value, text] of [first, ...names.map((n) => [n, n])]) {
+      const o = document.createElement('option');
+      o.value = value;
+      o.textContent = text;
+      s.append(o);
+    }
+  };
+  fill('volumes-object', ['', 'none'], scene.casters);
+  fill('volumes-light', ['', 'every light'], scene.lights.map((l) => l.name));
+  const [object = '', light = '', point = ''] = volumes ? volumes.split(':') : [];
+  select('volumes-object', object);
+  select('volumes-light', light);
+  const l = scene.lights.find((x, i) => x.name === $('volumes-light').value || String(i) === light);
+  if (l) select('volumes-light', l.name);
+  $('volumes-point').value = point;
+  $('volumes-point').disabled = !l;
+  $('volumes-point').max = l ? String(l.points - 1) : '';
+  const note = !volumes ? ''
+    : loaded.wireframe.segments === 0 ? `--volumes ${volumes}: no edge of the volume is in view`
+    : `--volumes ${volumes}: ${loaded.wireframe.segments} segments, drawn after the last box`;
+  $('volumes-note').textContent = note;
+  $('wireframe-summary').textContent = loaded.wireframe.listing
+    ? `After the last box, the wireframe's ${loaded.wireframe.listing.split('\n').length - 1} command words:` : '';
+  $('wireframe-listing').textContent = loaded.wireframe.listing;
+}
+
+// A volumes control changed: picking an object shows the volumes of its first light's point
+// source 0; "every light" or an empty point source widens it.
+function turnVolumes(event) {
+  const object = $('volumes-object').value;
+  if (event && event.target.id === 'volumes-object' && object && !volumes) {
+    $('volumes-light').selectedIndex = Math.min(1, $('volumes-light').options.length - 1);
+    $('volumes-point').value = '0';
+  }
+  const light = $('volumes-light').value, point = $('volumes-point').value.trim();
+  volumes = !object ? '' : !light ? object : point === '' ? `${object}:${light}` : `${object}:${light}:${point}`;
+  load(true);
+}
+
 // A knob turned: every knob's value becomes the render's edits.
 function turnKnob() {
   const lights = tempusPage.loaded.scene.lights.map((l, i) => (l.distributed
@@ -156,7 +207,7 @@ function load(play) {
   const e = edits();
   const scene = ownText !== null ? 'scene.surf' : sceneOverride || current.scene;
   const request = { scene, ...e, order: $('order').value, config: $('config').value, lut: $('lut').value,
-                    view: $('view').value };
+                    view: $('view').value, volumes };
   if (ownText !== null) request.text = ownText;
   const what = describeEdits(e);
   $('edits').textContent = what ? `beyond the scene file: ${what}` : '';
@@ -209,6 +260,7 @@ worker.onmessage = (event) => {
     if (m.source !== null) $('scene-text').value = m.source;
     showKnobs(m.scene);
     showLegend(m.legend);
+    showVolumes(m);
     if (knobs) $('edits').textContent = describeKnobs(m.scene) ? `beyond the scene file: ${describeKnobs(m.scene)}` : '';
     if (tempusPage.record) pick(tempusPage.record.x, tempusPage.record.y);
     showWords(wordsBox === null ? 0 : Math.min(wordsBox, m.boxes - 1));
@@ -286,6 +338,7 @@ function wire() {
     sceneOverride = null;
     ownText = null;
     knobs = null;
+    volumes = '';  // another scene's objects
     current = figures.find((f) => f.id === $('preset').value);
     showFigure(current);
     load(true);
@@ -301,6 +354,7 @@ function wire() {
   $('step').onclick = () => worker.postMessage({ type: 'step' });
   $('restart').onclick = () => worker.postMessage({ type: 'restart', play: tempusPage.state.phase === 'playing' });
   for (const id of ['fusion', 'box', 'config', 'lut', 'view']) $(id).onchange = turnKnob;
+  for (const id of ['volumes-object', 'volumes-light', 'volumes-point']) $(id).onchange = turnVolumes;
   canvas.onclick = (event) => {
     const r = canvas.getBoundingClientRect();
     const cx = Math.floor((event.clientX - r.left) * canvas.width / r.width);

@@ -6,7 +6,8 @@
 // on one thread, the box writer), into a word buffer with a box mark per box; each box's words,
 // its place and its VAX-11/780 model counts are kept. The device then receives the words box by
 // box when the page's pace says so: the prologue at a restart, box k's words (then its outline's,
-// from box_overlay.h, when asked), and after the last box the writer's epilogue (a zoom). So the
+// from box_overlay.h, when asked), and after the last box the --volumes wireframe's vectors (when
+// asked) and the writer's epilogue (a zoom). So the
 // device sees the word stream the program sends, in the same order (docs/teaching.md, "The page").
 // What a render leaves (the scene and its geometry, each box's words and counts) stays for what
 // the page shows beside the picture: a cell's records, a box's words and its modelled cost.
@@ -39,6 +40,7 @@
 #include <tempus/scene.h>
 #include <tempus/teaching_views.h>
 #include <tempus/vax_model.h>
+#include <tempus/volume_wireframe.h>
 
 namespace {
 
@@ -177,7 +179,8 @@ class Page {
   // Renders the loaded scene as tempus render would with `settings`: order (--order), config
   // (--config: default, maryland), lut (--lut: identity, gamma, invert) and view (--view: "" for
   // the picture, or objects, darkness[:LIGHT], regions[:LIGHT], flags:OBJECT[:LIGHT[:POINT]]).
-  // Returns "" or why the frame cannot go through the device.
+  // and volumes (--volumes: "" for none, or OBJECT[:LIGHT[:POINT]]). Returns "" or why the frame
+  // cannot go through the device.
   std::string render(val settings) {
     const std::string order = settings["order"].as<std::string>();
     const std::string config = settings["config"].as<std::string>();
@@ -193,7 +196,17 @@ class Page {
     m_coder.reset();
     m_view.reset();
     if (const auto refusal = tempus::boxWriterRefusal(m_scene->width, m_scene->height, m_options)) return *refusal;
-    m_geometry = std::make_unique<tempus::FrameGeometry>(tempus::prepareFrame(*m_scene));
+    m_wireframe.clear();
+    const std::string volumes = settings["volumes"].isString() ? settings["volumes"].as<std::string>() : "";
+    std::vector<std::string> volumeParts;
+    if (!volumes.empty()) {
+      std::string error;
+      if (!tempus::parseVolumesSpec(volumes, volumeParts, error)) return error;
+    }
+    // As tempus render prepares it: the world-space volumes kept when they are to be drawn.
+    tempus::FrameOptions frameOptions;
+    frameOptions.keepSolids = !volumes.empty();
+    m_geometry = std::make_unique<tempus::FrameGeometry>(tempus::prepareFrame(*m_scene, frameOptions));
     const std::string view = settings["view"].isString() ? settings["view"].as<std::string>() : "";
     if (!view.empty()) {
       // As tempus render --view makes it: the view's coder in the box writer (teaching_views.h).
@@ -206,6 +219,13 @@ class Page {
       m_options.indexCoder = m_coder.get();
       m_view = spec;
       if (const auto refusal = tempus::boxWriterRefusal(m_scene->width, m_scene->height, m_options)) return *refusal;
+    }
+    if (!volumes.empty()) {
+      // As tempus render --volumes makes it (volume_wireframe.h); its vectors follow the last box.
+      std::string error;
+      auto wireframe = tempus::volumesWireframe(*m_scene, *m_geometry, volumeParts, error);
+      if (!wireframe) return error;
+      m_wireframe = std::move(*wireframe);
     }
     m_words = grinnell::protocol::WordBuffer{};
     FrameRecorder recorder(*m_scene, *m_geometry, m_words, m_options);
@@ -240,8 +260,22 @@ class Page {
     send(b.begin, b.end);
     if (outline) sink().write(tempus::boxOutlineWords(b.place, m_scene->height, m_options.layout));
   }
-  // What the writer sends after the last box (the zoom/pan card's words, or nothing).
-  void finish() { send(m_boxes.empty() ? m_prologueEnd : m_boxes.back().end, m_words.words.size()); }
+  // What follows the last box: the --volumes wireframe's vectors, then what the writer sends (the
+  // zoom/pan card's words, or nothing), in tempus render's order, so a zoom magnifies them too.
+  void finish() {
+    if (!m_wireframe.empty()) sink().write(tempus::segmentWords(m_wireframe, m_options.layout));
+    send(m_boxes.empty() ? m_prologueEnd : m_boxes.back().end, m_words.words.size());
+  }
+  // The wireframe's segments (0: no edge of the volumes asked for is in view, or none asked).
+  int wireframeSegments() const { return int(m_wireframe.size()); }
+  // The wireframe's words as gmr27 disasm lists them, one a line (in a trace they follow the last
+  // box's words, before the epilogue).
+  std::string wireframeListing() const {
+    std::string out;
+    if (m_wireframe.empty()) return out;
+    for (const Word w : tempus::segmentWords(m_wireframe, m_options.layout)) out += grinnell::protocol::disassemble(w) + "\n";
+    return out;
+  }
 
   int boxCount() const { return int(m_boxes.size()); }
   // Box k of the order: its index and pixels (image coordinates, y from the top), its words, and
@@ -291,6 +325,13 @@ class Page {
       lights.call<void>("push", light);
     }
     out.set("lights", lights);
+    // The objects that cast shadows, whose volumes --volumes can draw.
+    val casters = val::array();
+    for (std::size_t o = 0; m_geometry && o < m_scene->objects.size(); ++o) {
+      std::string error;
+      if (tempus::findCaster(*m_scene, *m_geometry, int(o), error)) casters.call<void>("push", m_scene->objects[o].name);
+    }
+    out.set("casters", casters);
     out.set("zoom", int(m_options.zoom.factor));
     return out;
   }
@@ -548,6 +589,7 @@ class Page {
   std::string m_fileFusion;                  // the fusion rule as read
   std::unique_ptr<tempus::IndexCoder> m_coder;  // the frame's view, when one is asked for
   std::optional<tempus::ViewSpec> m_view;
+  std::vector<tempus::DeviceSegment> m_wireframe;  // the --volumes wireframe, when one is asked for
   bool m_ok = false;                         // the last load succeeded
   std::unique_ptr<grinnell::device::Device> m_device;
   std::uint64_t m_events = 0;
@@ -571,6 +613,8 @@ EMSCRIPTEN_BINDINGS(tempus_page) {
       .function("restart", &Page::restart)
       .function("deliver", &Page::deliver)
       .function("finish", &Page::finish)
+      .function("wireframeSegments", &Page::wireframeSegments)
+      .function("wireframeListing", &Page::wireframeListing)
       .function("boxCount", &Page::boxCount)
       .function("box", &Page::box)
       .function("describe", &Page::describe)

@@ -69,6 +69,7 @@ function load(message) {
   for (let k = 0; k < page.boxCount(); ++k) vaxSeconds += page.box(k, outlines).seconds;
   postMessage({ type: 'loaded', diagnostics, scene: page.describe(), boxes: page.boxCount(),
                 renderMs, vaxSeconds, vaxSummary: page.frameCost(), memory: memory(), legend: page.legend(),
+                volumes: request.volumes || '', wireframe: { segments: page.wireframeSegments(), listing: page.wireframeListing() },
                 source: request.text === undefined ? readScene(request.scene) : null });
   restart();
   if (message.play) player.play();

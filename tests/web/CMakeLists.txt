@@ -32,5 +32,6 @@ web_test(fig15_union_1024_memory union1024)
 web_test(obj_import_error obj)
 web_test(screenshot_golden screenshot)
 # One page load: the knobs (n, sampling, fusion), the records of lit, penumbra and umbra cells of
-# Figures 7 and 15, the words panel, the VAX model and the page's own scene with an error.
+# Figures 7 and 15, the words panel, the VAX model, the page's own scene with an error, a view and
+# one point source's shadow volumes.
 web_test(knobs_records_words_own_scene knobs)

@@ -118,14 +118,15 @@ async function objImport() {
   console.log('PASS an OBJ object in the page is an error that says OBJ import is not in this build');
 }
 
-// The page with Figure 15 finished, a penumbra cell picked and its box's words shown, as
+// The page with Figure 15 finished, the shadow volumes of the lamp's point source 0 drawn, a
+// penumbra cell picked and its box's words shown, as
 // docs/images/teaching-page.png shows it (decoded pixels, exactly). TEMPUS_UPDATE_GOLDEN=1 writes
 // the golden instead.
 async function screenshot() {
   const golden = join(env.source, 'docs/images/teaching-page.png');
   const actual = join(env.work, 'teaching-page.png');
   await withPage(async (page, url) => {
-    await finished(page, `${url}?preset=fig15&outlines=1&pace=0`, 'fig15');
+    await finished(page, `${url}?preset=fig15&outlines=1&pace=0&volumes=parallelepiped:lamp:0`, 'fig15');
     await clickCell(page, 180, 360);
     await waitFor(page, (p) => p.words !== null && p.words.index === 42, 'the words of box 42');
     // The render's time is the one line that changes from run to run.
@@ -297,6 +298,45 @@ async function knobs() {
     check(legend.length === 4 && legend[0] === '0: lit (dl = 0)' && legend[1] === '1: penumbra (0 < dl < n)' &&
           legend[2] === '2: umbra (dl = n)' && legend[3] === '255: nothing tiled', `the legend: ${JSON.stringify(legend)}`);
     console.log('PASS --view regions: the program\'s pixels, and its legend');
+
+    // The shadow volumes of one point source: picking the caster starts at its light's point
+    // source 0; then point source 3. The picture and the words after the last box are tempus
+    // render --volumes's (here with the view still on).
+    loads = await page.evaluate(() => window.tempusPage.loads);
+    await page.select('#volumes-object', 'parallelepiped');
+    await rendered(page, loads, 'scene.surf --volumes parallelepiped');
+    check((await page.evaluate(() => window.tempusPage.loaded.volumes)) === 'parallelepiped:lamp:0',
+          `picking the caster asks for ${await page.evaluate(() => window.tempusPage.loaded.volumes)}`);
+    loads = await page.evaluate(() => window.tempusPage.loads);
+    await page.$eval('#volumes-point', (e) => { e.value = '3'; e.dispatchEvent(new Event('change')); });
+    await rendered(page, loads, 'scene.surf --volumes parallelepiped:lamp:3');
+    const volumeArgs = ['--view', 'regions', '--volumes', 'parallelepiped:lamp:3'];
+    const pngVolumes = join(env.work, 'fig07-volumes.png'), traceVolumes = join(env.work, 'fig07-volumes.gmr');
+    run(env.tempus, ['render', 'scenes/fig07.surf', ...volumeArgs, '--trace', traceVolumes, '-o', pngVolumes]);
+    comparePixels(await canvasPixels(page), readPng(pngVolumes), 'the volumes of point source 3 against tempus render --volumes');
+    check(changedRegion(readPng(pngRegions), await canvasPixels(page)) !== null, 'the wireframe is drawn over the view');
+    const edited = await page.$eval('#edits', (e) => e.textContent);
+    check(edited.endsWith('--view regions --volumes parallelepiped:lamp:3'), `the edits line: ${edited}`);
+    // The native trace after its last box mark: that box's words, then the wireframe's.
+    const volumeListing = run(env.gmr27, ['disasm', traceVolumes]).split('\n');
+    const lastMark = volumeListing.findLastIndex((l) => l.startsWith('; box '));
+    const lastIndex = Number(/^; box (\d+):/.exec(volumeListing[lastMark])[1]);
+    // The words panel's answer to the load comes first; then box lastIndex's.
+    await waitFor(page, (p) => p.words !== null, 'the words after the load');
+    await page.$eval('#box-number', (e, n) => {
+      window.tempusPage.words = null;
+      e.value = String(n);
+      e.dispatchEvent(new Event('change'));
+    }, lastIndex);
+    await page.waitForFunction((n) => window.tempusPage.words !== null && window.tempusPage.words.index === n,
+                               { polling: 25, timeout: 300000 }, lastIndex);
+    const lastWords = await page.evaluate(() => window.tempusPage.words.listing);
+    const wireframe = await page.evaluate(() => window.tempusPage.loaded.wireframe);
+    const tail = volumeListing.slice(lastMark).join('\n');
+    check(wireframe.segments > 0 && lastWords + wireframe.listing === tail,
+          `the last box's words and the wireframe's (${wireframe.listing.length} characters) differ from gmr27 disasm of the trace after its last mark`);
+    check((await page.$eval('#wireframe-listing', (e) => e.textContent)) === wireframe.listing, 'the words panel shows the wireframe\'s words');
+    console.log(`PASS --volumes parallelepiped:lamp:3: the program's pixels, and its ${wireframe.listing.split('\n').length - 1} wireframe words after the last box`);
   });
 }
 
