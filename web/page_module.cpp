@@ -222,6 +222,7 @@ class Page {
     }
     if (!volumes.empty()) {
       // As tempus render --volumes makes it (volume_wireframe.h); its vectors follow the last box.
+      // FIDELITY: beyond 1984, for teaching (the 1984 program never drew its volumes).
       std::string error;
       auto wireframe = tempus::volumesWireframe(*m_scene, *m_geometry, volumeParts, error);
       if (!wireframe) return error;
