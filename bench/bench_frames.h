@@ -23,8 +23,8 @@ class NullSink : public tempus::BoxSink {
         (box.P.capacity() + box.N.capacity() + box.intensity.capacity()) * sizeof(tempus::Vec3) +
         box.flags.capacity() +
         (box.objectLevel.capacity() + box.darkness.capacity() + box.sfEpoch.capacity() +
-         box.sbEpoch.capacity() + box.blockedBits.capacity()) * 4 +
-        box.transmission.capacity() * 4 + box.faceCount.capacity() * 4;
+         box.sbEpoch.capacity()) * 4 +
+        box.unionSets.capacityBytes() + box.faceCount.capacity() * 4;
     boxBytes = std::max(boxBytes, bytes);
   }
   std::size_t boxBytes = 0;

@@ -19,13 +19,38 @@ void BufferBox::allocate(const PixelRect& r, int lightCount) {
   lightEpoch.assign(std::size_t(lightCount), 0);
   epochCounter = 0;
   blockedCells.clear();
-  blockedBits.clear();
-  bitWords.clear();
-  bitOffset.clear();
+  unionSets.clear();
   faceCount.clear();
-  transmission.clear();
-  transmissionOffset.clear();
   intensity.assign(n, Vec3(0.0));
+}
+
+void UnionSets::allocate(const std::vector<int>& points, std::size_t cells, bool withTransmission) {
+  clear();
+  m_cells = cells;
+  std::size_t total = 0;
+  for (int n : points) {
+    const int words = (n + 31) / 32;
+    m_words.push_back(words);
+    m_bitOffset.push_back(total);
+    total += std::size_t(words) * cells;
+  }
+  m_bits.assign(total, 0u);
+  if (!withTransmission) return;
+  std::size_t offset = 0;
+  for (int n : points) {
+    m_transmissionOffset.push_back(offset);
+    offset += std::size_t(n) * cells;
+  }
+  m_transmission.assign(offset, 1.0f);
+}
+
+void UnionSets::clear() {
+  m_cells = 0;
+  m_bits.clear();
+  m_words.clear();
+  m_bitOffset.clear();
+  m_transmission.clear();
+  m_transmissionOffset.clear();
 }
 
 }  // namespace tempus

@@ -74,7 +74,7 @@ void cellRecordValues(const Scene& scene, const BufferBox& box, std::size_t i,
   if (scene.fusion != Fusion::Union) return;
   for (std::size_t l = 0; l < lights; ++l) {
     const int words = (scene.lights[l].n() + 31) / 32;
-    const bool has = !box.blockedBits.empty();
+    const bool has = !box.unionSets.empty();
     for (int k = 0; k < words; ++k) out[c++] = has ? box.blockedWord(int(l), i, k) : 0u;
   }
 }

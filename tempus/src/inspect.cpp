@@ -61,10 +61,10 @@ void printCellRecord(std::ostream& out, const Scene& scene, const BufferBox& box
         << ", darkness level " << box.darkness[r] << " of n = " << light.n();
   }
   out << (any ? "\n" : " NIL\n");
-  if (!box.blockedBits.empty()) {
+  if (!box.unionSets.empty()) {
     // Under the union fusion: the exact set of blocked point sources per light.
     for (int l = 0; l < box.lights; ++l) {
-      const int words = box.bitWords[std::size_t(l)];
+      const int words = box.unionSets.words(l);
       out << "  blocked point sources of light " << l << ": {";
       bool first = true;
       for (int k = 0; k < 32 * words; ++k) {

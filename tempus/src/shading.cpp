@@ -89,8 +89,8 @@ inline void reachOf(const BufferBox& box, std::size_t l, int n, std::size_t cell
   const double dl = (box.flags[r] & SF_EXISTS) ? double(box.darkness[r]) : 0.0;
   reach.perPoint = nullptr;
   reach.litPoints = double(n) - dl;
-  if (!box.transmission.empty()) {
-    reach.perPoint = box.transmission.data() + box.transmissionOffset[l] + cell * std::size_t(n);
+  if (const float* t = box.unionSets.transmission(int(l))) {
+    reach.perPoint = t + cell * std::size_t(n);
     double sum = 0.0;
     for (int k = 0; k < n; ++k) sum += reach.perPoint[k];
     reach.litPoints = sum;

@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "tempus/tile_shortcuts.h"
 #include "tempus/tiling.h"
 
 namespace tempus {
@@ -17,22 +18,18 @@ namespace {
 // of a cell is ever raised before its Sf_i exists.
 inline void createSf(BufferBox& box, std::size_t rec) { box.flags[rec] |= SF_EXISTS; }
 
-// The union fusion's bookkeeping for one blocked (cell, point source): its bit, and its
-// transmission through the caster.
-inline void markBlocked(BufferBox& box, const Scene& scene, int light, std::size_t cell, int point,
-                        float pass) {
-  box.blockedPlane(light, point / 32)[cell] |= 1u << (unsigned(point) % 32);
-  if (!box.transmission.empty()) {
-    const std::size_t n = std::size_t(scene.lights[std::size_t(light)].n());
-    box.transmission[box.transmissionOffset[std::size_t(light)] + cell * n + std::size_t(point)] *= pass;
-  }
-}
-
 // FIDELITY: with `transparent-shadows attenuate` (beyond 1984) a transparent caster passes its
 // transmittance of the point source's light instead of blocking it.
 inline float passOf(const Scene& scene, int caster) {
   return scene.attenuateTransparent ? float(scene.objects[std::size_t(caster)].material.transmittance)
                                     : 0.0f;
+}
+
+// The union fusion's mark of point source `point` of `light` through `caster` (empty under max).
+BlockedMark markOf(BufferBox& box, const Scene& scene, int light, int point, int caster) {
+  if (scene.fusion != Fusion::Union) return {};
+  const std::size_t n = std::size_t(scene.lights[std::size_t(light)].n());
+  return box.unionSets.mark(light, point, n, passOf(scene, caster));
 }
 
 // Whether `terminator smooth` decides the caster's own cells on `face` by their interpolated
@@ -150,68 +147,17 @@ void renderShadowFace(BufferBox& box, int light, const VolumeFace& face, int cas
   }
 }
 
-// Whether every surface cell of `r` lies inside the convex volume: `r` lies inside the outline of
-// its projection, and every cell's depth lies between the planes of the front and back faces that
-// reach `r` (a plane's extremes over `r` are at its corners).
-bool volumeHoldsRect(const VolumeOnScreen& vol, const PixelRect& r, double wMin, double wMax) {
-  const double cx[2] = {r.x0 + 0.5, r.x1 - 0.5}, cy[2] = {r.y0 + 0.5, r.y1 - 0.5};
-  for (double px : cx)
-    for (double py : cy)
-      if (!vol.holds(px, py, 1e-6)) return false;
-  for (const VolumeFace& f : vol.faces) {
-    // Only a face that reaches `r` can be the one in front of or behind one of its cells.
-    if (f.poly.bounds.intersect(r).empty()) continue;
-    for (double px : cx) {
-      for (double py : cy) {
-        const double w = f.poly.depth.at(px, py);
-        if (f.front ? !(w > wMax + SHADOW_DEPTH_TOLERANCE * wMax)
-                    : !(w < wMin - SHADOW_DEPTH_TOLERANCE * wMin)) {
-          return false;
-        }
-      }
-    }
-  }
-  return true;
-}
-
-void shadowWholeRect(BufferBox& box, int light, int caster, const PixelRect& rect) {
-  const std::uint32_t epoch = box.lightEpoch[std::size_t(light)];
-  const std::size_t base = box.record(light, 0);
-  for (int y = rect.y0; y < rect.y1; ++y) {
-    const std::size_t row = box.index(rect.x0, y);
-    for (int x = rect.x0; x < rect.x1; ++x) {
-      const std::size_t i = row + std::size_t(x - rect.x0);
-      const int object = box.object[i];
-      if (object < 0 || object == caster) continue;
-      const std::size_t r = base + i;
-      createSf(box, r);
-      box.flags[r] |= SB_EXISTS;
-      box.sfEpoch[r] = epoch;
-      box.sbEpoch[r] = epoch;
-      box.blockedCells.push_back(std::uint32_t(i));
-    }
-  }
-}
-
 void blockRect(BufferBox& box, const Scene& scene, int light, int caster, int point,
                const PixelRect& rect) {
   const std::size_t base = box.record(light, 0);
-  const bool unite = scene.fusion == Fusion::Union;
   const int* objects = box.object.data();
   std::uint8_t* flags = box.flags.data() + base;
   std::uint32_t* levels = box.objectLevel.data() + base;
-  // Under the union fusion the point source's word of every cell, side by side.
-  std::uint32_t* bits = unite ? box.blockedPlane(light, point / 32) : nullptr;
-  const std::uint32_t bit = 1u << (unsigned(point) % 32);
-  const std::size_t n = std::size_t(scene.lights[std::size_t(light)].n());
-  float* transmission = unite && !box.transmission.empty()
-                            ? box.transmission.data() + box.transmissionOffset[std::size_t(light)] + std::size_t(point)
-                            : nullptr;
-  const float pass = passOf(scene, caster);
+  const BlockedMark mark = markOf(box, scene, light, point, caster);
   const std::size_t across = std::size_t(rect.x1 - rect.x0);
   for (int y = rect.y0; y < rect.y1; ++y) {
     const std::size_t row = box.index(rect.x0, y);
-    if (!bits) {
+    if (!mark) {
       for (std::size_t i = row; i < row + across; ++i) {
         const int object = objects[i];
         if (object < 0 || object == caster) continue;
@@ -225,105 +171,15 @@ void blockRect(BufferBox& box, const Scene& scene, int light, int caster, int po
       if (object < 0 || object == caster) continue;
       flags[i] |= SF_EXISTS | SB_EXISTS;
       ++levels[i];
-      bits[i] |= bit;
-      if (transmission) transmission[i * n] *= pass;
+      mark(i);
     }
   }
 }
-
-namespace {
-
-// The depth range of the surface cells of each TILE x TILE tile of a box.
-constexpr int TILE_SHIFT = 3;
-constexpr int TILE = 1 << TILE_SHIFT;
-
-struct TileStats {
-  int across = 0, down = 0;
-  std::vector<double> wMin, wMax;  // wMin > wMax: no surface cell in the tile
-  std::vector<std::uint8_t> chosen;
-  PixelRect rect(const BufferBox& box, int tx, int ty) const {
-    return PixelRect{box.rect.x0 + tx * TILE, box.rect.y0 + ty * TILE,
-                     std::min(box.rect.x1, box.rect.x0 + (tx + 1) * TILE),
-                     std::min(box.rect.y1, box.rect.y0 + (ty + 1) * TILE)};
-  }
-};
-
-// `exclude`: an object whose cells are left out (the caster, which decides its own cells).
-enum class TileClass { Inside, Outside, Boundary };
-
-// Where the cells of tile `r` lie with respect to the convex volume: all inside it; all outside it
-// (the tile lies beyond the outline of its projection, or every cell lies in front of every front
-// face or behind every back face that reaches the tile, so no cell gets both levels); or neither.
-TileClass classifyTile(const VolumeOnScreen& vol, const PixelRect& r, double wMin, double wMax) {
-  const double cx[2] = {r.x0 + 0.5, r.x1 - 0.5}, cy[2] = {r.y0 + 0.5, r.y1 - 0.5};
-  bool inside = !vol.outline.empty();
-  for (const glm::dvec3& l : vol.outline) {
-    int in = 0;
-    for (double px : cx)
-      for (double py : cy) in += l.x * px + l.y * py + l.z > 1e-6;
-    if (in == 0) {
-      // Every corner centre beyond one line: check none is within the margin of it.
-      bool far = true;
-      for (double px : cx)
-        for (double py : cy) far &= l.x * px + l.y * py + l.z < -1e-6;
-      if (far) return TileClass::Outside;
-    }
-    inside &= in == 4;
-  }
-  double frontMax = 0.0, backMin = INFINITY;
-  bool frontAllNearer = true, backAllFarther = true;
-  for (const VolumeFace& f : vol.faces) {
-    if (f.poly.bounds.intersect(r).empty()) continue;
-    for (double px : cx) {
-      for (double py : cy) {
-        const double w = f.poly.depth.at(px, py);
-        if (f.front) {
-          frontMax = std::max(frontMax, w);
-          frontAllNearer &= w > wMax + SHADOW_DEPTH_TOLERANCE * wMax;
-        } else {
-          backMin = std::min(backMin, w);
-          backAllFarther &= w < wMin - SHADOW_DEPTH_TOLERANCE * wMin;
-        }
-      }
-    }
-  }
-  if (inside && frontAllNearer && backAllFarther) return TileClass::Inside;
-  // No front face nearer than any cell (no Sf level) or no back face farther (no Sb level).
-  if (frontMax <= wMin + SHADOW_DEPTH_TOLERANCE * wMin) return TileClass::Outside;
-  if (backMin >= wMax - SHADOW_DEPTH_TOLERANCE * wMax) return TileClass::Outside;
-  return TileClass::Boundary;
-}
-
-TileStats tileStats(const BufferBox& box, int exclude) {
-  TileStats t;
-  t.across = (box.width() + TILE - 1) / TILE;
-  t.down = (box.height() + TILE - 1) / TILE;
-  t.wMin.assign(std::size_t(t.across * t.down), INFINITY);
-  t.wMax.assign(std::size_t(t.across * t.down), 0.0);
-  t.chosen.assign(std::size_t(t.across * t.down), 0);
-  for (int y = box.rect.y0; y < box.rect.y1; ++y) {
-    for (int x = box.rect.x0; x < box.rect.x1; ++x) {
-      const std::size_t i = box.index(x, y);
-      if (box.object[i] < 0 || box.object[i] == exclude) continue;
-      const std::size_t k = std::size_t(((y - box.rect.y0) >> TILE_SHIFT) * t.across + ((x - box.rect.x0) >> TILE_SHIFT));
-      t.wMin[k] = std::min(t.wMin[k], box.w[i]);
-      t.wMax[k] = std::max(t.wMax[k], box.w[i]);
-    }
-  }
-  return t;
-}
-
-}  // namespace
 
 void updateObjectLevels(BufferBox& box, const Scene& scene, int light, const PixelRect& area,
                         int caster, int pointIndex) {
-  const bool unite = scene.fusion == Fusion::Union;
-  const float pass = passOf(scene, caster);
   std::uint32_t* levels = box.objectLevel.data() + box.record(light, 0);
-  const auto blocked = [&](std::size_t i) {
-    ++levels[i];  // increment object level of light source i
-    if (unite) markBlocked(box, scene, light, i, pointIndex, pass);
-  };
+  const BlockedMark mark = markOf(box, scene, light, pointIndex, caster);
   if (scene.volumes == VolumeMode::Counting) {
     // FIDELITY: counted volumes (beyond 1984) decide every cell, the caster's own included, by
     // the number of times the cell is inside the volume.
@@ -333,27 +189,21 @@ void updateObjectLevels(BufferBox& box, const Scene& scene, int light, const Pix
         const std::size_t i = box.index(x, y);
         if (box.faceCount[i] <= 0) continue;
         createSf(box, box.record(light, i));
-        blocked(i);
+        ++levels[i];  // increment object level of light source i
+        if (mark) mark(i);
       }
     }
     return;
   }
   // (Sf_i <> NIL) AND (Sb_i <> NIL) AND both point source levels = 1: the cells the back faces
   // noted.
-  if (!unite) {
+  if (!mark) {
     for (std::uint32_t i : box.blockedCells) ++levels[i];
     return;
   }
-  std::uint32_t* bits = box.blockedPlane(light, pointIndex / 32);
-  const std::uint32_t bit = 1u << (unsigned(pointIndex) % 32);
-  float* transmission = box.transmission.empty() ? nullptr
-                                                 : box.transmission.data() + box.transmissionOffset[std::size_t(light)] +
-                                                       std::size_t(pointIndex);
-  const std::size_t n = std::size_t(scene.lights[std::size_t(light)].n());
   for (std::uint32_t i : box.blockedCells) {
     ++levels[i];
-    bits[i] |= bit;  // markBlocked
-    if (transmission) transmission[std::size_t(i) * n] *= pass;
+    mark(i);
   }
 }
 
@@ -367,12 +217,11 @@ void updateCasterCells(BufferBox& box, const Scene& scene, const FrameGeometry& 
   const std::size_t base = box.record(light, 0);
   std::uint8_t* flags = box.flags.data() + base;
   std::uint32_t* levels = box.objectLevel.data() + base;
-  std::uint32_t* planes = unite ? box.blockedPlane(light, 0) : nullptr;
+  // Word w of cell i at planes[w * cellCount + i]; its transmissions from transmission[i * n].
+  std::uint32_t* planes = unite ? box.unionSets.plane(light, 0) : nullptr;
   const std::size_t cellCount = box.cells();
   const std::size_t n = std::size_t(scene.lights[std::size_t(light)].n());
-  float* transmission = unite && !box.transmission.empty()
-                            ? box.transmission.data() + box.transmissionOffset[std::size_t(light)]
-                            : nullptr;
+  float* transmission = unite ? box.unionSets.transmission(light) : nullptr;
   for (std::uint32_t i : cells) {
     const std::size_t f = std::size_t(box.face[i]);
     const std::uint32_t dark = cf.darkCount[f];
@@ -380,7 +229,7 @@ void updateCasterCells(BufferBox& box, const Scene& scene, const FrameGeometry& 
     flags[i] |= SF_EXISTS | SB_EXISTS;  // createSf, and Sb_i
     levels[i] += dark;
     if (!unite) continue;
-    // markBlocked for each point source the face is turned from: its word at once, and the
+    // The mark of each point source the face is turned from: its word at once, and the
     // transmissions in the order of the point sources.
     const std::uint32_t* bits = cf.darkBits.data() + f * std::size_t(cf.words);
     for (std::size_t w = 0; w < std::size_t(cf.words); ++w) planes[w * cellCount + i] |= bits[w];
@@ -413,15 +262,13 @@ void smoothTerminatorCells(BufferBox& box, const Scene& scene, const FrameGeomet
   }
   updateCasterCells(box, scene, geometry, casterIndex, light, byFace);
   const SceneLight& l = scene.lights[std::size_t(light)];
-  const bool unite = scene.fusion == Fusion::Union;
-  const float pass = passOf(scene, caster);
   const std::size_t base = box.record(light, 0);
   for (std::uint32_t i : byNormal) {
     for (int k = 0; k < l.n(); ++k) {
       if (smoothCellLit(box.P[i], box.N[i], l, k)) continue;
       box.flags[base + i] |= SF_EXISTS | SB_EXISTS;  // createSf, and Sb_i
       ++box.objectLevel[base + i];                   // increment object level of light source i
-      if (unite) markBlocked(box, scene, light, i, k, pass);
+      if (const BlockedMark mark = markOf(box, scene, light, k, caster)) mark(i);
     }
   }
 }
@@ -435,8 +282,8 @@ void updateDarknessLevels(BufferBox& box, const Scene& scene) {
       // FIDELITY: the union fusion (beyond 1984) counts every blocked point source once,
       // whichever objects block it; the paper's Max under-counts when different objects block
       // different point sources.
-      const std::size_t words = std::size_t(box.bitWords[std::size_t(light)]);
-      const std::uint32_t* planes = box.blockedPlane(light, 0);
+      const std::size_t words = std::size_t(box.unionSets.words(light));
+      const std::uint32_t* planes = box.unionSets.plane(light, 0);
       for (std::size_t i = 0; i < cells; ++i) {
         if (!(flags[i] & SF_EXISTS)) continue;  // If Sf <> NIL
         std::uint32_t count = 0;
@@ -455,24 +302,11 @@ void updateDarknessLevels(BufferBox& box, const Scene& scene) {
 
 namespace {
 
-// Sizes the union fusion's arrays for the box.
+// Sizes the union fusion's sets for the box.
 void allocateUnion(BufferBox& box, const Scene& scene) {
-  std::size_t total = 0;
-  for (int l = 0; l < box.lights; ++l) {
-    const int words = (scene.lights[std::size_t(l)].n() + 31) / 32;
-    box.bitWords.push_back(words);
-    box.bitOffset.push_back(total);
-    total += std::size_t(words) * box.cells();
-  }
-  box.blockedBits.assign(total, 0u);
-  if (scene.attenuateTransparent || scene.shadePerPoint) {
-    std::size_t offset = 0;
-    for (int l = 0; l < box.lights; ++l) {
-      box.transmissionOffset.push_back(offset);
-      offset += std::size_t(scene.lights[std::size_t(l)].n()) * box.cells();
-    }
-    box.transmission.assign(offset, 1.0f);
-  }
+  std::vector<int> points;
+  for (int l = 0; l < box.lights; ++l) points.push_back(scene.lights[std::size_t(l)].n());
+  box.unionSets.allocate(points, box.cells(), scene.attenuateTransparent || scene.shadePerPoint);
 }
 
 // Whether the caster's own cell is in shadow from point source `point`: by its face's orientation,
@@ -484,167 +318,219 @@ bool ownCellDark(const BufferBox& box, const Scene& scene, int caster, std::size
   return !smoothCellLit(box.P[cell], box.N[cell], scene.lights[std::size_t(light)], point);
 }
 
-// What one face did to the traced cell.
-struct CellWatch {
-  bool active = false;
-  std::size_t record = 0;
-  std::size_t cell = 0;
-  std::uint32_t sf = 0, sb = 0;
-  int count = 0;
-  void before(const BufferBox& box) {
-    if (!active) return;
-    sf = box.sfEpoch[record];
-    sb = box.sbEpoch[record];
-    count = box.faceCount.empty() ? 0 : box.faceCount[cell];
-  }
-  void after(const BufferBox& box, ShadowTrace* trace, int light, int point, const VolumeFace& f) {
-    if (!active) return;
-    const bool counted = !box.faceCount.empty() && box.faceCount[cell] != count;
-    const bool setSf = box.sfEpoch[record] != sf || (counted && f.front);
-    const bool setSb = box.sbEpoch[record] != sb || (counted && !f.front);
-    if (setSf || setSb) trace->shadowFace(light, point, f, setSf, setSb);
-  }
+// How step (4) is carried out over a box.
+enum class Strategy {
+  Exact,     // every face over the box: the records exactly as the paper's steps leave them
+  Tiles,     // the tile shortcuts (tile_shortcuts.h): the same darkness levels, not every record
+  Counting,  // `volumes counting`: every face counted over the box
 };
+
+// One (object, point source) of the loop: its volume and the pixels of the box it may reach.
+struct VolumeStep {
+  int caster, light, point;
+  const VolumeOnScreen& vol;
+  PixelRect area;
+};
+
+// The shadow pass over one box: the strategy and what it keeps from step to step.
+struct Pass {
+  BufferBox& box;
+  const Scene& scene;
+  const FrameGeometry& geometry;
+  Strategy strategy;
+  std::vector<std::vector<std::uint32_t>> own;  // each caster's own cells (not when counting)
+  TileStats tiles;                              // Tiles: the current caster's depth ranges
+  std::vector<PixelRect> bands;                 // Tiles: the rows of chosen tiles
+};
+
+// Each caster's own cells in the box, for updateCasterCells; none when counting, which decides
+// them with the others.
+std::vector<std::vector<std::uint32_t>> ownCells(const BufferBox& box, const Scene& scene,
+                                                 const FrameGeometry& geometry, Strategy strategy) {
+  std::vector<std::vector<std::uint32_t>> own(geometry.casters.size());
+  if (strategy == Strategy::Counting) return own;
+  std::vector<int> position(scene.objects.size(), -1);
+  for (std::size_t c = 0; c < geometry.casters.size(); ++c) position[std::size_t(geometry.casters[c])] = int(c);
+  for (std::size_t i = 0; i < box.cells(); ++i) {
+    const int o = box.object[i];
+    if (o >= 0 && position[std::size_t(o)] >= 0) own[std::size_t(position[std::size_t(o)])].push_back(std::uint32_t(i));
+  }
+  return own;
+}
+
+// The inspector's observer: at the step boundaries, what the steps did to the one traced cell.
+// Without a trace, or with its cell outside the box, every call does nothing.
+class StepObserver {
+ public:
+  StepObserver(const BufferBox& box, ShadowTrace* trace)
+      : m_trace(trace && trace->x >= box.rect.x0 && trace->x < box.rect.x1 && trace->y >= box.rect.y0 &&
+                        trace->y < box.rect.y1
+                    ? trace
+                    : nullptr),
+        m_cell(m_trace ? box.index(trace->x, trace->y) : 0) {}
+  bool active() const { return m_trace != nullptr; }
+
+  void beginObject(int caster) const {
+    if (m_trace) m_trace->beginObject(caster);
+  }
+  void beginLight(const BufferBox& box, int light) { m_record = box.record(light, m_cell); }
+  // Before and after step (4) renders one face.
+  void beforeFace(const BufferBox& box) {
+    if (!m_trace) return;
+    m_sf = box.sfEpoch[m_record];
+    m_sb = box.sbEpoch[m_record];
+    m_count = box.faceCount.empty() ? 0 : box.faceCount[m_cell];
+  }
+  void afterFace(const BufferBox& box, const VolumeStep& s, const VolumeFace& f) const {
+    if (!m_trace) return;
+    const bool counted = !box.faceCount.empty() && box.faceCount[m_cell] != m_count;
+    const bool setSf = box.sfEpoch[m_record] != m_sf || (counted && f.front);
+    const bool setSb = box.sbEpoch[m_record] != m_sb || (counted && !f.front);
+    if (setSf || setSb) m_trace->shadowFace(s.light, s.point, f, setSf, setSb);
+  }
+  // After step (5) for the point source: whether it is blocked at the cell.
+  void pointSourceDone(const BufferBox& box, const Scene& scene, const VolumeStep& s) const {
+    if (!m_trace) return;
+    const bool counting = scene.volumes == VolumeMode::Counting;
+    const bool mine = !counting && box.object[m_cell] == s.caster;
+    const bool blocked =
+        mine ? ownCellDark(box, scene, s.caster, m_cell, s.light, s.point, s.vol)
+             : counting ? box.faceCount[m_cell] > 0
+                        : std::find(box.blockedCells.begin(), box.blockedCells.end(),
+                                    std::uint32_t(m_cell)) != box.blockedCells.end();
+    m_trace->pointSourceDone(s.light, s.point, blocked);
+  }
+  // After step (6) for the object: the cell's object and darkness levels, light by light.
+  void objectDone(const BufferBox& box, int caster) const {
+    if (!m_trace) return;
+    std::vector<std::uint32_t> levels, dl;
+    for (int light = 0; light < box.lights; ++light) {
+      levels.push_back(box.objectLevel[box.record(light, m_cell)]);
+      dl.push_back(box.darkness[box.record(light, m_cell)]);
+    }
+    m_trace->objectDone(caster, levels, dl);
+  }
+
+ private:
+  ShadowTrace* m_trace;
+  std::size_t m_cell;
+  std::size_t m_record = 0;
+  std::uint32_t m_sf = 0, m_sb = 0;
+  int m_count = 0;
+};
+
+// The records exactly as the paper's steps leave them when a cell is traced or the box asks for
+// them; otherwise the shortcuts that give the same darkness levels.
+Strategy strategyFor(const BufferBox& box, const Scene& scene, const StepObserver& observer) {
+  if (scene.volumes == VolumeMode::Counting) return Strategy::Counting;
+  return observer.active() || box.exactRecords ? Strategy::Exact : Strategy::Tiles;
+}
+
+// Step (4) face by face over the box (Exact, Counting).
+void renderEveryFace(Pass& p, const VolumeStep& s, StepObserver& observer) {
+  for (const VolumeFace& f : s.vol.faces) {
+    observer.beforeFace(p.box);
+    renderShadowFace(p.box, s.light, f, s.caster, p.scene.volumes);
+    observer.afterFace(p.box, s, f);
+  }
+}
+
+// Marks the tiles only the faces can decide, and gives both levels and the object level at once
+// to every tile wholly inside the volume; whether any tile was marked.
+bool chooseTiles(Pass& p, const VolumeStep& s) {
+  TileStats& t = p.tiles;
+  bool any = false;
+  for (int ty = 0; ty < t.down; ++ty) {
+    for (int tx = 0; tx < t.across; ++tx) {
+      const std::size_t k = std::size_t(ty * t.across + tx);
+      const PixelRect tr = t.rect(p.box, tx, ty);
+      t.chosen[k] = 0;
+      if (t.wMin[k] > t.wMax[k] || tr.intersect(s.area).empty()) continue;
+      switch (classifyTile(s.vol, tr, t.wMin[k], t.wMax[k])) {
+        case TileClass::Inside:
+          blockRect(p.box, p.scene, s.light, s.caster, s.point, tr);  // (4)+(5), the tile
+          break;
+        case TileClass::Outside:
+          break;
+        case TileClass::Boundary:
+          t.chosen[k] = 1;
+          any = true;
+          break;
+      }
+    }
+  }
+  return any;
+}
+
+// Step (4) by the tile shortcuts (Tiles): the whole box at once when the volume holds it all or
+// leaves it all; otherwise tile by tile, the faces rasterized only over the tiles they decide.
+void renderByTiles(Pass& p, const VolumeStep& s) {
+  const TileStats& t = p.tiles;
+  if (volumeHoldsRect(s.vol, p.box.rect, t.boxMin, t.boxMax)) {
+    blockRect(p.box, p.scene, s.light, s.caster, s.point, p.box.rect);  // (4)+(5), the box
+    return;
+  }
+  // The whole box as one tile, wholly outside: so is every tile in it, the same tests on corners
+  // within its corners and depth ranges within its range.
+  if (classifyTile(s.vol, p.box.rect, t.boxMin, t.boxMax) == TileClass::Outside) return;
+  if (!chooseTiles(p, s)) return;
+  // Each face over the rows of tiles with a chosen tile, each row from its first chosen tile to
+  // its last; the faces in their order, each row by row as before.
+  const TileMask mask{p.box.rect.x0, p.box.rect.y0, TILE_SHIFT, t.across, t.chosen.data()};
+  chosenBands(p.box, t, p.bands);
+  for (const VolumeFace& f : s.vol.faces) {
+    for (const PixelRect& band : p.bands) {
+      renderShadowFace(p.box, s.light, f, s.caster, p.scene.volumes, &mask, &band);
+    }
+  }
+}
+
+// Step (5) for the caster's own cells, once per light.
+void updateOwnCells(Pass& p, std::size_t c, int light) {
+  if (p.scene.smoothTerminator) {
+    smoothTerminatorCells(p.box, p.scene, p.geometry, c, light, p.own[c]);
+  } else if (p.strategy != Strategy::Counting) {
+    updateCasterCells(p.box, p.scene, p.geometry, c, light, p.own[c]);
+  }
+}
 
 }  // namespace
 
 void shadowBox(BufferBox& box, const Scene& scene, const FrameGeometry& geometry,
                ShadowTrace* trace) {
   if (!scene.shadows || geometry.casters.empty()) return;
-  const bool traced = trace && trace->x >= box.rect.x0 && trace->x < box.rect.x1 &&
-                      trace->y >= box.rect.y0 && trace->y < box.rect.y1;
+  StepObserver observer(box, trace);
+  const Strategy strategy = strategyFor(box, scene, observer);
   if (scene.fusion == Fusion::Union) allocateUnion(box, scene);
-  const bool counting = scene.volumes == VolumeMode::Counting;
-  // The records exactly as the paper's steps leave them (the inspector); otherwise the shortcuts
-  // that give the same darkness levels.
-  const bool exact = traced || box.exactRecords;
-  if (counting) box.faceCount.assign(box.cells(), 0);
-  // Each caster's own cells in the box, for updateCasterCells.
-  std::vector<std::vector<std::uint32_t>> own(geometry.casters.size());
-  if (!counting) {
-    std::vector<int> position(scene.objects.size(), -1);
-    for (std::size_t c = 0; c < geometry.casters.size(); ++c) position[std::size_t(geometry.casters[c])] = int(c);
-    for (std::size_t i = 0; i < box.cells(); ++i) {
-      const int o = box.object[i];
-      if (o >= 0 && position[std::size_t(o)] >= 0) own[std::size_t(position[std::size_t(o)])].push_back(std::uint32_t(i));
-    }
-  }
-  // The depth range of the box's surfaces (the caster's own left out), for volumeHoldsRect.
-  double wMin = INFINITY, wMax = 0.0;
-  TileStats tiles;
-  std::vector<PixelRect> bands;  // the rows of tiles to rasterize
-  CellWatch watch;
-  for (std::size_t c = 0; c < geometry.casters.size(); ++c) {
+  if (strategy == Strategy::Counting) box.faceCount.assign(box.cells(), 0);
+  Pass p{box, scene, geometry, strategy, ownCells(box, scene, geometry, strategy), {}, {}};
+  for (std::size_t c = 0; c < geometry.casters.size(); ++c) {           // for each object
     const int caster = geometry.casters[c];
-    if (traced) trace->beginObject(caster);
-    // The depth ranges of the box and its tiles without the caster's own cells.
-    tiles = tileStats(box, own[c].empty() ? -1 : caster);
-    wMin = INFINITY;
-    wMax = 0.0;
-    for (std::size_t k = 0; k < tiles.wMin.size(); ++k) {
-      wMin = std::min(wMin, tiles.wMin[k]);
-      wMax = std::max(wMax, tiles.wMax[k]);
-    }
-    resetObjectLevels(box);                                                           // (1)
-    for (int light = 0; light < box.lights; ++light) {
-      const int n = scene.lights[std::size_t(light)].n();
-      if (traced) {
-        watch.active = true;
-        watch.cell = box.index(trace->x, trace->y);
-        watch.record = box.record(light, watch.cell);
-      }
-      for (int ps = 0; ps < n; ++ps) {
-        const VolumeOnScreen& vol = geometry.volumes[geometry.volumeIndex(c, light, ps)];
-        const PixelRect area = vol.bounds.intersect(box.rect);
-        resetPointSourceLevels(box, light, area);                                     // (2)
-        if (!area.empty()) {  // a volume that cannot reach the box changes nothing in it
-          if (!counting && !exact && volumeHoldsRect(vol, box.rect, wMin, wMax)) {
-            blockRect(box, scene, light, caster, ps, box.rect);                       // (4)+(5), all
-          } else if (!counting && !exact && classifyTile(vol, box.rect, wMin, wMax) == TileClass::Outside) {
-            // The whole box as one tile, wholly outside: so is every tile in it, the same tests
-            // on corners within its corners and depth ranges within its range.
-          } else if (!counting && !exact) {
-            // Tile by tile: a tile wholly inside the volume takes both levels and its object
-            // levels at once; a tile wholly outside its outline, or whose cells all lie in front of
-            // or behind it, is left; only the others are rasterized.
-            bool any = false;
-            for (int ty = 0; ty < tiles.down; ++ty) {
-              for (int tx = 0; tx < tiles.across; ++tx) {
-                const std::size_t k = std::size_t(ty * tiles.across + tx);
-                const PixelRect tr = tiles.rect(box, tx, ty);
-                tiles.chosen[k] = 0;
-                if (tiles.wMin[k] > tiles.wMax[k] || tr.intersect(area).empty()) continue;
-                switch (classifyTile(vol, tr, tiles.wMin[k], tiles.wMax[k])) {
-                  case TileClass::Inside:
-                    blockRect(box, scene, light, caster, ps, tr);
-                    break;
-                  case TileClass::Outside:
-                    break;
-                  case TileClass::Boundary:
-                    tiles.chosen[k] = 1;
-                    any = true;
-                    break;
-                }
-              }
-            }
-            if (any) {
-              // Each face is rasterized over the rows of tiles with a chosen tile, each row from its
-              // first chosen tile to its last; the faces in their order, each row by row as before.
-              const TileMask mask{box.rect.x0, box.rect.y0, TILE_SHIFT, tiles.across, tiles.chosen.data()};
-              bands.clear();
-              for (int ty = 0; ty < tiles.down; ++ty) {
-                const std::uint8_t* row = tiles.chosen.data() + std::size_t(ty * tiles.across);
-                int first = 0, last = tiles.across - 1;
-                while (first <= last && !row[first]) ++first;
-                while (last >= first && !row[last]) --last;
-                if (first > last) continue;
-                const PixelRect a = tiles.rect(box, first, ty), b = tiles.rect(box, last, ty);
-                bands.push_back(PixelRect{a.x0, a.y0, b.x1, b.y1});
-              }
-              for (const VolumeFace& f : vol.faces) {
-                for (const PixelRect& band : bands) renderShadowFace(box, light, f, caster, scene.volumes, &mask, &band);
-              }
-            }
-          } else {
-            for (const VolumeFace& f : vol.faces) {                                   // (3), (4)
-              watch.before(box);
-              renderShadowFace(box, light, f, caster, scene.volumes);
-              if (traced) watch.after(box, trace, light, ps, f);
-            }
-          }
-          updateObjectLevels(box, scene, light, area, caster, ps);                    // (5)
+    observer.beginObject(caster);
+    if (strategy == Strategy::Tiles) p.tiles = tileStats(box, p.own[c].empty() ? -1 : caster);
+    resetObjectLevels(box);                                               // (1)
+    for (int light = 0; light < box.lights; ++light) {                   // for each light source
+      observer.beginLight(box, light);
+      for (int ps = 0; ps < scene.lights[std::size_t(light)].n(); ++ps) {  // for each point source
+        const VolumeOnScreen& vol = geometry.volumes[geometry.volumeIndex(c, light, ps)];  // (3)
+        const VolumeStep s{caster, light, ps, vol, vol.bounds.intersect(box.rect)};
+        resetPointSourceLevels(box, light, s.area);                       // (2)
+        if (!s.area.empty()) {  // a volume that cannot reach the box changes nothing in it
+          if (strategy == Strategy::Tiles) renderByTiles(p, s);           // (4)
+          else renderEveryFace(p, s, observer);                           // (4)
+          updateObjectLevels(box, scene, light, s.area, caster, ps);      // (5)
         }
-        if (traced) {
-          const bool mine = !counting && box.object[watch.cell] == caster;
-          const bool blocked =
-              mine ? ownCellDark(box, scene, caster, watch.cell, light, ps, vol)
-                   : counting ? box.faceCount[watch.cell] > 0
-                              : std::find(box.blockedCells.begin(), box.blockedCells.end(),
-                                          std::uint32_t(watch.cell)) != box.blockedCells.end();
-          trace->pointSourceDone(light, ps, blocked);
-        }
+        observer.pointSourceDone(box, scene, s);
       }
-      if (scene.smoothTerminator) {
-        smoothTerminatorCells(box, scene, geometry, c, light, own[c]);              // (5), own
-      } else if (!counting) {
-        updateCasterCells(box, scene, geometry, c, light, own[c]);                  // (5), own
-      }
+      updateOwnCells(p, c, light);                                        // (5), own cells
     }
     // Under the union fusion step (6) counts the bits, which only grow from object to object: its
     // levels after the last object are the same whether or not it ran after the others, so it
     // runs only then, and after each object when a cell's steps are traced.
-    if (scene.fusion != Fusion::Union || traced || c + 1 == geometry.casters.size()) {
-      updateDarknessLevels(box, scene);                                               // (6)
+    if (scene.fusion != Fusion::Union || observer.active() || c + 1 == geometry.casters.size()) {
+      updateDarknessLevels(box, scene);                                   // (6)
     }
-    if (traced) {
-      std::vector<std::uint32_t> levels, dl;
-      const std::size_t cell = box.index(trace->x, trace->y);
-      for (int light = 0; light < box.lights; ++light) {
-        levels.push_back(box.objectLevel[box.record(light, cell)]);
-        dl.push_back(box.darkness[box.record(light, cell)]);
-      }
-      trace->objectDone(caster, levels, dl);
-    }
+    observer.objectDone(box, caster);
   }
 }
 

@@ -90,7 +90,7 @@ void expectUnionEqualsRayCast(SceneFixture& fx) {
         any |= count > 0;
         const std::size_t rec = b.record(int(l), i);
         const int got = (b.flags[rec] & SF_EXISTS) ? int(b.darkness[rec]) : 0;
-        std::vector<std::uint32_t> bits(std::size_t(b.bitWords[l]));
+        std::vector<std::uint32_t> bits(std::size_t(b.unionSets.words(int(l))));
         for (std::size_t k = 0; k < bits.size(); ++k) bits[k] = b.blockedWord(int(l), i, int(k));
         const bool sameBits = want == bits;
         if ((got != count || !sameBits) && !near) {

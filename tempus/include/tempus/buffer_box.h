@@ -28,6 +28,80 @@ enum RecordFlags : std::uint8_t {
   SB_EXISTS = 2,  // Sb_i <> NIL
 };
 
+// What marking one point source of one light blocked does to a cell under the union fusion: its
+// bit in the cell's word, and its transmission multiplied by the caster's `pass`. The pointers are
+// hoisted out of the loops over cells; an empty mark (no union fusion) does nothing.
+struct BlockedMark {
+  std::uint32_t* bits = nullptr;  // the point source's word of every cell, indexed by cell
+  std::uint32_t bit = 0;
+  float* transmission = nullptr;  // the point source's transmission of cell 0; cell i at i * n
+  std::size_t n = 0;              // the light's point sources
+  float pass = 0.0f;
+
+  explicit operator bool() const { return bits != nullptr; }
+  void operator()(std::size_t cell) const {
+    bits[cell] |= bit;
+    if (transmission) transmission[cell * n] *= pass;
+  }
+};
+
+// The union fusion's sets of one box (docs/figures.md, "The Max rule against the union of blocked
+// point sources"): for every cell and light the set of its blocked point sources, as 32-bit words
+// (point source k is bit k % 32 of word k / 32), and, when shading per point source or attenuating
+// through transparent casters, the fraction of each point source's light that reaches the cell (1
+// unblocked, 0 blocked by an opaque caster, the product of transmittances through transparent
+// ones).
+//
+// The words are stored word by word, not cell by cell: a light's word 0 of every cell of the box,
+// then its word 1 of every cell, and so on, so that marking one point source over a run of cells
+// writes consecutive words. The transmissions are stored cell by cell, a cell's n values side by
+// side, as the shading reads them.
+class UnionSets {
+ public:
+  // Sizes the sets for `cells` cells and lights of `points[l]` point sources, none blocked.
+  void allocate(const std::vector<int>& points, std::size_t cells, bool withTransmission);
+  void clear();
+  bool empty() const { return m_words.empty(); }
+  bool hasTransmission() const { return !m_transmission.empty(); }
+
+  // 32-bit words per cell for the light.
+  int words(int light) const { return m_words[std::size_t(light)]; }
+  // Word `word` of the light's blocked sets of every cell, indexed by cell; word w + 1 of a cell
+  // lies `cells` words after its word w.
+  std::uint32_t* plane(int light, int word) {
+    return m_bits.data() + m_bitOffset[std::size_t(light)] + std::size_t(word) * m_cells;
+  }
+  const std::uint32_t* plane(int light, int word) const {
+    return m_bits.data() + m_bitOffset[std::size_t(light)] + std::size_t(word) * m_cells;
+  }
+  // The light's transmissions, [cell * n + k]; nullptr without them.
+  float* transmission(int light) {
+    return hasTransmission() ? m_transmission.data() + m_transmissionOffset[std::size_t(light)] : nullptr;
+  }
+  const float* transmission(int light) const {
+    return hasTransmission() ? m_transmission.data() + m_transmissionOffset[std::size_t(light)] : nullptr;
+  }
+  // The mark of point source `point` of `light`, of `n` point sources, through a caster passing
+  // `pass` of its light.
+  BlockedMark mark(int light, int point, std::size_t n, float pass) {
+    float* t = transmission(light);
+    return BlockedMark{plane(light, point / 32), 1u << (unsigned(point) % 32),
+                       t ? t + std::size_t(point) : nullptr, n, pass};
+  }
+  // The bytes held, for the bench's memory figures.
+  std::size_t capacityBytes() const {
+    return m_bits.capacity() * sizeof(std::uint32_t) + m_transmission.capacity() * sizeof(float);
+  }
+
+ private:
+  std::size_t m_cells = 0;
+  std::vector<std::uint32_t> m_bits;
+  std::vector<int> m_words;              // per light: words per cell
+  std::vector<std::size_t> m_bitOffset;  // per light: offset of its words
+  std::vector<float> m_transmission;
+  std::vector<std::size_t> m_transmissionOffset;
+};
+
 struct BufferBox {
   PixelRect rect;  // the box on the screen, in global pixel coordinates
   int lights = 0;
@@ -59,20 +133,8 @@ struct BufferBox {
   bool sbLevel(int light, std::size_t cell) const {
     return sbEpoch[record(light, cell)] == lightEpoch[std::size_t(light)];
   }
-  // Blocked point sources under the union fusion: point source k of a light is bit k % 32 of the
-  // cell's word k / 32. The words are stored word by word, not cell by cell: a light's word 0 of
-  // every cell of the box, then its word 1 of every cell, and so on,
-  // [bitOffset[light] + word * cells + cell], so that marking one point source over a run of cells
-  // writes consecutive words. Read them through blocked(), blockedWord() and blockedPlane().
-  std::vector<std::uint32_t> blockedBits;
-  std::vector<int> bitWords;  // per light: 32-bit words per cell
-  std::vector<std::size_t> bitOffset;  // per light: offset of its words
-  // Per point source, the fraction of its light that reaches the cell (1 unblocked, 0 blocked by an
-  // opaque caster, the product of transmittances through transparent ones), kept under the union
-  // fusion when shading per point source or attenuating through transparent casters:
-  // [transmissionOffset[light] + cell * n + k].
-  std::vector<float> transmission;
-  std::vector<std::size_t> transmissionOffset;
+  // The union fusion's sets of blocked point sources and transmissions (empty under max).
+  UnionSets unionSets;
   // Under `volumes counting`: the signed count of volume faces behind each cell for the current
   // (object, point source).
   std::vector<std::int32_t> faceCount;
@@ -88,15 +150,10 @@ struct BufferBox {
   std::size_t record(int light, std::size_t cell) const { return std::size_t(light) * cells() + cell; }
   bool covered(std::size_t cell) const { return object[cell] >= 0; }
 
-  // Word `word` of the light's blocked sets of every cell of the box, indexed by cell.
-  std::uint32_t* blockedPlane(int light, int word) {
-    return blockedBits.data() + bitOffset[std::size_t(light)] + std::size_t(word) * cells();
-  }
-  const std::uint32_t* blockedPlane(int light, int word) const {
-    return blockedBits.data() + bitOffset[std::size_t(light)] + std::size_t(word) * cells();
-  }
   // Word `word` of the cell's blocked set for the light: point sources 32 * word to 32 * word + 31.
-  std::uint32_t blockedWord(int light, std::size_t cell, int word) const { return blockedPlane(light, word)[cell]; }
+  std::uint32_t blockedWord(int light, std::size_t cell, int word) const {
+    return unionSets.plane(light, word)[cell];
+  }
   // Whether the union fusion found point source `point` of the light blocked at the cell.
   bool blocked(int light, std::size_t cell, int point) const {
     return (blockedWord(light, cell, point / 32) >> (unsigned(point) % 32)) & 1u;

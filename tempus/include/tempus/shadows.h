@@ -54,15 +54,9 @@ void resetPointSourceLevels(BufferBox& box, int light, const PixelRect& area);
 void renderShadowFace(BufferBox& box, int light, const VolumeFace& face, int caster,
                       VolumeMode mode = VolumeMode::Paper, const TileMask* tiles = nullptr,
                       const PixelRect* clip = nullptr);
-// Whether every surface cell of the pixels `r` lies inside the convex volume (`wMin`..`wMax` the
-// range of the cells' inverse depths): `r` lies within the outline of the volume's projection and
-// every cell's depth between its front and back faces over `r`. Then step (4) need not rasterize
-// there: every cell gets both levels, as the faces would give them (shadowWholeRect).
-bool volumeHoldsRect(const VolumeOnScreen& vol, const PixelRect& r, double wMin, double wMax);
-// Both levels for every surface cell of `rect` but the caster's.
-void shadowWholeRect(BufferBox& box, int light, int caster, const PixelRect& rect);
 // Steps (4) and (5) at once for the surface cells of `rect` (but the caster's) when the volume is
-// known to hold them all: both records, and the object level raised.
+// known to hold them all (tile_shortcuts.h): both records, and the object level raised, as the
+// faces and step (5) would leave them (under the union fusion, the point source's mark too).
 void blockRect(BufferBox& box, const Scene& scene, int light, int caster, int point,
                const PixelRect& rect);
 // Step (5) for every cell but the caster's own. Under the union fusion the point source's bit is

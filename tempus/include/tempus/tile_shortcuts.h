@@ -1,0 +1,58 @@
+#pragma once
+// The shortcuts of step (4) over tiles of a buffer box (docs/renderer.md, "Shadows: the paper's
+// pseudo-code"): where a tile's cells all lie inside a convex shadow volume, or all outside it,
+// the volume's faces need not be rasterized there, since they would give every cell of the tile
+// the same levels. Each
+// test works on the centres of the tile's corner pixels and on the range of its cells' inverse
+// depths, and says "inside" or "outside" only when the faces would say so for every cell (a plane's
+// extremes over a rectangle are at its corners; a cell on a face counts as outside).
+#include <cstdint>
+#include <vector>
+
+#include "tempus/buffer_box.h"
+#include "tempus/frame_geometry.h"
+#include "tempus/raster.h"
+
+namespace tempus {
+
+// Tiles of TILE x TILE pixels, from the box's top left corner.
+inline constexpr int TILE_SHIFT = 3;
+inline constexpr int TILE = 1 << TILE_SHIFT;
+
+// Whether every surface cell of the pixels `r` lies inside the convex volume (`wMin`..`wMax` the
+// range of the cells' inverse depths): `r` lies within the outline of the volume's projection and
+// every cell's depth between its front and back faces over `r`. Then every cell gets both levels,
+// as the faces would give them (blockRect).
+bool volumeHoldsRect(const VolumeOnScreen& vol, const PixelRect& r, double wMin, double wMax);
+
+enum class TileClass { Inside, Outside, Boundary };
+
+// Where the cells of tile `r` (inverse depths `wMin`..`wMax`) lie with respect to the convex
+// volume: all inside it; all outside it (the tile lies beyond the outline of its projection, or
+// every cell lies in front of every front face or behind every back face that reaches the tile, so
+// no cell gets both levels); or neither, when only the faces can tell.
+TileClass classifyTile(const VolumeOnScreen& vol, const PixelRect& r, double wMin, double wMax);
+
+// The depth ranges of the surface cells of a box and of each of its tiles.
+struct TileStats {
+  int across = 0, down = 0;
+  std::vector<double> wMin, wMax;  // per tile; wMin > wMax: no surface cell in the tile
+  double boxMin = 0.0, boxMax = 0.0;  // over the whole box
+  std::vector<std::uint8_t> chosen;   // per tile: to be rasterized
+
+  PixelRect rect(const BufferBox& box, int tx, int ty) const {
+    return PixelRect{box.rect.x0 + tx * TILE, box.rect.y0 + ty * TILE,
+                     std::min(box.rect.x1, box.rect.x0 + (tx + 1) * TILE),
+                     std::min(box.rect.y1, box.rect.y0 + (ty + 1) * TILE)};
+  }
+};
+
+// The depth ranges of the box's surface cells, those of object `exclude` left out (the caster,
+// which decides its own cells; -1 leaves none out). Nothing is chosen.
+TileStats tileStats(const BufferBox& box, int exclude);
+
+// The rows of tiles with a chosen tile, each from its first chosen tile to its last, top to bottom,
+// into `bands` (its storage reused from call to call).
+void chosenBands(const BufferBox& box, const TileStats& tiles, std::vector<PixelRect>& bands);
+
+}  // namespace tempus
