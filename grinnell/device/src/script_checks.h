@@ -12,10 +12,11 @@
 namespace grinnell::device::checks {
 
 struct StateName;
+struct Form;
 
 // One parsed .expect.
 struct Check {
-  std::string kind;               // "value", "pixel", ...
+  const Form* form = nullptr;     // its row of the table of forms: "value", "pixel", ...
   const StateName* state = nullptr;
   std::vector<long long> n;       // the numeric arguments
   EventKind event = EventKind::ReservedBits;
