@@ -48,6 +48,21 @@ long long SymbolTable::optionInteger(const std::string& name) const {
   return parseInteger(option(name)).value;
 }
 
+std::size_t SymbolTable::choiceIndex(const std::string& name, std::span<const std::string_view> names) const {
+  const OptionSpec* spec = surfsup::findOption(name);
+  if (spec == nullptr || spec->type != OptionSpec::Type::Choice) {
+    throw std::invalid_argument("'" + name + "' is not a choice option");
+  }
+  const bool same = std::equal(names.begin(), names.end(), spec->choices.begin(), spec->choices.end());
+  if (!same) {
+    std::string given;
+    for (std::string_view n : names) given += (given.empty() ? "" : ", ") + std::string(n);
+    throw std::invalid_argument("the names " + given + " are not the choices of option '" + name + "'");
+  }
+  const std::string value = option(name);
+  return std::size_t(std::find(names.begin(), names.end(), value) - names.begin());
+}
+
 namespace {
 
 // Field-by-field comparison that records the first difference as a path ("instance 'a'.matrix").

@@ -121,15 +121,12 @@ std::string vecStr(const Vec3& v) {
   return buf;
 }
 
-}  // namespace
+// The phases of buildScene, in its order. Each reports what it finds wrong to `diagnostics` and
+// leaves the rest of the scene to the next phase; buildScene returns nothing when any reported.
 
-std::optional<Scene> buildScene(const surfsup::SymbolTable& table, const SceneOverrides& overrides,
-                                Diagnostics& diagnostics) {
-  const int errorsBefore = diagnostics.errorCount();
-  Scene scene;
-  scene.files = table.files;
-  const SourceLocation fileStart{table.files.empty() ? std::string("scene") : table.files[0], 1, 1};
-
+// The image and box sizes.
+void readSizes(const surfsup::SymbolTable& table, const SceneOverrides& overrides,
+               const SourceLocation& fileStart, Scene& scene, Diagnostics& diagnostics) {
   scene.width = overrides.width.value_or(table.width);
   scene.height = overrides.height.value_or(table.height);
   const SourceLocation imageAt = table.imageWhere.known() ? table.imageWhere : fileStart;
@@ -147,196 +144,250 @@ std::optional<Scene> buildScene(const surfsup::SymbolTable& table, const SceneOv
   }
   // A box larger than the image is the whole image.
   scene.boxSize = std::clamp(scene.boxSize, 1, std::max(1, std::max(scene.width, scene.height)));
+}
 
+// Where an option was written, or the start of the main file for a default.
+SourceLocation optionAt(const surfsup::SymbolTable& table, const std::string& name, const SourceLocation& fileStart) {
+  const auto* o = table.findOption(name);
+  return o ? o->where : fileStart;
+}
+
+// The ambient intensity and the render options, and the combinations of options that cannot go
+// together.
+void readOptions(const surfsup::SymbolTable& table, const SceneOverrides& overrides,
+                 const SourceLocation& fileStart, Scene& scene, Diagnostics& diagnostics) {
   scene.ambient = table.ambient.rgb();
   scene.shadows = overrides.shadows.value_or(table.optionBool("shadows"));
   scene.c = table.optionReal("c");
-  if (!(scene.c > 0.0)) {
-    const auto* o = table.findOption("c");
-    diagnostics.error(o ? o->where : fileStart, "option c must be greater than 0");
-  }
-  scene.fusion = table.option("fusion") == "union" ? Fusion::Union : Fusion::Max;
-  scene.volumes = table.option("volumes") == "counting" ? VolumeMode::Counting : VolumeMode::Paper;
-  const bool pasteOpen = table.option("open-casters") == "paste";
-  scene.shadePerPoint = table.option("light-shading") == "points";
-  scene.attenuateTransparent = table.option("transparent-shadows") == "attenuate";
-  scene.smoothTerminator = table.option("terminator") == "smooth";
+  if (!(scene.c > 0.0)) diagnostics.error(optionAt(table, "c", fileStart), "option c must be greater than 0");
+  scene.fusion = table.choice<Fusion>("fusion", FUSION_NAMES);
+  scene.volumes = table.choice<VolumeMode>("volumes", VOLUME_NAMES);
+  scene.shadePerPoint = table.choice<LightShading>("light-shading", LIGHT_SHADING_NAMES) == LightShading::Points;
+  scene.attenuateTransparent =
+      table.choice<TransparentShadows>("transparent-shadows", TRANSPARENT_SHADOWS_NAMES) ==
+      TransparentShadows::Attenuate;
+  scene.smoothTerminator = table.choice<Terminator>("terminator", TERMINATOR_NAMES) == Terminator::Smooth;
   if (scene.smoothTerminator && scene.volumes == VolumeMode::Counting) {
-    const auto* o = table.findOption("terminator");
-    diagnostics.error(o ? o->where : fileStart,
+    diagnostics.error(optionAt(table, "terminator", fileStart),
                       "option terminator smooth decides a caster's own cells by their normals, which "
                       "'option volumes counting' decides by counting: give only one of them");
   }
   for (const char* name : {"light-shading", "transparent-shadows"}) {
-    const auto* o = table.findOption(name);
     const bool asked = std::string(name) == "light-shading" ? scene.shadePerPoint : scene.attenuateTransparent;
     if (asked && scene.fusion != Fusion::Union) {
-      diagnostics.error(o ? o->where : fileStart,
-                        std::string("option ") + name + " " + o->value +
+      diagnostics.error(optionAt(table, name, fileStart),
+                        std::string("option ") + name + " " + table.option(name) +
                             " needs the set of blocked point sources of every cell: add 'option fusion union'");
     }
   }
+}
 
-  // Objects.
+// The scene object of one instance, or nothing when it cannot be rendered; `pasteOpen`: whether
+// an open caster is closed by pasting back faces (`option open-casters paste`).
+std::optional<SceneObject> objectOf(const surfsup::Instance& inst, const Scene& scene, bool pasteOpen,
+                                    Diagnostics& diagnostics) {
+  if (!inst.validation.renderable()) {
+    diagnostics.error(inst.where, "object '" + inst.name + "' cannot be rendered: " +
+                                      (inst.validation.messages.empty() ? std::string("invalid surface")
+                                                                        : inst.validation.messages[0]));
+    return std::nullopt;
+  }
+  SceneObject o;
+  o.name = inst.name;
+  o.where = inst.where;
+  o.mesh = inst.world;
+  o.planes = planesOf(o.mesh);
+  // FIDELITY: "Only one description record is used for each polygon. Color, transmittance,
+  // glossiness, and reflectance attributes of a polygon can be accessed through the object
+  // pointer": here the instance's one material serves every polygon of it.
+  o.material = materialOf(inst.material);
+  o.closed = inst.validation.closed && inst.validation.outward;
+  o.convex = inst.validation.convex;
+  o.drawn = inst.drawn;
+  o.transparent = o.material.transmittance > 0.0;
+  o.casts = inst.castsShadows;
+  o.castsGiven = inst.castsGiven;
+  if (o.casts && scene.shadows && !inst.validation.closed) {
+    if (pasteOpen) {
+      // FIDELITY: the paper's own remedy for open casters ("pasting back faces onto objects"),
+      // offered as `option open-casters paste`.
+      pasteBackFaces(o);
+    } else {
+      diagnostics.error(inst.where, "object '" + inst.name +
+                                        "' is not closed: the paper's shadow volumes need convex closed casters");
+      diagnostics.note(inst.where, "'option open-casters paste' closes it by pasting back faces");
+    }
+  }
+  return o;
+}
+
+// The objects of the instances, each a caster the paper's volumes can take.
+void readObjects(const surfsup::SymbolTable& table, Scene& scene, Diagnostics& diagnostics) {
+  const bool pasteOpen = table.choice<OpenCasters>("open-casters", OPEN_CASTERS_NAMES) == OpenCasters::Paste;
   for (const surfsup::Instance& inst : table.instances) {
-    SceneObject o;
-    o.name = inst.name;
-    o.where = inst.where;
-    o.mesh = inst.world;
-    o.planes = planesOf(o.mesh);
-    // FIDELITY: "Only one description record is used for each polygon. Color, transmittance,
-    // glossiness, and reflectance attributes of a polygon can be accessed through the object
-    // pointer": here the instance's one material serves every polygon of it.
-    o.material = materialOf(inst.material);
-    o.closed = inst.validation.closed && inst.validation.outward;
-    o.convex = inst.validation.convex;
-    o.drawn = inst.drawn;
-    o.transparent = o.material.transmittance > 0.0;
-    o.casts = inst.castsShadows;
-    o.castsGiven = inst.castsGiven;
-    if (!inst.validation.renderable()) {
-      diagnostics.error(inst.where, "object '" + inst.name + "' cannot be rendered: " +
-                                        (inst.validation.messages.empty() ? std::string("invalid surface")
-                                                                          : inst.validation.messages[0]));
-      continue;
-    }
-    if (o.casts && scene.shadows && !inst.validation.closed) {
-      if (pasteOpen) {
-        // FIDELITY: the paper's own remedy for open casters ("pasting back faces onto objects"),
-        // offered as `option open-casters paste`.
-        pasteBackFaces(o);
-      } else {
-        diagnostics.error(inst.where, "object '" + inst.name +
-                                          "' is not closed: the paper's shadow volumes need convex closed casters");
-        diagnostics.note(inst.where, "'option open-casters paste' closes it by pasting back faces");
-      }
-    }
-    if (o.casts && scene.shadows && o.closed && !o.convex && scene.volumes == VolumeMode::Paper) {
+    std::optional<SceneObject> o = objectOf(inst, scene, pasteOpen, diagnostics);
+    if (!o) continue;
+    if (o->casts && scene.shadows && o->closed && !o->convex && scene.volumes == VolumeMode::Paper) {
       diagnostics.error(inst.where, "object '" + inst.name +
                                         "' is not convex: the paper's shadow volumes need convex closed casters");
       diagnostics.note(inst.where, "'option volumes counting' renders shadows of any closed mesh");
     }
-    scene.objects.push_back(std::move(o));
+    scene.objects.push_back(std::move(*o));
   }
+}
 
-  // Lights and their point-source sets, made once here.
+// The drawn or casting shape of distributed light `li`, an object of the scene.
+SceneObject lightShapeOf(const surfsup::Light& l, std::size_t li, const SceneLight& s) {
+  SceneObject o;
+  o.name = l.name;
+  o.where = l.where;
+  o.mesh = l.shape;
+  o.planes = planesOf(o.mesh);
+  o.closed = l.shapeValidation.closed && l.shapeValidation.outward;
+  o.convex = l.shapeValidation.convex;
+  o.drawn = l.drawn;
+  o.casts = l.castsShadows && o.closed;
+  o.lightIndex = int(li);
+  // FIDELITY: the paper never draws a light's shape; a drawn shape shows the light's
+  // intensity, unshaded.
+  o.emission = s.intensity;
+  return o;
+}
+
+// A distributed light's point sources and position; false when it has none.
+bool readDistributed(const surfsup::Light& l, const Scene& scene, const SceneOverrides& overrides, SceneLight& s,
+                     Diagnostics& diagnostics) {
+  if (l.points < 1 || (scene.fusion == Fusion::Max && l.points > MAX_POINTS_MAX_FUSION)) {
+    diagnostics.error(l.where, "light '" + l.name + "' has " + std::to_string(l.points) +
+                                   " point sources: expected 1 to " + std::to_string(MAX_POINTS_MAX_FUSION));
+    return false;
+  }
+  std::string error;
+  auto points = makePointSet(l.shape, l.points, l.sampling, overrides.seed.value_or(l.seed), error);
+  if (!points) {
+    diagnostics.error(l.where, "light '" + l.name + "': " + error);
+    return false;
+  }
+  s.points = std::move(*points);
+  // d is measured to the shape's area-weighted centroid (docs/renderer.md, "Shading").
+  Vec3 sum(0.0);
+  double area = 0.0;
+  for (std::size_t f = 0; f < l.shape.faceCount(); ++f) {
+    sum += l.shape.faceArea(f) * l.shape.faceCentroid(f);
+    area += l.shape.faceArea(f);
+  }
+  // FIDELITY: "d is the distance from the point to the light source" and "L is the vector
+  // to the light source" name no point of a distributed source; the area-weighted centroid
+  // is this project's reading (option light-shading points uses each point source).
+  s.position = sum / area;
+  return true;
+}
+
+// One light and its point-source set, made once here; nothing when it has none.
+std::optional<SceneLight> lightOf(const surfsup::Light& l, const Scene& scene, const SceneOverrides& overrides,
+                                  Diagnostics& diagnostics) {
+  SceneLight s;
+  s.name = l.name;
+  s.where = l.where;
+  s.kind = l.kind;
+  s.intensity = l.intensity.rgb();
+  switch (l.kind) {
+    case LightKind::Point:
+      s.position = l.position;
+      s.points = {l.position};
+      return s;
+    case LightKind::Infinite: {
+      const double len = glm::length(l.direction);
+      if (!(len > 0.0)) {
+        diagnostics.error(l.where, "light '" + l.name + "' has no direction: expected a non-zero vector");
+        return std::nullopt;
+      }
+      s.direction = l.direction / len;
+      s.points = {Vec3(0.0)};
+      return s;
+    }
+    case LightKind::Distributed:
+      if (!readDistributed(l, scene, overrides, s, diagnostics)) return std::nullopt;
+      return s;
+  }
+  return s;
+}
+
+// The lights, and the shapes of the distributed ones that are drawn or cast.
+void readLights(const surfsup::SymbolTable& table, const SceneOverrides& overrides, Scene& scene,
+                Diagnostics& diagnostics) {
   for (std::size_t li = 0; li < table.lights.size(); ++li) {
     const surfsup::Light& l = table.lights[li];
-    SceneLight s;
-    s.name = l.name;
-    s.where = l.where;
-    s.kind = l.kind;
-    s.intensity = l.intensity.rgb();
-    switch (l.kind) {
-      case LightKind::Point:
-        s.position = l.position;
-        s.points = {l.position};
-        break;
-      case LightKind::Infinite: {
-        const double len = glm::length(l.direction);
-        if (!(len > 0.0)) {
-          diagnostics.error(l.where, "light '" + l.name + "' has no direction: expected a non-zero vector");
-          continue;
-        }
-        s.direction = l.direction / len;
-        s.points = {Vec3(0.0)};
-        break;
-      }
-      case LightKind::Distributed: {
-        if (l.points < 1 || (scene.fusion == Fusion::Max && l.points > MAX_POINTS_MAX_FUSION)) {
-          diagnostics.error(l.where, "light '" + l.name + "' has " + std::to_string(l.points) +
-                                         " point sources: expected 1 to " +
-                                         std::to_string(MAX_POINTS_MAX_FUSION));
-          continue;
-        }
-        std::string error;
-        const std::uint64_t seed = overrides.seed.value_or(l.seed);
-        auto points = makePointSet(l.shape, l.points, l.sampling, seed, error);
-        if (!points) {
-          diagnostics.error(l.where, "light '" + l.name + "': " + error);
-          continue;
-        }
-        s.points = std::move(*points);
-        // d is measured to the shape's area-weighted centroid (docs/renderer.md, "Shading").
-        Vec3 sum(0.0);
-        double area = 0.0;
-        for (std::size_t f = 0; f < l.shape.faceCount(); ++f) {
-          sum += l.shape.faceArea(f) * l.shape.faceCentroid(f);
-          area += l.shape.faceArea(f);
-        }
-        // FIDELITY: "d is the distance from the point to the light source" and "L is the vector
-        // to the light source" name no point of a distributed source; the area-weighted centroid
-        // is this project's reading (option light-shading points uses each point source).
-        s.position = sum / area;
-        if (l.drawn || l.castsShadows) {
-          SceneObject o;
-          o.name = l.name;
-          o.where = l.where;
-          o.mesh = l.shape;
-          o.planes = planesOf(o.mesh);
-          o.closed = l.shapeValidation.closed && l.shapeValidation.outward;
-          o.convex = l.shapeValidation.convex;
-          o.drawn = l.drawn;
-          o.casts = l.castsShadows && o.closed;
-          o.lightIndex = int(li);
-          // FIDELITY: the paper never draws a light's shape; a drawn shape shows the light's
-          // intensity, unshaded.
-          o.emission = s.intensity;
-          scene.objects.push_back(std::move(o));
-        }
-        break;
-      }
+    std::optional<SceneLight> s = lightOf(l, scene, overrides, diagnostics);
+    if (!s) continue;
+    if (l.kind == LightKind::Distributed && (l.drawn || l.castsShadows)) {
+      scene.objects.push_back(lightShapeOf(l, li, *s));
     }
-    scene.lights.push_back(std::move(s));
+    scene.lights.push_back(std::move(*s));
   }
+}
 
-  for (const SceneObject& o : scene.objects) scene.bounds.extend(o.mesh.bounds());
-
-  // The camera.
+// The camera, which must see something: the eye inside no closed opaque object.
+void readCamera(const surfsup::SymbolTable& table, const SourceLocation& fileStart, Scene& scene,
+                Diagnostics& diagnostics) {
   const surfsup::Camera& cam = table.camera;
   const SourceLocation camAt = cam.where.known() ? cam.where : fileStart;
   if (!cam.given) {
     diagnostics.error(fileStart, "the scene has no camera: expected a 'camera' statement");
+    return;
+  }
+  // The default near plane: a small fraction of the scene's size.
+  const double nearPlane = cam.nearPlane != 0.0 ? cam.nearPlane : 1e-3 * std::max(scene.bounds.diagonal(), 1e-6);
+  std::string error;
+  auto camera = Camera::make(cam.eye, cam.lookAt, cam.up, cam.fovDegrees, nearPlane, scene.width, scene.height,
+                             error);
+  if (!camera) {
+    diagnostics.error(camAt, "degenerate camera: " + error);
   } else {
-    double nearPlane = cam.nearPlane;
-    if (nearPlane == 0.0) {
-      // The default near plane: a small fraction of the scene's size.
-      nearPlane = 1e-3 * std::max(scene.bounds.diagonal(), 1e-6);
-    }
-    std::string error;
-    auto camera = Camera::make(cam.eye, cam.lookAt, cam.up, cam.fovDegrees, nearPlane, scene.width,
-                               scene.height, error);
-    if (!camera) {
-      diagnostics.error(camAt, "degenerate camera: " + error);
-    } else {
-      scene.camera = *camera;
-    }
-    for (const SceneObject& o : scene.objects) {
-      if (o.closed && o.drawn && !o.transparent && insideOrOn(o, cam.eye)) {
-        diagnostics.error(camAt, "the eye " + vecStr(cam.eye) + " is inside the closed opaque object '" +
-                                     o.name + "': nothing could be seen");
-      }
+    scene.camera = *camera;
+  }
+  for (const SceneObject& o : scene.objects) {
+    if (o.closed && o.drawn && !o.transparent && insideOrOn(o, cam.eye)) {
+      diagnostics.error(camAt, "the eye " + vecStr(cam.eye) + " is inside the closed opaque object '" + o.name +
+                                   "': nothing could be seen");
     }
   }
+}
 
-  // A point source inside or on a caster leaves the paper's silhouette undefined.
-  if (scene.shadows) {
-    for (std::size_t li = 0; li < scene.lights.size(); ++li) {
-      const SceneLight& l = scene.lights[li];
-      if (l.atInfinity()) continue;
-      for (const SceneObject& o : scene.objects) {
-        if (!o.casts || !o.closed || o.lightIndex == int(li)) continue;
-        for (std::size_t k = 0; k < l.points.size(); ++k) {
-          if (insideOrOn(o, l.points[k])) {
-            diagnostics.error(l.where, "light '" + l.name + "': point source " + std::to_string(k) + " " +
-                                           vecStr(l.points[k]) + " is inside or on caster '" + o.name + "'");
-            break;
-          }
+// A point source inside or on a caster leaves the paper's silhouette undefined.
+void checkPointSources(const Scene& scene, Diagnostics& diagnostics) {
+  if (!scene.shadows) return;
+  for (std::size_t li = 0; li < scene.lights.size(); ++li) {
+    const SceneLight& l = scene.lights[li];
+    if (l.atInfinity()) continue;
+    for (const SceneObject& o : scene.objects) {
+      if (!o.casts || !o.closed || o.lightIndex == int(li)) continue;
+      for (std::size_t k = 0; k < l.points.size(); ++k) {
+        if (insideOrOn(o, l.points[k])) {
+          diagnostics.error(l.where, "light '" + l.name + "': point source " + std::to_string(k) + " " +
+                                         vecStr(l.points[k]) + " is inside or on caster '" + o.name + "'");
+          break;
         }
       }
     }
   }
+}
 
+}  // namespace
+
+std::optional<Scene> buildScene(const surfsup::SymbolTable& table, const SceneOverrides& overrides,
+                                Diagnostics& diagnostics) {
+  const int errorsBefore = diagnostics.errorCount();
+  Scene scene;
+  scene.files = table.files;
+  const SourceLocation fileStart{table.files.empty() ? std::string("scene") : table.files[0], 1, 1};
+  readSizes(table, overrides, fileStart, scene, diagnostics);
+  readOptions(table, overrides, fileStart, scene, diagnostics);
+  readObjects(table, scene, diagnostics);
+  readLights(table, overrides, scene, diagnostics);
+  for (const SceneObject& o : scene.objects) scene.bounds.extend(o.mesh.bounds());
+  readCamera(table, fileStart, scene, diagnostics);
+  checkPointSources(scene, diagnostics);
   if (diagnostics.errorCount() > errorsBefore) return std::nullopt;
   return scene;
 }

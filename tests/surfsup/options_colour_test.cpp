@@ -1,5 +1,8 @@
 // The option table and its validation, the symbol table's option accessors, and the HSV to RGB
 // conversion of the paper's colours.
+#include <array>
+#include <string_view>
+
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -69,6 +72,30 @@ TEST(Options, AccessorsGiveWrittenValuesOrDefaults) {
   EXPECT_TRUE(empty.optionBool("shadows"));
   EXPECT_DOUBLE_EQ(empty.optionReal("c"), 1.0);
   EXPECT_THROW(empty.option("no-such-option"), std::invalid_argument);
+}
+
+// An enumeration of the caller's own, as tempus keeps its own for each option.
+enum class Combine { Max, Union };
+constexpr std::array<std::string_view, 2> COMBINE_NAMES{"max", "union"};
+
+TEST(Options, ChoiceGivesTheCallersEnumerator) {
+  const test::Loaded l = test::loadText("option fusion union\n");
+  ASSERT_TRUE(l.ok) << l.errors();
+  EXPECT_EQ(l.table.choice<Combine>("fusion", COMBINE_NAMES), Combine::Union);
+  EXPECT_EQ(SymbolTable{}.choice<Combine>("fusion", COMBINE_NAMES), Combine::Max);  // the default
+}
+
+TEST(Options, ChoiceRefusesNamesThatAreNotTheOptionsChoices) {
+  const SymbolTable t;
+  // Misspelt, in another order, one missing, one extra: each a programming error, found at once.
+  EXPECT_THROW(t.choice<Combine>("fusion", std::array<std::string_view, 2>{"max", "unoin"}), std::invalid_argument);
+  EXPECT_THROW(t.choice<Combine>("fusion", std::array<std::string_view, 2>{"union", "max"}), std::invalid_argument);
+  EXPECT_THROW(t.choice<Combine>("fusion", std::array<std::string_view, 1>{"max"}), std::invalid_argument);
+  EXPECT_THROW(t.choice<Combine>("fusion", std::array<std::string_view, 3>{"max", "union", "min"}),
+               std::invalid_argument);
+  // Not a choice, or no option at all.
+  EXPECT_THROW(t.choice<Combine>("shadows", std::array<std::string_view, 2>{"on", "off"}), std::invalid_argument);
+  EXPECT_THROW(t.choice<Combine>("no-such-option", COMBINE_NAMES), std::invalid_argument);
 }
 
 void expectRgb(const Rgb& got, double r, double g, double b) {

@@ -5,10 +5,13 @@
 // Sources: the paper, "A Modified Depth-Buffer" ("The objects are stored in a symbol table where
 // they can be retrieved and used for input to the shaded graphics part of the TEMPUS system") and
 // "Light Source Model".
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "surfsup/colour.h"
@@ -109,6 +112,17 @@ class SymbolTable {
   bool optionBool(const std::string& name) const;     // "on" / "off"
   double optionReal(const std::string& name) const;
   long long optionInteger(const std::string& name) const;
+  // The value of the choice option `name` as an enumerator of E, whose enumerators 0, 1, ... are
+  // the words `names`. The caller owns E and its names; they must be exactly the option's
+  // choices in optionSpecs(), in its order (the first the default), or it throws
+  // std::invalid_argument, a programming error: a misspelt, missing or extra name fails the first
+  // scene read.
+  template <class E, std::size_t N>
+  E choice(const std::string& name, const std::array<std::string_view, N>& names) const {
+    return E(choiceIndex(name, names));
+  }
+  // The position of the option's value among `names`, checked as choice() says.
+  std::size_t choiceIndex(const std::string& name, std::span<const std::string_view> names) const;
 };
 
 // Whether two tables describe the same scene: every field compared exactly except the source

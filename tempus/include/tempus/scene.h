@@ -5,9 +5,11 @@
 //
 // Sources: the paper, "A Modified Depth-Buffer", "Light Source Model", "Shadow Computation By
 // Superposition"; docs/architecture.md, "One render, end to end" steps 1 and 2.
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <surfsup/diagnostics.h>
@@ -58,8 +60,21 @@ struct SceneObject {
   bool twoSided() const { return !closed; }
 };
 
+// The choice options of a scene, each enumeration beside the words of its option in the option
+// table's order (the first its default): buildScene reads them with SymbolTable::choice, which
+// checks the words against the table, so a word misspelt here fails the first scene read.
 enum class Fusion { Max, Union };
+inline constexpr std::array<std::string_view, 2> FUSION_NAMES{"max", "union"};
 enum class VolumeMode { Paper, Counting };
+inline constexpr std::array<std::string_view, 2> VOLUME_NAMES{"paper", "counting"};
+enum class OpenCasters { Refuse, Paste };
+inline constexpr std::array<std::string_view, 2> OPEN_CASTERS_NAMES{"refuse", "paste"};
+enum class LightShading { Centroid, Points };
+inline constexpr std::array<std::string_view, 2> LIGHT_SHADING_NAMES{"centroid", "points"};
+enum class TransparentShadows { Opaque, Attenuate };
+inline constexpr std::array<std::string_view, 2> TRANSPARENT_SHADOWS_NAMES{"opaque", "attenuate"};
+enum class Terminator { Faces, Smooth };
+inline constexpr std::array<std::string_view, 2> TERMINATOR_NAMES{"faces", "smooth"};
 
 struct SceneLight {
   std::string name;
