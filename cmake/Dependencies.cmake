@@ -6,6 +6,8 @@ endif()
 find_package(glm CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 
 find_package(OpenImageIO CONFIG REQUIRED)
 # Debian's OpenImageIO target names /usr/include/opencv4, which nothing installs; CMake's generate

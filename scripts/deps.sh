@@ -1,7 +1,7 @@
 # Sourced by scripts/run and scripts/test: installs the Debian packages the build needs when any
 # is missing. Idempotent and quiet when everything is present.
 TEMPUS_PACKAGES=(cmake make g++ pkg-config libgtest-dev libgmock-dev libbenchmark-dev libcli11-dev
-  libglm-dev libopenimageio-dev openimageio-tools libtinyobjloader-dev libglfw3-dev
+  libglm-dev nlohmann-json3-dev zlib1g-dev libopenimageio-dev openimageio-tools libtinyobjloader-dev libglfw3-dev
   libgl1-mesa-dri xvfb xauth help2man xdotool)
 
 tempus_install_deps() {

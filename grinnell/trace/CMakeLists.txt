@@ -3,4 +3,4 @@ tempus_library(grinnell_trace grinnell::trace
   src/crc32.cpp
   src/trace_reader.cpp
   src/trace_writer.cpp)
-target_link_libraries(grinnell_trace PUBLIC grinnell::protocol fileio::fileio)
+target_link_libraries(grinnell_trace PUBLIC grinnell::protocol fileio::fileio PRIVATE ZLIB::ZLIB)

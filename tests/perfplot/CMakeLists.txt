@@ -58,7 +58,7 @@ endif()
 perfplot_test(bad_json_has_line_and_column
   STEP1 "${P}|${_data}/bad_trailing_comma.json|-o|plot.png"
   EXIT1 2
-  STDERR1 "bad_trailing_comma.json:9:5: error: expected a member name after ',', found '}' \\(a trailing comma\\)"
+  STDERR1 "bad_trailing_comma.json:9:5: error: syntax error while parsing object key - unexpected '}'; expected string literal"
   ABSENT1 plot.png)
 perfplot_test(series_matching_nothing
   STEP1 "${P}|${_scaling}|-o|plot.png|--series|none=^nothing/"

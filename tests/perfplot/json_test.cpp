@@ -83,6 +83,21 @@ TEST(Json, ValuesKnowWhereTheyStart) {
   EXPECT_EQ(k.items[1].column, 5);
 }
 
+TEST(Json, AByteOrderMarkIsSkippedAndCounted) {
+  const JsonValue v = parsed("\xEF\xBB\xBF[1]");
+  ASSERT_TRUE(v.isArray());
+  EXPECT_EQ(v.column, 4);
+  EXPECT_EQ(v.items[0].column, 5);
+}
+
+TEST(Json, NonFiniteLiteralsInsideStringsStayText) {
+  const JsonValue v = parsed(R"({"NaN": "Infinity", "x": -Infinity})");
+  EXPECT_EQ(v.keys[0], "NaN");
+  EXPECT_EQ(v.items[0].text, "Infinity");
+  EXPECT_EQ(v.items[1].number, -INFINITY);
+  EXPECT_EQ(v.items[1].column, 26);
+}
+
 TEST(Json, NestingUpToTheLimit) {
   const int depth = perfplot::MAX_JSON_DEPTH;
   const JsonValue v = parsed(std::string(std::size_t(depth), '[') + std::string(std::size_t(depth), ']'));
@@ -110,44 +125,45 @@ TEST_P(JsonErrors, SayWhereAndWhatWasExpected) {
 INSTANTIATE_TEST_SUITE_P(
     Inputs, JsonErrors,
     testing::Values(
-        Bad{"", 1, 1, "empty input: expected a JSON value"},
-        Bad{"   \n  ", 2, 3, "empty input"},
-        Bad{"{\"a\": 1,}", 1, 9, "expected a member name after ',', found '}' (a trailing comma)"},
-        Bad{"[1, 2,]", 1, 7, "expected a value after ',', found ']' (a trailing comma)"},
-        Bad{"[\n1,\n]", 3, 1, "trailing comma"},
-        Bad{"[1 2]", 1, 4, "expected ',' or ']' after an array element, found '2'"},
-        Bad{"{\"a\": 1 \"b\": 2}", 1, 9, "expected ',' or '}' after an object member, found '\"'"},
-        Bad{"{\"a\" 1}", 1, 6, "expected ':' after the member name, found '1'"},
-        Bad{"{a: 1}", 1, 2, "expected a member name in double quotes, found 'a'"},
-        Bad{"{'a': 1}", 1, 2, "expected a member name in double quotes, found '''"},
+        // The messages are nlohmann-json's; the places are computed from its byte offsets.
+        Bad{"", 1, 1, "unexpected end of input; expected '[', '{', or a literal"},
+        Bad{"   \n  ", 2, 3, "unexpected end of input"},
+        Bad{"{\"a\": 1,}", 1, 9, "while parsing object key - unexpected '}'; expected string literal"},
+        Bad{"[1, 2,]", 1, 7, "unexpected ']'; expected '[', '{', or a literal"},
+        Bad{"[\n1,\n]", 3, 1, "unexpected ']'"},
+        Bad{"[1 2]", 1, 4, "while parsing array - unexpected number literal; expected ']'"},
+        Bad{"{\"a\": 1 \"b\": 2}", 1, 11, "while parsing object - unexpected string literal; expected '}'"},
+        Bad{"{\"a\" 1}", 1, 6, "while parsing object separator - unexpected number literal; expected ':'"},
+        Bad{"{a: 1}", 1, 2, "while parsing object key - invalid literal"},
+        Bad{"{'a': 1}", 1, 2, "expected string literal"},
         Bad{"{\n  \"name\": \"x\",\n  \"name\": \"y\"\n}", 3, 3, "duplicate member name \"name\" in an object"},
-        Bad{"[01]", 1, 3, "leading zeros are not allowed"},
-        Bad{"-", 1, 2, "expected a digit after '-', found the end of the input"},
-        Bad{"1.", 1, 3, "expected a digit after the decimal point, found the end of the input"},
-        Bad{"[1.e5]", 1, 4, "expected a digit after the decimal point, found 'e'"},
-        Bad{"1e+", 1, 4, "expected a digit in the exponent"},
-        Bad{"+1", 1, 1, "expected a value (an object, array, string, number, true, false or null), found '+'"},
-        Bad{"[1e999]", 1, 2, "the number 1e999 is outside the range of a double"},
-        Bad{"tru", 1, 1, "found 'tru'"},
-        Bad{"[True]", 1, 2, "found 'True'"},
-        Bad{"-Inf", 1, 2, "expected a digit, Infinity or NaN after '-', found 'Inf'"},
-        Bad{"\"abc", 1, 1, "unterminated string: expected a closing '\"'"},
-        Bad{"[\"ab\\", 1, 2, "unterminated string"},
-        Bad{"\"a\\q\"", 1, 3, "invalid escape: expected one of \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\uXXXX, found '\\q'"},
-        Bad{"\"\\u12G4\"", 1, 6, "expected four hexadecimal digits after \\u, found 'G'"},
-        Bad{"\"\\uD800\"", 1, 8, "the high surrogate \\uD800 must be followed by a low surrogate"},
-        Bad{"\"\\uD800\\u0041\"", 1, 8, "must be followed by a low surrogate \\uDC00-\\uDFFF"},
-        Bad{"\"\\uDC00\"", 1, 2, "a low surrogate \\uDC00 without a high surrogate"},
-        Bad{"\"a\tb\"", 1, 3, "control character U+0009 in a string: write it as an escape"},
+        Bad{"[01]", 1, 3, "unexpected number literal; expected ']'"},
+        Bad{"-", 1, 2, "invalid number; expected digit after '-'"},
+        Bad{"1.", 1, 3, "invalid number; expected digit after '.'"},
+        Bad{"[1.e5]", 1, 4, "expected digit after '.'"},
+        Bad{"1e+", 1, 4, "expected digit after exponent sign"},
+        Bad{"+1", 1, 1, "invalid literal"},
+        Bad{"[1e999]", 1, 6, "number overflow parsing '1e999'"},
+        Bad{"tru", 1, 4, "invalid literal; last read: 'tru'"},
+        Bad{"[True]", 1, 2, "invalid literal"},
+        Bad{"-Inf", 1, 2, "expected digit after '-'"},
+        Bad{"\"abc", 1, 5, "invalid string: missing closing quote"},
+        Bad{"[\"ab\\", 1, 6, "invalid string"},
+        Bad{"\"a\\q\"", 1, 4, "invalid string: forbidden character after backslash"},
+        Bad{"\"\\u12G4\"", 1, 6, "'\\u' must be followed by 4 hex digits"},
+        Bad{"\"\\uD800\"", 1, 8, "surrogate U+D800..U+DBFF must be followed by U+DC00..U+DFFF"},
+        Bad{"\"\\uD800\\u0041\"", 1, 13, "must be followed by U+DC00..U+DFFF"},
+        Bad{"\"\\uDC00\"", 1, 7, "surrogate U+DC00..U+DFFF must follow U+D800..U+DBFF"},
+        Bad{"\"a\tb\"", 1, 3, "control character U+0009 (HT) must be escaped"},
         Bad{"\"a\nb\"", 1, 3, "control character U+000A"},
-        Bad{"\"\xFF\"", 1, 2, "invalid UTF-8: byte 0xFF cannot begin a character"},
-        Bad{"\"\xC3(\"", 1, 3, "invalid UTF-8: '(' cannot continue a character"},
-        Bad{"\"\xED\xA0\x80\"", 1, 3, "invalid UTF-8: byte 0xA0 cannot continue"},
-        Bad{"\"\xC0\xAF\"", 1, 2, "byte 0xC0 cannot begin"},
-        Bad{"{} x", 1, 4, "expected the end of the input after the JSON value, found 'x'"},
-        Bad{"[", 1, 2, "found the end of the input"},
-        Bad{"{\"a\":", 1, 6, "found the end of the input"},
-        Bad{"\xEF\xBB\xBF{}", 1, 1, "found byte 0xEF"},
+        Bad{"\"\xFF\"", 1, 2, "ill-formed UTF-8 byte"},
+        Bad{"\"\xC3(\"", 1, 3, "ill-formed UTF-8 byte"},
+        Bad{"\"\xED\xA0\x80\"", 1, 3, "ill-formed UTF-8 byte"},
+        Bad{"\"\xC0\xAF\"", 1, 2, "ill-formed UTF-8 byte"},
+        Bad{"{} x", 1, 4, "expected end of input"},
+        Bad{"[", 1, 2, "unexpected end of input"},
+        Bad{"{\"a\":", 1, 6, "unexpected end of input"},
+        Bad{"[NaNx]", 1, 5, "invalid literal"},
         Bad{std::string(300, '['), 1, 257, "arrays and objects nested deeper than 256 levels"}));
 
 TEST(Json, EveryPrefixAndEveryFlippedByteIsAnsweredWithoutCrashing) {

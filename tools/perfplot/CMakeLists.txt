@@ -11,7 +11,7 @@ tempus_library(perfplot_core perfplot::core
   src/chart_words.cpp
   src/json.cpp
   src/series.cpp)
-target_link_libraries(perfplot_core PUBLIC grinnell::protocol)
+target_link_libraries(perfplot_core PUBLIC grinnell::protocol PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(perfplot main.cpp)
 target_link_libraries(perfplot PRIVATE tempus::version perfplot::core grinnell::device grinnell::trace imageio::imageio fileio::fileio cli::cli

@@ -1,30 +1,24 @@
-// CRC-32 with the IEEE polynomial 0xEDB88320 (reflected), table-driven.
-#include <array>
+// CRC-32 of the trace's records: zlib's crc32(), which is the IEEE 802.3 polynomial, reflected.
+// zlib takes its length as a uInt, so a longer buffer goes through in pieces.
+#include <algorithm>
+#include <limits>
+
+#include <zlib.h>
 
 #include <grinnell/trace/trace_format.h>
 
 namespace grinnell::trace {
-namespace {
-
-constexpr std::array<std::uint32_t, 256> makeTable() {
-  std::array<std::uint32_t, 256> t{};
-  for (std::uint32_t i = 0; i < 256; ++i) {
-    std::uint32_t c = i;
-    for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    t[i] = c;
-  }
-  return t;
-}
-
-constexpr std::array<std::uint32_t, 256> TABLE = makeTable();
-
-}  // namespace
 
 std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc) {
-  const auto* p = static_cast<const std::uint8_t*>(data);
-  crc = ~crc;
-  for (std::size_t i = 0; i < size; ++i) crc = TABLE[(crc ^ p[i]) & 0xFFu] ^ (crc >> 8);
-  return ~crc;
+  const auto* p = static_cast<const Bytef*>(data);
+  uLong c = crc;
+  while (size > 0) {
+    const std::size_t n = std::min<std::size_t>(size, std::numeric_limits<uInt>::max());
+    c = ::crc32(c, p, static_cast<uInt>(n));
+    p += n;
+    size -= n;
+  }
+  return static_cast<std::uint32_t>(c);
 }
 
 }  // namespace grinnell::trace

@@ -1,11 +1,16 @@
-// The strict JSON reader (see json.h): a recursive-descent parser over the bytes, tracking the
-// line and column of every byte so each error can say where it is.
+// The JSON reader (see json.h): nlohmann-json's strict parser drives a SAX handler that builds
+// JsonValue trees. The library reports an error's byte offset; the line and column are computed
+// here from that offset, and each value's start is found from the bytes between two events,
+// which can only be white space, ',' and ':'.
 #include "perfplot/json.h"
 
 #include <charconv>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <limits>
-#include <unordered_set>
+
+#include <nlohmann/json.hpp>
 
 namespace perfplot {
 
@@ -25,398 +30,258 @@ const JsonValue* JsonValue::find(std::string_view key) const {
 
 namespace {
 
-const char* const VALUE_KINDS = "a value (an object, array, string, number, true, false or null)";
+using Json = nlohmann::json;
 
-class Parser {
- public:
-  explicit Parser(std::string_view text) : m_text(text) {}
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
-  std::optional<JsonValue> document(SourceError& error) {
-    JsonValue root;
-    skipSpace();
-    bool ok = false;
-    if (atEnd()) {
-      fail("empty input: expected a JSON value");
-    } else if (value(root, 0)) {
-      skipSpace();
-      if (atEnd()) {
-        ok = true;
-      } else {
-        fail("expected the end of the input after the JSON value, found " + found());
+bool isNumberChar(char c) {
+  return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
+}
+
+// Google Benchmark writes NaN, -NaN, Infinity and -Infinity, which JSON lacks. Outside strings,
+// each such literal is overwritten in a copy by a number of the same length ("0e0", "0.000000"),
+// so every byte offset stays true, and its offset is remembered with the value it stands for.
+struct NonFinite {
+  std::size_t offset;  // where the literal starts (its '-' if signed)
+  double value;
+};
+
+std::string replaceNonFinite(std::string_view text, std::vector<NonFinite>& found) {
+  std::string work(text);
+  bool inString = false;
+  for (std::size_t i = 0; i < work.size(); ++i) {
+    const char c = work[i];
+    if (inString) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        inString = false;
       }
+      continue;
     }
-    if (!ok) {
-      error = m_error;
-      return std::nullopt;
+    if (c == '"') {
+      inString = true;
+      continue;
     }
-    return root;
+    if (c != 'N' && c != 'I') continue;
+    const bool negative = i > 0 && work[i - 1] == '-';
+    const std::size_t start = negative ? i - 1 : i;
+    // Only at the start of a token: "1NaN" or "xNaN" stay as they are, for the parser to refuse.
+    if (start > 0 && (std::isalnum(static_cast<unsigned char>(work[start - 1])) || isNumberChar(work[start - 1]))) {
+      continue;
+    }
+    const std::string_view rest = std::string_view(work).substr(i);
+    if (rest.substr(0, 3) == "NaN") {
+      work.replace(i, 3, "0e0");
+      found.push_back({start, negative ? -std::numeric_limits<double>::quiet_NaN()
+                                       : std::numeric_limits<double>::quiet_NaN()});
+      i += 2;
+    } else if (rest.substr(0, 8) == "Infinity") {
+      work.replace(i, 8, "0.000000");
+      found.push_back({start, negative ? -std::numeric_limits<double>::infinity()
+                                       : std::numeric_limits<double>::infinity()});
+      i += 7;
+    }
   }
+  return work;
+}
+
+class TreeBuilder : public nlohmann::json_sax<Json> {
+ public:
+  TreeBuilder(std::string_view text, std::vector<NonFinite> nonFinite)
+      : m_text(text), m_nonFinite(std::move(nonFinite)) {
+    if (m_text.substr(0, 3) == "\xEF\xBB\xBF") m_scan = 3;  // the library skips a byte-order mark
+  }
+
+  bool null() override { return scalar(JsonValue::Kind::Null, 4); }
+  bool boolean(bool b) override {
+    if (!scalar(JsonValue::Kind::Bool, b ? 4 : 5)) return false;
+    last().boolean = b;
+    return true;
+  }
+  bool number_integer(number_integer_t) override { return number(); }
+  bool number_unsigned(number_unsigned_t) override { return number(); }
+  bool number_float(number_float_t, const string_t&) override { return number(); }
+  bool string(string_t& s) override {
+    const std::size_t start = tokenStart();
+    m_scan = stringEnd(start);
+    if (!add(JsonValue::Kind::String, start)) return false;
+    last().text = std::move(s);
+    return true;
+  }
+  bool binary(binary_t&) override { return fail(tokenStart(), "binary values are not JSON"); }
+
+  bool start_object(std::size_t) override { return open(JsonValue::Kind::Object); }
+  bool start_array(std::size_t) override { return open(JsonValue::Kind::Array); }
+  bool end_object() override { return close(); }
+  bool end_array() override { return close(); }
+
+  bool key(string_t& name) override {
+    const std::size_t start = tokenStart();
+    m_scan = stringEnd(start);
+    JsonValue& object = m_stack.back();
+    for (const std::string& k : object.keys) {
+      if (k == name) return fail(start, "duplicate member name \"" + name + "\" in an object");
+    }
+    object.keys.push_back(std::move(name));
+    return true;
+  }
+
+  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
+    // `position` counts the bytes read, the offending one included.
+    std::string message = ex.what();
+    const std::size_t at = message.find(", column ");
+    const std::size_t colon = at == std::string::npos ? std::string::npos : message.find(": ", at);
+    if (colon != std::string::npos) {
+      message = message.substr(colon + 2);
+    } else if (message.rfind("[json.exception.", 0) == 0 && message.find("] ") != std::string::npos) {
+      message = message.substr(message.find("] ") + 2);
+    }
+    return fail(position > 0 ? position - 1 : 0, message);
+  }
+
+  bool failed() const { return m_failed; }
+  const SourceError& error() const { return m_error; }
+  JsonValue takeRoot() { return std::move(m_root); }
 
  private:
-  bool atEnd() const { return m_pos >= m_text.size(); }
-  unsigned char peek() const { return atEnd() ? 0 : static_cast<unsigned char>(m_text[m_pos]); }
+  // Where the next token starts: after the previous event's token, past white space, ',' and ':'.
+  std::size_t tokenStart() const {
+    std::size_t i = m_scan;
+    while (i < m_text.size() && (isSpace(m_text[i]) || m_text[i] == ',' || m_text[i] == ':')) ++i;
+    return i;
+  }
 
-  void advance() {
-    if (m_text[m_pos] == '\n') {
-      ++m_line;
-      m_col = 1;
-    } else {
-      ++m_col;
+  // One past the closing quote of the string token starting at `start` (already validated).
+  std::size_t stringEnd(std::size_t start) const {
+    std::size_t i = start + 1;
+    while (i < m_text.size() && m_text[i] != '"') i += m_text[i] == '\\' ? 2 : 1;
+    return i + 1;
+  }
+
+  void place(std::size_t offset, int& line, int& column) const {
+    if (offset > m_text.size()) offset = m_text.size();
+    line = 1;
+    std::size_t lineStart = 0;
+    for (std::size_t i = 0; i < offset; ++i) {
+      if (m_text[i] == '\n') {
+        ++line;
+        lineStart = i + 1;
+      }
     }
-    ++m_pos;
+    column = int(offset - lineStart) + 1;
   }
 
-  void skipSpace() {
-    while (!atEnd() && (peek() == ' ' || peek() == '\t' || peek() == '\n' || peek() == '\r')) advance();
-  }
-
-  // What stands at the current position, for "found ..." in a message.
-  std::string found() const {
-    if (atEnd()) return "the end of the input";
-    const unsigned char c = peek();
-    if (c > 0x20 && c < 0x7f) return std::string("'") + char(c) + "'";
-    char hex[16];
-    std::snprintf(hex, sizeof hex, "byte 0x%02X", unsigned(c));
-    return hex;
-  }
-
-  bool failAt(int line, int column, std::string message) {
-    m_error = SourceError{line, column, std::move(message)};
+  bool fail(std::size_t offset, std::string message) {
+    if (m_failed) return false;
+    m_failed = true;
+    place(offset, m_error.line, m_error.column);
+    m_error.message = std::move(message);
     return false;
   }
-  bool fail(std::string message) { return failAt(m_line, m_col, std::move(message)); }
 
-  bool value(JsonValue& out, int depth) {
-    out.line = m_line;
-    out.column = m_col;
-    const unsigned char c = peek();
-    if (c == '{') return object(out, depth);
-    if (c == '[') return array(out, depth);
-    if (c == '"') {
-      out.kind = JsonValue::Kind::String;
-      return string(out.text);
-    }
-    if (c == '-' || (c >= '0' && c <= '9')) return number(out);
-    if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z')) return literal(out, false);
-    return fail(std::string("expected ") + VALUE_KINDS + ", found " + found());
-  }
+  JsonValue& last() { return m_stack.empty() ? m_root : m_stack.back().items.back(); }
 
-  // true, false, null, and the extension's NaN and Infinity (after a '-' when `negative`).
-  bool literal(JsonValue& out, bool negative) {
-    const int line = m_line, column = m_col;
-    std::string word;
-    while (!atEnd() && ((peek() >= 'a' && peek() <= 'z') || (peek() >= 'A' && peek() <= 'Z'))) {
-      if (word.size() < 24) word += char(peek());
-      advance();
-    }
-    if (!negative && word == "true") {
-      out.kind = JsonValue::Kind::Bool;
-      out.boolean = true;
-    } else if (!negative && word == "false") {
-      out.kind = JsonValue::Kind::Bool;
-    } else if (!negative && word == "null") {
-      out.kind = JsonValue::Kind::Null;
-    } else if (word == "NaN" || word == "Infinity") {
-      out.kind = JsonValue::Kind::Number;
-      out.number = word == "NaN" ? std::numeric_limits<double>::quiet_NaN()
-                                 : std::numeric_limits<double>::infinity();
-      if (negative) out.number = -out.number;
-    } else if (negative) {
-      return failAt(line, column, "expected a digit, Infinity or NaN after '-', found '" + word + "'");
+  bool add(JsonValue::Kind kind, std::size_t start) {
+    JsonValue v;
+    v.kind = kind;
+    place(start, v.line, v.column);
+    if (m_stack.empty()) {
+      m_root = std::move(v);
     } else {
-      return failAt(line, column, std::string("expected ") + VALUE_KINDS + ", found '" + word + "'");
+      m_stack.back().items.push_back(std::move(v));
     }
     return true;
   }
 
-  bool digits() {
-    while (!atEnd() && peek() >= '0' && peek() <= '9') advance();
+  bool scalar(JsonValue::Kind kind, std::size_t length) {
+    const std::size_t start = tokenStart();
+    m_scan = start + length;
+    return add(kind, start);
+  }
+
+  bool number() {
+    const std::size_t start = tokenStart();
+    std::size_t end = start;
+    while (end < m_text.size() && isNumberChar(m_text[end])) ++end;
+    m_scan = end;
+    double value = 0.0;
+    bool special = false;
+    for (const NonFinite& n : m_nonFinite) {
+      if (n.offset == start) {
+        value = n.value;
+        special = true;
+      }
+    }
+    if (!special) {
+      const std::string_view digits = m_text.substr(start, end - start);
+      const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+      if (ec != std::errc() || ptr != digits.data() + digits.size() || !std::isfinite(value)) {
+        return fail(start, "the number " + std::string(digits) + " is outside the range of a double");
+      }
+    }
+    if (!add(JsonValue::Kind::Number, start)) return false;
+    last().number = value;
     return true;
   }
 
-  bool number(JsonValue& out) {
-    const std::size_t start = m_pos;
-    const int line = m_line, column = m_col;
-    bool negative = false;
-    if (peek() == '-') {
-      negative = true;
-      advance();
-      if (peek() == 'I' || peek() == 'N') return literal(out, true);
+  bool open(JsonValue::Kind kind) {
+    const std::size_t start = tokenStart();
+    m_scan = start + 1;
+    if (int(m_stack.size()) >= MAX_JSON_DEPTH) {
+      return fail(start, "arrays and objects nested deeper than " + std::to_string(MAX_JSON_DEPTH) + " levels");
     }
-    if (peek() == '0') {
-      advance();
-      if (peek() >= '0' && peek() <= '9') return fail("leading zeros are not allowed in a number");
-    } else if (peek() >= '1' && peek() <= '9') {
-      digits();
+    JsonValue v;
+    v.kind = kind;
+    place(start, v.line, v.column);
+    m_stack.push_back(std::move(v));
+    return true;
+  }
+
+  bool close() {
+    m_scan = tokenStart() + 1;
+    JsonValue done = std::move(m_stack.back());
+    m_stack.pop_back();
+    if (m_stack.empty()) {
+      m_root = std::move(done);
     } else {
-      return fail(std::string(negative ? "expected a digit after '-'" : "expected a digit") +
-                  ", found " + found());
-    }
-    if (peek() == '.') {
-      advance();
-      if (!(peek() >= '0' && peek() <= '9')) return fail("expected a digit after the decimal point, found " + found());
-      digits();
-    }
-    if (peek() == 'e' || peek() == 'E') {
-      advance();
-      if (peek() == '+' || peek() == '-') advance();
-      if (!(peek() >= '0' && peek() <= '9')) return fail("expected a digit in the exponent, found " + found());
-      digits();
-    }
-    double v = 0.0;
-    const char* first = m_text.data() + start;
-    const char* last = m_text.data() + m_pos;
-    const std::from_chars_result r = std::from_chars(first, last, v);
-    if (r.ec != std::errc() || r.ptr != last) {
-      return failAt(line, column, "the number " + std::string(first, std::size_t(last - first)).substr(0, 40) +
-                                      " is outside the range of a double");
-    }
-    out.kind = JsonValue::Kind::Number;
-    out.number = v;
-    return true;
-  }
-
-  bool hex4(unsigned& code) {
-    code = 0;
-    for (int i = 0; i < 4; ++i) {
-      const unsigned char c = peek();
-      unsigned d = 0;
-      if (c >= '0' && c <= '9') {
-        d = unsigned(c - '0');
-      } else if (c >= 'a' && c <= 'f') {
-        d = unsigned(c - 'a' + 10);
-      } else if (c >= 'A' && c <= 'F') {
-        d = unsigned(c - 'A' + 10);
-      } else {
-        return fail("expected four hexadecimal digits after \\u, found " + found());
-      }
-      code = code * 16 + d;
-      advance();
+      m_stack.back().items.push_back(std::move(done));
     }
     return true;
   }
 
-  static void appendUtf8(std::string& out, unsigned code) {
-    if (code < 0x80) {
-      out += char(code);
-    } else if (code < 0x800) {
-      out += char(0xC0 | (code >> 6));
-      out += char(0x80 | (code & 0x3F));
-    } else if (code < 0x10000) {
-      out += char(0xE0 | (code >> 12));
-      out += char(0x80 | ((code >> 6) & 0x3F));
-      out += char(0x80 | (code & 0x3F));
-    } else {
-      out += char(0xF0 | (code >> 18));
-      out += char(0x80 | ((code >> 12) & 0x3F));
-      out += char(0x80 | ((code >> 6) & 0x3F));
-      out += char(0x80 | (code & 0x3F));
-    }
-  }
-
-  bool escape(std::string& out) {
-    const int line = m_line, column = m_col;
-    advance();  // the backslash; string() has made sure a byte follows
-    const unsigned char e = peek();
-    const char* simple = nullptr;
-    switch (e) {
-      case '"': simple = "\""; break;
-      case '\\': simple = "\\"; break;
-      case '/': simple = "/"; break;
-      case 'b': simple = "\b"; break;
-      case 'f': simple = "\f"; break;
-      case 'n': simple = "\n"; break;
-      case 'r': simple = "\r"; break;
-      case 't': simple = "\t"; break;
-      default: break;
-    }
-    if (simple) {
-      out += simple;
-      advance();
-      return true;
-    }
-    if (e != 'u') {
-      const std::string what = e > 0x20 && e < 0x7f ? "'\\" + std::string(1, char(e)) + "'" : "'\\' and " + found();
-      return failAt(line, column,
-                    "invalid escape: expected one of \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\uXXXX, found " + what);
-    }
-    advance();
-    unsigned code = 0;
-    if (!hex4(code)) return false;
-    if (code >= 0xDC00 && code <= 0xDFFF) {
-      return failAt(line, column, "a low surrogate \\u" + hexName(code) + " without a high surrogate before it");
-    }
-    if (code >= 0xD800 && code <= 0xDBFF) {
-      const int lowLine = m_line, lowColumn = m_col;
-      unsigned low = 0;
-      if (peek() != '\\' || m_pos + 1 >= m_text.size() || m_text[m_pos + 1] != 'u') {
-        return failAt(lowLine, lowColumn, "the high surrogate \\u" + hexName(code) +
-                                              " must be followed by a low surrogate \\uDC00-\\uDFFF");
-      }
-      advance();
-      advance();
-      if (!hex4(low)) return false;
-      if (low < 0xDC00 || low > 0xDFFF) {
-        return failAt(lowLine, lowColumn, "the high surrogate \\u" + hexName(code) +
-                                              " must be followed by a low surrogate \\uDC00-\\uDFFF");
-      }
-      code = 0x10000 + ((code - 0xD800) << 10) + (low - 0xDC00);
-    }
-    appendUtf8(out, code);
-    return true;
-  }
-
-  static std::string hexName(unsigned code) {
-    char hex[8];
-    std::snprintf(hex, sizeof hex, "%04X", code & 0xFFFFu);
-    return hex;
-  }
-
-  // One UTF-8 sequence of two to four bytes (no overlong forms, no surrogates, at most U+10FFFF).
-  bool utf8(std::string& out) {
-    const unsigned char lead = peek();
-    int length = 0;
-    unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
-    if (lead >= 0xC2 && lead <= 0xDF) {
-      length = 2;
-    } else if (lead >= 0xE0 && lead <= 0xEF) {
-      length = 3;
-      if (lead == 0xE0) lo = 0xA0;
-      if (lead == 0xED) hi = 0x9F;
-    } else if (lead >= 0xF0 && lead <= 0xF4) {
-      length = 4;
-      if (lead == 0xF0) lo = 0x90;
-      if (lead == 0xF4) hi = 0x8F;
-    } else {
-      return fail("invalid UTF-8: " + found() + " cannot begin a character");
-    }
-    out += char(lead);
-    advance();
-    for (int k = 1; k < length; ++k) {
-      const unsigned char c = peek();
-      const unsigned char min = k == 1 ? lo : 0x80, max = k == 1 ? hi : 0xBF;
-      if (atEnd() || c < min || c > max) return fail("invalid UTF-8: " + found() + " cannot continue a character");
-      out += char(c);
-      advance();
-    }
-    return true;
-  }
-
-  bool string(std::string& out) {
-    const int line = m_line, column = m_col;
-    advance();  // the opening quote
-    while (true) {
-      if (atEnd()) return failAt(line, column, "unterminated string: expected a closing '\"'");
-      const unsigned char c = peek();
-      if (c == '"') {
-        advance();
-        return true;
-      }
-      if (c < 0x20) {
-        return fail("control character U+00" + hexName(c).substr(2) + " in a string: write it as an escape");
-      }
-      if (c == '\\') {
-        if (m_pos + 1 >= m_text.size()) return failAt(line, column, "unterminated string: expected a closing '\"'");
-        if (!escape(out)) return false;
-      } else if (c >= 0x80) {
-        if (!utf8(out)) return false;
-      } else {
-        out += char(c);
-        advance();
-      }
-    }
-  }
-
-  bool array(JsonValue& out, int depth) {
-    if (depth >= MAX_JSON_DEPTH) {
-      return fail("arrays and objects nested deeper than " + std::to_string(MAX_JSON_DEPTH) + " levels");
-    }
-    out.kind = JsonValue::Kind::Array;
-    advance();
-    skipSpace();
-    if (peek() == ']') {
-      advance();
-      return true;
-    }
-    while (true) {
-      skipSpace();
-      if (!out.items.empty() && peek() == ']') {
-        return fail("expected a value after ',', found ']' (a trailing comma)");
-      }
-      if (atEnd()) return fail(std::string("expected ") + VALUE_KINDS + ", found the end of the input");
-      JsonValue item;
-      if (!value(item, depth + 1)) return false;
-      out.items.push_back(std::move(item));
-      skipSpace();
-      if (peek() == ',') {
-        advance();
-      } else if (peek() == ']') {
-        advance();
-        return true;
-      } else {
-        return fail("expected ',' or ']' after an array element, found " + found());
-      }
-    }
-  }
-
-  bool object(JsonValue& out, int depth) {
-    if (depth >= MAX_JSON_DEPTH) {
-      return fail("arrays and objects nested deeper than " + std::to_string(MAX_JSON_DEPTH) + " levels");
-    }
-    out.kind = JsonValue::Kind::Object;
-    advance();
-    skipSpace();
-    if (peek() == '}') {
-      advance();
-      return true;
-    }
-    std::unordered_set<std::string> seen;
-    while (true) {
-      skipSpace();
-      if (peek() != '"') {
-        if (!out.keys.empty() && peek() == '}') {
-          return fail("expected a member name after ',', found '}' (a trailing comma)");
-        }
-        return fail("expected a member name in double quotes, found " + found());
-      }
-      const int line = m_line, column = m_col;
-      std::string key;
-      if (!string(key)) return false;
-      if (!seen.insert(key).second) {
-        return failAt(line, column, "duplicate member name \"" + key.substr(0, 60) + "\" in an object");
-      }
-      skipSpace();
-      if (peek() != ':') return fail("expected ':' after the member name, found " + found());
-      advance();
-      skipSpace();
-      if (atEnd()) return fail(std::string("expected ") + VALUE_KINDS + ", found the end of the input");
-      JsonValue item;
-      if (!value(item, depth + 1)) return false;
-      out.keys.push_back(std::move(key));
-      out.items.push_back(std::move(item));
-      skipSpace();
-      if (peek() == ',') {
-        advance();
-      } else if (peek() == '}') {
-        advance();
-        return true;
-      } else {
-        return fail("expected ',' or '}' after an object member, found " + found());
-      }
-    }
-  }
-
-  std::string_view m_text;
-  std::size_t m_pos = 0;
-  int m_line = 1;
-  int m_col = 1;
+  std::string_view m_text;  // the bytes parsed (NaN and Infinity replaced), for places and digits
+  std::vector<NonFinite> m_nonFinite;
+  std::size_t m_scan = 0;
+  std::vector<JsonValue> m_stack;  // the open arrays and objects, outermost first
+  JsonValue m_root;
+  bool m_failed = false;
   SourceError m_error;
 };
 
 }  // namespace
 
 std::optional<JsonValue> parseJson(std::string_view text, SourceError& error) {
-  return Parser(text).document(error);
+  std::vector<NonFinite> nonFinite;
+  const std::string work = replaceNonFinite(text, nonFinite);
+  // The builder reads the copy: its offsets are the text's, and its numbers are numbers.
+  TreeBuilder builder(work, std::move(nonFinite));
+  bool ok = false;
+  try {
+    ok = Json::sax_parse(work.begin(), work.end(), &builder, nlohmann::detail::input_format_t::json, true, false);
+  } catch (const std::exception& e) {
+    // The handler never throws; anything from the library is reported at the start of the text.
+    if (!builder.failed()) {
+      error = SourceError{1, 1, e.what()};
+      return std::nullopt;
+    }
+  }
+  if (!ok || builder.failed()) {
+    error = builder.error();
+    if (error.message.empty()) error = SourceError{1, 1, "the JSON value could not be read"};
+    return std::nullopt;
+  }
+  return builder.takeRoot();
 }
 
 }  // namespace perfplot

@@ -1,7 +1,7 @@
 #pragma once
-// A strict JSON reader (RFC 8259) for Google Benchmark's output: objects, arrays, strings with
-// every escape, numbers, true, false and null. The project has no JSON library among its
-// dependencies, and perfplot needs only this much.
+// A strict JSON reader (RFC 8259) for Google Benchmark's output, built on nlohmann-json's parser:
+// objects, arrays, strings with every escape, numbers, true, false and null, as a small tree that
+// remembers where each value starts, so later checks can name a line and column too.
 //
 // Strict means: no comments, no trailing commas, no single quotes, no leading zeros or '+' signs,
 // no raw control characters in strings, valid UTF-8 and paired surrogates only, no duplicate keys
@@ -9,8 +9,8 @@
 // NaN, -NaN, Infinity and -Infinity, because Google Benchmark writes them for non-finite values.
 //
 // Any input gives either a value or an error with its line and column (both from 1; columns count
-// bytes) and what was expected there; nothing throws, and nesting is bounded so no input can
-// exhaust the stack.
+// bytes, computed from the library's byte offset) and what was expected there; nothing throws,
+// and nesting is bounded.
 #include <optional>
 #include <string>
 #include <string_view>
