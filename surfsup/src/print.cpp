@@ -59,10 +59,21 @@ class Printer {
     m_out << indent << "checks:";
     for (Check c : {Check::Finite, Check::NonDegenerate, Check::Planar, Check::Closed,
                     Check::Outward, Check::Convex}) {
+      // An open surface is no failure: it is what a floor or a plate is meant to be. Its edges
+      // used by one face are what makes it open, so they are not listed as problems either.
+      if (!v.closed && c == Check::Closed) {
+        m_out << " open surface: receives shadows; casts none unless 'casts on';";
+        continue;
+      }
+      if (!v.closed && c == Check::Outward) continue;
       m_out << " " << checkName(c) << (v.passed(c) ? " pass" : " FAIL") << ";";
     }
     m_out << " paper caster " << (v.paperCaster() ? "yes" : "no") << "\n";
-    for (const std::string& m : v.messages) m_out << indent << "  " << m << "\n";
+    for (std::size_t i = 0; i < v.messages.size(); ++i) {
+      const bool openEdge = i < v.issues.size() && (v.issues[i].check == Check::Closed || v.issues[i].check == Check::Outward);
+      if (!v.closed && openEdge) continue;
+      m_out << indent << "  " << v.messages[i] << "\n";
+    }
   }
 
   void objects(const SymbolTable& t) {

@@ -82,7 +82,7 @@ endif()
 fileio_test(hard_links_kept
   STEP1 "${E}|-E|copy|${_surf}/unformatted.surf|u.surf"
   STEP2 "${E}|-E|create_hardlink|u.surf|v.surf"
-  STEP3 "${S}|format|u.surf" STDOUT3 "u.surf: reformatted"
+  STEP3 "${S}|format|-i|u.surf" STDOUT3 "u.surf: reformatted"
   STEP4 "${E}|-E|compare_files|v.surf|${_surf}/formatted.surf"
   STEP5 "${F}|links|u.surf|2")
 fileio_test(hard_linked_image
@@ -95,7 +95,7 @@ fileio_test(hard_linked_image
 fileio_test(symlink_kept
   STEP1 "${E}|-E|copy|${_surf}/unformatted.surf|u.surf"
   STEP2 "${E}|-E|create_symlink|u.surf|link.surf"
-  STEP3 "${S}|format|link.surf" STDOUT3 "link.surf: reformatted"
+  STEP3 "${S}|format|-i|link.surf" STDOUT3 "link.surf: reformatted"
   STEP4 "${F}|kind|link.surf|symlink"
   STEP5 "${E}|-E|compare_files|u.surf|${_surf}/formatted.surf")
 
@@ -104,7 +104,7 @@ fileio_test(symlink_kept
 fileio_test(file_of_another_user
   STEP1 "${E}|-E|copy|${_surf}/unformatted.surf|u.surf"
   STEP2 "${F}|give-away|u.surf"
-  STEP3 "${S}|format|u.surf" EXIT3 1 STDERR3 "u.surf: error: cannot write 'u.surf': the file belongs to another user \\(uid 65534"
+  STEP3 "${S}|format|-i|u.surf" EXIT3 1 STDERR3 "u.surf: error: cannot write 'u.surf': the file belongs to another user \\(uid 65534"
   STEP4 "${F}|owner|u.surf|65534"
   STEP5 "${E}|-E|compare_files|u.surf|${_surf}/unformatted.surf"
   STEP6 "${R}|-o|a.png|--trace|u.surf" EXIT6 1 STDERR6 "tempus: error: cannot write 'u.surf': the file belongs"

@@ -1,6 +1,9 @@
 # Runs the surfsup program once and checks its exit code and output: one CTest entry per run.
 #   -DPROGRAM=path -DARGS="a|b|c" -DEXPECT_EXIT=n
 #   [-DSTDOUT_REGEX=re] [-DSTDERR_REGEX=re]
+#   [-DSTDOUT_NOT_REGEX=re]             standard output must not match
+#   [-DSTDOUT_EMPTY=ON]                 nothing on standard output
+#   [-DSTDOUT_FILE=file]                standard output must equal this file
 #   [-DCOPY_FROM=file -DCOPY_TO=file]   copy a file into place first (ARGS may name COPY_TO)
 #   [-DEXPECT_FILE=file]                afterwards COPY_TO must equal this file
 #   [-DUNCHANGED=ON]                    afterwards COPY_TO must equal COPY_FROM
@@ -35,6 +38,18 @@ if(NOT code STREQUAL "${EXPECT_EXIT}")
 endif()
 if(DEFINED STDOUT_REGEX AND NOT out MATCHES "${STDOUT_REGEX}")
   string(APPEND failed "stdout does not match '${STDOUT_REGEX}'\n")
+endif()
+if(DEFINED STDOUT_NOT_REGEX AND out MATCHES "${STDOUT_NOT_REGEX}")
+  string(APPEND failed "stdout matches '${STDOUT_NOT_REGEX}'\n")
+endif()
+if(STDOUT_EMPTY AND NOT out STREQUAL "")
+  string(APPEND failed "stdout is not empty\n")
+endif()
+if(STDOUT_FILE)
+  file(READ "${STDOUT_FILE}" want_out)
+  if(NOT out STREQUAL want_out)
+    string(APPEND failed "stdout differs from ${STDOUT_FILE}\n")
+  endif()
 endif()
 if(DEFINED STDERR_REGEX AND NOT err MATCHES "${STDERR_REGEX}")
   string(APPEND failed "stderr does not match '${STDERR_REGEX}'\n")
