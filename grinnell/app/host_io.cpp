@@ -62,6 +62,15 @@ imageio::Image videoImage(const grinnell::device::Device& device, int width, int
   image.height = std::min(height, frame.height);
   image.channels = 3;
   image.pixels = frame.window(width, height);
+  // The video output is what went to the monitor: display codes, described as sRGB
+  // (docs/gmr27.md, "What the image files say"). The colour maps are whatever the words loaded.
+  // UNVERIFIED: no source describes the monitor; sRGB, the standard written for CRTs, is assumed.
+  image.metadata.colourSpace = "sRGB";
+  image.metadata.text = {{"Software", std::string("gmr27 ") + TEMPUS_VERSION},
+                         {"tempus:values", "the GMR-27's video output: the codes after the colour maps, as sent to the monitor"},
+                         {"tempus:colour-space", "sRGB: display codes (in OpenEXR divided by 255), not linear light"},
+                         {"tempus:device", "Grinnell GMR-27, configuration " + device.config().spec()},
+                         {"tempus:colour-map", "as the words loaded it"}};
   return image;
 }
 

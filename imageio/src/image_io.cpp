@@ -22,6 +22,7 @@ bool writeImage(fileio::OutputFile& out, const Image& image, std::string& error)
   auto encoder = detail::openEncoder(out, proxy, error);
   if (!encoder) return false;
   ImageSpec spec(image.width, image.height, image.channels, TypeDesc::UINT8);
+  detail::applyMetadata(spec, image.metadata, encoder->format_name());
   const bool ok = encoder->open(out.path(), spec) && encoder->write_image(TypeDesc::UINT8, image.pixels.data());
   return detail::finishEncoder(*encoder, ok, out, error);
 }
@@ -49,6 +50,29 @@ std::optional<Image> readImage(const std::string& path, std::string& error) {
   }
   in->close();
   return image;
+}
+
+std::optional<Metadata> readMetadata(const std::string& path, std::string& error) {
+  auto in = ImageInput::open(path);
+  if (!in) {
+    error = "cannot read '" + path + "': " + OIIO::geterror();
+    return std::nullopt;
+  }
+  Metadata m;
+  const ImageSpec& spec = in->spec();
+  for (const OIIO::ParamValue& p : spec.extra_attribs) {
+    if (p.name() == "oiio:ColorSpace") {
+      m.colourSpace = p.get_string();
+    } else if (p.type() == TypeDesc::STRING) {
+      m.text.emplace_back(p.name().string(), p.get_string());
+    } else if (p.type() == OIIO::TypeMatrix44) {
+      std::array<float, 16> values{};
+      std::memcpy(values.data(), p.data(), sizeof values);
+      m.matrices.emplace_back(p.name().string(), values);
+    }
+  }
+  in->close();
+  return m;
 }
 
 bool writeGif(fileio::OutputFile& out, const std::vector<Image>& frames, int delayCentiseconds,
@@ -103,6 +127,7 @@ bool writeExr(fileio::OutputFile& out, const ChannelImage& image, std::string& e
   spec.alpha_channel = -1;
   spec.z_channel = -1;
   spec.attribute("compression", "zip");
+  detail::applyMetadata(spec, image.metadata, encoder->format_name());
   // Both channel types are 4 bytes: interleave them into one native buffer.
   const std::size_t pixels = std::size_t(image.width) * image.height;
   std::vector<std::uint32_t> buffer(pixels * std::size_t(n));
@@ -153,6 +178,9 @@ std::optional<ChannelImage> readExr(const std::string& path, std::string& error)
       }
     }
     image.channels.push_back(std::move(ch));
+  }
+  for (const OIIO::ParamValue& p : spec.extra_attribs) {
+    if (p.type() == TypeDesc::STRING) image.metadata.text.emplace_back(p.name().string(), p.get_string());
   }
   in->close();
   return image;

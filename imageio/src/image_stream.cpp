@@ -170,6 +170,7 @@ std::unique_ptr<ImageStream> ImageStream::open(fileio::OutputFile& file, const S
     s.tile_depth = 1;
   }
   if (std::string(out->format_name()) == "openexr") s.attribute("compression", "zip");
+  detail::applyMetadata(s, spec.metadata, out->format_name());
   if (!out->open(file.path(), s)) {
     file.fail(out->geterror());
     error = file.error();

@@ -41,6 +41,22 @@ std::unique_ptr<OIIO::ImageOutput> openEncoder(fileio::OutputFile& out, OutputPr
   return encoder;
 }
 
+void applyMetadata(OIIO::ImageSpec& spec, const Metadata& metadata, const std::string& format) {
+  // OpenImageIO gives an OpenEXR file the time it was written unless a DateTime is given; an
+  // empty one is written as nothing (no time stamp), so two runs give the same bytes. Other
+  // formats get no DateTime unless asked (and TIFF must not get an empty one).
+  if (format == "openexr") {
+    spec.attribute("DateTime", "");
+  } else {
+    spec.erase_attribute("DateTime");
+  }
+  // OpenImageIO 2.4 writes a TIFF it cannot read back ("missing required ImageLength") when the
+  // spec names sRGB; a TIFF keeps the text only, which says the same in words.
+  if (!metadata.colourSpace.empty() && format != "tiff") spec.attribute("oiio:ColorSpace", metadata.colourSpace);
+  for (const auto& [name, value] : metadata.text) spec.attribute(name, value);
+  for (const auto& [name, m] : metadata.matrices) spec.attribute(name, OIIO::TypeMatrix44, m.data());
+}
+
 bool finishEncoder(OIIO::ImageOutput& encoder, bool ok, fileio::OutputFile& out, std::string& error) {
   ok = encoder.close() && ok;
   if (!ok) {

@@ -12,6 +12,8 @@
 
 #include <fileio/output_file.h>
 
+#include "imageio/image_io.h"
+
 namespace imageio::detail {
 
 class OutputProxy final : public OIIO::Filesystem::IOProxy {
@@ -32,6 +34,10 @@ class OutputProxy final : public OIIO::Filesystem::IOProxy {
 // set and `out` failed, for an unknown extension or a format OpenImageIO cannot write through a
 // proxy.
 std::unique_ptr<OIIO::ImageOutput> openEncoder(fileio::OutputFile& out, OutputProxy& proxy, std::string& error);
+
+// Puts `metadata` into `spec` for the encoder of `format` (its format_name()), and clears what
+// would make two writes of the same image differ.
+void applyMetadata(OIIO::ImageSpec& spec, const Metadata& metadata, const std::string& format);
 
 // Closes the encoder and ends `out`'s content: false (and `out` failed) when the encoder or any
 // write failed. `ok` says whether the encoding so far succeeded.

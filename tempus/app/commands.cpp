@@ -31,6 +31,7 @@
 #include "cursor_inspect.h"
 #include "device_output.h"
 #include "device_route.h"
+#include "file_metadata.h"
 #include "render_outputs.h"
 #include "teaching.h"
 
@@ -156,17 +157,29 @@ imageio::ChannelImage toChannelImage(const RecordsSink& records) {
 // commits them all at once, so a failure leaves none of them. A null `device` means the frame
 // bypassed it and its picture and records were streamed. False with the error printed.
 bool commitRender(RenderOutputs& outputs, const grinnell::device::Device* device, const Scene& scene,
+                  const imageio::Metadata& pictureMetadata, const imageio::Metadata& recordsMetadata,
                   StreamImageSink& streamImage, StreamRecordsSink& streamRecords, const RecordsSink& records,
                   grinnell::trace::TraceWriter* trace, TeachingSession* session, const cli::RunGate& gate) {
   // The teaching files first: a frame that failed during the render is the first error to report.
   std::string error;
   bool ok = !session || session->finish(outputs.frameList(), outputs.gif(), error);
   if (ok && outputs.hasImage()) {
-    ok = device ? imageio::writeImage(outputs.image(), videoWindow(*device, scene.width, scene.height), error)
-                : streamImage.finish(error);
+    if (device) {
+      imageio::Image picture = videoWindow(*device, scene.width, scene.height);
+      picture.metadata = pictureMetadata;
+      ok = imageio::writeImage(outputs.image(), picture, error);
+    } else {
+      ok = streamImage.finish(error);
+    }
   }
   if (ok && outputs.records()) {
-    ok = device ? imageio::writeExr(*outputs.records(), toChannelImage(records), error) : streamRecords.finish(error);
+    if (device) {
+      imageio::ChannelImage channels = toChannelImage(records);
+      channels.metadata = recordsMetadata;
+      ok = imageio::writeExr(*outputs.records(), channels, error);
+    } else {
+      ok = streamRecords.finish(error);
+    }
   }
   if (ok && trace) ok = trace->finish(error);
   if (ok) ok = outputs.commit(error);
@@ -326,6 +339,9 @@ int runRender(const RenderArgs& args) {
 
   // A frame too large for the device streams to its files box by box, so memory stays bounded by
   // the boxes in flight; the records of a large frame stream too.
+  const imageio::Metadata pictureMetadata =
+      videoMetadata(args.scene, throughDevice, plan.writer.layout, plan.writer.colourMap);
+  const imageio::Metadata recordsMeta = recordsMetadata(args.scene, *scene, table);
   StreamImageSink streamImage;
   StreamRecordsSink streamRecords;
   RecordsSink records;
@@ -333,7 +349,7 @@ int runRender(const RenderArgs& args) {
   if (throughDevice) {
     sinks.push_back(&writer);
   } else {
-    if (!streamImage.open(outputs.image(), *scene, error)) {
+    if (!streamImage.open(outputs.image(), *scene, pictureMetadata, error)) {
       std::cerr << "tempus: error: " << error << "\n";
       return EXIT_ENVIRONMENT;
     }
@@ -343,7 +359,7 @@ int runRender(const RenderArgs& args) {
     if (throughDevice) {
       sinks.push_back(&records);
     } else {
-      if (!streamRecords.open(*outputs.records(), *scene, error)) {
+      if (!streamRecords.open(*outputs.records(), *scene, recordsMeta, error)) {
         std::cerr << "tempus: error: " << error << "\n";
         return EXIT_ENVIRONMENT;
       }
@@ -417,8 +433,8 @@ int runRender(const RenderArgs& args) {
     std::cerr << "tempus: warning: the device reported " << events << " event(s); the first: "
               << firstEvent << "\n";
   }
-  if (!commitRender(outputs, throughDevice ? &device : nullptr, *scene, streamImage, streamRecords, records,
-                    trace.get(), teaching.active() ? &session : nullptr, gate)) {
+  if (!commitRender(outputs, throughDevice ? &device : nullptr, *scene, pictureMetadata, recordsMeta, streamImage,
+                    streamRecords, records, trace.get(), teaching.active() ? &session : nullptr, gate)) {
     if (gate.stopRequested()) {
       progress.clear();
       std::cerr << "tempus: " << gate.stopLine() << " while its files were being made; nothing written\n";

@@ -5,13 +5,15 @@
 
 namespace tempus::app {
 
-bool StreamImageSink::open(fileio::OutputFile& out, const Scene& scene, std::string& error) {
+bool StreamImageSink::open(fileio::OutputFile& out, const Scene& scene, const imageio::Metadata& metadata,
+                           std::string& error) {
   imageio::StreamSpec spec;
   spec.width = scene.width;
   spec.height = scene.height;
   spec.channels = {"R", "G", "B"};
   spec.formats.assign(3, imageio::StreamSpec::Format::Uint8);
   spec.boxSize = scene.boxSize;
+  spec.metadata = metadata;
   m_stream = imageio::ImageStream::open(out, spec, error);
   return m_stream != nullptr;
 }
@@ -41,12 +43,14 @@ bool StreamImageSink::finish(std::string& error) {
   return m_stream->finish(error);
 }
 
-bool StreamRecordsSink::open(fileio::OutputFile& out, const Scene& scene, std::string& error) {
+bool StreamRecordsSink::open(fileio::OutputFile& out, const Scene& scene, const imageio::Metadata& metadata,
+                           std::string& error) {
   m_scene = &scene;
   imageio::StreamSpec spec;
   spec.width = scene.width;
   spec.height = scene.height;
   spec.boxSize = scene.boxSize;
+  spec.metadata = metadata;
   for (const auto& [name, isUint] : recordChannels(scene)) {
     spec.channels.push_back(name);
     spec.formats.push_back(isUint ? imageio::StreamSpec::Format::Uint32 : imageio::StreamSpec::Format::Float);

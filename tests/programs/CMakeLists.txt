@@ -171,3 +171,38 @@ program_test(open_surface_note
   NOSTDERR1 "passes through.*passes through"
   STEP2 "${T}|render|${_scenes}/open_wall_aside.surf|--quiet|-o|b.png" NOSTDERR2 "passes through"
   STEP3 "${T}|render|${_scenes}/open_wall_pasted.surf|--quiet|-o|c.png" NOSTDERR3 "passes through")
+
+# The files say what they hold (docs/gmr27.md, "What the image files say"): the picture is display
+# codes described as sRGB, with the program, scene, device and colour map; the records carry the
+# camera, whose worldToNDC takes each record's world point back to its pixel's centre (an answer
+# independent of how the matrix was made), the lights, and no time stamp.
+program_test(files_say_what_they_hold
+  STEP1 "${_r}|-o|a.png|--records|r.exr|--lut|gamma|--config|maryland"
+  STEP2 "${C}|meta|a.png|colour-space|sRGB"
+  STEP3 "${C}|meta|a.png|tempus:colour-map|gamma"
+  STEP4 "${C}|meta|a.png|tempus:device|Grinnell GMR-27, maryland configuration"
+  STEP5 "${C}|meta|a.png|Software|tempus ${PROJECT_VERSION}"
+  STEP6 "${C}|meta|a.png|tempus:scene|colour_room.surf"
+  STEP7 "${C}|meta|r.exr|tempus:scene|colour_room.surf"
+  STEP8 "${C}|meta|r.exr|Software|tempus ${PROJECT_VERSION}"
+  STEP9 "${C}|meta|r.exr|DateTime|-"
+  STEP10 "${C}|meta|r.exr|tempus:light0.n|1"
+  STEP11 "${C}|meta|r.exr|tempus:light0.sampling|none: one point"
+  STEP12 "${C}|ndc|r.exr|80|60"
+  STEP13 "${C}|ndc|r.exr|3|110"
+  STEP14 "${C}|ndc|r.exr|150|100"
+  STEP15 "${C}|meta|r.exr|tempus:light1.n|8"
+  STEP16 "${C}|meta|r.exr|tempus:light1.sampling|random")
+# -o x.exr keeps the picture's meaning whatever --lut says: display codes / 255, sRGB.
+program_test(exr_picture_is_display_referred
+  STEP1 "${_r}|-o|v.exr|--lut|invert"
+  STEP2 "${C}|meta|v.exr|tempus:colour-space|sRGB: display codes (in OpenEXR divided by 255), not linear light"
+  STEP3 "${C}|meta|v.exr|tempus:colour-map|invert"
+  STEP4 "${C}|meta|v.exr|DateTime|-")
+# The same scene with the same build: byte-identical records and picture, whatever the thread
+# count or box size.
+program_test(records_are_byte_identical
+  STEP1 "${_r}|-o|a.png|--records|a.exr|--threads|1"
+  STEP2 "${_r}|-o|b.png|--records|b.exr|--threads|2|--box|16"
+  STEP3 "${CMAKE_COMMAND}|-E|compare_files|a.exr|b.exr"
+  STEP4 "${CMAKE_COMMAND}|-E|compare_files|a.png|b.png")

@@ -7,9 +7,17 @@
 //   check_tool size A W H          A is W x H
 //   check_tool truncate IN OUT N   OUT is IN without its last N bytes
 //   check_tool corrupt IN OUT K    OUT is IN with byte K inverted
+//   check_tool meta A NAME VALUE   A's header has the text NAME = VALUE (NAME colour-space: its
+//                                  colour space); VALUE "-" means A has no NAME
+//   check_tool ndc R.exr X Y       the records' world point P at pixel (X, Y) goes through the
+//                                  header's worldToNDC to the pixel's centre ((X + 0.5) / W,
+//                                  (Y + 0.5) / H), and through worldToCamera to z = the record Z
 //
 // Exit codes: 0 the check holds, 1 it does not (what differs is printed), 2 usage or a file that
 // cannot be read or written.
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -99,6 +107,71 @@ int usage() {
   return 2;
 }
 
+int meta(const std::string& path, const std::string& name, const std::string& value) {
+  std::string error;
+  const std::optional<imageio::Metadata> m = imageio::readMetadata(path, error);
+  if (!m) {
+    std::cerr << "check_tool: " << error << "\n";
+    return 2;
+  }
+  std::optional<std::string> found;
+  if (name == "colour-space") {
+    if (!m->colourSpace.empty()) found = m->colourSpace;
+  } else {
+    for (const auto& [k, v] : m->text) {
+      if (k == name) found = v;
+    }
+  }
+  if (value == "-" ? !found : found == value) return 0;
+  std::cerr << "check_tool: " << path << ": " << name << " is " << (found ? "'" + *found + "'" : "absent")
+            << ", not " << (value == "-" ? "absent" : "'" + value + "'") << "\n";
+  return 1;
+}
+
+// p' = M p for a row-major 4x4 matrix, divided by w.
+std::array<double, 3> apply(const std::array<float, 16>& m, double x, double y, double z) {
+  double out[4];
+  for (int i = 0; i < 4; ++i) out[i] = m[std::size_t(i * 4)] * x + m[std::size_t(i * 4 + 1)] * y + m[std::size_t(i * 4 + 2)] * z + m[std::size_t(i * 4 + 3)];
+  return {out[0] / out[3], out[1] / out[3], out[2] / out[3]};
+}
+
+int ndc(const std::string& path, int x, int y) {
+  std::string error;
+  const std::optional<imageio::Metadata> m = imageio::readMetadata(path, error);
+  const std::optional<imageio::ChannelImage> records = m ? imageio::readExr(path, error) : std::nullopt;
+  if (!records) {
+    std::cerr << "check_tool: " << error << "\n";
+    return 2;
+  }
+  const std::array<float, 16>* toNdc = nullptr;
+  const std::array<float, 16>* toCamera = nullptr;
+  for (const auto& [k, v] : m->matrices) {
+    if (k == "worldToNDC") toNdc = &v;
+    if (k == "worldToCamera") toCamera = &v;
+  }
+  const imageio::Channel* px = records->find("P.x");
+  const imageio::Channel* py = records->find("P.y");
+  const imageio::Channel* pz = records->find("P.z");
+  const imageio::Channel* depth = records->find("Z");
+  if (!toNdc || !toCamera || !px || !py || !pz || !depth) {
+    std::cerr << "check_tool: " << path << " lacks worldToNDC, worldToCamera or a channel P.x P.y P.z Z\n";
+    return 1;
+  }
+  const std::size_t i = std::size_t(y) * std::size_t(records->width) + std::size_t(x);
+  const double wx = px->floats[i], wy = py->floats[i], wz = pz->floats[i];
+  const std::array<double, 3> n = apply(*toNdc, wx, wy, wz);
+  const std::array<double, 3> c = apply(*toCamera, wx, wy, wz);
+  const double u = (x + 0.5) / records->width, v = (y + 0.5) / records->height;
+  // The matrices and the records are floats: agreement to a small part of a pixel.
+  const double tolerance = 0.05 / std::max(records->width, records->height);
+  const bool ok = std::abs(n[0] - u) < tolerance && std::abs(n[1] - v) < tolerance && n[2] > 0.0 && n[2] < 1.0 &&
+                  std::abs(c[2] - depth->floats[i]) < 1e-4 * std::abs(depth->floats[i]);
+  if (ok) return 0;
+  std::cerr << "check_tool: pixel (" << x << ", " << y << "): NDC " << n[0] << " " << n[1] << " " << n[2] << ", expected "
+            << u << " " << v << "; camera z " << c[2] << ", record Z " << depth->floats[i] << "\n";
+  return 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,5 +211,7 @@ int main(int argc, char** argv) {
     }
     return writeBytes(a[2], *bytes);
   }
+  if (cmd == "meta" && a.size() == 4) return meta(a[1], a[2], a[3]);
+  if (cmd == "ndc" && a.size() == 4) return ndc(a[1], std::atoi(a[2].c_str()), std::atoi(a[3].c_str()));
   return usage();
 }

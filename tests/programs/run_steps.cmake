@@ -1,6 +1,6 @@
-# Runs up to six commands in order, each checked, as one CTest entry:
+# Runs up to sixteen commands in order, each checked, as one CTest entry:
 #   -DWORK=dir                     emptied first; the commands run there
-#   -DSTEP<k>="program|arg|arg"    the k-th command (k = 1..6)
+#   -DSTEP<k>="program|arg|arg"    the k-th command (k = 1..16)
 #   -DEXIT<k>=n                    its expected exit code (default 0)
 #   -DSTDERR<k>=regex              its standard error must match
 #   -DSTDOUT<k>=regex              its standard output must match
@@ -16,7 +16,7 @@ if(NOT WORK)
 endif()
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-foreach(k RANGE 1 6)
+foreach(k RANGE 1 16)
   if(NOT DEFINED STEP${k})
     continue()
   endif()

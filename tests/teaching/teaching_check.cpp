@@ -91,7 +91,7 @@ int arrival(const std::string& dir, int w, int h, int b, const std::string& orde
     std::cerr << "teaching_check: unknown order '" << order << "'\n";
     return 2;
   }
-  imageio::Image previous{w, h, 3, std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h) * 3, 0)};
+  imageio::Image previous{w, h, 3, std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h) * 3, 0), {}};
   for (std::size_t k = 0; k < boxes.size(); ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "/frame-%04zu.png", k);

@@ -7,15 +7,29 @@
 // OutputFile, every byte checked, and the file appears only when it is committed, so a failure
 // never leaves a partial file behind. The functions that take an OutputFile end its content but
 // do not commit it: a run with several outputs commits them together (fileio/commit_group.h).
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fileio/output_file.h>
 
 namespace imageio {
+
+// What a file says about what it holds, in its header. Nothing here is a time stamp, so the same
+// content gives the same bytes.
+struct Metadata {
+  // "sRGB" for display codes meant for a monitor (a PNG gets the sRGB chunk with the gAMA and cHRM
+  // the PNG specification pairs with it; another format the name OpenImageIO gives it), "linear"
+  // for scene values, or empty for values that are no colour (records).
+  std::string colourSpace;
+  std::vector<std::pair<std::string, std::string>> text;  // PNG tEXt chunks, EXR string attributes
+  // 4x4 matrices, row-major, as OpenEXR's m44f attributes (formats without matrices drop them).
+  std::vector<std::pair<std::string, std::array<float, 16>>> matrices;
+};
 
 // 8-bit pixels, interleaved channels, row 0 at the top (as image files store them).
 struct Image {
@@ -23,6 +37,7 @@ struct Image {
   int height = 0;
   int channels = 0;
   std::vector<std::uint8_t> pixels;  // width * height * channels
+  Metadata metadata;                 // written with the image (readImage leaves it empty)
 
   std::uint8_t* row(int y) { return pixels.data() + std::size_t(y) * width * channels; }
   const std::uint8_t* row(int y) const { return pixels.data() + std::size_t(y) * width * channels; }
@@ -36,6 +51,10 @@ bool writeImage(const std::string& path, const Image& image, std::string& error)
 
 // Reads any format OpenImageIO reads, converted to 8 bits per channel.
 std::optional<Image> readImage(const std::string& path, std::string& error);
+
+// What an image file's header says: its colour space, string attributes (PNG text chunks) and
+// 4x4 float matrices. Nothing, with `error` set, when it cannot be read.
+std::optional<Metadata> readMetadata(const std::string& path, std::string& error);
 
 // An animated GIF, one frame per image (all the same size), each shown `delayCentiseconds`.
 // `frameDone(done, total)`, when given, is called after each frame; false stops the encoding
@@ -56,6 +75,7 @@ struct ChannelImage {
   int width = 0;
   int height = 0;
   std::vector<Channel> channels;
+  Metadata metadata;  // written with the channels (readExr fills only `text`)
   const Channel* find(const std::string& name) const;
 };
 

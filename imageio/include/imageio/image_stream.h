@@ -11,6 +11,8 @@
 
 #include <fileio/output_file.h>
 
+#include "imageio/image_io.h"
+
 namespace imageio {
 
 struct StreamSpec {
@@ -20,6 +22,7 @@ struct StreamSpec {
   std::vector<std::string> channels;  // names, e.g. R G B, or the records' channel names
   std::vector<Format> formats;        // one per channel
   int boxSize = 64;                   // the tile size, and the height of a band
+  Metadata metadata;                  // the file's header (image_io.h)
 };
 
 class ImageStream {
