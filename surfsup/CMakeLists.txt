@@ -10,5 +10,5 @@ endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp AND NOT TEMPUS_WEB)
   add_executable(surfsup app/main.cpp)
-  target_link_libraries(surfsup PRIVATE tempus::version surfsup::surfsup fileio::fileio cli::cli CLI11::CLI11)
+  target_link_libraries(surfsup PRIVATE tempus::version surfsup::surfsup fileio::fileio cli::cli cmdline::cmdline CLI11::CLI11)
 endif()

@@ -16,6 +16,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cli/exit_codes.h>
+#include <cmdline/usage_error.h>
 #include <fileio/standard_output.h>
 #include <tempus_version/version.h>
 
@@ -121,16 +122,8 @@ int main(int argc, char** argv) {
   }
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    gmr27::printError(e.what());
-    std::cerr << "Run 'gmr27 --help' for usage.\n";
-    return gmr27::EXIT_BAD_INPUT;
+    return cmdline::handleParseError(app, e, "gmr27", gmr27::EXIT_BAD_INPUT);
   }
   if (runCmd->parsed()) return gmr27::runCommand(run);
   if (asmCmd->parsed()) return gmr27::asmCommand(as);

@@ -22,6 +22,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cli/exit_codes.h>
+#include <cmdline/usage_error.h>
 #include <fileio/output_file.h>
 #include <fileio/standard_output.h>
 #include <tempus_version/version.h>
@@ -227,15 +228,8 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return EXIT_BAD_INPUT;
+    return cmdline::handleParseError(app, e, "surfsup", EXIT_BAD_INPUT);
   }
   try {
     if (*checkCommand) return check(checkFiles);

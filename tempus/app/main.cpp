@@ -25,6 +25,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cli/exit_codes.h>
+#include <cmdline/usage_error.h>
 #include <fileio/standard_output.h>
 #include <tempus_version/version.h>
 
@@ -103,6 +104,11 @@ int main(int argc, char** argv) {
   pointsCmd->add_option("scene", points.scene, "The .surf scene file")->required();
   pointsCmd->add_option("--seed", points.seed, "Replace every distributed light's seed");
   addEditOptions(*pointsCmd, points.edits);
+  pointsCmd->footer(
+      "Output, per light in scene order: a line \"light L 'NAME' (KIND): n = N\", KIND point, at "
+      "infinity or distributed; then for a light at infinity one line \"  direction DX DY DZ\" "
+      "(the unit direction its rays travel), otherwise one line \"  K X Y Z\" per point source "
+      "K = 0 .. n-1 (world coordinates, %.17g, enough digits to read back the same doubles).");
 
   tempus::app::InspectArgs inspect;
   CLI::App* inspectCmd =
@@ -123,8 +129,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return cmdline::handleParseError(app, e, "tempus", 2);
   }
   if (*renderCmd) return tempus::app::runRender(render);
   if (*reproduceCmd) return tempus::app::runReproduce(reproduce);

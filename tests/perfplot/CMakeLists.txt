@@ -74,9 +74,19 @@ perfplot_test(usage_errors
   STEP2 "${P}|${_scaling}|-o|plot.png|--size|big"
   EXIT2 2 STDERR2 "--size takes WxH, like 512x384, not 'big'"
   STEP3 "${P}|${_scaling}"
-  EXIT3 2 STDERR3 "--output is required"
+  EXIT3 2 STDERR3 "^perfplot: error: missing --output\nRun 'perfplot --help' for usage"
   STEP4 "${P}|${_scaling}|-o|plot.png|--series|nolabel"
   EXIT4 2 STDERR4 "--series takes LABEL=REGEX, not 'nolabel'")
+# One voice: perfplot has no subcommands, so a stray word is an unexpected argument.
+perfplot_test(cli_usage_errors
+  STEP1 "${P}|${_scaling}|extra.json|-o|plot.png"
+  EXIT1 2 STDERR1 "^perfplot: error: unexpected argument 'extra.json'\nRun 'perfplot --help' for usage\\.\n$" ABSENT1 plot.png
+  STEP2 "${P}|${_scaling}|-o|plot.png|--log-z"
+  EXIT2 2 STDERR2 "^perfplot: error: unknown option '--log-z' \\(did you mean '--log-x'\\?\\)\n" ABSENT2 plot.png
+  STEP3 "${P}|-o|plot.png"
+  EXIT3 2 STDERR3 "^perfplot: error: missing RESULTS\n" ABSENT3 plot.png
+  STEP4 "${P}|${_scaling}|-o|plot.png|--x-arg|99"
+  EXIT4 2 STDERR4 "^perfplot: error: invalid value for --x-arg: value 99 not in range 1 to 16\n" ABSENT4 plot.png)
 perfplot_test(help_gives_the_exit_codes
   STEP1 "${P}|--help"
   STDOUT1 "Exit codes \\(the README's table.*2 +bad input")

@@ -206,3 +206,32 @@ program_test(records_are_byte_identical
   STEP2 "${_r}|-o|b.png|--records|b.exr|--threads|2|--box|16"
   STEP3 "${CMAKE_COMMAND}|-E|compare_files|a.exr|b.exr"
   STEP4 "${CMAKE_COMMAND}|-E|compare_files|a.png|b.png")
+
+# One voice on the command line: CLI11's usage errors in the programs' own form, naming the
+# program, the word typed and what was probably meant (cmdline/usage_error.h). Exit 2 each.
+program_test(tempus_usage_errors
+  STEP1 "${T}|rendr|x.surf" EXIT1 2
+  STDERR1 "^tempus: error: unknown subcommand 'rendr' \\(did you mean 'render'\\?\\). expected render, reproduce, points or inspect\nRun 'tempus --help' for usage\\.\n$"
+  STEP2 "${T}|render|--bogus|x.surf" EXIT2 2
+  STDERR2 "^tempus: error: unknown option '--bogus' for 'tempus render'\nRun 'tempus render --help' for usage\\.\n$"
+  STEP3 "${T}|inspect|${_room}|3" EXIT3 2
+  STDERR3 "^tempus: error: missing y for 'tempus inspect'\n"
+  STEP4 "${T}|render|${_room}|--threads|many" EXIT4 2
+  STDERR4 "^tempus: error: invalid value for --threads: .*many"
+  STEP5 "${T}|render|${_room}|--thraeds|2" EXIT5 2
+  STDERR5 "^tempus: error: unknown option '--thraeds' for 'tempus render' \\(did you mean '--threads'\\?\\)\n"
+  STEP6 "${T}" EXIT6 2
+  STDERR6 "^tempus: error: a subcommand is required: one of render, reproduce, points or inspect\n")
+program_test(gmr27_usage_errors
+  STEP1 "${G}|rnu" EXIT1 2
+  STDERR1 "^gmr27: error: unknown subcommand 'rnu' \\(did you mean 'run'\\?\\). expected run, asm, disasm, replay, serve or send\nRun 'gmr27 --help' for usage\\.\n$"
+  STEP2 "${G}|run|--bogus" EXIT2 2
+  STDERR2 "^gmr27: error: unknown option '--bogus' for 'gmr27 run'\n"
+  STEP3 "${G}|send|t.gmr" EXIT3 2
+  STDERR3 "^gmr27: error: missing --device for 'gmr27 send'\nRun 'gmr27 send --help' for usage\\.\n$"
+  STEP4 "${G}|send|t.gmr|--device|unix:x|--pace|soon" EXIT4 2
+  STDERR4 "^gmr27: error: invalid value for --pace: .*soon")
+# tempus points documents its output in its help.
+program_test(points_help_gives_the_format
+  STEP1 "${T}|points|--help"
+  STDOUT1 "light L 'NAME' \\(KIND\\): n = N.*  K X Y Z")

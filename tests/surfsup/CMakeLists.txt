@@ -19,8 +19,21 @@ if(TARGET surfsup)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_surfsup.cmake)
   endfunction()
   surfsup_cli(help -DARGS=--help -DEXPECT_EXIT=0 "-DSTDOUT_REGEX=Each subcommand's --help lists its exit codes")
-  surfsup_cli(no_command -DARGS= -DEXPECT_EXIT=2)
-  surfsup_cli(unknown_flag "-DARGS=check|--frobnicate" -DEXPECT_EXIT=2)
+  surfsup_cli(no_command -DARGS= -DEXPECT_EXIT=2
+              "-DSTDERR_REGEX=^surfsup: error: a subcommand is required: one of check or format\nRun 'surfsup --help'")
+  surfsup_cli(unknown_flag "-DARGS=check|--frobnicate" -DEXPECT_EXIT=2
+              "-DSTDERR_REGEX=^surfsup: error: unknown option '--frobnicate' for 'surfsup check'\n")
+  # An unknown option is named even when it made CLI11 miss the positional after it.
+  surfsup_cli(unknown_option_first "-DARGS=check|--bogus" -DEXPECT_EXIT=2
+              "-DSTDERR_REGEX=^surfsup: error: unknown option '--bogus' for 'surfsup check'\n")
+  surfsup_cli(unknown_subcommand "-DARGS=chekc|x.surf" -DEXPECT_EXIT=2
+              "-DSTDERR_REGEX=^surfsup: error: unknown subcommand 'chekc' \\(did you mean 'check'\\?\\); expected check or format\n")
+  surfsup_cli(missing_positional "-DARGS=format|--check" -DEXPECT_EXIT=2
+              "-DSTDERR_REGEX=^surfsup: error: missing FILE for 'surfsup format'\nRun 'surfsup format --help' for usage")
+  surfsup_cli(bad_value "-DARGS=format|--check=maybe|x.surf" -DEXPECT_EXIT=2
+              "-DSTDERR_REGEX=^surfsup: error: .*--check")
+  surfsup_cli(exclusive_modes "-DARGS=format|-i|--diff|x.surf" -DEXPECT_EXIT=2
+              "-DSTDERR_REGEX=^surfsup: error: .*excludes")
   surfsup_cli(check_good "-DARGS=check|${PROJECT_SOURCE_DIR}/scenes/primitives.surf" -DEXPECT_EXIT=0
               "-DSTDOUT_REGEX=object 'ball': sphere 12 24 0.6.*closed pass; outward pass; convex pass")
   # The sample's open floor, plate and disc are what they are meant to be, not failures.

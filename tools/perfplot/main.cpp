@@ -21,6 +21,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cli/exit_codes.h>
+#include <cmdline/usage_error.h>
 #include <fileio/commit_group.h>
 #include <fileio/same_file.h>
 #include <fileio/standard_output.h>
@@ -239,8 +240,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? EXIT_OK : EXIT_BAD_INPUT;
+    return cmdline::handleParseError(app, e, "perfplot", EXIT_BAD_INPUT);
   }
   return run(args);
 }
