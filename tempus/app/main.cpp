@@ -104,11 +104,11 @@ int main(int argc, char** argv) {
   pointsCmd->add_option("scene", points.scene, "The .surf scene file")->required();
   pointsCmd->add_option("--seed", points.seed, "Replace every distributed light's seed");
   addEditOptions(*pointsCmd, points.edits);
-  pointsCmd->footer(
+  const std::string pointsFormat =
       "Output, per light in scene order: a line \"light L 'NAME' (KIND): n = N\", KIND point, at "
       "infinity or distributed; then for a light at infinity one line \"  direction DX DY DZ\" "
       "(the unit direction its rays travel), otherwise one line \"  K X Y Z\" per point source "
-      "K = 0 .. n-1 (world coordinates, %.17g, enough digits to read back the same doubles).");
+      "K = 0 .. n-1 (world coordinates, %.17g, enough digits to read back the same doubles).";
 
   tempus::app::InspectArgs inspect;
   CLI::App* inspectCmd =
@@ -126,6 +126,7 @@ int main(int argc, char** argv) {
   for (CLI::App* cmd : {renderCmd, reproduceCmd, pointsCmd, inspectCmd}) {
     cmd->footer(cli::footerFor("tempus " + cmd->get_name()));
   }
+  pointsCmd->footer(pointsFormat + "\n\n" + cli::footerFor("tempus points"));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
