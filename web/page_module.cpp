@@ -531,7 +531,7 @@ class Page {
       }
       if (!replaced) m_table.options.push_back(edited);
     }
-    if (points < 0 || points > surfsup::MAX_POINTS_PER_LIGHT) errors += "page: error: points " + std::to_string(points) + ": expected 1 to 65536\n";
+    if (points < 0 || points > surfsup::MAX_POINTS_PER_LIGHT) errors += "page: error: points " + std::to_string(points) + ": expected 1 to " + std::to_string(surfsup::MAX_POINTS_PER_LIGHT) + "\n";
     const bool knownSampling = sampling.empty() || sampling == "random" || sampling == "lattice" || sampling == "stratified";
     if (!knownSampling) errors += "page: error: sampling '" + sampling + "': expected random, lattice or stratified\n";
     for (surfsup::Light& light : m_table.lights) {

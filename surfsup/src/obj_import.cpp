@@ -8,10 +8,14 @@
 
 #if SURFSUP_OBJ_IMPORT
 
+#include <climits>
 #include <cmath>
 #include <map>
+#include <vector>
 
 #include <tiny_obj_loader.h>
+
+#include "number_parse.h"
 
 namespace surfsup {
 
@@ -23,9 +27,84 @@ std::string firstLine(const std::string& text) {
   return s;
 }
 
+struct ObjToken {
+  std::string_view text;
+  std::size_t column;  // 1-based
+};
+
+std::vector<ObjToken> splitObjLine(std::string_view line) {
+  std::vector<ObjToken> tokens;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    if (i >= line.size() || line[i] == '#') break;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' && line[i] != '#') ++i;
+    tokens.push_back({line.substr(start, i - start), start + 1});
+  }
+  return tokens;
+}
+
+std::string at(std::size_t line, std::size_t column) {
+  return "line " + std::to_string(line) + ", column " + std::to_string(column) + ": ";
+}
+
+// What tinyobjloader reads without a word: "nan" or "1e999" as a coordinate, an index too large
+// for an int. Every number of the lines it reads as geometry (v, vt, vn, f, l, p) must be a
+// finite real, every index a whole number that fits an int (whether it names a vertex the file
+// has is checked after parsing); the first one that is not is the error.
+bool checkObjNumbers(std::string_view text, std::string& error) {
+  std::size_t lineStart = 0;
+  std::vector<std::string_view> lines;
+  while (lineStart <= text.size()) {
+    const std::size_t end = text.find('\n', lineStart);
+    lines.push_back(text.substr(lineStart, end == std::string_view::npos ? std::string_view::npos : end - lineStart));
+    if (end == std::string_view::npos) break;
+    lineStart = end + 1;
+  }
+  const char* const kinds[3] = {"vertices", "texture coordinates", "normals"};  // v/vt/vn
+  for (std::size_t n = 0; n < lines.size(); ++n) {
+    const std::vector<ObjToken> t = splitObjLine(lines[n]);
+    if (t.empty()) continue;
+    const std::string_view key = t[0].text;
+    if (key == "v" || key == "vt" || key == "vn") {
+      for (std::size_t k = 1; k < t.size(); ++k) {
+        const ParsedReal r = parseReal(t[k].text);
+        if (r.error == NumberError::None) continue;
+        error = at(n + 1, t[k].column) + "'" + std::string(t[k].text) + "' is not " +
+                (r.error == NumberError::Malformed && !isNonFiniteWord(t[k].text) ? "a number"
+                                                                                   : "a finite number");
+        return false;
+      }
+    } else if (key == "f" || key == "l" || key == "p") {
+      for (std::size_t k = 1; k < t.size(); ++k) {
+        std::string_view rest = t[k].text;
+        for (int part = 0; part < 3 && !rest.empty(); ++part) {
+          const std::size_t slash = rest.find('/');
+          const std::string_view index = rest.substr(0, slash);
+          rest = slash == std::string_view::npos ? std::string_view{} : rest.substr(slash + 1);
+          if (index.empty() && part > 0) continue;  // "1//2": no texture coordinate
+          const ParsedInteger i = parseInteger(index);
+          if (i.error == NumberError::Malformed) {
+            error = at(n + 1, t[k].column) + "index '" + std::string(index) + "' is not a whole number";
+            return false;
+          }
+          if (i.error != NumberError::None || i.value > INT_MAX || i.value < -INT_MAX) {
+            error = at(n + 1, t[k].column) + "index '" + std::string(index) + "' is out of range (at most " +
+                    std::to_string(INT_MAX) + " " + kinds[part] + ")";
+            return false;
+          }
+        }
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 std::optional<Polyhedron> importObj(const std::string& text, std::string& error) {
+  if (!checkObjNumbers(text, error)) return std::nullopt;
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;  // faces are kept as written
   config.vertex_color = false;

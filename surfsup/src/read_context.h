@@ -20,6 +20,7 @@ struct ReadContext {
   const FileReader& reader;
   std::vector<std::string> stack;  // normalised paths of the files being read, outermost first
   std::vector<std::string> chain;  // the same files as named
+  int filesRead = 0;               // every file read so far, each include of a file counted
   // Names whose definition had errors, with where it stands: a later use is not an error, a
   // second definition is.
   std::map<std::string, SourceLocation> failedObjects;

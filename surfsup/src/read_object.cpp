@@ -153,6 +153,12 @@ void readObject(ReadContext& ctx, const std::string& file, const Statement& s, D
                                   "'; expected one of: " + SHAPES);
     }
   }
+  if (p && !args.failed() && p->faces.size() > std::size_t(MAX_OBJECT_FACES)) {
+    args.error(*shapeToken, "object '" + *name + "' has " + std::to_string(p->faces.size()) +
+                                " faces, more than the " + std::to_string(MAX_OBJECT_FACES) +
+                                " an object may have: its shadow volume's cost grows with the square of its faces");
+    p.reset();
+  }
   if (duplicate) return;
   if (!p || args.failed()) {
     ctx.failedObjects.emplace(*name, args.start());

@@ -17,11 +17,11 @@ bool once(StatementArgs& args, const SourceLocation& first, const std::string& w
   return false;
 }
 
-std::optional<int> side(StatementArgs& args, const std::string& what) {
+std::optional<int> side(StatementArgs& args, const std::string& what, int most = MAX_IMAGE_SIDE) {
   const auto v = args.integer(what);
   if (!v) return std::nullopt;
-  if (*v < 1 || *v > MAX_IMAGE_SIDE) {
-    args.error(*args.last(), what + " must be from 1 to " + std::to_string(MAX_IMAGE_SIDE) +
+  if (*v < 1 || *v > most) {
+    args.error(*args.last(), what + " must be from 1 to " + std::to_string(most) +
                                  ", found " + args.last()->text);
     return std::nullopt;
   }
@@ -105,7 +105,7 @@ void readImage(ReadContext& ctx, const std::string& file, const Line& line, Diag
 void readBox(ReadContext& ctx, const std::string& file, const Line& line, Diagnostics& d) {
   StatementArgs args(file, line, d);
   if (!once(args, ctx.table.boxWhere, "box")) return;
-  const auto n = side(args, "the buffer box side");
+  const auto n = side(args, "the buffer box side", MAX_BOX_SIDE);
   if (!n) return;
   args.expectEnd("the buffer box side");
   if (args.failed()) return;

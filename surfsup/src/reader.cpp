@@ -10,7 +10,10 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "read_context.h"
 
@@ -18,27 +21,36 @@ namespace surfsup {
 
 FileReader diskReader() {
   return [](const std::string& path, std::string& error) -> std::optional<std::string> {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-      error = "it is a directory";
+    // O_NONBLOCK: opening a FIFO must not wait for a writer; only a regular file is read.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) {
+      error = std::strerror(errno);
       return std::nullopt;
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      error = std::strerror(errno);
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+      error = S_ISDIR(st.st_mode)    ? "it is a directory"
+              : S_ISFIFO(st.st_mode) ? "it is a FIFO, not a file"
+              : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "it is a device, not a file"
+                                                           : "it is not a regular file";
+      ::close(fd);
       return std::nullopt;
     }
     // Up to one byte past the limit: enough for the reader to refuse an oversized file.
     std::string text;
     char chunk[65536];
-    while (text.size() <= MAX_FILE_BYTES && in) {
-      in.read(chunk, sizeof chunk);
-      text.append(chunk, std::size_t(in.gcount()));
+    while (text.size() <= MAX_FILE_BYTES) {
+      const ssize_t n = ::read(fd, chunk, sizeof chunk);
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0) {
+        error = std::strerror(errno);
+        ::close(fd);
+        return std::nullopt;
+      }
+      if (n == 0) break;
+      text.append(chunk, std::size_t(n));
     }
-    if (in.bad()) {
-      error = std::strerror(errno);
-      return std::nullopt;
-    }
+    ::close(fd);
     return text;
   };
 }
@@ -152,6 +164,14 @@ void readFile(ReadContext& ctx, const std::string& path, const SourceLocation* i
                                           std::to_string(MAX_INCLUDE_DEPTH) + " files");
     return;
   }
+  // Every read counts, a file included twice twice: a chain of files that each include the next
+  // one twice would otherwise read 2^depth files.
+  if (ctx.filesRead >= MAX_FILES_READ) {
+    includeErrors->error(*includedAt, "more than " + std::to_string(MAX_FILES_READ) +
+                                          " files read for one scene (a file included twice counts twice)");
+    return;
+  }
+  ++ctx.filesRead;
   std::string readError;
   const std::optional<std::string> text = ctx.reader(path, readError);
   if (!text) {
@@ -215,7 +235,7 @@ void readFile(ReadContext& ctx, const std::string& path, const SourceLocation* i
 bool load(const std::string& path, const FileReader& reader, SymbolTable& table,
           Diagnostics& diagnostics) {
   const int before = diagnostics.errorCount();
-  ReadContext ctx{table, diagnostics, reader, {}, {}, {}, {}, {}, {}};
+  ReadContext ctx{table, diagnostics, reader, {}, {}, 0, {}, {}, {}, {}};
   readFile(ctx, path, nullptr, nullptr);
   return diagnostics.errorCount() == before;
 }

@@ -257,9 +257,9 @@ SceneObject lightShapeOf(const surfsup::Light& l, std::size_t li, const SceneLig
 // A distributed light's point sources and position; false when it has none.
 bool readDistributed(const surfsup::Light& l, const Scene& scene, const SceneOverrides& overrides, SceneLight& s,
                      Diagnostics& diagnostics) {
-  if (l.points < 1 || (scene.fusion == Fusion::Max && l.points > MAX_POINTS_MAX_FUSION)) {
+  if (l.points < 1 || l.points > MAX_POINTS_PER_LIGHT) {
     diagnostics.error(l.where, "light '" + l.name + "' has " + std::to_string(l.points) +
-                                   " point sources: expected 1 to " + std::to_string(MAX_POINTS_MAX_FUSION));
+                                   " point sources: expected 1 to " + std::to_string(MAX_POINTS_PER_LIGHT));
     return false;
   }
   std::string error;

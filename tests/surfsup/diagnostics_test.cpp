@@ -158,7 +158,10 @@ TEST(Diagnostics, UseOfAFailedObjectIsNotASecondError) {
 // Ranges.
 TEST(Diagnostics, PointsOutOfRange) {
   EXPECT_EQ(errorsOf("object p rectangle 1 1\nlight l distributed p intensity rgb 1 1 1 points 70000\n"),
-            "t.surf:2:50: error: 'points' must be from 1 to 65536, found 70000\n");
+            "t.surf:2:50: error: 'points' must be from 1 to 65535, found 70000\n");
+  // The renderer's own limit (a level counts point sources in 16 bits): check refuses what render would.
+  EXPECT_EQ(errorsOf("object p rectangle 1 1\nlight l distributed p intensity rgb 1 1 1 points 65536\n"),
+            "t.surf:2:50: error: 'points' must be from 1 to 65535, found 65536\n");
 }
 TEST(Diagnostics, ImageAndBoxSides) {
   EXPECT_EQ(errorsOf("image 0 10\n"),
@@ -166,7 +169,10 @@ TEST(Diagnostics, ImageAndBoxSides) {
   EXPECT_EQ(errorsOf("image 10 20000\n"),
             "t.surf:1:10: error: the image height must be from 1 to 16384, found 20000\n");
   EXPECT_EQ(errorsOf("box 0\n"),
-            "t.surf:1:5: error: the buffer box side must be from 1 to 16384, found 0\n");
+            "t.surf:1:5: error: the buffer box side must be from 1 to 1024, found 0\n");
+  // The renderer's limit on a box, refused by the reader too.
+  EXPECT_EQ(errorsOf("box 2000\n"),
+            "t.surf:1:5: error: the buffer box side must be from 1 to 1024, found 2000\n");
 }
 TEST(Diagnostics, NgonNeedsThreeSides) {
   EXPECT_EQ(errorsOf("object n ngon 2 1\n"),
@@ -175,6 +181,17 @@ TEST(Diagnostics, NgonNeedsThreeSides) {
 TEST(Diagnostics, SphereFaceLimit) {
   EXPECT_EQ(errorsOf("object s sphere 300 300 1\n"),
             "t.surf:1:21: error: 'sphere' has too many faces: rings x segments must be at most 65536\n");
+}
+// A 16,384-face caster is read; a 65,536-face one is refused at its shape, with the reason.
+TEST(Diagnostics, ObjectFaceLimit) {
+  const test::Loaded ok = test::loadText("object s sphere 128 128 1\n");
+  EXPECT_TRUE(ok.ok) << ok.errors();
+  EXPECT_EQ(errorsOf("object s sphere 256 256 1\n"),
+            "t.surf:1:10: error: object 's' has 65536 faces, more than the 16384 an object may have: its "
+            "shadow volume's cost grows with the square of its faces\n");
+  EXPECT_EQ(errorsOf("object p prism 20000 1 1\n"),
+            "t.surf:1:10: error: object 'p' has 20002 faces, more than the 16384 an object may have: its "
+            "shadow volume's cost grows with the square of its faces\n");
 }
 TEST(Diagnostics, PositiveSizes) {
   EXPECT_EQ(errorsOf("object c cylinder 8 1 -2\n"),

@@ -1,8 +1,14 @@
 // Includes (relative paths, cycles, missing files, depth) and OBJ import.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <sys/stat.h>
 
 #include "surf_test_util.h"
 #include "surfsup/obj_import.h"
@@ -82,6 +88,30 @@ TEST(Include, DepthLimit) {
   EXPECT_EQ(l.errors(), "f31.surf:1:9: error: includes are nested deeper than 32 files\n");
 }
 
+// 14 files that each include the next one twice would read 2^14 - 1 files: every read counts
+// against MAX_FILES_READ, and every include past it is refused at its place.
+TEST(Include, TotalFilesReadIsBounded) {
+  MemoryFiles files;
+  for (int i = 0; i < 14; ++i) {
+    const std::string next = "\"f" + std::to_string(i + 1) + ".surf\"";
+    files.add("f" + std::to_string(i) + ".surf", "include " + next + "\ninclude " + next + "\n");
+  }
+  files.add("f14.surf", "# the last\nobject x box 1 1 1\n");
+  int reads = 0;
+  const FileReader counting = [&](const std::string& path, std::string& error) {
+    ++reads;
+    return files.reader()(path, error);
+  };
+  test::Loaded l;
+  l.ok = load("f0.surf", counting, l.table, l.diagnostics);
+  EXPECT_FALSE(l.ok);
+  EXPECT_EQ(reads, MAX_FILES_READ);
+  const auto& all = l.diagnostics.all();
+  EXPECT_TRUE(std::any_of(all.begin(), all.end(), [](const Diagnostic& x) {
+    return x.message == "more than 1024 files read for one scene (a file included twice counts twice)";
+  })) << l.errors().substr(0, 2000);
+}
+
 TEST(Include, EmptyNameAndExtraTokens) {
   MemoryFiles files;
   files.add("a.surf", "include \"\"\ninclude \"b.surf\" now\ninclude b.surf\n");
@@ -159,6 +189,25 @@ TEST(ObjImport, Errors) {
   EXPECT_EQ(error, "normal 1 has no direction (zero or not finite)");
 }
 
+// tinyobjloader reads "nan" as 0 and wraps an index past an int: both are refused at their place.
+TEST(ObjImport, NumbersAreChecked) {
+  std::string error;
+  EXPECT_FALSE(importObj("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n", error));
+  EXPECT_EQ(error, "line 2, column 3: 'nan' is not a finite number");
+  EXPECT_FALSE(importObj("v 0 0 0\nv 1 0 0\nv 0 1e999 0\nf 1 2 3\n", error));
+  EXPECT_EQ(error, "line 3, column 5: '1e999' is not a finite number");
+  EXPECT_FALSE(importObj("v 0 0 0\nv 1 0 0\nvn 0 0 inf\nv 0 1 0\nf 1 2 3\n", error));
+  EXPECT_EQ(error, "line 3, column 8: 'inf' is not a finite number");
+  EXPECT_FALSE(importObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4294967297\n", error));
+  EXPECT_EQ(error, "line 4, column 7: index '4294967297' is out of range (at most 2147483647 vertices)");
+  EXPECT_FALSE(importObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//99999999999999999999\n", error));
+  EXPECT_EQ(error, "line 5, column 13: index '99999999999999999999' is out of range (at most 2147483647 normals)");
+  EXPECT_FALSE(importObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", error));
+  EXPECT_EQ(error, "line 4, column 7: index 'x' is not a whole number");
+  // Comments, texture coordinates and negative indices are as before.
+  EXPECT_TRUE(importObj("# c\nv 0 0 0 # a\nv 1 0 0\nv 0 1 0\nvt 0.5 0.5\nf -3/1 -2/1 -1/1\n", error)) << error;
+}
+
 TEST(ObjImport, ThroughTheReaderRelativeToTheSceneFile) {
   MemoryFiles files;
   files.add("scene/main.surf", "object cube obj \"models/cube.obj\"\ninstance c cube translate 0 0 1\n")
@@ -180,6 +229,35 @@ TEST(ObjImport, ReaderErrorsPointAtTheFileName) {
             "main.surf:1:14: error: cannot read OBJ file 'none.obj': no such file\n"
             "main.surf:2:14: error: cannot import OBJ file 'bad.obj': the file has no faces\n"
             "main.surf:3:1: error: object 'c': face 0 has no area (0, at most the tolerance 4e-14)\n");
+}
+
+TEST(ObjImport, NanThroughTheReaderNamesTheScene) {
+  MemoryFiles files;
+  files.add("main.surf", "object a obj \"nan.obj\"\n").add("nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(loadFiles(files, "main.surf").errors(),
+            "main.surf:1:14: error: cannot import OBJ file 'nan.obj': line 2, column 7: 'nan' is not a finite number\n");
+}
+
+// Where a file is expected, the disk reader takes a regular file only: a FIFO nobody writes is
+// refused without waiting for a writer, and so are a directory and a device, each at the include.
+TEST(Include, NotARegularFileIsRefusedAtTheInclude) {
+  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "include-not-a-file";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "folder");
+  if (::mkfifo((dir / "pipe.surf").c_str(), 0666) != 0) GTEST_SKIP() << "cannot make a FIFO here: " << std::strerror(errno);
+  std::ofstream(dir / "main.surf") << "include \"pipe.surf\"\ninclude \"folder\"\nobject b box 1 1 1\n";
+  SymbolTable table;
+  Diagnostics d;
+  EXPECT_FALSE(load((dir / "main.surf").string(), table, d));
+  const std::string main = (dir / "main.surf").string();
+  EXPECT_EQ(d.str(), main + ":1:9: error: cannot read included file '" + (dir / "pipe.surf").string() +
+                         "': it is a FIFO, not a file\n" + main + ":2:9: error: cannot read included file '" +
+                         (dir / "folder").string() + "': it is a directory\n");
+  // The main scene itself, as a FIFO, is refused the same way.
+  SymbolTable t2;
+  Diagnostics d2;
+  EXPECT_FALSE(load((dir / "pipe.surf").string(), t2, d2));
+  EXPECT_EQ(d2.str(), (dir / "pipe.surf").string() + ": error: cannot read file: it is a FIFO, not a file\n");
 }
 
 TEST(ObjImport, FromDisk) {

@@ -7,20 +7,10 @@
 #include <string_view>
 
 #include "surfsup/diagnostics.h"
+#include "surfsup/limits.h"
 #include "surfsup/symbol_table.h"
 
 namespace surfsup {
-
-// Limits that keep a hostile file from exhausting memory; each is an error when exceeded.
-inline constexpr std::size_t MAX_FILE_BYTES = 16u * 1024u * 1024u;
-inline constexpr int MAX_INCLUDE_DEPTH = 32;
-inline constexpr int MAX_POINTS_PER_LIGHT = 65536;
-inline constexpr int MAX_IMAGE_SIDE = 16384;
-// The sides of an n-gon, prism, cylinder or pyramid, and rings x segments of a sphere. It keeps
-// the convexity check (whose cost grows faster than the face count) under a second.
-inline constexpr int MAX_PRIMITIVE_FACES = 65536;
-// After this many errors in one file the rest of it is not read (one line says so).
-inline constexpr int MAX_ERRORS_PER_FILE = 100;
 
 // Reads a file's bytes for the reader: the text, or nothing with `error` set ("no such file").
 // The path is as the reader resolved it (relative to the including file).

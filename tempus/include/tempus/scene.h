@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <surfsup/diagnostics.h>
+#include <surfsup/limits.h>
 #include <surfsup/symbol_table.h>
 
 #include "tempus/camera.h"
@@ -96,10 +97,11 @@ struct SceneOverrides {
   std::optional<std::uint64_t> seed;  // replaces every distributed light's seed
 };
 
-// Limits, each reported as an error naming the statement.
-inline constexpr int MAX_RENDER_SIDE = 16384;
-inline constexpr int MAX_BOX_SIDE = 1024;
-inline constexpr int MAX_POINTS_MAX_FUSION = 65535;
+// Limits, each reported as an error naming the statement: the reader's own (surfsup/limits.h),
+// so that what `surfsup check` passes renders.
+inline constexpr int MAX_RENDER_SIDE = surfsup::MAX_IMAGE_SIDE;
+inline constexpr int MAX_BOX_SIDE = surfsup::MAX_BOX_SIDE;
+inline constexpr int MAX_POINTS_PER_LIGHT = surfsup::MAX_POINTS_PER_LIGHT;
 
 struct Scene {
   Camera camera;
