@@ -2,6 +2,7 @@
 # on the standard library and POSIX only, so every other module, and every program, may use it.
 tempus_library(fileio fileio::fileio
   src/commit_group.cpp
+  src/input_file.cpp
   src/output_file.cpp
   src/posix_io.cpp
   src/same_file.cpp

@@ -45,12 +45,10 @@ int writeRawWords(const std::string& path, const std::string& bytes) {
 
 int asmCommand(const AsmOptions& o) {
   if (refuseSameFile({{o.output, "-o"}}, {{o.script, "the script"}})) return EXIT_BAD_INPUT;
+  int code = EXIT_OK;
+  const std::optional<std::string> text = readInput(o.script, code);
+  if (!text) return code;
   std::string error;
-  const std::optional<std::string> text = readInput(o.script, error);
-  if (!text) {
-    printError(error);
-    return EXIT_RUNTIME;
-  }
   const std::string name = o.script == "-" ? "<stdin>" : o.script;
   proto::Script script;
   std::vector<proto::ScriptDiagnostic> diagnostics;

@@ -1,10 +1,14 @@
 // gmr27 disasm: list raw words, a trace or a script's words as word-script text, one mnemonic
 // per word (byte-unpacker data as data).
+#include <cstring>
 #include <iostream>
 #include <sstream>
+#include <streambuf>
 
 #include <grinnell/device/config.h>
 #include <grinnell/protocol/disassembler.h>
+#include <fileio/input_file.h>
+#include <grinnell/trace/trace_format.h>
 #include <grinnell/trace/trace_reader.h>
 
 #include "commands.h"
@@ -19,6 +23,9 @@ namespace proto = grinnell::protocol;
 namespace trc = grinnell::trace;
 
 namespace {
+
+// How much is read at a time, and to tell a trace, a script and raw words apart.
+constexpr std::size_t PROBE_BYTES = 65536;
 
 // Prints each word as it arrives; marks become comments and reads .read directives, so the
 // listing is itself a word script that runs the same words.
@@ -71,48 +78,110 @@ int listProgram(const std::string& bytes, const std::string& name, const DisasmO
   return code;
 }
 
+// A trace as it arrives: its header as directives, then each block's words.
+int listTrace(std::istream& in, const std::string& name, const DisasmOptions& o) {
+  std::string error;
+  const trc::TraceReadResult head = trc::readTraceHeader(in);
+  if (!head.headerOk) {
+    printError(name + ": " + head.error);
+    return EXIT_BAD_INPUT;
+  }
+  std::cout << "; GMR-27 trace, format version " << head.header.version << ", image "
+            << head.header.width << "x" << head.header.height << "\n";
+  // The configuration as directives, so that `gmr27 run` of the listing uses it too.
+  const std::optional<dev::Config> config = dev::Config::parse(head.header.config, error);
+  if (config) {
+    std::cout << ".config " << config->name << "\n";
+    const std::optional<dev::Config> preset = dev::Config::parse(config->name, error);
+    for (const dev::Config::OptionInfo& opt : dev::Config::options()) {
+      if (config->get(opt.name) != preset->get(opt.name)) {
+        std::cout << ".set " << opt.name << " " << *config->get(opt.name) << "\n";
+      }
+    }
+  } else {
+    std::cout << "; configuration '" << head.header.config << "' is not known here\n";
+  }
+  Lister lister(std::cout, o.offsets, config ? *config : dev::Config::standard());
+  const trc::TraceReadResult body = trc::readTraceBody(in, head, lister);
+  std::cout.flush();
+  if (!body.ok) {
+    printError(name + ": " + body.error);
+    return EXIT_BAD_INPUT;
+  }
+  return EXIT_OK;
+}
+
+// Raw words as they arrive, `head` first: nothing is held but one chunk. An odd number of bytes
+// is the error decodeRawWords gives, after the whole words.
+int listRawStream(std::string head, std::istream& in, const std::string& name, const DisasmOptions& o) {
+  Lister lister(std::cout, o.offsets, dev::Config::standard());
+  std::string pending = std::move(head);
+  std::uint64_t total = 0;
+  std::vector<proto::Word> words;
+  for (;;) {
+    total += pending.size();
+    words.resize(pending.size() / 2);
+    for (std::size_t i = 0; i < words.size(); ++i) {
+      words[i] = proto::Word(static_cast<unsigned char>(pending[2 * i]) |
+                             (static_cast<unsigned char>(pending[2 * i + 1]) << 8));
+    }
+    lister.write(words);
+    const bool odd = pending.size() % 2 != 0;
+    std::string next = readSome(in, PROBE_BYTES);
+    if (next.empty()) {
+      std::cout.flush();
+      if (!odd) return EXIT_OK;
+      printError(halfWordError(name, total));
+      return EXIT_BAD_INPUT;
+    }
+    if (odd) {
+      next.insert(next.begin(), pending.back());
+      --total;
+    }
+    pending = std::move(next);
+  }
+}
+
 }  // namespace
 
 int disasmCommand(const DisasmOptions& o) {
-  std::string error;
-  const std::optional<std::string> bytes = readInput(o.input, error);
-  if (!bytes) {
-    printError(error);
-    return EXIT_RUNTIME;
+  fileio::OpenedInput input = fileio::openInputFile(o.input);
+  if (input.status != fileio::InputStatus::Ok) {
+    printError(input.error);
+    return input.status == fileio::InputStatus::BadInput ? EXIT_BAD_INPUT : EXIT_RUNTIME;
   }
+  fileio::InputStream& in = *input.stream;
   const std::string name = o.input == "-" ? "<stdin>" : o.input;
-  if (classifyInput(*bytes, o.raw) == InputKind::Trace) {
-    std::istringstream in(*bytes);
-    const trc::TraceReadResult head = trc::readTraceHeader(in);
-    if (!head.headerOk) {
-      printError(name + ": " + head.error);
-      return EXIT_BAD_INPUT;
-    }
-    std::cout << "; GMR-27 trace, format version " << head.header.version << ", image "
-              << head.header.width << "x" << head.header.height << "\n";
-    // The configuration as directives, so that `gmr27 run` of the listing uses it too.
-    const std::optional<dev::Config> config = dev::Config::parse(head.header.config, error);
-    if (config) {
-      std::cout << ".config " << config->name << "\n";
-      const std::optional<dev::Config> preset = dev::Config::parse(config->name, error);
-      for (const dev::Config::OptionInfo& opt : dev::Config::options()) {
-        if (config->get(opt.name) != preset->get(opt.name)) {
-          std::cout << ".set " << opt.name << " " << *config->get(opt.name) << "\n";
-        }
+  std::string head = readSome(in, PROBE_BYTES);
+  const auto readFailed = [&] {
+    if (in.readError() == 0) return false;
+    printError("cannot read '" + name + "': " + std::strerror(in.readError()));
+    return true;
+  };
+  if (readFailed()) return EXIT_RUNTIME;
+  int code = EXIT_OK;
+  if (!o.raw && grinnell::trace::looksLikeTrace(head)) {
+    PrefixedBuf buffer(std::move(head), in);
+    std::istream trace(&buffer);
+    code = listTrace(trace, name, o);
+  } else if (o.raw || !mayBeginText(head)) {
+    code = listRawStream(std::move(head), in, name, o);
+  } else {
+    // Text so far: a word script must be held whole to be assembled, up to the bound.
+    std::string bytes = std::move(head);
+    while (in) {
+      std::string more = readSome(in, PROBE_BYTES);
+      if (bytes.size() + more.size() > MAX_INPUT_BYTES) {
+        printError("cannot read '" + name + "': it is larger than " + fileio::describeBytes(MAX_INPUT_BYTES) +
+                   ", the most gmr27 reads of one input");
+        return EXIT_BAD_INPUT;
       }
-    } else {
-      std::cout << "; configuration '" << head.header.config << "' is not known here\n";
+      bytes += more;
     }
-    Lister lister(std::cout, o.offsets, config ? *config : dev::Config::standard());
-    const trc::TraceReadResult body = trc::readTraceBody(in, head, lister);
-    std::cout.flush();
-    if (!body.ok) {
-      printError(name + ": " + body.error);
-      return EXIT_BAD_INPUT;
-    }
-    return EXIT_OK;
+    if (readFailed()) return EXIT_RUNTIME;
+    return listProgram(bytes, name, o);
   }
-  return listProgram(*bytes, name, o);
+  return readFailed() ? EXIT_RUNTIME : code;
 }
 
 }  // namespace gmr27

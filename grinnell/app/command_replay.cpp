@@ -9,7 +9,9 @@
 
 #include <cli/run_gate.h>
 #include <cli/stop_signals.h>
+#include <fileio/input_file.h>
 #include <grinnell/device/device_sink.h>
+#include <grinnell/trace/trace_format.h>
 #include <grinnell/trace/trace_reader.h>
 
 #include "commands.h"
@@ -105,26 +107,23 @@ int replayCommand(const ReplayOptions& o) {
   }
   std::string error;
   const std::string name = o.trace == "-" ? "<stdin>" : o.trace;
-  std::ifstream file;
-  std::istringstream piped;
-  std::istream* in = nullptr;
-  if (o.trace == "-") {
-    std::ostringstream all;
-    all << std::cin.rdbuf();
-    piped.str(all.str());
-    in = &piped;
-  } else {
-    file.open(o.trace, std::ios::binary);
-    if (!file) {
-      printError("cannot read '" + o.trace + "': no such file or no permission");
-      return EXIT_RUNTIME;
-    }
-    in = &file;
+  fileio::OpenedInput input = fileio::openInputFile(o.trace);
+  if (input.status != fileio::InputStatus::Ok) {
+    printError(input.error);
+    return input.status == fileio::InputStatus::BadInput ? EXIT_BAD_INPUT : EXIT_RUNTIME;
   }
-  if (const std::string other = notATrace(*in, name); !other.empty()) {
-    printError(other);
+  // The trace is read as it arrives; what is not a trace is held (up to the bound) only to say
+  // what it is.
+  std::string magic = readSome(*input.stream, grinnell::trace::TRACE_MAGIC.size());
+  if (!grinnell::trace::looksLikeTrace(magic)) {
+    std::string bytes = std::move(magic);
+    while (*input.stream && bytes.size() <= MAX_INPUT_BYTES) bytes += readSome(*input.stream, 65536);
+    printError(bytes.size() > MAX_INPUT_BYTES ? name + " is not a trace" : notATrace(bytes, name));
     return EXIT_BAD_INPUT;
   }
+  PrefixedBuf buffer(std::move(magic), *input.stream);
+  std::istream traceStream(&buffer);
+  std::istream* in = &traceStream;
   const trc::TraceReadResult head = trc::readTraceHeader(*in);
   if (!head.headerOk) {
     printError(name + ": " + head.error);

@@ -55,12 +55,10 @@ class SendSink : public proto::WordSink {
 }  // namespace
 
 int sendCommand(const SendOptions& o) {
+  int readCode = EXIT_OK;
+  const std::optional<std::string> bytes = readInput(o.input, readCode);
+  if (!bytes) return readCode;
   std::string error;
-  const std::optional<std::string> bytes = readInput(o.input, error);
-  if (!bytes) {
-    printError(error);
-    return EXIT_RUNTIME;
-  }
   const std::string name = o.input == "-" ? "<stdin>" : o.input;
   const bool trace = classifyInput(*bytes, o.raw) == InputKind::Trace;
   proto::Script script;

@@ -8,28 +8,18 @@
 #include <sstream>
 
 #include <fileio/commit_group.h>
+#include <fileio/input_file.h>
 #include <grinnell/protocol/number.h>
 #include <imageio/image_io.h>
 
 namespace gmr27 {
 
-std::optional<std::string> readInput(const std::string& path, std::string& error) {
-  if (path == "-") {
-    std::ostringstream all;
-    all << std::cin.rdbuf();
-    return all.str();
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot read '" + path + "': no such file or no permission";
-    return std::nullopt;
-  }
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) {
-    error = "cannot read '" + path + "': read error";
-    return std::nullopt;
-  }
-  return text;
+std::optional<std::string> readInput(const std::string& path, int& code) {
+  fileio::InputText input = fileio::readInputFile(path, MAX_INPUT_BYTES, "the most gmr27 reads of one input");
+  if (input.status == fileio::InputStatus::Ok) return std::move(input.text);
+  printError(input.error);
+  code = input.status == fileio::InputStatus::BadInput ? EXIT_BAD_INPUT : EXIT_RUNTIME;
+  return std::nullopt;
 }
 
 bool parseSize(const std::string& text, int& width, int& height, std::string& error) {

@@ -1,6 +1,7 @@
 #pragma once
 // What the gmr27 commands share: reading a file or standard input, writing the video output to
 // an image file, refusing an output that is an input, reporting errors, and the exit codes.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,8 +21,15 @@ using cli::EXIT_OK;
 inline constexpr int EXIT_RUNTIME = cli::EXIT_ENVIRONMENT;
 using cli::EXIT_BAD_INPUT;
 
-// The whole of `path` ("-" for standard input), or nothing with `error` set.
-std::optional<std::string> readInput(const std::string& path, std::string& error);
+// The most any command holds of one input file or of standard input (docs/gmr27.md, "Limits").
+// Larger inputs are refused naming this bound; `gmr27 disasm` and `gmr27 replay` stream
+// raw words and traces instead of holding them.
+inline constexpr std::size_t MAX_INPUT_BYTES = 256u * 1024u * 1024u;
+
+// The whole of `path` ("-" for standard input), or nothing with the error printed and `code`
+// set: 2 for a directory, device, FIFO or socket, or an input over MAX_INPUT_BYTES; 1 when the
+// file cannot be opened or read.
+std::optional<std::string> readInput(const std::string& path, int& code);
 
 // "WxH" as two positive numbers.
 bool parseSize(const std::string& text, int& width, int& height, std::string& error);

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 #include <cli/exit_codes.h>
 #include <cmdline/usage_error.h>
+#include <cli/numbers.h>
 #include <fileio/standard_output.h>
 #include <tempus_version/version.h>
 
@@ -65,16 +66,17 @@ int main(int argc, char** argv) {
   repCmd->add_option("TRACE", rep.trace, "Trace file ('-' or nothing: standard input)");
   repCmd->add_option("-o,--output", rep.output, "Write the video output to FILE (the trace's WxH window)");
   repCmd->add_option("--pace", rep.pace, "Seconds to spend on each box (paced by the box marks)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::finite(0.0, 3600.0));
   repCmd->add_flag("--strict", rep.strict, "Fail at the first error event (a word a correct program would not send); notes are printed");
   repCmd->add_flag("--events{summary}", rep.events,
                    "Summarise the device's events (each kind's count and first word); --events=all lists each");
   repCmd->add_flag("--window", rep.window,
                    "Show the video output live in a window (keys: H; Space pauses, N steps, Escape stops)");
   repCmd->add_flag("--paused", rep.paused, "With --window: start paused, before the first box");
-  repCmd->add_option("--scale", rep.scale, "Window pixels per device pixel, 1 to 4")->check(CLI::Range(1, 4));
+  repCmd->add_option("--scale", rep.scale, "Window pixels per device pixel, 1 to 4")->transform(cli::decimal<int>())->check(CLI::Range(1, 4));
   repCmd->add_option("--hold", rep.hold,
-                     "After the trace, keep the window SECONDS (default: until Escape or closed)");
+                     "After the trace, keep the window SECONDS (default: until Escape or closed)")
+      ->check(cli::finite(0.0, 3600.0));
   repCmd->add_option("--screenshot", rep.screenshot, "After the trace, write the window's pixels to FILE");
 
   gmr27::ServeOptions serve;
@@ -85,7 +87,7 @@ int main(int argc, char** argv) {
   serveCmd->add_option("-o,--output", serve.output, "When stopped (SIGINT, SIGTERM, Escape), write the video output to FILE");
   serveCmd->add_option("--size", serve.size, "Write only the WxH window at the bottom left (default: the frame)");
   serveCmd->add_flag("--window", serve.window, "Show the video output live in a window (keys: H)");
-  serveCmd->add_option("--scale", serve.scale, "Window pixels per device pixel, 1 to 4")->check(CLI::Range(1, 4));
+  serveCmd->add_option("--scale", serve.scale, "Window pixels per device pixel, 1 to 4")->transform(cli::decimal<int>())->check(CLI::Range(1, 4));
   serveCmd->add_flag("--no-queue", serve.noQueue,
                      "Tell a client that arrives while another is served that the device is busy, rather than queue it");
   serveCmd->add_flag("--events{summary}", serve.events,
@@ -115,7 +117,7 @@ int main(int argc, char** argv) {
   sendCmd->add_option("--device", send.device, "The server: unix:PATH")->required();
   sendCmd->add_flag("--no-wait", send.noWait, "Fail with 'device busy' rather than wait for another client");
   sendCmd->add_option("--pace", send.pace, "Seconds to spend on each box (paced by the box marks)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::finite(0.0, 3600.0));
 
   for (CLI::App* cmd : {runCmd, asmCmd, disCmd, repCmd, serveCmd, sendCmd}) {
     cmd->footer(cli::footerFor("gmr27 " + cmd->get_name()));

@@ -63,19 +63,29 @@ bool decodeRawWords(std::string_view bytes, const std::string& name, std::vector
                            (static_cast<unsigned char>(bytes[2 * i + 1]) << 8));
   }
   if (bytes.size() % 2 == 0) return true;
-  error = name + ": the last byte (byte " + std::to_string(bytes.size() - 1) + ", word offset " +
-          std::to_string(words.size()) + ") is half a word: raw words take an even number of bytes, not " +
-          std::to_string(bytes.size());
+  error = halfWordError(name, bytes.size());
+  return false;
+}
+
+std::string halfWordError(const std::string& name, std::uint64_t bytes) {
+  return name + ": the last byte (byte " + std::to_string(bytes - 1) + ", word offset " +
+         std::to_string(bytes / 2) + ") is half a word: raw words take an even number of bytes, not " +
+         std::to_string(bytes);
+}
+
+bool mayBeginText(std::string_view head) {
+  // A text's every prefix that ends between two characters is text, and one of the last four
+  // byte positions is such an end (a UTF-8 sequence is at most four bytes long).
+  for (std::size_t cut = 0; cut < 4 && cut <= head.size(); ++cut) {
+    if (isText(head.substr(0, head.size() - cut))) return true;
+  }
   return false;
 }
 
 int loadProgram(const std::string& path, bool forceRaw, Program& out) {
-  std::string error;
-  const std::optional<std::string> bytes = readInput(path, error);
-  if (!bytes) {
-    printError(error);
-    return EXIT_RUNTIME;
-  }
+  int code = EXIT_OK;
+  const std::optional<std::string> bytes = readInput(path, code);
+  if (!bytes) return code;
   return makeProgram(*bytes, path == "-" ? "<stdin>" : path, forceRaw, out);
 }
 
@@ -128,6 +138,26 @@ std::string notATrace(std::istream& in, const std::string& name) {
   in.clear();
   in.seekg(0);
   return message;
+}
+
+PrefixedBuf::PrefixedBuf(std::string head, std::istream& rest) : m_head(std::move(head)), m_rest(rest) {
+  setg(m_head.data(), m_head.data(), m_head.data() + m_head.size());
+}
+
+PrefixedBuf::int_type PrefixedBuf::underflow() {
+  if (gptr() < egptr()) return traits_type::to_int_type(*gptr());
+  m_rest.read(m_chunk, sizeof m_chunk);
+  const std::streamsize n = m_rest.gcount();
+  if (n <= 0) return traits_type::eof();
+  setg(m_chunk, m_chunk, m_chunk + n);
+  return traits_type::to_int_type(*gptr());
+}
+
+std::string readSome(std::istream& in, std::size_t n) {
+  std::string bytes(n, '\0');
+  in.read(bytes.data(), std::streamsize(n));
+  bytes.resize(std::size_t(in.gcount()));
+  return bytes;
 }
 
 }  // namespace gmr27

@@ -2,7 +2,9 @@
 // What a gmr27 command was given: a trace, a word script or raw words, told apart by their bytes
 // (docs/gmr27.md, "Inputs"). Raw words are what `gmr27 asm` writes by default and what a DR11-B
 // carried: 16-bit little-endian words with nothing around them.
+#include <cstdint>
 #include <istream>
+#include <streambuf>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +28,31 @@ InputKind classifyInput(std::string_view bytes, bool forceRaw);
 // offset and `words` holds the whole words before it.
 bool decodeRawWords(std::string_view bytes, const std::string& name, std::vector<grinnell::protocol::Word>& words,
                     std::string& error);
+
+// The message for raw words of an odd number of bytes `bytes`.
+std::string halfWordError(const std::string& name, std::uint64_t bytes);
+
+// False only when no input that begins with `head` is text (a script): raw words can then be
+// listed as they arrive.
+bool mayBeginText(std::string_view head);
+
+// Yields `head` and then the rest of `rest`: the bytes read to tell an input's kind are read
+// again by the trace reader, without holding anything more.
+class PrefixedBuf : public std::streambuf {
+ public:
+  PrefixedBuf(std::string head, std::istream& rest);
+
+ protected:
+  int_type underflow() override;
+
+ private:
+  std::string m_head;
+  std::istream& m_rest;
+  char m_chunk[65536];
+};
+
+// Up to `n` bytes of `in`.
+std::string readSome(std::istream& in, std::size_t n);
 
 // A script or raw words, ready to execute or send. Raw words become a script with no directives
 // (so no .expect, .read or .box), named after the input.

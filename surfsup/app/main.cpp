@@ -23,6 +23,7 @@
 #include <CLI/CLI.hpp>
 #include <cli/exit_codes.h>
 #include <cmdline/usage_error.h>
+#include <fileio/input_file.h>
 #include <fileio/output_file.h>
 #include <fileio/standard_output.h>
 #include <tempus_version/version.h>
@@ -134,21 +135,13 @@ enum class FormatMode { Print, InPlace, Check, Diff };
 int format(const std::vector<std::string>& files, FormatMode mode) {
   Status status;
   for (const std::string& file : files) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec)) {
-      std::cerr << file << ": error: no such file (or not a regular file)\n";
-      status.badInput = true;
+    fileio::InputText input = fileio::readInputFile(file, surfsup::MAX_FILE_BYTES, "the limit of a scene file");
+    if (input.status != fileio::InputStatus::Ok) {
+      std::cerr << file << ": error: " << input.error << "\n";
+      (input.status == fileio::InputStatus::BadInput ? status.badInput : status.environment) = true;
       continue;
     }
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (!in) {
-      std::cerr << file << ": error: cannot read: " << std::strerror(errno) << "\n";
-      status.environment = true;
-      continue;
-    }
-    const std::string original = buffer.str();
+    const std::string original = std::move(input.text);
     surfsup::Diagnostics diagnostics;
     const std::optional<std::string> formatted =
         surfsup::formatText(file, original, diagnostics);

@@ -82,8 +82,8 @@ bool applyEdits(const SceneEdits& edits, surfsup::SymbolTable& table) {
               << "': expected random, lattice or stratified\n";
     return false;
   }
-  if (edits.points && (*edits.points < 1 || *edits.points > 65536)) {
-    std::cerr << "tempus: error: --points " << *edits.points << ": expected 1 to 65536\n";
+  if (edits.points && (*edits.points < 1 || *edits.points > MAX_POINTS_PER_LIGHT)) {
+    std::cerr << "tempus: error: --points " << *edits.points << ": expected 1 to " << MAX_POINTS_PER_LIGHT << "\n";
     return false;
   }
   for (surfsup::Light& light : table.lights) {
@@ -114,16 +114,50 @@ std::optional<Scene> loadScene(const std::string& path, const SceneOverrides& ov
   return scene;
 }
 
+namespace {
+
+// A side of --size: decimal digits only, read with an overflow check (never wrapped).
+std::optional<long long> sizeSide(std::string_view text) {
+  if (text.empty() || text.size() > 18) return std::nullopt;
+  long long v = 0;
+  for (const char c : text) {
+    if (c < '0' || c > '9') return std::nullopt;
+    v = v * 10 + (c - '0');
+  }
+  return v;
+}
+
+}  // namespace
+
 bool parseSize(const std::string& text, SceneOverrides& overrides) {
   if (text.empty()) return true;
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X')) {
+  const std::size_t x = text.find_first_of("xX");
+  const auto digitsOnly = [](std::string_view t) {
+    return !t.empty() && t.find_first_not_of("0123456789") == std::string_view::npos;
+  };
+  const std::string_view all(text);
+  if (x == std::string::npos || !digitsOnly(all.substr(0, x)) || !digitsOnly(all.substr(x + 1))) {
     std::cerr << "tempus: error: --size '" << text << "': expected WxH, e.g. 512x512\n";
     return false;
   }
-  overrides.width = w;
-  overrides.height = h;
+  const std::optional<long long> w = sizeSide(all.substr(0, x));
+  const std::optional<long long> h = sizeSide(all.substr(x + 1));
+  if (!w || !h || *w < 1 || *h < 1 || *w > MAX_RENDER_SIDE || *h > MAX_RENDER_SIDE) {
+    std::cerr << "tempus: error: --size " << text << ": each side must be from 1 to " << MAX_RENDER_SIDE << "\n";
+    return false;
+  }
+  overrides.width = int(*w);
+  overrides.height = int(*h);
+  return true;
+}
+
+bool parseBox(const std::optional<int>& box, SceneOverrides& overrides) {
+  if (!box) return true;
+  if (*box < 1 || *box > MAX_BOX_SIDE) {
+    std::cerr << "tempus: error: --box " << *box << ": expected 1 to " << MAX_BOX_SIDE << "\n";
+    return false;
+  }
+  overrides.boxSize = *box;
   return true;
 }
 
@@ -236,8 +270,7 @@ void printLegend(std::ostream& out, const std::string& view, const IndexCoder& c
 
 int runRender(const RenderArgs& args) {
   SceneOverrides overrides;
-  if (!parseSize(args.size, overrides)) return EXIT_BAD_INPUT;
-  overrides.boxSize = args.box;
+  if (!parseSize(args.size, overrides) || !parseBox(args.box, overrides)) return EXIT_BAD_INPUT;
   if (args.noShadows) overrides.shadows = false;
   overrides.seed = args.seed;
   BoxOrder order;

@@ -80,6 +80,8 @@ std::optional<Scene> loadScene(const std::string& path, const SceneOverrides& ov
                                surfsup::SymbolTable* table = nullptr, const SceneEdits* edits = nullptr);
 // Parses "WxH"; false with a message on stderr when malformed.
 bool parseSize(const std::string& text, SceneOverrides& overrides);
+// --box N, 1 to MAX_BOX_SIDE, blamed on the command line.
+bool parseBox(const std::optional<int>& box, SceneOverrides& overrides);
 
 int runRender(const RenderArgs& args);
 int runPoints(const PointsArgs& args);

@@ -26,6 +26,7 @@
 #include <CLI/CLI.hpp>
 #include <cli/exit_codes.h>
 #include <cmdline/usage_error.h>
+#include <cli/numbers.h>
 #include <fileio/standard_output.h>
 #include <tempus_version/version.h>
 
@@ -41,7 +42,8 @@ void addEditOptions(CLI::App& cmd, tempus::app::SceneEdits& edits) {
                  "fusion=union, volumes=counting (repeatable; docs/surfsup-format.md)");
   cmd.add_option("--sampling", edits.sampling,
                  "Point sets of every distributed light: random, lattice or stratified");
-  cmd.add_option("--points", edits.points, "The number n of point sources of every distributed light");
+  cmd.add_option("--points", edits.points, "The number n of point sources of every distributed light")
+      ->transform(cli::decimal<int>());
 }
 
 }  // namespace
@@ -66,11 +68,13 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--records", render.records,
                         "Also write the frame's cell records as a multichannel OpenEXR file");
   renderCmd->add_option("--size", render.size, "Image size WxH, overriding the scene's");
-  renderCmd->add_option("--box", render.box, "Buffer box size N (N x N boxes), overriding the scene's");
+  renderCmd->add_option("--box", render.box, "Buffer box size N (N x N boxes), overriding the scene's")
+      ->transform(cli::decimal<int>());
   renderCmd->add_option("--threads", render.threads, "Threads computing boxes (0: one per core)")
-      ->check(CLI::Range(0, 256));
+      ->transform(cli::decimal<int>())->check(CLI::Range(0, 256));
   renderCmd->add_flag("--no-shadows", render.noShadows, "Render without shadows");
-  renderCmd->add_option("--seed", render.seed, "Replace every distributed light's seed");
+  renderCmd->add_option("--seed", render.seed, "Replace every distributed light's seed (0 to 2^64-1)")
+      ->transform(cli::decimal<std::uint64_t>());
   renderCmd->add_option("--order", render.order,
                         "Box order: rows (default), bottom-up, serpentine, columns, centre-out");
   renderCmd->add_flag("--quiet", render.quiet, "No progress and no final line");
@@ -92,7 +96,8 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--scale", render.scale, "Window pixels per device pixel, 1 to 4 (the window can be resized)")
       ->check(CLI::Range(1, 4));
   renderCmd->add_option("--hold", render.hold,
-                        "After the render, keep the window SECONDS (default: until Escape or closed)");
+                        "After the render, keep the window SECONDS (default: until Escape or closed)")
+      ->check(cli::finite(0.0, 3600.0));
   addEditOptions(*renderCmd, render.edits);
   tempus::app::addTeachingOptions(*renderCmd, render);
 
@@ -102,7 +107,8 @@ int main(int argc, char** argv) {
   tempus::app::PointsArgs points;
   CLI::App* pointsCmd = app.add_subcommand("points", "Print every light's point-source set");
   pointsCmd->add_option("scene", points.scene, "The .surf scene file")->required();
-  pointsCmd->add_option("--seed", points.seed, "Replace every distributed light's seed");
+  pointsCmd->add_option("--seed", points.seed, "Replace every distributed light's seed (0 to 2^64-1)")
+      ->transform(cli::decimal<std::uint64_t>());
   addEditOptions(*pointsCmd, points.edits);
   const std::string pointsFormat =
       "Output, per light in scene order: a line \"light L 'NAME' (KIND): n = N\", KIND point, at "
@@ -114,13 +120,14 @@ int main(int argc, char** argv) {
   CLI::App* inspectCmd =
       app.add_subcommand("inspect", "Print the cell record at pixel (X, Y), Y from the top");
   inspectCmd->add_option("scene", inspect.scene, "The .surf scene file")->required();
-  inspectCmd->add_option("x", inspect.x, "Pixel column")->required();
-  inspectCmd->add_option("y", inspect.y, "Pixel row, from the top")->required();
+  inspectCmd->add_option("x", inspect.x, "Pixel column")->required()->transform(cli::decimal<int>());
+  inspectCmd->add_option("y", inspect.y, "Pixel row, from the top")->required()->transform(cli::decimal<int>());
   inspectCmd->add_flag("--trace", inspect.trace,
                        "Print every step of the shadow algorithm for the cell");
   inspectCmd->add_option("--size", inspect.size, "Image size WxH, overriding the scene's");
   inspectCmd->add_flag("--no-shadows", inspect.noShadows, "Inspect without shadows");
-  inspectCmd->add_option("--seed", inspect.seed, "Replace every distributed light's seed");
+  inspectCmd->add_option("--seed", inspect.seed, "Replace every distributed light's seed (0 to 2^64-1)")
+      ->transform(cli::decimal<std::uint64_t>());
   addEditOptions(*inspectCmd, inspect.edits);
 
   for (CLI::App* cmd : {renderCmd, reproduceCmd, pointsCmd, inspectCmd}) {

@@ -20,6 +20,9 @@ namespace tempus::app {
 namespace {
 
 
+// The longest wait before one box (an hour), as gmr27's --pace.
+constexpr double MAX_PACE_SECONDS = 3600.0;
+
 bool parseNumber(const std::string& text, double& out) {
   if (text.empty()) return false;
   char* end = nullptr;
@@ -46,11 +49,11 @@ bool parsePace(const std::string& text, Pace& out, std::string& error) {
     }
     return true;
   }
-  if (parts.size() == 1 && parseNumber(text, out.seconds) && out.seconds >= 0.0) {
+  if (parts.size() == 1 && parseNumber(text, out.seconds) && out.seconds >= 0.0 && out.seconds <= MAX_PACE_SECONDS) {
     out.kind = out.seconds > 0.0 ? Pace::Kind::Seconds : Pace::Kind::None;
     return true;
   }
-  error = "--pace '" + text + "': expected seconds per box (e.g. 0.25), vax, or vax:SCALE";
+  error = "--pace '" + text + "': expected seconds per box (0 to 3600, e.g. 0.25), vax, or vax:SCALE";
   return false;
 }
 

@@ -1,4 +1,5 @@
 #include "teaching_cli.h"
+#include <cli/numbers.h>
 
 namespace tempus::app {
 
@@ -45,14 +46,14 @@ CLI::App* addReproduceCommand(CLI::App& app, ReproduceArgs& args) {
   cmd->add_option("--order", args.order,
                   "Box order: rows (default), bottom-up, serpentine, columns, centre-out");
   cmd->add_option("--threads", args.threads, "Threads computing boxes (0: one per core)")
-      ->check(CLI::Range(0, 256));
+      ->transform(cli::decimal<int>())->check(CLI::Range(0, 256));
   cmd->add_flag("--paused", args.paused, "Start paused in the window, before the first box (Space resumes, N steps)");
   cmd->add_flag("--quiet", args.quiet, "No progress and no final line");
   cmd->add_option("--scale", args.scale, "Window pixels per device pixel, 1 to 4 (the window can be resized)")
-      ->check(CLI::Range(1, 4));
+      ->transform(cli::decimal<int>())->check(CLI::Range(1, 4));
   cmd->add_option("--hold", args.hold, "Seconds each finished figure stays in the window")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 3600.0));
+      ->check(cli::finite(0.0, 3600.0));
   return cmd;
 }
 

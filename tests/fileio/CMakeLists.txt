@@ -4,6 +4,7 @@
 # CTest entry each (tests/programs/run_steps.cmake). docs/testing.md lists the classes of failure.
 tempus_gtest(fileio_tests
   SOURCES output_file_test.cpp commit_group_test.cpp same_file_test.cpp standard_output_test.cpp
+          input_file_test.cpp
   LIBS Tempus::fileio LABELS fileio)
 add_executable(fileio_check fileio_check.cpp)
 target_link_libraries(fileio_check PRIVATE Tempus::fileio)

@@ -90,6 +90,20 @@ perfplot_test(cli_usage_errors
 perfplot_test(help_gives_the_exit_codes
   STEP1 "${P}|--help"
   STDOUT1 "Exit codes \\(the README's table.*2 +bad input")
+# Too many series at once: refused before any is matched (--series) or at the ninth family, so a
+# file of thousands of families is refused without matching them all; a folder is bad input.
+set(_nine "")
+foreach(_i RANGE 1 9)
+  string(APPEND _nine "|--series|s${_i}=^pointSources/${_i}/")
+endforeach()
+perfplot_test(too_many_series
+  STEP1 "${P}|${_scaling}|-o|plot.png${_nine}"
+  EXIT1 2 STDERR1 "^perfplot: error: 9 --series, but at most 8 can be told apart" ABSENT1 plot.png
+  STEP2 "${P}|${_data}/nine_families.json|-o|plot.png"
+  EXIT2 2 STDERR2 "more than 8 series \\(one per benchmark family\\), but at most 8 can be told apart"
+  ABSENT2 plot.png
+  STEP3 "${P}|${_data}|-o|plot.png"
+  EXIT3 2 STDERR3 "perfplot: error: cannot read '[^']*data': it is a directory, not a file" ABSENT3 plot.png)
 # Files that cannot be read or written: exit 1.
 perfplot_test(unreadable_and_unwritable
   STEP1 "${P}|missing.json|-o|plot.png"

@@ -105,9 +105,52 @@ program_test(bad_edits
   STEP2 "${_fig04}|-o|a.png|--option|fuzion=union" EXIT2 2 STDERR2 "unknown option 'fuzion'. expected one of: shadows c fusion"
   STEP3 "${_fig04}|-o|a.png|--option|fusion" EXIT3 2 STDERR3 "expected NAME=VALUE"
   STEP4 "${_fig04}|-o|a.png|--sampling|grid" EXIT4 2 STDERR4 "expected random, lattice or stratified"
-  STEP5 "${_fig04}|-o|a.png|--points|0" EXIT5 2 STDERR5 "--points 0: expected 1 to 65536"
+  STEP5 "${_fig04}|-o|a.png|--points|0" EXIT5 2 STDERR5 "--points 0: expected 1 to 65535"
   STEP6 "${_fig04}|-o|a.png|--option|light-shading=points" EXIT6 2 STDERR6 "needs the set of blocked point sources"
   ABSENT6 "${_work}/bad_edits/a.png")
+
+# Numbers on the command line: decimal, overflow-checked, in range, each error blaming the option
+# (never a line of the scene), and nothing written.
+set(_fig04_plain "${T}|render|${PROJECT_SOURCE_DIR}/scenes/fig04.surf|--quiet")
+program_test(command_line_numbers
+  STEP1 "${_fig04_plain}|-o|a.png|--size|99999999999x1" EXIT1 2
+  STDERR1 "^tempus: error: --size 99999999999x1: each side must be from 1 to 16384" NOSTDERR1 "surf:"
+  STEP2 "${_fig04_plain}|-o|a.png|--size|20000x20000" EXIT2 2
+  STDERR2 "^tempus: error: --size 20000x20000: each side must be from 1 to 16384"
+  STEP3 "${_fig04_plain}|-o|a.png|--box|2000" EXIT3 2 STDERR3 "^tempus: error: --box 2000: expected 1 to 1024" NOSTDERR3 "surf:"
+  STEP4 "${_fig04_plain}|-o|a.png|--seed|-1" EXIT4 2 STDERR4 "--seed: expected a whole number in decimal \\(0 to 18446744073709551615\\), not '-1'"
+  STEP5 "${_fig04_plain}|-o|a.png|--seed|18446744073709551616" EXIT5 2
+  STDERR5 "--seed: '18446744073709551616' is out of range: expected 0 to 18446744073709551615"
+  STEP6 "${_fig04_plain}|-o|a.png|--points|0x10" EXIT6 2 STDERR6 "--points: expected a whole number in decimal"
+  ABSENT6 "${_work}/command_line_numbers/a.png")
+program_test(seed_takes_all_64_bits
+  STEP1 "${T}|points|${PROJECT_SOURCE_DIR}/scenes/fig07.surf|--points|2|--seed|18446744073709551615"
+  STDOUT1 "n = 2\n  0 "
+  STEP2 "${T}|points|${PROJECT_SOURCE_DIR}/scenes/fig07.surf|--points|2|--seed|018446744073709551615"
+  STDOUT2 "n = 2\n  0 "
+  STEP3 "${T}|render|${PROJECT_SOURCE_DIR}/scenes/fig07.surf|--quiet|--pace|nan|-o|a.png" EXIT3 2
+  STDERR3 "--pace 'nan': expected seconds per box" ABSENT3 "${_work}/seed_takes_all_64_bits/a.png"
+  STEP4 "${G}|replay|t.gmr|--pace|nan" EXIT4 2 STDERR4 "--pace: 'nan' is out of range: expected a finite number from 0 to 3600"
+  STEP5 "${G}|replay|t.gmr|--pace|inf" EXIT5 2 STDERR5 "--pace: 'inf' is out of range")
+
+# Inputs that are not files, or too large to hold: exit 2 naming the input and why, never an
+# abort; raw words are listed as they arrive, across reads, to the same half-word error.
+program_test(gmr27_inputs_that_are_not_files
+  STEP1 "${G}|run|${CMAKE_CURRENT_SOURCE_DIR}" EXIT1 2 STDERR1 "^gmr27: cannot read '[^']*': it is a directory, not a file"
+  STEP2 "${G}|disasm|${CMAKE_CURRENT_SOURCE_DIR}" EXIT2 2 STDERR2 "it is a directory, not a file"
+  STEP3 "${G}|asm|${CMAKE_CURRENT_SOURCE_DIR}|-o|w.words" EXIT3 2 STDERR3 "it is a directory, not a file"
+  STEP4 "${G}|send|${CMAKE_CURRENT_SOURCE_DIR}|--device|unix:${_work}/none.sock" EXIT4 2 STDERR4 "it is a directory, not a file"
+  STEP5 "${G}|replay|${CMAKE_CURRENT_SOURCE_DIR}|-o|a.png" EXIT5 2 STDERR5 "it is a directory, not a file"
+  ABSENT5 "${_work}/gmr27_inputs_that_are_not_files/a.png")
+program_test(gmr27_input_bounds
+  STEP1 "truncate|-s|300M|big.words"
+  STEP2 "${G}|run|big.words|-o|a.png" EXIT2 2
+  STDERR2 "cannot read 'big.words': it is larger than 268435456 bytes \\(256 MiB\\), the most gmr27 reads of one input"
+  ABSENT2 "${_work}/gmr27_input_bounds/a.png"
+  STEP3 "truncate|-s|131073|odd.words"
+  STEP4 "${G}|disasm|--raw|odd.words" EXIT4 2
+  STDERR4 "odd.words: the last byte \\(byte 131072, word offset 65536\\) is half a word: raw words take an even number of bytes, not 131073"
+  STEP5 "${G}|disasm|odd.words" EXIT5 2 STDERR5 "word offset 65536\\) is half a word")
 
 # The environment: exit 1, no partial file.
 program_test(trace_unwritable

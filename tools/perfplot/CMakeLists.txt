@@ -15,4 +15,4 @@ target_link_libraries(perfplot_core PUBLIC grinnell::protocol PRIVATE nlohmann_j
 
 add_executable(perfplot main.cpp)
 target_link_libraries(perfplot PRIVATE tempus::version perfplot::core grinnell::device grinnell::trace imageio::imageio fileio::fileio cli::cli cmdline::cmdline
-                      CLI11::CLI11)
+                      CLI11::CLI11 tempus::cli_numbers)

@@ -22,7 +22,9 @@
 #include <CLI/CLI.hpp>
 #include <cli/exit_codes.h>
 #include <cmdline/usage_error.h>
+#include <cli/numbers.h>
 #include <fileio/commit_group.h>
+#include <fileio/input_file.h>
 #include <fileio/same_file.h>
 #include <fileio/standard_output.h>
 #include <tempus_version/version.h>
@@ -32,6 +34,7 @@
 
 #include "perfplot/bench_results.h"
 #include "perfplot/chart_layout.h"
+#include "perfplot/chart_palette.h"
 #include "perfplot/chart_words.h"
 #include "perfplot/json.h"
 #include "perfplot/series.h"
@@ -62,30 +65,8 @@ int fail(int code, const std::string& message) {
   return code;
 }
 
-bool readInput(const std::string& path, std::string& text, std::string& error) {
-  if (path == "-") {
-    std::ostringstream all;
-    all << std::cin.rdbuf();
-    text = all.str();
-    return true;
-  }
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    error = "cannot read '" + path + "': it is a directory";
-    return false;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = "cannot read '" + path + "': no such file or no permission";
-    return false;
-  }
-  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) {
-    error = "cannot read '" + path + "': read error";
-    return false;
-  }
-  return true;
-}
+// The most perfplot reads of one results file: Google Benchmark's output is far smaller.
+constexpr std::size_t MAX_RESULTS_BYTES = 64u * 1024u * 1024u;
 
 bool parseSize(const std::string& text, int& width, int& height) {
   const std::size_t x = text.find('x');
@@ -156,6 +137,11 @@ int run(const Args& args) {
   perfplot::SeriesRequest request;
   request.xArg = args.xArg;
   request.field = args.y;
+  request.maxSeries = perfplot::MAX_SERIES;
+  if (int(args.series.size()) > perfplot::MAX_SERIES) {
+    return fail(EXIT_BAD_INPUT, std::to_string(args.series.size()) + " --series, but at most " +
+                                    std::to_string(perfplot::MAX_SERIES) + " can be told apart");
+  }
   for (const std::string& text : args.series) {
     perfplot::SeriesSpec spec;
     std::string error;
@@ -165,7 +151,11 @@ int run(const Args& args) {
 
   if (refuseSameFile(args)) return EXIT_BAD_INPUT;
   std::string text, error;
-  if (!readInput(args.input, text, error)) return fail(EXIT_RUNTIME, error);
+  fileio::InputText input = fileio::readInputFile(args.input, MAX_RESULTS_BYTES, "the most perfplot reads of one results file");
+  if (input.status != fileio::InputStatus::Ok) {
+    return fail(input.status == fileio::InputStatus::BadInput ? EXIT_BAD_INPUT : EXIT_RUNTIME, input.error);
+  }
+  text = std::move(input.text);
   const std::string file = args.input == "-" ? "<stdin>" : args.input;
   perfplot::SourceError where;
   const std::optional<perfplot::JsonValue> document = perfplot::parseJson(text, where);
@@ -229,7 +219,7 @@ int main(int argc, char** argv) {
                  "finds; repeatable. Default: one series per benchmark family")
       ->allow_extra_args(false);
   app.add_option("--x-arg", args.xArg, "x is the N-th numeric argument in the run name (default 1)")
-      ->check(CLI::Range(1, 16));
+      ->transform(cli::decimal<int>())->check(CLI::Range(1, 16));
   app.add_option("--y", args.y, "y: real_time (default), cpu_time or any numeric field, such as a counter");
   app.add_flag("--log-x", args.logX, "Logarithmic x axis (powers of 2 or 10, or 1-2-5 steps)");
   app.add_flag("--log-y", args.logY, "Logarithmic y axis");

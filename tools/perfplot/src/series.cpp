@@ -214,6 +214,11 @@ bool extractSeries(const std::vector<BenchmarkRun>& runs, const SeriesRequest& r
       }
       continue;
     }
+    if (request.maxSeries > 0 && int(out.series.size()) == request.maxSeries) {
+      error = SourceError{0, 0, "more than " + std::to_string(request.maxSeries) + " series (one per benchmark family), but at most " +
+                                    std::to_string(request.maxSeries) + " can be told apart; choose them with --series"};
+      return false;
+    }
     out.series.push_back(std::move(series));
   }
   if (out.series.empty()) {

@@ -50,6 +50,9 @@ struct SeriesRequest {
   std::vector<SeriesSpec> specs;
   int xArg = 1;                     // which numeric argument is x
   std::string field = "real_time";  // real_time, cpu_time or any numeric member (a counter)
+  // More series than this (0: any number) is an error as soon as the one too many is found, so
+  // that a file of thousands of families is refused without matching them all.
+  int maxSeries = 0;
 };
 
 struct SeriesSet {
