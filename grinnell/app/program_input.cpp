@@ -126,20 +126,6 @@ std::string notATrace(std::string_view bytes, const std::string& name) {
          (kind == InputKind::Raw ? "them" : "it") + " with gmr27 run " + name;
 }
 
-std::string notATrace(std::istream& in, const std::string& name) {
-  std::string head(grinnell::trace::TRACE_MAGIC.size(), '\0');
-  in.read(head.data(), std::streamsize(head.size()));
-  head.resize(std::size_t(in.gcount()));
-  std::string message;
-  if (!grinnell::trace::looksLikeTrace(head)) {
-    head.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    message = notATrace(head, name);
-  }
-  in.clear();
-  in.seekg(0);
-  return message;
-}
-
 PrefixedBuf::PrefixedBuf(std::string head, std::istream& rest) : m_head(std::move(head)), m_rest(rest) {
   setg(m_head.data(), m_head.data(), m_head.data() + m_head.size());
 }

@@ -74,8 +74,5 @@ int makeProgram(std::string_view bytes, const std::string& name, bool forceRaw, 
 // The message for a command that takes a trace and was given something else ("<name> holds raw
 // words, not a trace: run them with gmr27 run <name>"), or empty when `bytes` is a trace.
 std::string notATrace(std::string_view bytes, const std::string& name);
-// The same for a stream: reads its first bytes (and all of it when they are not the trace
-// magic), then rewinds it to its start.
-std::string notATrace(std::istream& in, const std::string& name);
 
 }  // namespace gmr27
