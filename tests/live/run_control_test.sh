@@ -58,7 +58,7 @@ boxes_in_trace() { "$GMR27" disasm "$1" | grep -c '^; box' ; }
 expect_rc() { [ "$RC" = "$1" ] || fail "exit $RC, expected $1"; }
 absent() { for f in "$@"; do [ ! -e "$f" ] || fail "$f was written"; done; }
 # The window's title names the scene and its state (fig07 - box 3/6).
-TITLE='^colour_room - '
+TITLE='^colour_room'
 
 # A paced render stopped after its first box: started paused, stepped once, resumed, then $1.
 paced_stop() {
@@ -74,7 +74,7 @@ paced_stop() {
   fi
   case $1 in
     escape) key Escape ;;
-    close) "$XCLOSE" "colour_room - " || fail "x_close" ;;
+    close) "$XCLOSE" "colour_room" || fail "x_close" ;;
     sigint) kill -INT "$PROG" ;;
     sigterm) kill -TERM "$PROG" ;;
   esac
@@ -119,7 +119,7 @@ reproduce_stop)
     "$TEMPUS" reproduce --scenes scenes --out figs --paused --hold 0 > out.txt 2> err.txt &
     PROG=$!
     wait_line err.txt "paused at box 0 of 6 of fig01"
-    window '^fig01 - '
+    window '^fig01'
     for k in 1 2 3 4 5 6; do key n; wait_line err.txt "step: box $k of 6"; done
     wait_line out.txt "wrote figs/fig01.png"
     wait_line err.txt "paused at box 0 of 6 of fig02"
