@@ -255,7 +255,7 @@ SceneObject lightShapeOf(const surfsup::Light& l, std::size_t li, const SceneLig
 }
 
 // A distributed light's point sources and position; false when it has none.
-bool readDistributed(const surfsup::Light& l, const Scene& scene, const SceneOverrides& overrides, SceneLight& s,
+bool readDistributed(const surfsup::Light& l, const SceneOverrides& overrides, SceneLight& s,
                      Diagnostics& diagnostics) {
   if (l.points < 1 || l.points > MAX_POINTS_PER_LIGHT) {
     diagnostics.error(l.where, "light '" + l.name + "' has " + std::to_string(l.points) +
@@ -284,7 +284,7 @@ bool readDistributed(const surfsup::Light& l, const Scene& scene, const SceneOve
 }
 
 // One light and its point-source set, made once here; nothing when it has none.
-std::optional<SceneLight> lightOf(const surfsup::Light& l, const Scene& scene, const SceneOverrides& overrides,
+std::optional<SceneLight> lightOf(const surfsup::Light& l, const SceneOverrides& overrides,
                                   Diagnostics& diagnostics) {
   SceneLight s;
   s.name = l.name;
@@ -307,7 +307,7 @@ std::optional<SceneLight> lightOf(const surfsup::Light& l, const Scene& scene, c
       return s;
     }
     case LightKind::Distributed:
-      if (!readDistributed(l, scene, overrides, s, diagnostics)) return std::nullopt;
+      if (!readDistributed(l, overrides, s, diagnostics)) return std::nullopt;
       return s;
   }
   return s;
@@ -318,7 +318,7 @@ void readLights(const surfsup::SymbolTable& table, const SceneOverrides& overrid
                 Diagnostics& diagnostics) {
   for (std::size_t li = 0; li < table.lights.size(); ++li) {
     const surfsup::Light& l = table.lights[li];
-    std::optional<SceneLight> s = lightOf(l, scene, overrides, diagnostics);
+    std::optional<SceneLight> s = lightOf(l, overrides, diagnostics);
     if (!s) continue;
     if (l.kind == LightKind::Distributed && (l.drawn || l.castsShadows)) {
       scene.objects.push_back(lightShapeOf(l, li, *s));
