@@ -124,6 +124,20 @@ int replayCommand(const ReplayOptions& o) {
   PrefixedBuf buffer(std::move(magic), *input.stream);
   std::istream traceStream(&buffer);
   std::istream* in = &traceStream;
+  // With a window the body is read twice (its box marks first, for the status lines), so the
+  // trace is held, within MAX_INPUT_BYTES; without one it is replayed as it arrives.
+  std::istringstream held;
+  if (o.window) {
+    std::string whole;
+    while (traceStream && whole.size() <= MAX_INPUT_BYTES) whole += readSome(traceStream, 65536);
+    if (whole.size() > MAX_INPUT_BYTES) {
+      printError(name + ": a trace shown in the window is held whole, and this one is over " +
+                 std::to_string(MAX_INPUT_BYTES >> 20) + " MiB");
+      return EXIT_BAD_INPUT;
+    }
+    held.str(std::move(whole));
+    in = &held;
+  }
   const trc::TraceReadResult head = trc::readTraceHeader(*in);
   if (!head.headerOk) {
     printError(name + ": " + head.error);

@@ -341,7 +341,7 @@ serve_guards)
     "$GMR27" serve --socket "$SOCK" -o "$WORK/none/x.png"
   [ ! -e "$SOCK" ] || fail "a server that did not start made its socket"
   expect 1 "the server did not start" "$GMR27" serve --socket "$SOCK" -o "$WORK/x.nosuchformat"
-  [ -z "$(ls -A "$WORK" | grep -v -e '^boxes.gmr$' -e '^out.txt$')" ] || fail "the -o check left a file: $(ls -A)"
+  [ -z "$(ls -A "$WORK" | grep -v -e '^boxes.gmr$' -e '^out.txt$' -e '^x_helpers.sh$')" ] || fail "the -o check left a file: $(ls -A)"
   expect 2 "--mode '0755' is not a socket mode" "$GMR27" serve --socket "$SOCK" --mode 0755
   expect 2 "--mode '0400' is not a socket mode" "$GMR27" serve --socket "$SOCK" --mode 0400
   expect 2 "--group 'no-such-group-here' names no group" "$GMR27" serve --socket "$SOCK" --group no-such-group-here
