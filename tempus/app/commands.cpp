@@ -404,8 +404,7 @@ int runRender(const RenderArgs& args) {
   // on: before, a Ctrl-C (while waiting for a busy server, say) ends the program at once.
   cli::catchStopSignals();
   cli::Progress progress("tempus", cli::Progress::modeFor(args.quiet));
-  cli::RunGate gate("tempus", [&route](double s) { route.serve(s); }, [&route] { return route.windowQuit(); },
-                    &progress);
+  cli::RunGate gate = route.runGate(progress);
   if (args.paused) gate.startPaused();
   route.setRunKeys(gate);
   const std::string name = std::filesystem::path(args.scene).stem().string();

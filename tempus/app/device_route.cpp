@@ -173,6 +173,10 @@ void DeviceRoute::serve(double seconds) {
   if (seconds > 0.0) std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
 }
 
+cli::RunGate DeviceRoute::runGate(cli::Progress& progress) {
+  return cli::RunGate("tempus", [this](double s) { serve(s); }, [this] { return windowQuit(); }, &progress);
+}
+
 void DeviceRoute::setRunKeys(cli::RunGate& gate) {
 #ifdef GRINNELL_HAVE_WINDOW
   if (!m_parts->view) return;

@@ -53,6 +53,9 @@ class DeviceRoute {
   void serve(double seconds);
   // Space, N and Shift+Right in the window go to `gate`.
   void setRunKeys(cli::RunGate& gate);
+  // The gate before each box of a run on this route: it waits by serving the window, and Escape
+  // or closing the window stops the run; paused time is left out of `progress`.
+  cli::RunGate runGate(cli::Progress& progress);
 
  private:
   struct Parts;

@@ -202,8 +202,7 @@ int runReproduce(const ReproduceArgs& args) {
   // Space, N and Escape in the window, SIGINT and SIGTERM: the gate before each box.
   cli::catchStopSignals();
   cli::Progress progress("tempus", cli::Progress::modeFor(args.quiet));
-  cli::RunGate gate("tempus", [&route](double s) { route.serve(s); }, [&route] { return route.windowQuit(); },
-                    &progress);
+  cli::RunGate gate = route.runGate(progress);
   if (args.paused) gate.startPaused();
   route.setRunKeys(gate);
   std::vector<SheetEntry> sheet;
