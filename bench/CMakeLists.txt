@@ -1,13 +1,8 @@
 # Google Benchmark, target 'bench': core libraries only (no OpenImageIO). Run by hand:
 #   cmake --preset bench && cmake --build --preset bench && build/bench/bench/bench
 file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(BENCH_SOURCES)
-  add_executable(bench ${BENCH_SOURCES})
-  target_link_libraries(bench PRIVATE benchmark::benchmark_main)
-  target_compile_definitions(bench PRIVATE TEMPUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  foreach(_lib Tempus::tempus_core Tempus::grinnell_device Tempus::grinnell_protocol Tempus::grinnell_trace Tempus::surfsup)
-    if(TARGET ${_lib})
-      target_link_libraries(bench PRIVATE ${_lib})
-    endif()
-  endforeach()
-endif()
+add_executable(bench ${BENCH_SOURCES})
+target_link_libraries(bench PRIVATE benchmark::benchmark_main)
+target_compile_definitions(bench PRIVATE TEMPUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench PRIVATE Tempus::tempus_core Tempus::grinnell_device Tempus::grinnell_protocol
+                      Tempus::grinnell_trace Tempus::surfsup)

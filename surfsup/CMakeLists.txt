@@ -8,7 +8,7 @@ if(TEMPUS_OBJ_IMPORT)
   target_compile_definitions(surfsup_core PRIVATE SURFSUP_OBJ_IMPORT=1)
 endif()
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp AND NOT TEMPUS_WEB)
+if(NOT TEMPUS_WEB)
   add_executable(surfsup app/main.cpp)
   target_link_libraries(surfsup PRIVATE tempus::version surfsup::surfsup fileio::fileio cli::cli cmdline::cmdline CLI11::CLI11)
 endif()

@@ -6,6 +6,4 @@ target_include_directories(cli_numbers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/cli
 target_link_libraries(cli_numbers INTERFACE CLI11::CLI11)
 
 # Programs beside the rendering pipeline: perfplot draws benchmark results on the emulated GMR-27.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/perfplot/CMakeLists.txt)
-  add_subdirectory(perfplot)
-endif()
+add_subdirectory(perfplot)

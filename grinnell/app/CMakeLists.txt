@@ -15,6 +15,6 @@ add_executable(gmr27
   unpacker_data.cpp)
 target_link_libraries(gmr27 PRIVATE tempus::version grinnell::device grinnell::trace grinnell::link imageio::imageio fileio::fileio cli::cli cmdline::cmdline CLI11::CLI11 tempus::cli_numbers)
 target_compile_definitions(gmr27 PRIVATE TEMPUS_VERSION="${PROJECT_VERSION}")
-if(TARGET grinnell::window)
+if(TEMPUS_WINDOW)
   target_link_libraries(gmr27 PRIVATE grinnell::window)
 endif()

@@ -1,9 +1,6 @@
 # The one table of exit codes (cli/exit_codes.h): the README's copy is the table's Markdown
 # (TEMPUS_UPDATE_GOLDEN=1 rewrites it), every subcommand's --help ends with its rows, and the
 # progress line and stop signals behave as cli/ says.
-if(NOT (TARGET tempus AND TARGET gmr27 AND TARGET surfsup AND TARGET perfplot))
-  return()
-endif()
 tempus_gtest(cli_tests SOURCES exit_codes_test.cpp progress_test.cpp run_gate_test.cpp LIBS cli::cli LABELS docs)
 target_compile_definitions(cli_tests PRIVATE
   TEMPUS_PROGRAM="$<TARGET_FILE:tempus>" GMR27_PROGRAM="$<TARGET_FILE:gmr27>"

@@ -9,9 +9,6 @@ tempus_gtest(fileio_tests
 add_executable(fileio_check fileio_check.cpp)
 target_link_libraries(fileio_check PRIVATE Tempus::fileio)
 
-if(NOT (TARGET tempus AND TARGET gmr27 AND TARGET surfsup AND TARGET imageio))
-  return()
-endif()
 
 set(T $<TARGET_FILE:tempus>)
 set(G $<TARGET_FILE:gmr27>)

@@ -70,13 +70,11 @@ fileio_test(gmr27_output_is_its_input
   STEP4 "${E}|-E|compare_files|s.gws|${_scripts}/boxes.gws"
   STEP5 "${G}|asm|s.gws|--trace|--size|128x64|-o|t.gmr"
   STEP6 "${G}|replay|t.gmr|-o|t.gmr" EXIT6 2 STDERR6 "-o 't.gmr' is the trace")
-if(TARGET perfplot)
-  fileio_test(perfplot_output_is_its_input
-    STEP1 "${E}|-E|copy|${PROJECT_SOURCE_DIR}/tests/perfplot/data/scaling.json|r.json"
-    STEP2 "$<TARGET_FILE:perfplot>|r.json|--series|one=^pointSources/[0-9]+/1/|-o|r.json" EXIT2 2
-    STDERR2 "perfplot: error: -o 'r.json' is the results 'r.json'"
-    STEP3 "${E}|-E|compare_files|r.json|${PROJECT_SOURCE_DIR}/tests/perfplot/data/scaling.json")
-endif()
+fileio_test(perfplot_output_is_its_input
+  STEP1 "${E}|-E|copy|${PROJECT_SOURCE_DIR}/tests/perfplot/data/scaling.json|r.json"
+  STEP2 "$<TARGET_FILE:perfplot>|r.json|--series|one=^pointSources/[0-9]+/1/|-o|r.json" EXIT2 2
+  STDERR2 "perfplot: error: -o 'r.json' is the results 'r.json'"
+  STEP3 "${E}|-E|compare_files|r.json|${PROJECT_SOURCE_DIR}/tests/perfplot/data/scaling.json")
 
 # Hard links and symlinks keep naming the new content: surfsup format and tempus render.
 fileio_test(hard_links_kept

@@ -46,13 +46,11 @@ fileio_test(limit_gmr27
   ABSENT4 "${_work}/limit_gmr27/w.words")
 # perfplot's chart (4,024 bytes) and its trace (2,345): the trace fits, the chart does not, and
 # neither is left.
-if(TARGET perfplot)
-  fileio_test(limit_perfplot
-    STEP1 "${F}|fsize|3000|$<TARGET_FILE:perfplot>|${PROJECT_SOURCE_DIR}/tests/perfplot/data/scaling.json|--series|one=^pointSources/[0-9]+/1/|-o|c.png|--trace|c.gmr"
-    EXIT1 1 STDERR1 "perfplot: error: cannot write 'c.png': File too large"
-    ABSENT1 "${_work}/limit_perfplot/c.png"
-    STEP2 "${F}|kind|c.gmr|absent")
-endif()
+fileio_test(limit_perfplot
+  STEP1 "${F}|fsize|3000|$<TARGET_FILE:perfplot>|${PROJECT_SOURCE_DIR}/tests/perfplot/data/scaling.json|--series|one=^pointSources/[0-9]+/1/|-o|c.png|--trace|c.gmr"
+  EXIT1 1 STDERR1 "perfplot: error: cannot write 'c.png': File too large"
+  ABSENT1 "${_work}/limit_perfplot/c.png"
+  STEP2 "${F}|kind|c.gmr|absent")
 
 # A full file system: a 64 KiB tmpfs filled to the brim (fileio_check tmpfs, which lists what is
 # left in it). Before, gmr27 asm left a 0-byte file there and exited 0.

@@ -5,11 +5,8 @@ foreach(_src IN LISTS FUZZ_SOURCES)
   add_executable(${_name} ${_src})
   target_compile_options(${_name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${_name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  foreach(_lib Tempus::tempus_core Tempus::grinnell_device Tempus::grinnell_protocol Tempus::grinnell_trace Tempus::surfsup perfplot::core)
-    if(TARGET ${_lib})
-      target_link_libraries(${_name} PRIVATE ${_lib})
-    endif()
-  endforeach()
+  target_link_libraries(${_name} PRIVATE Tempus::tempus_core Tempus::grinnell_device Tempus::grinnell_protocol
+                        Tempus::grinnell_trace Tempus::surfsup perfplot::core)
 endforeach()
 # The project's libraries need libFuzzer's coverage instrumentation (and the same sanitizers)
 # too, or the fuzzers are blind inside the code they are meant to explore.

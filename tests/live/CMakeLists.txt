@@ -1,9 +1,6 @@
 # Pause, step and stop in the window, progress and output defaults (docs/live.md, "Pause, step
 # and stop"): the programs as a user runs them, under Xvfb with real key events (xdotool) and a
 # real close request (x_close), synchronised on the programs' status lines.
-if(NOT (TARGET tempus AND TARGET gmr27 AND TARGET check_tool))
-  return()
-endif()
 find_package(X11)
 if(NOT X11_FOUND)
   return()

@@ -1,16 +1,10 @@
 # perfplot: the JSON reader, the runs and series, the axes, and the chart's words executed on the
 # emulated device, in memory (perfplot_tests); and the program as a subprocess, one CTest entry
 # each (tests/programs/run_steps.cmake), its images checked by decoded pixels with png_check.
-if(NOT TARGET perfplot::core)
-  return()
-endif()
 tempus_gtest(perfplot_tests
   SOURCES json_test.cpp axis_test.cpp series_test.cpp chart_test.cpp
   LIBS perfplot::core Tempus::grinnell_device LABELS perfplot)
 
-if(NOT TARGET perfplot)
-  return()
-endif()
 add_executable(png_check png_check.cpp)
 target_link_libraries(png_check PRIVATE imageio::imageio)
 
@@ -47,12 +41,10 @@ perfplot_test(failed_run_left_out
   STDERR1 "perfplot: note: 'casters/100/real_time' failed: scene \"casters100.surf\" not found; left out"
   STEP2 "${K}|colour|casters.png|255|85|85|20")
 # The words as a trace: gmr27 replays them to the same picture.
-if(TARGET gmr27)
-  perfplot_test(trace_replays_to_the_same_picture
-    STEP1 "${P}|${_scaling}|-o|a.png|${_points}|--log-x|--trace|t.gmr|--size|400x300"
-    STEP2 "$<TARGET_FILE:gmr27>|replay|t.gmr|-o|b.png"
-    STEP3 "${K}|same|a.png|b.png")
-endif()
+perfplot_test(trace_replays_to_the_same_picture
+  STEP1 "${P}|${_scaling}|-o|a.png|${_points}|--log-x|--trace|t.gmr|--size|400x300"
+  STEP2 "$<TARGET_FILE:gmr27>|replay|t.gmr|-o|b.png"
+  STEP3 "${K}|same|a.png|b.png")
 
 # Bad input: exit 2 with the place, and no file.
 perfplot_test(bad_json_has_line_and_column

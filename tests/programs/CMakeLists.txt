@@ -1,16 +1,10 @@
 # TEMPUS to the device: the box writer's unit tests (in memory, no image files) and the programs
 # run as subprocesses (tempus render through the device, gmr27 replay, disasm and run), each run
 # its own CTest entry, images compared by decoded pixels with check_tool.
-if(TARGET Tempus::grinnell_device)
-  tempus_gtest(box_writer_tests
-    SOURCES ${PROJECT_SOURCE_DIR}/tests/tempus/box_writer_test.cpp
-            ${PROJECT_SOURCE_DIR}/tests/tempus/box_writer_device_test.cpp
-    LIBS Tempus::tempus_core Tempus::grinnell_device)
-endif()
-
-if(NOT (TARGET tempus AND TARGET gmr27 AND TARGET imageio))
-  return()
-endif()
+tempus_gtest(box_writer_tests
+  SOURCES ${PROJECT_SOURCE_DIR}/tests/tempus/box_writer_test.cpp
+          ${PROJECT_SOURCE_DIR}/tests/tempus/box_writer_device_test.cpp
+  LIBS Tempus::tempus_core Tempus::grinnell_device)
 
 add_executable(check_tool check_tool.cpp)
 target_link_libraries(check_tool PRIVATE imageio::imageio)

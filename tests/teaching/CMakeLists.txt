@@ -3,17 +3,11 @@
 # programs as subprocesses, one CTest entry each: the arrival frames, the GIF, outlines, views and
 # volumes through the device, pacing, errors, tempus reproduce and the gallery's images, and the
 # window under the tests' own Xvfb when there is one.
-if(TARGET Tempus::grinnell_device)
-  tempus_gtest(teaching_tests
-    SOURCES stats_model_test.cpp overlay_test.cpp views_test.cpp cursor_pick_test.cpp
-            ${PROJECT_SOURCE_DIR}/tempus/app/cursor_inspect.cpp
-    LIBS Tempus::tempus_core Tempus::grinnell_device LABELS teaching)
-  target_include_directories(teaching_tests PRIVATE ${PROJECT_SOURCE_DIR}/tempus/app)
-endif()
-
-if(NOT (TARGET tempus AND TARGET gmr27 AND TARGET check_tool))
-  return()
-endif()
+tempus_gtest(teaching_tests
+  SOURCES stats_model_test.cpp overlay_test.cpp views_test.cpp cursor_pick_test.cpp
+          ${PROJECT_SOURCE_DIR}/tempus/app/cursor_inspect.cpp
+  LIBS Tempus::tempus_core Tempus::grinnell_device LABELS teaching)
+target_include_directories(teaching_tests PRIVATE ${PROJECT_SOURCE_DIR}/tempus/app)
 
 add_executable(teaching_check teaching_check.cpp)
 target_link_libraries(teaching_check PRIVATE imageio::imageio)
@@ -131,7 +125,7 @@ set_tests_properties(teaching.gallery_matches_the_program PROPERTIES LABELS "tea
 
 # The window, under the tests' own X server.
 find_program(XVFB_RUN xvfb-run)
-if(XVFB_RUN AND TARGET grinnell::window)
+if(XVFB_RUN AND TEMPUS_WINDOW)
   set(X "${XVFB_RUN}|-a")
   teaching_test(window_reproduce
     STEP1 "${X}|${T}|reproduce|--scenes|${CMAKE_CURRENT_SOURCE_DIR}/scenes|--out|o|--outlines|--hold|0|--pace|0.001"

@@ -1,9 +1,6 @@
 # perfplot: Google Benchmark JSON results as line charts drawn with GMR-27 command words on the
 # emulated device. The library (JSON reader, runs, series, axes, layout, words) depends on the
 # protocol only; the program adds the device, traces, imageio and CLI11.
-if(NOT (TARGET grinnell::device AND TARGET grinnell::trace AND TARGET imageio::imageio))
-  return()
-endif()
 tempus_library(perfplot_core perfplot::core
   src/axis.cpp
   src/bench_results.cpp
