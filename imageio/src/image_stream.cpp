@@ -47,11 +47,6 @@ class OiioStream : public ImageStream {
   }
 
   bool tiled() const override { return m_tiled; }
-  std::size_t bufferedBytes() const override {
-    std::size_t n = 0;
-    for (const auto& [y, band] : m_bands) n += band.pixels.size();
-    return n;
-  }
 
   bool write(int x0, int y0, int w, int h, const void* data, std::string& error) override {
     if (!m_out) return fail("the file is closed", error);

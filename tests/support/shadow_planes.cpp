@@ -181,10 +181,4 @@ double distanceToNearestSideFace(const glm::dvec3& P, const ShadowPlanes& shadow
   return best;
 }
 
-std::vector<Plane> allPlanes(const std::vector<ShadowPlanes>& shadows) {
-  std::vector<Plane> out;
-  for (const ShadowPlanes& s : shadows) out.insert(out.end(), s.planes.begin(), s.planes.end());
-  return out;
-}
-
 }  // namespace tests::support

@@ -74,7 +74,4 @@ double distanceToNearestPlane(const glm::dvec3& P, const std::vector<Plane>& pla
 // renderer's faces are these, cut by its clipping box, so this is still conservative.
 double distanceToNearestSideFace(const glm::dvec3& P, const ShadowPlanes& shadow);
 
-// Every plane of several shadows, one list.
-std::vector<Plane> allPlanes(const std::vector<ShadowPlanes>& shadows);
-
 }  // namespace tests::support

@@ -67,22 +67,6 @@ bool isColourChannel(const ChannelSpec& c) {
 
 }  // namespace
 
-std::string_view peripheralName(Peripheral p) {
-  switch (p) {
-    case Peripheral::None: return "none";
-    case Peripheral::Digitizer: return "digitizer";
-    case Peripheral::Cursors: return "cursors";
-    case Peripheral::VideoControl: return "video control";
-    case Peripheral::ColourMaps: return "colour maps";
-    case Peripheral::ZoomPan: return "zoom/pan";
-    case Peripheral::MemoryReadback: return "memory readback";
-    case Peripheral::ByteUnpacker: return "byte unpacker";
-    case Peripheral::Interrupts: return "interrupts";
-    case Peripheral::SelfTest: return "self-test";
-  }
-  return "?";
-}
-
 Config Config::standard() {
   Config c;
   c.name = "default";

@@ -237,7 +237,6 @@ void Window::waitEvents(double seconds) {
 
 bool Window::closeRequested() const { return glfwWindowShouldClose(m_gl->window) != 0; }
 
-void Window::requestClose() { glfwSetWindowShouldClose(m_gl->window, GLFW_TRUE); }
 
 void Window::setKeyHandler(std::function<void(int, int)> handler) { m_onKey = std::move(handler); }
 

@@ -40,8 +40,6 @@ class ImageStream {
   virtual bool finish(std::string& error) = 0;
   // Whether the file stores tiles (boxes go straight to it in any order).
   virtual bool tiled() const = 0;
-  // The bytes held in memory waiting for their band (0 when tiled).
-  virtual std::size_t bufferedBytes() const = 0;
 };
 
 }  // namespace imageio

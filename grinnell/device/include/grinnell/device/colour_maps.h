@@ -28,7 +28,6 @@ class ColourMaps {
   unsigned entry(int map, unsigned index) const {
     return m_entries[std::size_t(map) * std::size_t(m_size) + (index & unsigned(m_size - 1))];
   }
-  const std::uint16_t* mapData(int map) const { return m_entries.data() + std::size_t(map) * std::size_t(m_size); }
   bool bypass() const { return m_bypass; }
   unsigned select() const { return m_select; }  // 0-3: red, green, blue, all (default only)
   unsigned index() const { return m_index; }

@@ -50,8 +50,6 @@ enum class Peripheral : std::uint8_t {
   SelfTest,
 };
 
-std::string_view peripheralName(Peripheral p);
-
 // How the video path turns channels into colour.
 enum class VideoPath : std::uint8_t {
   ThreeMaps,   // three 8-bit channels through three 256-entry 8-bit maps (default)

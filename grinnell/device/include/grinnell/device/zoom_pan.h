@@ -19,7 +19,6 @@ class ZoomPan {
   bool enabled() const { return (m_control & 010u) != 0; }
   bool wrap() const { return (m_control & 004u) != 0; }
   bool cursorOn() const { return (m_control & 040u) != 0; }
-  bool blink() const { return (m_control & 020u) != 0; }
   unsigned x() const { return m_x; }
   unsigned y() const { return m_y; }
   unsigned address() const { return m_address; }

@@ -55,7 +55,6 @@ class LinkSink : public protocol::WordSink {
   // The configuration spec of the server's device, as READY gave it ("default", "maryland", ...).
   const std::string& deviceConfig() const { return m_config; }
   const std::string& path() const { return m_path; }
-  std::uint64_t wordsSent() const { return m_sent; }
 
  private:
   LinkSink(int fd, std::string path, std::string config);

@@ -53,7 +53,6 @@ class Window {
   void pollEvents();
   void waitEvents(double seconds);
   bool closeRequested() const;
-  void requestClose();
 
   // Key presses (and repeats), as GLFW key codes with modifier bits, and typed characters.
   void setKeyHandler(std::function<void(int key, int mods)> handler);
@@ -74,8 +73,6 @@ class Window {
   Placement placement() const;
 
   int scale() const { return placement().scale; }
-  int frameWidth() const { return m_width; }
-  int frameHeight() const { return m_height; }
 
  private:
   struct Gl;
