@@ -6,7 +6,9 @@
 //   - runs of blank lines become one, none at the start or end, one newline at the end.
 #include "surfsup/formatter.h"
 
+#include <cstddef>
 #include <set>
+#include <vector>
 
 #include "syntax.h"
 

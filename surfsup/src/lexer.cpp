@@ -1,6 +1,7 @@
 #include "lexer.h"
 
 #include <cstdio>
+#include <utility>
 
 #include "surfsup/reader.h"
 

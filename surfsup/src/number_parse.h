@@ -1,8 +1,6 @@
 #pragma once
 // Numbers as the data files write them: decimal reals ("1", "-0.5", "2.5e-3", "+4", ".5") and
 // integers ("12", "-3"). Hexadecimal, "nan" and "inf" are not numbers of the format.
-#include <optional>
-#include <string>
 #include <string_view>
 
 namespace surfsup {

@@ -3,7 +3,9 @@
 // read this table.
 #include "surfsup/options.h"
 
+#include <cstddef>
 #include <limits>
+#include <utility>
 
 #include "number_parse.h"
 #include "text_format.h"

@@ -1,7 +1,9 @@
 #include "surfsup/primitives.h"
 
 #include <cmath>
+#include <cstddef>
 #include <numbers>
+#include <utility>
 
 #include <fpmath/fpmath.h>
 #include <glm/geometric.hpp>

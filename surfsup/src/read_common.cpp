@@ -1,6 +1,11 @@
 // Pieces the statement readers share: paths of included and imported files, transforms, and the
 // refusal of surfaces that no shadow mode can render.
+#include <cstddef>
 #include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "read_context.h"
 

@@ -8,6 +8,11 @@
 // Not emulated: the generation of the point sources itself belongs to TEMPUS; SurfsUp records
 // the count, the sampling and the seed.
 #include <cmath>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <glm/geometric.hpp>
 

@@ -1,6 +1,9 @@
 // The "material" statement: the terms of the paper's shading formula for a surface,
 // keyword-value pairs in any order, each at most once.
 #include <limits>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include "read_context.h"
 

@@ -9,6 +9,11 @@
 // seen from outside and may only name vertices written before it. Either every vertex has a
 // normal (for interpolated shading) or none has.
 #include <cmath>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <glm/geometric.hpp>
 

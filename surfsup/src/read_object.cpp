@@ -3,6 +3,8 @@
 #include "read_object.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <utility>
 
 #include "surfsup/obj_import.h"
 #include "surfsup/primitives.h"

@@ -1,6 +1,7 @@
 #pragma once
 // The parts of the "object" statement that have files of their own.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "read_context.h"

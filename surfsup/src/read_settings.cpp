@@ -1,5 +1,8 @@
 // The statements that set the scene once: camera, image, box, ambient, and the render options.
 #include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 

@@ -3,6 +3,7 @@
 // parameters in any order, each given at most once unless it may repeat. Every problem is an
 // error at the token that caused it; after a bad value the reader skips to the next known
 // keyword so that one slip gives one error, and independent slips on one line are all reported.
+#include <cstddef>
 #include <functional>
 #include <map>
 #include <optional>

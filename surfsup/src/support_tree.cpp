@@ -1,6 +1,8 @@
 #include "support_tree.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <utility>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>

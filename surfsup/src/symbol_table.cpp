@@ -1,7 +1,9 @@
 #include "surfsup/symbol_table.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <stdexcept>
+#include <utility>
 
 #include "number_parse.h"
 #include "surfsup/options.h"

@@ -2,6 +2,7 @@
 // The second stage of reading: lines to statements. A statement is one line, except the mesh
 // block, which runs from "object NAME mesh" to "end" and holds "vertex" and "face" lines. The
 // reader and the formatter share this one rule for where a block ends.
+#include <string>
 #include <vector>
 
 #include "lexer.h"

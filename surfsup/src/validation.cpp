@@ -11,9 +11,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 #include <set>
 #include <string>
+#include <utility>
 
 #include <fpmath/fpmath.h>
 #include <glm/geometric.hpp>

@@ -15,13 +15,7 @@
 // writes the device's picture; an image wider or taller than 512 bypasses the device.
 //
 // Each subcommand's --help ends with its exit codes, from the one table (cli/exit_codes.h).
-#include <cstdio>
-#include <iostream>
-#include <optional>
 #include <string>
-#include <thread>
-
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <cli/exit_codes.h>

@@ -8,6 +8,7 @@
 // writer sends the box, then the outline's words follow, then the device's picture is recorded.
 // After the last box the wireframes' words go before the writer's epilogue.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>

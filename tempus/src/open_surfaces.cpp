@@ -3,6 +3,8 @@
 #include "tempus/open_surfaces.h"
 
 #include <algorithm>
+#include <string>
+#include <utility>
 
 #include <glm/geometric.hpp>
 

@@ -1,11 +1,11 @@
 #include "tempus/renderer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 #include "tempus/shading.h"
 #include "tempus/tiling.h"

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
+#include <utility>
 
 #include <fpmath/fpmath.h>
 #include <glm/geometric.hpp>

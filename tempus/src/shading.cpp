@@ -1,5 +1,6 @@
 #include "tempus/shading.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 

@@ -1,6 +1,7 @@
 #include "tempus/shadow_volume.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <map>
 
 #include <glm/geometric.hpp>

@@ -1,6 +1,7 @@
 #include "tempus/tiling.h"
 
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include <glm/geometric.hpp>

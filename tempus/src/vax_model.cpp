@@ -7,6 +7,7 @@
 #include "tempus/vax_model.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 namespace tempus {

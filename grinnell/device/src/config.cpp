@@ -10,6 +10,7 @@
 // Not emulated: the GMR-270 and GR273 peripheral maps (PGPLOT's SPD 0xA001 and so on).
 #include <grinnell/device/config.h>
 
+#include <cstddef>
 #include <functional>
 
 namespace grinnell::device {

@@ -7,8 +7,6 @@
 #include <grinnell/device/device.h>
 
 #include <grinnell/protocol/disassembler.h>
-#include <grinnell/protocol/instruction.h>
-#include <grinnell/protocol/mode_bits.h>
 
 namespace grinnell::device {
 

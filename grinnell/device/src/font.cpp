@@ -8,6 +8,7 @@
 #include <grinnell/device/font.h>
 
 #include <array>
+#include <cstddef>
 
 namespace grinnell::device {
 namespace {

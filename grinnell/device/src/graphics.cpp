@@ -11,6 +11,8 @@
 // "Characters".
 // Not emulated: drawing speed.
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstdlib>
 
 #include <grinnell/device/device.h>

@@ -9,7 +9,6 @@
 // Not emulated: the TV digitizer (its LPR and LPD are accepted and do nothing).
 #include <grinnell/device/device.h>
 #include <grinnell/protocol/disassembler.h>
-#include <grinnell/protocol/mode_bits.h>
 
 namespace grinnell::device {
 namespace {

@@ -3,9 +3,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <span>
+#include <string_view>
 
 #include <grinnell/device/script_runner.h>
 #include <grinnell/protocol/disassembler.h>

@@ -1,6 +1,7 @@
 #pragma once
 // The .expect statements of word scripts: parsing one, and evaluating it against a device
 // (the forms are listed in grinnell/device/script_runner.h).
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>

@@ -10,6 +10,10 @@
 // Not emulated: interlace, the monitor, blinking.
 #include <algorithm>
 #include <array>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <vector>
 
 #include <grinnell/device/device.h>
 #include <grinnell/device/font.h>

@@ -8,6 +8,9 @@
 // "LSM and pixel writes", "Write rules", "Write mode", "Update mode" and "Box words".
 // Not emulated: nothing beyond the above.
 #include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
 
 #include <grinnell/device/device.h>
 #include <grinnell/protocol/disassembler.h>

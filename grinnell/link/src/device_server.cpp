@@ -6,11 +6,15 @@
 // Not emulated: the link's timing.
 #include <grinnell/link/device_server.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <optional>
+#include <string_view>
+#include <utility>
 
 #include <fcntl.h>
 #include <poll.h>

@@ -1,8 +1,6 @@
 // The device server's pausable clock (see server_clock.h).
 #include <grinnell/link/server_clock.h>
 
-#include <chrono>
-
 namespace grinnell::link {
 
 namespace {

@@ -1,10 +1,12 @@
 // POSIX socket helpers for the link (see socket_io.h).
 #include "socket_io.h"
 
+#include <array>
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
-
-#include <unistd.h>
+#include <optional>
+#include <string_view>
 
 namespace grinnell::link::detail {
 

@@ -2,7 +2,6 @@
 // POSIX socket helpers the client and the server share: addresses, whole sends without SIGPIPE,
 // whole receives, and one message (header and payload) at a time.
 #include <cstddef>
-#include <cstdint>
 #include <string>
 
 #include <sys/socket.h>

@@ -6,6 +6,7 @@
 #include <grinnell/protocol/opcode.h>
 
 #include <cctype>
+#include <cstddef>
 
 namespace grinnell::protocol {
 namespace {

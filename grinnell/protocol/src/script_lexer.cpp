@@ -6,6 +6,7 @@
 #include "script_lexer.h"
 
 #include <cctype>
+#include <cstddef>
 
 #include <grinnell/protocol/disassembler.h>
 #include <grinnell/protocol/mode_bits.h>

@@ -6,6 +6,7 @@
 
 #include <optional>
 #include <span>
+#include <utility>
 
 #include <grinnell/protocol/disassembler.h>
 #include <grinnell/protocol/instruction.h>

@@ -3,7 +3,8 @@
 
 #include <array>
 #include <cstdio>
-#include <streambuf>
+#include <span>
+#include <utility>
 #include <vector>
 
 namespace grinnell::trace {

@@ -10,6 +10,10 @@
 #include <grinnell/window/operator_keys.h>
 
 #include <algorithm>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <grinnell/protocol/encode.h>
 #include <grinnell/protocol/mode_bits.h>

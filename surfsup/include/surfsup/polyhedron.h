@@ -6,7 +6,7 @@
 // Sources: the paper, "A Modified Depth-Buffer" (SurfsUp represents objects as polyhedral
 // surfaces) and "Light Source Model" (light shapes are polyhedral surfaces too).
 #include <cstddef>
-#include <optional>
+#include <utility>
 #include <vector>
 
 #include <glm/mat4x4.hpp>

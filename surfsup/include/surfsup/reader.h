@@ -1,10 +1,10 @@
 #pragma once
 // Reading .surf data files into a SymbolTable (grammar: docs/surfsup-format.md). Every error of a
 // file is reported in one run as "file:line:col: error: ...".
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
-#include <string_view>
 
 #include "surfsup/diagnostics.h"
 #include "surfsup/limits.h"

@@ -1,7 +1,6 @@
 #pragma once
 // Instance transforms, applied in the order written: "translate 1 0 0 rotate z 90" first moves
 // the object, then rotates the moved object about the world origin.
-#include <string>
 #include <vector>
 
 #include <glm/mat4x4.hpp>

@@ -18,7 +18,6 @@
 #include <vector>
 
 #include <grinnell/protocol/word.h>
-#include <grinnell/protocol/word_sink.h>
 
 #include "tempus/box_sink.h"
 #include "tempus/box_writer.h"

@@ -14,6 +14,7 @@
 // darkness levels are counters beside it. A point source level is held as the number (the epoch) of
 // the point source that last set it: the level is 1 exactly when that is the light's current point
 // source, so resetting every cell's level for a new point source is one increment.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

@@ -3,6 +3,8 @@
 // for tiling, and the shadow volume of every (caster, light, point source), built in world space,
 // clipped as solids, projected and bounded on the screen (docs/architecture.md, "One render, end to
 // end", step 3). Boxes only read it, so they can be rendered in any order and on any thread.
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "tempus/raster.h"

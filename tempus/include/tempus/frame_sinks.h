@@ -2,8 +2,10 @@
 // Sinks that gather a whole frame in memory: the 8-bit image coded by encode8 (the path that
 // bypasses the device), and the cell records as the channels `--records` writes. Neither touches
 // a file; the program hands what they gathered to the image-I/O module.
+#include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tempus/box_sink.h"

@@ -3,8 +3,9 @@
 // its record ("A Modified Depth-Buffer"; the paper's Figure 2 is not in its text): z, the object
 // pointer (object and face), the normal, the Sf list (per light: point source level, object level,
 // darkness level) and the Sb list (per light: point source level).
+#include <cstdint>
 #include <ostream>
-#include <string>
+#include <vector>
 
 #include "tempus/buffer_box.h"
 #include "tempus/frame_geometry.h"

@@ -16,6 +16,7 @@
 // interior, farther than a tolerance relative to the scene's size from its plane and edges, and
 // farther from the cell than the width of the cell's pixel there: a surface nearer than that (a
 // disc lying just above a floor) could shadow only slivers thinner than a pixel, and goes unsaid.
+#include <cstddef>
 #include <vector>
 
 #include <surfsup/diagnostics.h>

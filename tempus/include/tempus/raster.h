@@ -12,6 +12,7 @@
 // function of the global pixel position only, never of where a box or span starts.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 

@@ -7,6 +7,7 @@
 // from the calling thread, so sinks need no locking and traces are the same for any thread count.
 // Every cell depends only on its global pixel position, so image and record bytes are the same for
 // any box size and thread count.
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <mutex>

@@ -9,7 +9,7 @@
 // L . N <= 0, W is a constant per material, the glossiness exponent is called `glossiness` here
 // (the paper's n, a name kept for the point-set size), d is the distance to a point source or to a
 // distributed source's area-weighted centroid, and d = 0 for a source at infinity.
-#include <cstdint>
+#include <cstddef>
 #include <vector>
 
 #include "tempus/buffer_box.h"

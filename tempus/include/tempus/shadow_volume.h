@@ -14,6 +14,7 @@
 // near cap), bounded by the scene's enlarged bounding box (the far cap) and then by the near plane
 // (which adds a cap there). It is built by clipping the box by those planes, so it is convex,
 // closed and outward by construction.
+#include <utility>
 #include <vector>
 
 #include "tempus/convex_solid.h"

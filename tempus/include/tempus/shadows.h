@@ -31,6 +31,8 @@
 // faces, note the cells where both levels are 1, so step (5) visits only those; and the caster's
 // own cells, whose levels depend only on their faces, take their object levels once per light
 // (updateCasterCells) from the frame's count of the point sources each face is turned from.
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "tempus/buffer_box.h"

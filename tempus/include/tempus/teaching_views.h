@@ -18,6 +18,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tempus/frame_geometry.h"
 #include "tempus/index_coder.h"

@@ -9,6 +9,7 @@
 // SelectBlueMap 04000, SelectWriteAll 06000, 8-bit entries) and "Readback" (the table's readback
 // format).
 // Not emulated: the GMR-270's routing registers (LPR 4 "lookup table routing").
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>

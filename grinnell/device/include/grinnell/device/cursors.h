@@ -10,6 +10,7 @@
 // Not emulated: the TRACK switch and the trackball hardware (the host moves cursor 1 through
 // Device::trackball), and cursors 2 and 3 in readback bits 10-9 beyond the two the library used.
 #include <array>
+#include <cstddef>
 
 #include <grinnell/protocol/word.h>
 

@@ -16,10 +16,14 @@
 // program would not send are counted as events (events.h) and passed to the event handler; in
 // strict mode the first event halts the device, which then ignores further words.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <span>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include <grinnell/device/byte_unpacker.h>
 #include <grinnell/device/colour_maps.h>

@@ -9,6 +9,7 @@
 // Sources: docs/architecture.md, "Errors" (bad command words: count and log, strict mode for
 // tests); docs/reference/gmr27-sources.md, "Internal self-test" and "Interrupt reads" (the notes).
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>

@@ -13,6 +13,7 @@
 // whether any selected bit of D is set. With Z set, the channel's unselected bits are written 0
 // (or 1 with R and the reverse-zero switch); with Z clear they keep their value.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>

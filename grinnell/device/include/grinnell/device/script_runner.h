@@ -22,8 +22,8 @@
 // NAME: Ea Eb Ec La Lb Lc LWM LUM LDC LSM SPD scroll grey overlay (shown) bypass zoom (factor)
 // zoom-on zoom-x zoom-y zoom-cursor zoom-wrap unpack (words the unpacker still expects) enter
 // interrupt words.
+#include <cstddef>
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 

@@ -8,7 +8,6 @@
 // LPD x, LPD y).
 // Not emulated: cursor blinking (no clock; the cursor shows steadily), Utah's "zoom cursor is 4
 // pixels above mark" bug.
-#include <grinnell/protocol/word.h>
 
 namespace grinnell::device {
 

@@ -31,6 +31,7 @@
 //   Then drain() executes every byte already in a client's socket, the served client's
 //   first, then the queue's in their turn, then connections not yet greeted.
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <functional>

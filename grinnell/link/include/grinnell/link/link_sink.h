@@ -9,6 +9,7 @@
 // Errors are clear and say where: a missing socket, a refused connection, a busy device, a
 // server that went away (with the number of words that were sent). After an error the sink
 // drops further words, returns zeros for reads, and ok() is false; finish() reports the error.
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <memory>

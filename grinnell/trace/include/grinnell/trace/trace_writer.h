@@ -1,8 +1,10 @@
 #pragma once
 // Records a word stream, with its box marks and host reads, as a trace file.
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <ostream>
+#include <span>
 #include <string>
 #include <vector>
 

@@ -14,6 +14,8 @@
 #include <ostream>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <grinnell/device/device.h>
 #include <grinnell/protocol/word_sink.h>
