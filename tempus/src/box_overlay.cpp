@@ -139,6 +139,9 @@ std::vector<Word> legendWords(const std::vector<LegendEntry>& entries, int image
   const PixelRect r = legendRect(entries, imageWidth, imageHeight);
   // The backing: image rows r.y0 .. r.y1 - 1 are device lines H - r.y1 .. H - 1 - r.y0.
   fillWords(words, image, r.x0, imageHeight - r.y1, r.x1 - r.x0, r.y1 - r.y0, entries.back().index);
+  // The overlay cleared over the same rectangle, so no box outline or number drawn before
+  // crosses the labels or the swatches.
+  fillWords(words, overlayChannel(layout), r.x0, imageHeight - r.y1, r.x1 - r.x0, r.y1 - r.y0, 0);
   const int top = imageHeight - 3;
   for (std::size_t k = 0; k < entries.size(); ++k) {
     const int bottom = top - 10 - LEGEND_PITCH * int(k);

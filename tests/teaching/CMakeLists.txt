@@ -70,6 +70,16 @@ teaching_test(view_legend
   STEP5 "${_r}|-o|n.png|--view|regions:lamp|--config|maryland"
   STEP6 "${K}|within|n.png|m.png|2|2|128|49"
   STEP7 "${_r}|-o|x.png|--legend" EXIT7 2 STDERR7 "--legend needs --view")
+# The legend over the box outlines: inside its rectangle (2..105 x 2..49, for labels of at most 12
+# characters) a file with --outlines is the same as one without (the outlines and numbers are
+# cleared under the legend); outside it they differ (the outlines), and the legend changed nothing
+# outside its rectangle.
+teaching_test(view_legend_outlines
+  STEP1 "${_r}|-o|l.png|--view|regions|--legend"
+  STEP2 "${_r}|-o|ol.png|--view|regions|--legend|--outlines"
+  STEP3 "${K}|outside|ol.png|l.png|2|2|105|49"
+  STEP4 "${_r}|-o|o.png|--view|regions|--outlines"
+  STEP5 "${K}|within|o.png|ol.png|2|2|128|49")
 teaching_test(view_regions_maryland
   STEP1 "${_r}|-o|v.png|--view|regions:lamp|--records|r.exr|--config|maryland"
   STEP2 "${K}|regions|v.png|r.exr|8")

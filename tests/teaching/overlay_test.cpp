@@ -144,6 +144,42 @@ TEST(BoxOverlay, LegendSwatchesInImageMemoryLabelsOnTheOverlay) {
   }
 }
 
+// The box outlines are drawn before the legend: inside the legend's rectangle the overlay holds
+// the labels' glyphs only, outside it the outlines stay.
+TEST(BoxOverlay, TheLegendClearsTheOutlinesUnderIt) {
+  grinnell::device::Device d;
+  const std::vector<LegendEntry> legend = {{0, "LIT (DL 0)"}, {1, "PENUMBRA"}, {255, "NOTHING"}};
+  const int width = 200, height = 100;
+  // A vertical line through the swatches' left margin and one through the labels, both the
+  // whole height of the image, as box outlines would be.
+  d.execute(segmentWords({{4, 0, 4, height - 1}, {60, 0, 60, height - 1}}, DeviceLayout::Default));
+  d.execute(legendWords(legend, width, height, DeviceLayout::Default));
+  EXPECT_EQ(d.counters().totalEvents(), 0u);
+  const PixelRect r = legendRect(legend, width, height);
+  const int top = height - 3;
+  for (int line = 0; line < height; ++line) {
+    const int y = height - 1 - line;
+    const bool inside = y >= r.y0 && y < r.y1;
+    EXPECT_EQ(d.memory().pixel(OVERLAY, 4, unsigned(line)) != 0, !inside) << "line " << line;
+    // Element 60 is in the sixth character cell of a label: inside the rectangle only the glyph
+    // of that character, if the label has one there, and nothing between the labels' cells.
+    if (!inside) {
+      EXPECT_NE(d.memory().pixel(OVERLAY, 60, unsigned(line)), 0u) << "line " << line;
+      continue;
+    }
+    bool glyph = false;
+    for (std::size_t k = 0; k < legend.size(); ++k) {
+      const int bottom = top - 10 - 11 * int(k);
+      const std::size_t i = (60 - 18) / 7;
+      if (line < bottom || line >= bottom + grinnell::device::CELL_HEIGHT || i >= legend[k].label.size()) continue;
+      bool inSet = false;
+      const unsigned cell = grinnell::device::characterCell(unsigned(legend[k].label[i]), inSet);
+      glyph = grinnell::device::glyphPixel(cell, (60 - 18) % 7, line - bottom);
+    }
+    EXPECT_EQ(d.memory().pixel(OVERLAY, 60, unsigned(line)) != 0, glyph) << "line " << line;
+  }
+}
+
 TEST(BoxOverlay, NumbersOnlyWhereTheyFit) {
   EXPECT_TRUE(boxNumberFits(9, 10, 12));
   EXPECT_FALSE(boxNumberFits(9, 9, 12));

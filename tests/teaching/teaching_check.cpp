@@ -17,6 +17,8 @@
 //       screenshot of the whole device frame, whose bottom-left is device (0, 0))
 //   teaching_check within A B X0 Y0 X1 Y1   A and B differ only inside the rectangle (x0 <= x < x1,
 //       y0 <= y < y1, rows from the top), and somewhere inside it
+//   teaching_check outside A B X0 Y0 X1 Y1  A and B are the same inside the rectangle, and differ
+//       somewhere outside it
 //
 // Exit codes: 0 the check holds, 1 it does not (what differs is printed), 2 usage or a file that
 // cannot be read.
@@ -227,6 +229,22 @@ int within(const imageio::Image& a, const imageio::Image& b, Rect r) {
   return inside > 0 ? 0 : 1;
 }
 
+int outside(const imageio::Image& a, const imageio::Image& b, Rect r) {
+  std::size_t out = 0;
+  for (int y = 0; y < a.height; ++y) {
+    for (int x = 0; x < a.width; ++x) {
+      if (pixel(a, x, y) == pixel(b, x, y)) continue;
+      if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) {
+        std::cerr << "teaching_check: (" << x << ", " << y << ") differs inside the rectangle\n";
+        return 1;
+      }
+      ++out;
+    }
+  }
+  std::cout << out << " pixels differ outside\n";
+  return out > 0 ? 0 : 1;
+}
+
 const imageio::Channel* channel(const imageio::ChannelImage& r, const std::string& name) {
   const imageio::Channel* c = r.find(name);
   if (!c) std::cerr << "teaching_check: no channel '" << name << "' in the records\n";
@@ -303,7 +321,7 @@ int corner(const imageio::Image& shot, const imageio::Image& a) {
 
 int usage() {
   std::cerr << "usage: teaching_check arrival DIR W H BOX ORDER | gif FILE W H N | overlay A B BOX | "
-               "whiteonly A B | regions V R N | levels V R CHANNEL | corner SHOT A | within A B X0 Y0 X1 Y1\n";
+               "whiteonly A B | regions V R N | levels V R CHANNEL | corner SHOT A | within A B X0 Y0 X1 Y1 | outside A B X0 Y0 X1 Y1\n";
   return 2;
 }
 
@@ -324,10 +342,11 @@ int main(int argc, char** argv) {
     }
     return a[0] == "overlay" ? overlay(*x, *y, num(3)) : whiteOnly(*x, *y);
   }
-  if (a[0] == "within" && a.size() == 7) {
+  if ((a[0] == "within" || a[0] == "outside") && a.size() == 7) {
     const auto x = load(a[1]), y = load(a[2]);
     if (!x || !y || x->width != y->width || x->height != y->height) return 2;
-    return within(*x, *y, Rect{num(3), num(4), num(5), num(6)});
+    const Rect r{num(3), num(4), num(5), num(6)};
+    return a[0] == "within" ? within(*x, *y, r) : outside(*x, *y, r);
   }
   if (a[0] == "corner" && a.size() == 3) {
     const auto x = load(a[1]), y = load(a[2]);

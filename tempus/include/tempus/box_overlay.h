@@ -54,8 +54,9 @@ std::vector<grinnell::protocol::Word> textWords(const std::string& text, int x, 
 
 // A view's legend in the picture's top-left corner: a backing rectangle of the background's index
 // and a 9 x 9 swatch of each entry's index in the image channels (so the colour maps colour them
-// as they colour the view), and each label beside its swatch on the overlay in the device's
-// characters. Entry k's swatch covers elements 5-13 and lines top - 10 - 11k to top - 2 - 11k,
+// as they colour the view), the overlay cleared over the backing (the box outlines and numbers
+// drawn before do not cross the legend), and each label beside its swatch on the overlay in the
+// device's characters. Entry k's swatch covers elements 5-13 and lines top - 10 - 11k to top - 2 - 11k,
 // top = imageHeight - 3; the label starts at element 18. The last entry (the background) is
 // the backing's index.
 std::vector<grinnell::protocol::Word> legendWords(const std::vector<LegendEntry>& entries, int imageWidth, int imageHeight,
