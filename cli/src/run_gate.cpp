@@ -46,6 +46,12 @@ std::string RunGate::stopLine() const {
   return "stopped at box " + std::to_string(m_delivered) + " of " + std::to_string(m_total) + " of " + m_name;
 }
 
+void RunGate::setPaused(bool paused) {
+  const bool changed = paused != m_paused;
+  m_paused = paused;
+  if (changed && m_onPause) m_onPause(m_paused);
+}
+
 void RunGate::waitPaused() {
   const Clock::time_point start = Clock::now();
   m_serve(SLICE);
@@ -96,13 +102,13 @@ void RunGate::afterBox(int delivered) {
 
 void RunGate::complete(bool windowOpen) {
   m_inPicture = false;
-  m_paused = false;
+  setPaused(false);
   if (windowOpen) status(m_name + " complete: Escape or close the window to quit");
 }
 
 void RunGate::pauseKey() {
   if (!m_inPicture) return;
-  m_paused = !m_paused;
+  setPaused(!m_paused);
   status(std::string(m_paused ? "paused" : "resumed") + " at box " + std::to_string(m_delivered) + " of " +
          std::to_string(m_total));
 }

@@ -180,7 +180,10 @@ cli::RunGate DeviceRoute::runGate(cli::Progress& progress) {
 void DeviceRoute::setRunKeys(cli::RunGate& gate) {
 #ifdef GRINNELL_HAVE_WINDOW
   if (!m_parts->view) return;
-  m_parts->view->setRunKeys([&gate](grinnell::window::OperatorAction action) {
+  grinnell::window::LiveView* view = m_parts->view.get();
+  gate.onPauseChange([view](bool paused) { view->setPaused(paused); });
+  view->setPaused(gate.paused());
+  view->setRunKeys([&gate](grinnell::window::OperatorAction action) {
     if (action == grinnell::window::OperatorAction::Pause) {
       gate.pauseKey();
       return true;

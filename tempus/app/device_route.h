@@ -51,7 +51,7 @@ class DeviceRoute {
   // Waits up to `seconds` serving the window's events and keys (0: those pending), or sleeps
   // without a window: the run gate's wait (cli/run_gate.h).
   void serve(double seconds);
-  // Space, N and Shift+Right in the window go to `gate`.
+  // Space, N and Shift+Right in the window go to `gate`, and its pauses to the title ("NAME - paused").
   void setRunKeys(cli::RunGate& gate);
   // The gate before each box of a run on this route: it waits by serving the window, and Escape
   // or closing the window stops the run; paused time is left out of `progress`.

@@ -76,3 +76,20 @@ TEST(RunGate, TheWindowClosedStopsThePausedGateAndThePace) {
 }
 
 }  // namespace
+
+TEST(RunGate, TellsEachPauseAndResumeOnceAndTheEndOfAPausedPicture) {
+  cli::RunGate gate("tempus", [](double) {}, [] { return false; });
+  std::string told;
+  gate.onPauseChange([&](bool paused) { told += paused ? "P" : "R"; });
+  testing::internal::CaptureStderr();
+  gate.startPaused();
+  gate.startPaused();  // already paused: nothing to tell
+  gate.begin("fig07", 3);
+  gate.pauseKey();     // resumed
+  gate.pauseKey();     // paused again
+  gate.complete(false);  // the picture is complete: no longer paused
+  gate.complete(false);
+  static_cast<void>(testing::internal::GetCapturedStderr());
+  EXPECT_EQ(told, "PRPR");
+  EXPECT_FALSE(gate.paused());
+}

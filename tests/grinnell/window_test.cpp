@@ -347,8 +347,17 @@ TEST_F(WindowTest, TheTitleFollowsTheState) {
     at = b.marks[k].wordOffset;
   }
   EXPECT_EQ(view->window().title(), "fig07 - box 2/64");
+  view->setPaused(true);
+  EXPECT_EQ(view->window().title(), "fig07 - paused");
+  view->setName("fig08", 16);  // the next figure of a run paused between figures
+  EXPECT_EQ(view->window().title(), "fig08 - paused");
+  view->setPaused(false);
+  EXPECT_EQ(view->window().title(), "fig08");
+  sink.mark(b.marks[2].box);
+  EXPECT_EQ(view->window().title(), "fig08 - box 1/16");
+  view->setPaused(true);
   view->done();
-  EXPECT_EQ(view->window().title(), "fig07 - done");
+  EXPECT_EQ(view->window().title(), "fig08 - done");
 }
 
 TEST_F(WindowTest, SnapshotIsTheVideoOutputAfterTheKeysBeforeIt) {

@@ -27,7 +27,9 @@ class RunGate {
           Progress* progress = nullptr);
 
   // Start paused (--paused): the first box waits for Space or N.
-  void startPaused() { m_paused = true; }
+  void startPaused() { setPaused(true); }
+  // Told each time the gate pauses or resumes (the window's title says "NAME - paused").
+  void onPauseChange(std::function<void(bool)> handler) { m_onPause = std::move(handler); }
   // A picture begins: `name` for the status lines, `total` boxes.
   void begin(const std::string& name, int total);
   // Before the box after `delivered` boxes: waits while paused; false when the run must stop.
@@ -57,11 +59,13 @@ class RunGate {
  private:
   void status(const std::string& line);
   void waitPaused();
+  void setPaused(bool paused);
 
   std::string m_program;
   std::function<void(double)> m_serve;
   std::function<bool()> m_windowQuit;
   Progress* m_progress;
+  std::function<void(bool)> m_onPause;
   std::string m_name;
   int m_total = 0, m_delivered = 0;
   bool m_inPicture = false;

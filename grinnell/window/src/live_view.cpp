@@ -55,8 +55,14 @@ void LiveView::done() {
   m_window->setTitle(title());
 }
 
+void LiveView::setPaused(bool paused) {
+  m_paused = paused;
+  m_window->setTitle(title());
+}
+
 std::string LiveView::title() const {
   if (m_done) return m_name + " - done";
+  if (m_paused) return m_name + " - paused";
   if (m_shownBoxes == 0) return m_name;
   return m_name + " - box " + std::to_string(m_shownBoxes) + (m_boxes > 0 ? "/" + std::to_string(m_boxes) : "");
 }

@@ -56,11 +56,15 @@ class LiveView {
     m_snapshot = std::move(handler);
   }
 
-  // The title names what is shown and its state: "NAME - box K/N", "NAME - done".
+  // The title names what is shown and its state: "NAME - box K/N", "NAME - paused",
+  // "NAME - done".
   void setName(const std::string& name, int boxes = 0);
   void boxShown();   // one more box has arrived (the title's K)
   void done();       // the picture is finished
-  // The title as the state stands ("NAME - box K/N", "NAME - done", or NAME alone).
+  // The run's gate paused or resumed the arrival of boxes (cli/run_gate.h); a new name keeps it.
+  void setPaused(bool paused);
+  // The title as the state stands ("NAME - done", "NAME - paused", "NAME - box K/N", or NAME
+  // alone before the first box).
   std::string title() const;
   // Escape was pressed or the window was closed.
   bool quit() const;
@@ -90,6 +94,7 @@ class LiveView {
   std::string m_name;
   int m_boxes = 0, m_shownBoxes = 0;
   bool m_done = false;
+  bool m_paused = false;
   std::uint64_t m_shown = ~std::uint64_t(0);
   std::chrono::steady_clock::time_point m_lastShow{};
 };
