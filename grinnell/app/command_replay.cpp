@@ -4,9 +4,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <thread>
 
+#include <cli/progress.h>
 #include <cli/run_gate.h>
 #include <cli/stop_signals.h>
 #include <fileio/input_file.h>
@@ -33,11 +35,11 @@ namespace {
 // each mark (cli/run_gate.h): Space pauses there, N lets one more box through, and Escape, the
 // window closed, SIGINT or SIGTERM stop the replay (the words after it are not executed). With a
 // window, every wait keeps it alive and its keys working, and the picture is shown as each box
-// begins.
+// begins. Each complete box moves the progress line on.
 class PacedDevice : public dev::DeviceSink {
  public:
-  PacedDevice(dev::Device& device, double pace, LiveWindow* window, cli::RunGate& gate)
-      : dev::DeviceSink(device), m_pace(pace), m_window(window), m_gate(gate) {}
+  PacedDevice(dev::Device& device, double pace, LiveWindow* window, cli::RunGate& gate, cli::Progress& progress)
+      : dev::DeviceSink(device), m_pace(pace), m_window(window), m_gate(gate), m_progress(progress) {}
   using dev::DeviceSink::write;
   void write(std::span<const proto::Word> words) override {
     if (stopped()) return;
@@ -47,7 +49,7 @@ class PacedDevice : public dev::DeviceSink {
   void mark(const proto::BoxMark&) override {
     if (stopped()) return;
     // Mark k begins box k: the k boxes before it are complete.
-    if (m_marks > 0) m_gate.afterBox(m_marks);
+    if (m_marks > 0) boxDone();
     if (m_pace > 0.0 && m_marks > 0) {
       const std::chrono::duration<double> since = std::chrono::steady_clock::now() - m_last;
       m_gate.pace(m_pace - since.count());
@@ -65,8 +67,9 @@ class PacedDevice : public dev::DeviceSink {
   }
   // The trace has ended: its last box is complete.
   void end() {
-    if (m_marks > 0 && !stopped()) m_gate.afterBox(m_marks);
+    if (m_marks > 0 && !stopped()) boxDone();
   }
+  int boxes() const { return m_marks; }
   std::size_t read(std::span<proto::Word> out) override {
     if (stopped()) return 0;
     return dev::DeviceSink::read(out);
@@ -74,9 +77,15 @@ class PacedDevice : public dev::DeviceSink {
   bool stopped() const { return m_stopped || m_gate.stopRequested(); }
 
  private:
+  void boxDone() {
+    m_gate.afterBox(m_marks);
+    m_progress.update(m_marks);
+  }
+
   double m_pace;
   LiveWindow* m_window;
   cli::RunGate& m_gate;
+  cli::Progress& m_progress;
   int m_marks = 0;
   bool m_stopped = false;
   std::chrono::steady_clock::time_point m_last{};
@@ -124,19 +133,31 @@ int replayCommand(const ReplayOptions& o) {
   PrefixedBuf buffer(std::move(magic), *input.stream);
   std::istream traceStream(&buffer);
   std::istream* in = &traceStream;
-  // With a window the body is read twice (its box marks first, for the status lines), so the
-  // trace is held, within MAX_INPUT_BYTES; without one it is replayed as it arrives.
+  cli::Progress progress("gmr27", cli::Progress::modeFor(o.quiet));
+  // With a window, or a progress line on a terminal, the body is read twice (its box marks
+  // first, for the status lines and the estimate), so the trace is held, within MAX_INPUT_BYTES;
+  // otherwise it is replayed as it arrives. A trace too big to hold is refused with a window;
+  // without one it is replayed as it arrives, and only the final line is printed.
   std::istringstream held;
-  if (o.window) {
+  std::unique_ptr<PrefixedBuf> rest;
+  std::unique_ptr<std::istream> restStream;
+  bool counted = false;
+  if (o.window || progress.mode() == cli::Progress::Mode::Live) {
     std::string whole;
     while (traceStream && whole.size() <= MAX_INPUT_BYTES) whole += readSome(traceStream, 65536);
-    if (whole.size() > MAX_INPUT_BYTES) {
+    if (whole.size() <= MAX_INPUT_BYTES) {
+      held.str(std::move(whole));
+      in = &held;
+      counted = true;
+    } else if (o.window) {
       printError(name + ": a trace shown in the window is held whole, and this one is over " +
                  std::to_string(MAX_INPUT_BYTES >> 20) + " MiB");
       return EXIT_BAD_INPUT;
+    } else {
+      rest = std::make_unique<PrefixedBuf>(std::move(whole), traceStream);
+      restStream = std::make_unique<std::istream>(rest.get());
+      in = restStream.get();
     }
-    held.str(std::move(whole));
-    in = &held;
   }
   const trc::TraceReadResult head = trc::readTraceHeader(*in);
   if (!head.headerOk) {
@@ -157,9 +178,10 @@ int replayCommand(const ReplayOptions& o) {
     printError("nothing to do: add -o FILE or --check");
     return EXIT_BAD_INPUT;
   }
-  // The boxes to come, for the status lines: one pass over the body counting its marks.
+  // The boxes to come, for the status lines and the progress: one pass over the body counting its
+  // marks.
   int boxes = 0;
-  if (o.window) {
+  if (counted) {
     MarkCounter counter;
     static_cast<void>(trc::readTraceBody(*in, head, counter));
     boxes = counter.marks;
@@ -189,7 +211,7 @@ int replayCommand(const ReplayOptions& o) {
           std::this_thread::sleep_for(std::chrono::duration<double>(s));
         }
       },
-      [view] { return view && view->quit(); });
+      [view] { return view && view->quit(); }, &progress);
   if (o.paused) {
     if (!window) {
       printError("--paused needs the window");
@@ -197,17 +219,23 @@ int replayCommand(const ReplayOptions& o) {
     }
     gate.startPaused();
   }
-  if (window) window->setRunKeys(gate);
+  if (window) {
+    window->setBoxes(boxes);
+    window->setRunKeys(gate);
+  }
   const std::string traceName = name == "<stdin>" ? name : std::filesystem::path(name).filename().string();
+  progress.begin(traceName, boxes, "box");
   gate.begin(traceName, boxes);
-  PacedDevice sink(device, o.pace, window.get(), gate);
+  PacedDevice sink(device, o.pace, window.get(), gate, progress);
   const trc::TraceReadResult body = trc::readTraceBody(*in, head, sink);
   sink.end();
   if (sink.stopped()) {
     // A stop before the trace's end writes nothing: the picture is not complete.
+    progress.clear();
     std::cerr << "gmr27: " << gate.stopLine() << "; nothing written\n";
     return gate.stopExitCode();
   }
+  progress.clear();
   std::unique_ptr<fileio::OutputFile> shot;
   if (window) {
     window->done();
@@ -217,7 +245,10 @@ int replayCommand(const ReplayOptions& o) {
       printError(error);
       return EXIT_RUNTIME;
     }
+    // The time the finished picture is held counts toward no progress time.
+    const auto holdStart = std::chrono::steady_clock::now();
     window->hold(o.hold);
+    progress.exclude(std::chrono::duration<double>(std::chrono::steady_clock::now() - holdStart).count());
   }
   const bool noScreenshot = !window && !o.screenshot.empty();
   if (noScreenshot) printError("--screenshot needs the window; '" + o.screenshot + "' is not written");
@@ -244,6 +275,11 @@ int replayCommand(const ReplayOptions& o) {
   if (!o.output.empty() && status != EXIT_OK) {
     printError("wrote '" + o.output + "' from the " + std::to_string(device.counters().words) +
                " words executed before the error");
+  }
+  if (status == EXIT_OK) {
+    const std::string count = " (" + std::to_string(sink.boxes()) + (sink.boxes() == 1 ? " box)" : " boxes)");
+    progress.finish(o.output.empty() ? "replayed " + traceName + count + "; nothing written (no -o)"
+                                     : "wrote " + o.output + count);
   }
   return status == EXIT_OK && noScreenshot ? EXIT_RUNTIME : status;
 }

@@ -45,6 +45,7 @@ struct ReplayOptions {
   double hold = -1.0;      // after the trace: keep the window this long (negative: until Escape)
   std::string screenshot;  // after the trace: the window's pixels to this image file
   bool paused = false;     // with --window: start paused (Space resumes, N steps)
+  bool quiet = false;      // no progress line and no final line
 };
 int replayCommand(const ReplayOptions& options);
 

@@ -18,6 +18,7 @@ namespace gmr27 {
 
 struct LiveWindow::Impl {
   std::unique_ptr<grinnell::window::LiveView> view;
+  std::string name;
 };
 
 std::unique_ptr<LiveWindow> LiveWindow::open(grinnell::device::Device& device, int scale, const std::string& name,
@@ -27,6 +28,7 @@ std::unique_ptr<LiveWindow> LiveWindow::open(grinnell::device::Device& device, i
   options.title = name;
   options.className = "gmr27";
   auto impl = std::make_unique<Impl>();
+  impl->name = name;
   impl->view = grinnell::window::LiveView::open(device, options, std::cout, error);
   if (!impl->view) return nullptr;
   impl->view->setSnapshotHandler([](const grinnell::device::VideoFrame& frame) {
@@ -38,13 +40,17 @@ std::unique_ptr<LiveWindow> LiveWindow::open(grinnell::device::Device& device, i
 
 void LiveWindow::service(bool hostReading) { m_impl->view->service(hostReading); }
 void LiveWindow::show() { m_impl->view->show(); }
+void LiveWindow::setBoxes(int boxes) { m_impl->view->setName(m_impl->name, boxes); }
 void LiveWindow::boxArrived() { m_impl->view->boxShown(); }
 void LiveWindow::done() { m_impl->view->done(); }
 void LiveWindow::waitFor(double seconds, bool hostReading) { m_impl->view->waitFor(seconds, hostReading); }
 bool LiveWindow::quit() const { return m_impl->view->quit(); }
 
 void LiveWindow::setRunKeys(cli::RunGate& gate) {
-  m_impl->view->setRunKeys([&gate](grinnell::window::OperatorAction action) {
+  grinnell::window::LiveView* view = m_impl->view.get();
+  gate.onPauseChange([view](bool paused) { view->setPaused(paused); });
+  view->setPaused(gate.paused());
+  view->setRunKeys([&gate](grinnell::window::OperatorAction action) {
     if (action == grinnell::window::OperatorAction::Pause) {
       gate.pauseKey();
       return true;
@@ -87,6 +93,7 @@ std::unique_ptr<LiveWindow> LiveWindow::open(grinnell::device::Device&, int, con
 
 void LiveWindow::service(bool) {}
 void LiveWindow::show() {}
+void LiveWindow::setBoxes(int) {}
 void LiveWindow::boxArrived() {}
 void LiveWindow::done() {}
 void LiveWindow::waitFor(double, bool) {}

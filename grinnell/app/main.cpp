@@ -5,7 +5,7 @@
 //   gmr27 asm SCRIPT [-o FILE] [--trace] [--size WxH]
 //   gmr27 disasm [FILE] [--offsets] [--raw]
 //   gmr27 replay TRACE [-o FILE] [--pace SECONDS_PER_BOX] [--strict] [--window [--scale N]
-//                [--hold SECONDS] [--screenshot FILE]]
+//                [--hold SECONDS] [--screenshot FILE]] [--quiet]
 //   gmr27 serve --socket PATH [--config SPEC] [-o FILE] [--size WxH] [--window [--scale N]]
 //               [--no-queue] [--events] [--quiet] [--hello-timeout S] [--idle-timeout S]
 //               [--reply-timeout S] [--max-connecting N] [--mode OCTAL] [--group GROUP]
@@ -78,6 +78,7 @@ int main(int argc, char** argv) {
                      "After the trace, keep the window SECONDS (default: until Escape or closed)")
       ->check(cli::finite(0.0, 3600.0));
   repCmd->add_option("--screenshot", rep.screenshot, "After the trace, write the window's pixels to FILE");
+  repCmd->add_flag("--quiet", rep.quiet, "No progress line and no final line on stderr");
 
   gmr27::ServeOptions serve;
   CLI::App* serveCmd = app.add_subcommand(

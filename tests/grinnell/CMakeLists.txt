@@ -229,7 +229,7 @@ grinnell_expect(events_summary EXIT 0 ARGS run ${_s}/events.gws --events
 grinnell_expect(events_all EXIT 0 ARGS run ${_s}/events.gws --events=all
   STDERR "events.gws:8:1: warning: word 3 \\(022161 WAC 0161\\): character code 0161 is outside the 64-character set 040-0137 \\[character-outside-set\\]\n.*events.gws:38:1: note: word 19 \\(0130002 LPA 02\\): internal test 3 is shown as its initial screen only \\[self-test\\]")
 grinnell_expect(events_none EXIT 0 FIXTURES boxes_trace ARGS replay ${_o}/boxes.gmr --events
-  STDERR "^[^\n]*boxes.gmr: events: none\n$")
+  STDERR "^[^\n]*boxes.gmr: events: none\ngmr27: replayed boxes.gmr \\(2 boxes\\); nothing written \\(no -o\\) in [0-9.]+ s\n$")
 grinnell_expect(strict_note EXIT 0 ARGS run --strict ${_p}/self_test_note.gws
   STDERR "self_test_note.gws:5:1: note: word 1 \\(0130001 LPA 01\\): internal test 2 is shown as its initial screen only \\[self-test\\]")
 grinnell_expect(events_bad_value EXIT 2 ARGS run ${_p}/picture.gws --events=some
@@ -272,7 +272,7 @@ set(_live_env "GMR27=$<TARGET_FILE:gmr27>" "TOOL=$<TARGET_FILE:gmr27_test_tool>"
               "ASAN_OPTIONS=detect_leaks=0")
 list(APPEND _live_env "TEMPUS=$<TARGET_FILE:tempus>")
 foreach(_case serve_clients serve_busy serve_events serve_guards window_replay window_serve window_render
-              window_pick window_snapshot window_golden)
+              window_pick window_snapshot window_snapshot_paused window_golden)
   add_test(NAME grinnell.live.${_case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/live_program_test.sh ${_case})
   set_tests_properties(grinnell.live.${_case} PROPERTIES LABELS live SKIP_RETURN_CODE 77
                        ENVIRONMENT "${_live_env};WORK=${_o}/live_${_case}")

@@ -12,6 +12,8 @@
 //                                        open until the server closes it
 //   gmr27_test_tool videocut TRACE N OUT the device's whole video output after the first N words
 //                                        of the trace, written to OUT: a replay cut there
+//   gmr27_test_tool boxcut TRACE B OUT   the same, cut just before the trace's box mark B (from
+//                                        0): the first B boxes complete
 // Exit 0 when the check holds (or the copy was made, or the words were sent), 1 otherwise.
 #include <algorithm>
 #include <cstdint>
@@ -189,23 +191,38 @@ int inset(const std::string& shotPath, const std::string& picturePath, int scale
 }
 
 // A device sink that takes the first `cut` words only.
+// The device, fed the first `cut` words of the trace, or (`atMark`) the words before its box mark
+// number `cut` (counted from 0): the first `cut` boxes complete and nothing of the next.
 class CutSink : public grinnell::device::DeviceSink {
  public:
-  CutSink(grinnell::device::Device& d, std::uint64_t cut) : DeviceSink(d), m_left(cut) {}
+  CutSink(grinnell::device::Device& d, std::uint64_t cut, bool atMark) : DeviceSink(d), m_left(cut), m_atMark(atMark) {}
   using DeviceSink::write;
   void write(std::span<const grinnell::protocol::Word> words) override {
+    if (m_atMark) {
+      if (!m_reached) DeviceSink::write(words);
+      return;
+    }
     const std::size_t n = std::size_t(std::min<std::uint64_t>(m_left, words.size()));
     if (n > 0) DeviceSink::write(words.first(n));
     m_left -= n;
   }
-  std::size_t read(std::span<grinnell::protocol::Word> out) override { return m_left > 0 ? DeviceSink::read(out) : 0; }
-  std::uint64_t left() const { return m_left; }
+  void mark(const grinnell::protocol::BoxMark&) override {
+    if (m_atMark && m_marks++ == m_left) m_reached = true;
+  }
+  std::size_t read(std::span<grinnell::protocol::Word> out) override {
+    return (m_atMark ? !m_reached : m_left > 0) ? DeviceSink::read(out) : 0;
+  }
+  // What of the cut the trace did not reach (marks: 0 once the mark was seen).
+  std::uint64_t left() const { return m_atMark ? (m_reached ? 0 : 1) : m_left; }
 
  private:
   std::uint64_t m_left;
+  bool m_atMark;
+  std::uint64_t m_marks = 0;
+  bool m_reached = false;
 };
 
-int videoCut(const std::string& tracePath, std::uint64_t cut, const std::string& outPath) {
+int videoCut(const std::string& tracePath, std::uint64_t cut, const std::string& outPath, bool atMark) {
   std::ifstream in(tracePath, std::ios::binary);
   const grinnell::trace::TraceReadResult head = grinnell::trace::readTraceHeader(in);
   if (!head.headerOk) {
@@ -219,10 +236,11 @@ int videoCut(const std::string& tracePath, std::uint64_t cut, const std::string&
     return 1;
   }
   grinnell::device::Device device(*config);
-  CutSink sink(device, cut);
+  CutSink sink(device, cut, atMark);
   const grinnell::trace::TraceReadResult body = grinnell::trace::readTraceBody(in, head, sink);
   if (!body.ok || sink.left() > 0) {
-    std::cerr << tracePath << ": " << (body.ok ? "fewer words than " + std::to_string(cut) : body.error) << "\n";
+    const std::string what = atMark ? "no box mark " + std::to_string(cut) : "fewer words than " + std::to_string(cut);
+    std::cerr << tracePath << ": " << (body.ok ? what : body.error) << "\n";
     return 1;
   }
   const grinnell::device::VideoFrame frame = device.video();
@@ -267,8 +285,9 @@ int main(int argc, char** argv) {
     return spit(a[2], bytes) ? 0 : 1;
   }
   if (a.size() == 4 && a[0] == "inset") return inset(a[1], a[2], std::stoi(a[3]));
-  if (a.size() == 4 && a[0] == "videocut") return videoCut(a[1], std::stoull(a[2]), a[3]);
+  if (a.size() == 4 && a[0] == "videocut") return videoCut(a[1], std::stoull(a[2]), a[3], false);
+  if (a.size() == 4 && a[0] == "boxcut") return videoCut(a[1], std::stoull(a[2]), a[3], true);
   std::cerr << "usage: gmr27_test_tool check IMAGE SPEC | truncate IN OUT N | flip IN OUT OFFSET | "
-               "inset SHOT PICTURE SCALE | videocut TRACE N OUT\n";
+               "inset SHOT PICTURE SCALE | videocut TRACE N OUT | boxcut TRACE B OUT\n";
   return 1;
 }

@@ -23,6 +23,9 @@
 #   window_snapshot (Xvfb, xdotool) S during a paced render writes fig07-001.png: the device's
 #                   video output, equal to a replay of the render's trace cut at the words the
 #                   snapshot names; the same in gmr27 replay (gmr27-001.png), its title and WM_CLASS
+#   window_snapshot_paused  (Xvfb, xdotool) S while tempus render --window --paused is paused at
+#                   box 3 (after three N): fig07-001.png equals the render's trace replayed up to
+#                   its box mark 3; the same in gmr27 replay --window --paused at box 2
 #   window_golden   (Xvfb, xdotool) Figure 7's regions view with its legend and box outlines, a
 #                   penumbra cell clicked and picked, kept by S: equal to docs/images/window-pick.png (with
 #                   TEMPUS_UPDATE_GOLDEN=1 the file is written there instead), its record equal
@@ -277,18 +280,69 @@ INNER
 "$GMR27" replay snap.gmr --window --pace 0.3 --hold 0 > console.txt 2> err.txt &
 P=\$!
 upto 1
-W=\$(xdotool search --sync --name "^gmr27 replay snap.gmr - box ([4-9]|1[0-5])\$" | head -1)
-[ -n "\$W" ] || fail "no window titled 'gmr27 replay snap.gmr - box K'"
+W=\$(xdotool search --sync --name "^gmr27 replay snap.gmr - box ([4-9]|1[0-5])/16\$" | head -1)
+[ -n "\$W" ] || fail "no window titled 'gmr27 replay snap.gmr - box K/16'"
 xprop -id "\$W" WM_CLASS | grep -q '"gmr27", "gmr27"' || fail "WM_CLASS: \$(xprop -id "\$W" WM_CLASS)"
 act 1 mousemove --window "\$W" 100 100 key s
 wait \$P || fail "gmr27 replay exited \$?: \$(cat err.txt)"
 INNER
   expect 0 "" "${XVFB[@]}" bash replay_run.sh
   line=$(grep "^snapshot: " console.txt) || fail "no snapshot line: $(cat console.txt)"
-  [[ $line =~ ^snapshot:\ wrote\ gmr27-001.png\ \(512\ x\ 512\),\ after\ ([0-9]+)\ host\ words\ \(box\ [0-9]+\)$ ]] ||
+  [[ $line =~ ^snapshot:\ wrote\ gmr27-001.png\ \(512\ x\ 512\),\ after\ ([0-9]+)\ host\ words\ \(box\ [0-9]+/16\)$ ]] ||
     fail "the replay's snapshot line: $line"
   "$TOOL" videocut snap.gmr "${BASH_REMATCH[1]}" cut2.png || fail "videocut"
   "$TOOL" inset gmr27-001.png cut2.png 1 || fail "the replay's snapshot is not the trace cut at ${BASH_REMATCH[1]} words"
+  ;;
+window_snapshot_paused)
+  need_xvfb
+  need_xdotool
+  cat > paused_run.sh <<INNER
+. ./x_helpers.sh
+# waits_for FILE TEXT: until FILE has a line with TEXT (at most 20 s).
+waits_for() {
+  for _ in \$(seq 1 1000); do grep -qF -- "\$2" "\$1" && return 0; sleep 0.02; done
+  cat "\$1" >&2
+  fail "no line '\$2' in \$1"
+}
+"$TEMPUS" render "$SOURCE/scenes/fig07.surf" --size 256x256 --quiet -o snap.png --trace snap.gmr --window \
+  --paused --pace 0 --outlines > console.txt 2> err.txt &
+P=\$!
+waits_for err.txt "paused at box 0 of 16 of fig07"
+W=\$(xdotool search --sync --name "^fig07 - paused\$" | head -1)
+[ -n "\$W" ] || fail "no window titled 'fig07 - paused'"
+xdotool windowfocus --sync "\$W" || fail "focus"
+for k in 1 2 3; do xdotool key n; waits_for err.txt "step: box \$k of 16"; done
+act 1 key s
+xdotool key space
+waits_for err.txt "fig07 complete: Escape or close the window to quit"
+xdotool key Escape
+wait \$P || fail "tempus render exited \$?: \$(cat err.txt)"
+# gmr27 replay of the same trace, paused at box 2.
+"$GMR27" replay snap.gmr --window --paused > console2.txt 2> err2.txt &
+P=\$!
+waits_for err2.txt "paused at box 0 of 16 of snap.gmr"
+W=\$(xdotool search --sync --name "^gmr27 replay snap.gmr - paused\$" | head -1)
+[ -n "\$W" ] || fail "no window titled 'gmr27 replay snap.gmr - paused'"
+xdotool windowfocus --sync "\$W" || fail "focus"
+for k in 1 2; do xdotool key n; waits_for err2.txt "step: box \$k of 16"; done
+before=\$(wc -l < console2.txt)
+xdotool key s
+for _ in \$(seq 1 1000); do grep -q "^snapshot: " console2.txt && break; sleep 0.02; done
+xdotool key Escape
+wait \$P
+[ \$? = 130 ] || fail "gmr27 replay stopped by Escape did not exit 130: \$(cat err2.txt)"
+INNER
+  expect 0 "" "${XVFB[@]}" bash paused_run.sh
+  grep -q "^snapshot: wrote fig07-001.png (512 x 512), after [0-9]* host words (box 3/16)$" console.txt ||
+    fail "the snapshot line: $(grep snapshot console.txt)"
+  "$TOOL" boxcut snap.gmr 3 cut3.png || fail "boxcut 3"
+  "$TOOL" inset fig07-001.png cut3.png 1 || fail "the snapshot paused at box 3 is not the trace cut at box 3"
+  grep -q "^snapshot: wrote gmr27-001.png (512 x 512), after [0-9]* host words (box 2/16)$" console2.txt ||
+    fail "the replay's snapshot line: $(grep snapshot console2.txt)"
+  "$TOOL" boxcut snap.gmr 2 cut2.png || fail "boxcut 2"
+  "$TOOL" inset gmr27-001.png cut2.png 1 || fail "the replay's snapshot paused at box 2 is not the trace cut at box 2"
+  # The cuts differ: each snapshot shows its own box count, not just the picture so far.
+  ! "$TOOL" inset cut3.png cut2.png 1 2> /dev/null || fail "the cuts at boxes 2 and 3 are the same picture"
   ;;
 window_golden)
   need_xvfb

@@ -14,14 +14,23 @@
 #   reproduce_stop   tempus reproduce stopped between figures (Escape) and inside one (SIGINT):
 #                    the finished figures kept, nothing else
 #   replay_step      gmr27 replay --window --paused: Shift+Right and N step, Escape stops, 130
+#   replay_signals   gmr27 replay --window stopped by SIGINT while paused (130) and by SIGTERM in
+#                    a paced wait (143): the stop line, nothing written
+#   title            the window's title follows the gate: "NAME - paused" while paused (from the
+#                    start and after Space), "NAME - box b/M" on resume, "NAME - done" at the end,
+#                    in tempus render and gmr27 replay
+#   gif_stop         SIGINT, and Escape in the window, while the GIF is being encoded after the
+#                    last box: exit 130, the stop line, no file at all
 #   progress         on a terminal (script): the live line with elapsed and remaining time and
 #                    the final line; off a terminal only the final line; --quiet nothing
+#   replay_progress  the same for gmr27 replay
+#   reproduce_progress  the same for tempus reproduce: a live line per figure, the final line
 #   output_defaults  render without -o writes <scene>.png and says so; with --window nothing;
 #                    gmr27 run and replay with nothing to do exit 2; --check and --strict run
 # Exit 0 when every check holds, 77 (skipped) without xvfb-run or xdotool, 1 otherwise.
 set -uo pipefail
 CASE=$1
-needs_window() { case $CASE in pause_step|stop_*|reproduce_stop|replay_step) return 0;; esac; return 1; }
+needs_window() { case $CASE in pause_step|stop_*|reproduce_stop|replay_step|replay_signals|title|gif_stop) return 0;; esac; return 1; }
 if needs_window && [ -z "${RUN_CONTROL_INNER:-}" ]; then
   command -v xvfb-run > /dev/null || { echo "xvfb-run is not installed: skipped"; exit 77; }
   command -v xdotool > /dev/null || { echo "xdotool is not installed: skipped"; exit 77; }
@@ -54,6 +63,30 @@ window() {  # window TITLE-REGEX: the window's id, focused for the keys
   xdotool windowfocus --sync "$WIN" || fail "cannot focus the window"
 }
 key() { xdotool key --clearmodifiers "$@"; }
+# wait_title TEXT: until the focused window's title is TEXT (the program sets it before the status
+# line it prints; the X server may show it a moment later).
+wait_title() {
+  for _ in $(seq 1 500); do [ "$(xdotool getwindowname "$WIN")" = "$1" ] && return 0; sleep 0.02; done
+  fail "the title is '$(xdotool getwindowname "$WIN")', expected '$1'"
+}
+# on_tty CMD...: CMD in the background with its stderr on a terminal (script), its pid in PROG
+# (the program itself, not script's) and what the terminal showed in tty.txt.
+on_tty() {
+  local line; printf -v line '%q ' "$@"
+  rm -f pid
+  script -q -e -c "echo \$\$ > pid; exec $line" /dev/null > tty.txt 2>&1 < /dev/null &
+  SCRIPT=$!
+  for _ in $(seq 1 500); do [ -s pid ] && break; sleep 0.02; done
+  [ -s pid ] || fail "the program under script did not start"
+  PROG=$(cat pid)
+}
+# finish_tty: waits for script (at most 10 s after the program's stop) and sets RC to its exit.
+finish_tty() {
+  for _ in $(seq 1 500); do kill -0 "$SCRIPT" 2>/dev/null || break; sleep 0.02; done
+  kill -0 "$SCRIPT" 2>/dev/null && fail "still running 10 s after the stop"
+  wait "$SCRIPT"
+  RC=$?
+}
 boxes_in_trace() { "$GMR27" disasm "$1" | grep -c '^; box' ; }
 expect_rc() { [ "$RC" = "$1" ] || fail "exit $RC, expected $1"; }
 absent() { for f in "$@"; do [ ! -e "$f" ] || fail "$f was written"; done; }
@@ -100,6 +133,7 @@ pause_step)
   key space
   wait_line err.txt "resumed at box 3 of 6"
   wait_line err.txt "colour_room complete: Escape or close the window to quit"
+  wait_title "colour_room - done"
   key Escape
   finish
   expect_rc 0
@@ -156,6 +190,104 @@ replay_step)
   grep -q "gmr27: stopped at box 2 of 6 of room.gmr; nothing written" err.txt || fail "no stop line"
   absent out.png
   ;;
+replay_signals)
+  "$TEMPUS" render "$ROOM" --quiet --trace room.gmr -o room.png || fail "render"
+  # SIGINT while paused after one box.
+  "$GMR27" replay room.gmr --window --paused -o out.png > out.txt 2> err.txt &
+  PROG=$!
+  wait_line err.txt "paused at box 0 of 6"
+  window '^gmr27 replay room.gmr'
+  key n
+  wait_line err.txt "step: box 1 of 6"
+  kill -INT "$PROG"
+  finish
+  expect_rc 130
+  grep -q "gmr27: stopped at box 1 of 6 of room.gmr; nothing written" err.txt || fail "no stop line (SIGINT)"
+  absent out.png
+  # SIGTERM in the paced wait after the first box (an hour a box: it is there when the signal
+  # comes).
+  "$GMR27" replay room.gmr --window --paused --pace 3600 -o out.png > out.txt 2> err.txt &
+  PROG=$!
+  wait_line err.txt "paused at box 0 of 6"
+  window '^gmr27 replay room.gmr'
+  key n
+  wait_line err.txt "step: box 1 of 6"
+  key space
+  wait_line err.txt "resumed at box 1 of 6"
+  kill -TERM "$PROG"
+  finish
+  expect_rc 143
+  grep -q "gmr27: stopped at box 1 of 6 of room.gmr; nothing written" err.txt || fail "no stop line (SIGTERM)"
+  absent out.png
+  ;;
+title)
+  # An hour a box once resumed: the title stays at the box the run resumed from.
+  "$TEMPUS" render "$ROOM" --window --paused --pace 3600 -o out.png > out.txt 2> err.txt &
+  PROG=$!
+  wait_line err.txt "paused at box 0 of 6"
+  window "$TITLE"
+  wait_title "colour_room - paused"
+  key n
+  wait_line err.txt "step: box 1 of 6"
+  key n
+  wait_line err.txt "step: box 2 of 6"
+  wait_title "colour_room - paused"
+  key space
+  wait_line err.txt "resumed at box 2 of 6"
+  wait_title "colour_room - box 2/6"
+  key space
+  wait_line err.txt "paused at box 2 of 6"
+  wait_title "colour_room - paused"
+  key space
+  wait_count err.txt "resumed at box 2 of 6" 2
+  wait_title "colour_room - box 2/6"
+  key Escape
+  finish
+  expect_rc 130
+  # gmr27 replay: the title names the trace, counts its boxes, and says when it is paused and done.
+  "$TEMPUS" render "$ROOM" --quiet --trace room.gmr -o room.png || fail "render"
+  "$GMR27" replay room.gmr --window --paused -o out.png > out.txt 2> err.txt &
+  PROG=$!
+  wait_line err.txt "paused at box 0 of 6"
+  window '^gmr27 replay room.gmr'
+  wait_title "gmr27 replay room.gmr - paused"
+  key n
+  wait_line err.txt "step: box 1 of 6"
+  wait_title "gmr27 replay room.gmr - paused"
+  key space
+  wait_line err.txt "room.gmr complete: Escape or close the window to quit"
+  wait_title "gmr27 replay room.gmr - done"
+  key Escape
+  finish
+  expect_rc 0
+  "$TOOL" same out.png room.png || fail "the replay differs from the render"
+  ;;
+gif_stop)
+  command -v script > /dev/null || { echo "script is not installed: skipped"; exit 77; }
+  FIG=$SOURCE/scenes/fig07.surf  # 64 boxes: 64 frames and the finished picture held, 512 x 512
+  # SIGINT at the first frame the encoder reports (the live line on the terminal).
+  on_tty "$TEMPUS" render "$FIG" --pace 0 --gif arrival.gif -o out.png
+  wait_line tty.txt "fig07 GIF: frame"
+  kill -INT "$PROG"
+  finish_tty
+  expect_rc 130
+  grep -q "tempus: stopped at box 64 of 64 of fig07 while its files were being made; nothing written" tty.txt ||
+    fail "no stop line (SIGINT): $(cat -v tty.txt)"
+  absent out.png arrival.gif
+  [ -z "$(ls -A | grep -v -e '^tty.txt$' -e '^pid$')" ] || fail "files were left: $(ls -A)"
+  # Escape in the window: started paused so that the window is found before the frames come.
+  on_tty "$TEMPUS" render "$FIG" --window --paused --pace 0 --gif arrival.gif -o out.png
+  wait_line tty.txt "paused at box 0 of 64 of fig07"
+  window '^fig07'
+  key space
+  wait_line tty.txt "fig07 GIF: frame"
+  key Escape
+  finish_tty
+  expect_rc 130
+  grep -q "tempus: stopped at box 64 of 64 of fig07 while its files were being made; nothing written" tty.txt ||
+    fail "no stop line (Escape): $(cat -v tty.txt)"
+  absent out.png arrival.gif
+  ;;
 progress)
   command -v script > /dev/null || { echo "script is not installed: skipped"; exit 77; }
   script -q -e -c "'$TEMPUS' render '$ROOM' -o tty.png" /dev/null > tty.txt 2>&1 || fail "render on a terminal: $(cat tty.txt)"
@@ -192,6 +324,40 @@ output_defaults)
   expect_rc 2
   grep -q "gmr27: nothing to do: add -o FILE or --check" err.txt || fail "gmr27 replay: no message"
   "$GMR27" replay boxes.gmr --events 2> err.txt || fail "gmr27 replay --events without -o"
+  ;;
+replay_progress)
+  command -v script > /dev/null || { echo "script is not installed: skipped"; exit 77; }
+  "$TEMPUS" render "$ROOM" --quiet --trace room.gmr -o room.png || fail "render"
+  script -q -e -c "'$GMR27' replay room.gmr -o tty.png" /dev/null > tty.txt 2>&1 || fail "replay on a terminal: $(cat tty.txt)"
+  grep -Eq "gmr27: room.gmr: box [0-9]/6, 0:[0-9]{2} elapsed, (about 0:[0-9]{2} left|estimating)" tty.txt \
+    || fail "no live progress on a terminal: $(cat -v tty.txt)"
+  grep -q "gmr27: wrote tty.png (6 boxes) in [0-9.]* s" tty.txt || fail "no final line on a terminal: $(cat -v tty.txt)"
+  "$GMR27" replay room.gmr -o pipe.png > out.txt 2> err.txt || fail "replay"
+  grep -Eq "^gmr27: wrote pipe.png \(6 boxes\) in [0-9.]+ s$" err.txt || fail "no final line off a terminal"
+  [ "$(wc -l < err.txt)" = 1 ] && ! grep -q $'\r' err.txt || fail "more than the final line off a terminal"
+  "$GMR27" replay room.gmr --strict > out.txt 2> err.txt || fail "replay --strict"
+  grep -Eq "^gmr27: replayed room.gmr \(6 boxes\); nothing written \(no -o\) in [0-9.]+ s$" err.txt ||
+    fail "no final line for a check: $(cat err.txt)"
+  script -q -e -c "'$GMR27' replay room.gmr --quiet -o quiet.png" /dev/null > quiet.txt 2>&1 || fail "quiet replay"
+  [ ! -s quiet.txt ] || fail "--quiet printed: $(cat -v quiet.txt)"
+  "$TOOL" same tty.png room.png && "$TOOL" same quiet.png room.png || fail "the replays differ from the render"
+  ;;
+reproduce_progress)
+  command -v script > /dev/null || { echo "script is not installed: skipped"; exit 77; }
+  mkdir scenes && cp "$ROOM" scenes/fig01.surf && cp "$ROOM" scenes/fig02.surf
+  script -q -e -c "'$TEMPUS' reproduce --scenes scenes --out tty --no-window" /dev/null > tty.txt 2>&1 ||
+    fail "reproduce on a terminal: $(cat tty.txt)"
+  for k in 1 2; do
+    grep -Eq "tempus: fig0$k \(figure $k of 2\): box [0-9]/6, 0:[0-9]{2} elapsed, (about 0:[0-9]{2} left|estimating)" tty.txt \
+      || fail "no live progress for fig0$k on a terminal: $(cat -v tty.txt)"
+  done
+  grep -q "tempus: wrote 2 figures and the contact sheet in 'tty' in [0-9.]* s" tty.txt || fail "no final line on a terminal"
+  "$TEMPUS" reproduce --scenes scenes --out pipe --no-window > out.txt 2> err.txt || fail "reproduce"
+  grep -Eq "^tempus: wrote 2 figures and the contact sheet in 'pipe' in [0-9.]+ s$" err.txt || fail "no final line off a terminal"
+  [ "$(wc -l < err.txt)" = 1 ] && ! grep -q $'\r' err.txt || fail "more than the final line off a terminal"
+  script -q -e -c "'$TEMPUS' reproduce --scenes scenes --out quiet --no-window --quiet" /dev/null > quiet.txt 2>&1 ||
+    fail "quiet reproduce"
+  ! grep -q "^tempus: " quiet.txt || fail "--quiet printed on stderr: $(cat -v quiet.txt)"
   ;;
 *) fail "unknown case '$CASE'" ;;
 esac
