@@ -1,9 +1,11 @@
 // The run gate (cli/run_gate.h) with a stand-in window: its event wait is where the keys are
-// pressed, as a window's would be, so nothing here depends on time.
+// pressed, as a window's would be, so nothing here depends on how long anything takes.
 #include <cli/run_gate.h>
 
+#include <chrono>
 #include <functional>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -92,4 +94,38 @@ TEST(RunGate, TellsEachPauseAndResumeOnceAndTheEndOfAPausedPicture) {
   static_cast<void>(testing::internal::GetCapturedStderr());
   EXPECT_EQ(told, "PRPR");
   EXPECT_FALSE(gate.paused());
+}
+
+// A pace of 0.2 s paused for longer than that (the wait while paused sleeps 0.3 s): once resumed,
+// the gate still waits out the pace, so the paused time counted for nothing. Were it counted,
+// the pace would be over at the resume and no unpaused wait would follow.
+TEST(RunGate, PausedTimeCountsTowardNoPace) {
+  cli::RunGate* g = nullptr;
+  int calls = 0;
+  double waitedAfterResume = 0.0;
+  bool resumed = false;
+  cli::RunGate gate("tempus", [&](double s) {
+    ++calls;
+    if (calls == 1) {
+      g->pauseKey();  // Space during the first wait of the pace
+      return;
+    }
+    if (g->paused()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      g->pauseKey();  // Space again: resumed
+      resumed = true;
+      return;
+    }
+    if (resumed) waitedAfterResume += s;
+    std::this_thread::sleep_for(std::chrono::duration<double>(s));
+  }, [] { return false; });
+  g = &gate;
+  testing::internal::CaptureStderr();
+  gate.begin("fig07", 2);
+  ASSERT_TRUE(gate.beforeBox(0));
+  gate.afterBox(1);
+  EXPECT_TRUE(gate.pace(0.2));
+  static_cast<void>(testing::internal::GetCapturedStderr());
+  EXPECT_TRUE(resumed);
+  EXPECT_GT(waitedAfterResume, 0.0) << "the paused 0.3 s were counted toward the 0.2 s pace";
 }
