@@ -9,9 +9,9 @@ option(TEMPUS_TESTS "Build the test suite" ON)
 option(TEMPUS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(TEMPUS_WERROR "Treat warnings as errors" OFF)
 option(TEMPUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# The browser page (web/, docs/teaching.md): with emscripten, only the four libraries it runs
-# (surfsup, grinnell::protocol, grinnell::device, tempus) and the page's module are built; no
-# OpenImageIO, GLFW, CLI11, traces, link, programs, tests or benchmarks.
+# The browser page (web/, docs/teaching.md): with emscripten, only the libraries it runs (surfsup,
+# grinnell::protocol, grinnell::device, tempus and tempus::teaching) and the page's module are
+# built; no OpenImageIO, GLFW, CLI11, traces, link, programs, tests or benchmarks.
 option(TEMPUS_WEB "Build the browser page with emscripten (the 'web' preset)" OFF)
 if(EMSCRIPTEN)
   set(TEMPUS_WEB ON CACHE BOOL "" FORCE)

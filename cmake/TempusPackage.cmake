@@ -13,7 +13,7 @@ include(CMakePackageConfigHelpers)
 # The exported libraries, each as Tempus::<name> both here and in the package, so that the tests
 # and a project using the package spell them the same way.
 set(_package_libraries
-  grinnell_protocol grinnell_device grinnell_trace surfsup_core tempus_core
+  grinnell_protocol grinnell_device grinnell_trace surfsup_core tempus_core tempus_teaching
   fpmath fileio tempus_version)
 set_target_properties(surfsup_core PROPERTIES EXPORT_NAME surfsup)
 set_target_properties(tempus_version PROPERTIES EXPORT_NAME version)

@@ -11,10 +11,13 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
 endif()
 target_link_libraries(tempus_core PUBLIC grinnell::protocol)
 
+# The teaching code over the renderer, which the programs and the browser page link.
+add_subdirectory(teaching)
+
 if(NOT TEMPUS_WEB)
   file(GLOB TEMPUS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
   add_executable(tempus ${TEMPUS_APP_SOURCES})
-  target_link_libraries(tempus PRIVATE tempus::version tempus::tempus imageio::imageio fileio::fileio cli::cli cmdline::cmdline CLI11::CLI11 tempus::cli_numbers)
+  target_link_libraries(tempus PRIVATE tempus::version tempus::tempus tempus::teaching imageio::imageio fileio::fileio cli::cli cmdline::cmdline CLI11::CLI11 tempus::cli_numbers)
   # The installed data (scenes, docs) relative to the installed program (installed_data.h).
   include(GNUInstallDirs)
   file(RELATIVE_PATH _data_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/tempus)

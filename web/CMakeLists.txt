@@ -1,4 +1,4 @@
-# The browser page (docs/teaching.md, "The page"): the four libraries and page_module.cpp as one
+# The browser page (docs/teaching.md, "The page"): the five libraries and page_module.cpp as one
 # WebAssembly module run in a Web Worker, scenes/ in its virtual file system, the figures' text
 # from docs/figures.md, and the static files, all in build/web/page/, a folder any static server
 # can host.
@@ -7,7 +7,7 @@ set(TEMPUS_PAGE_DIR ${CMAKE_BINARY_DIR}/page)
 set(TEMPUS_PAGE_MAXIMUM_MEMORY 268435456)  # 256 MiB
 
 add_executable(tempus_page page_module.cpp)
-target_link_libraries(tempus_page PRIVATE tempus::tempus grinnell::device)
+target_link_libraries(tempus_page PRIVATE tempus::tempus tempus::teaching grinnell::device)
 target_compile_definitions(tempus_page PRIVATE TEMPUS_PAGE_MAXIMUM_MEMORY=${TEMPUS_PAGE_MAXIMUM_MEMORY})
 file(GLOB_RECURSE _scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/*)
 target_link_options(tempus_page PRIVATE

@@ -1,6 +1,7 @@
-// The browser page's module: the project's own libraries (surfsup, tempus, grinnell::protocol,
-// grinnell::device) behind the few calls the page's worker makes (web/worker.js). Nothing here
-// renders, codes or draws: each step is the library function the programs call.
+// The browser page's module: the project's own libraries (surfsup, tempus, tempus::teaching,
+// grinnell::protocol, grinnell::device) behind the few calls the page's worker makes
+// (web/worker.js). Nothing here renders, codes or draws: each step is the library function the
+// programs call.
 //
 // A frame is rendered whole, as `tempus render` renders it (buildScene, prepareFrame, renderFrame
 // on one thread, the box writer), into a word buffer with a box mark per box; each box's words,
@@ -31,16 +32,17 @@
 #include <grinnell/protocol/word_sink.h>
 #include <surfsup/options.h>
 #include <surfsup/reader.h>
-#include <tempus/box_overlay.h>
-#include <tempus/box_stats.h>
 #include <tempus/box_writer.h>
 #include <tempus/frame_geometry.h>
 #include <tempus/inspect.h>
 #include <tempus/renderer.h>
 #include <tempus/scene.h>
-#include <tempus/teaching_views.h>
-#include <tempus/vax_model.h>
-#include <tempus/volume_wireframe.h>
+#include <tempus/teaching/box_overlay.h>
+#include <tempus/teaching/box_stats.h>
+#include <tempus/teaching/pace.h>
+#include <tempus/teaching/teaching_views.h>
+#include <tempus/teaching/vax_model.h>
+#include <tempus/teaching/volume_wireframe.h>
 
 namespace {
 
@@ -238,11 +240,7 @@ class Page {
     if (!recorder.writer().ok()) return recorder.writer().error();
     m_prologueEnd = recorder.prologueEnd;
     m_boxes = std::move(recorder.boxes);
-    m_setupSeconds = tempus::vaxFrameSetupTime(tempus::countFrameOperations(*m_scene, *m_geometry)).setup;
-    m_setupOnly = m_setupSeconds;
-    tempus::BoxStats prologue;
-    prologue.words = tempus::BoxWriter::prologueWords(m_options);
-    m_setupSeconds += tempus::vaxBoxTime(prologue).display;
+    m_model.begin(*m_scene, *m_geometry, m_options);
     return "";
   }
 
@@ -296,7 +294,7 @@ class Page {
     out.set("w", r.x1 - r.x0);
     out.set("h", r.y1 - r.y0);
     out.set("words", double(stats.words));
-    out.set("seconds", tempus::vaxBoxTime(stats).total() + (k == 0 ? m_setupSeconds : 0.0));
+    out.set("seconds", m_model.seconds(stats, k == 0));
     return out;
   }
   // The scene as loaded: its size and each light's n and sampling (what the page shows beside the
@@ -387,19 +385,13 @@ class Page {
     return out;
   }
   std::string frameCost() const {
-    tempus::VaxTime sum;
-    sum.setup = m_setupOnly;
-    sum.display = m_setupSeconds - m_setupOnly;
-    for (const RecordedBox& b : m_boxes) {
-      tempus::BoxStats stats = b.stats;
-      stats.words = b.end - b.begin;
-      const tempus::VaxTime t = tempus::vaxBoxTime(stats);
-      sum.tiling += t.tiling;
-      sum.shadows += t.shadows;
-      sum.shading += t.shading;
-      sum.display += t.display;
+    tempus::VaxFrameModel frame = m_model;
+    for (std::size_t k = 0; k < m_boxes.size(); ++k) {
+      tempus::BoxStats stats = m_boxes[k].stats;
+      stats.words = m_boxes[k].end - m_boxes[k].begin;
+      frame.add(stats, k == 0);
     }
-    return tempus::vaxModelSummary(sum, int(m_boxes.size()));
+    return tempus::vaxModelSummary(frame.frame(), int(m_boxes.size()));
   }
 
   // The legend of the frame's view: each index the view uses with its palette colour and what it
@@ -584,8 +576,7 @@ class Page {
   grinnell::protocol::WordBuffer m_words;
   std::size_t m_prologueEnd = 0;
   std::vector<RecordedBox> m_boxes;
-  double m_setupSeconds = 0.0;  // the frame's set-up and the prologue's words
-  double m_setupOnly = 0.0;     // the set-up alone
+  tempus::VaxFrameModel m_model;  // the frame's set-up and the prologue's words, before box 0
   std::vector<surfsup::Light> m_fileLights;  // the lights as read, before the edits
   std::string m_fileFusion;                  // the fusion rule as read
   std::unique_ptr<tempus::IndexCoder> m_coder;  // the frame's view, when one is asked for

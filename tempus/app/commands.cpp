@@ -19,7 +19,6 @@
 #include <imageio/image_io.h>
 #include <surfsup/options.h>
 #include <surfsup/reader.h>
-#include <tempus/box_overlay.h>
 #include <tempus/box_writer.h>
 #include <tempus/frame_geometry.h>
 #include <tempus/frame_sinks.h>
@@ -27,6 +26,7 @@
 #include <tempus/inspect.h>
 #include <tempus/open_surfaces.h>
 #include <tempus/renderer.h>
+#include <tempus/teaching/box_overlay.h>
 
 #include "cursor_inspect.h"
 #include "device_output.h"

@@ -4,8 +4,8 @@
 #include <cctype>
 #include <cmath>
 
-#include <tempus/box_overlay.h>
 #include <tempus/box_writer.h>
+#include <tempus/teaching/box_overlay.h>
 
 #include "device_output.h"
 

@@ -8,10 +8,10 @@
 #include <iostream>
 #include <thread>
 
-#include <tempus/box_overlay.h>
-#include <tempus/box_stats.h>
-#include <tempus/teaching_views.h>
-#include <tempus/volume_wireframe.h>
+#include <tempus/teaching/box_overlay.h>
+#include <tempus/teaching/box_stats.h>
+#include <tempus/teaching/teaching_views.h>
+#include <tempus/teaching/volume_wireframe.h>
 
 #include "device_output.h"
 
@@ -19,43 +19,12 @@ namespace tempus::app {
 
 namespace {
 
-
-// The longest wait before one box (an hour), as gmr27's --pace.
-constexpr double MAX_PACE_SECONDS = 3600.0;
-
-bool parseNumber(const std::string& text, double& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && std::isfinite(out);
-}
-
 bool sleepFor(double seconds) {
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
   return true;
 }
 
 }  // namespace
-
-bool parsePace(const std::string& text, Pace& out, std::string& error) {
-  out = Pace{};
-  if (text.empty()) return true;
-  const std::vector<std::string> parts = splitColons(text);
-  if (parts[0] == "vax" && parts.size() <= 2) {
-    out.kind = Pace::Kind::Vax;
-    if (parts.size() == 2 && !(parseNumber(parts[1], out.scale) && out.scale > 0.0)) {
-      error = "--pace '" + text + "': the scale after vax: must be a positive number (vax:0.01 is 100 times faster)";
-      return false;
-    }
-    return true;
-  }
-  if (parts.size() == 1 && parseNumber(text, out.seconds) && out.seconds >= 0.0 && out.seconds <= MAX_PACE_SECONDS) {
-    out.kind = out.seconds > 0.0 ? Pace::Kind::Seconds : Pace::Kind::None;
-    return true;
-  }
-  error = "--pace '" + text + "': expected seconds per box (0 to 3600, e.g. 0.25), vax, or vax:SCALE";
-  return false;
-}
 
 std::string framePath(const std::string& dir, int index, int total) {
   const std::size_t digits = std::max<std::size_t>(4, std::to_string(std::max(0, total - 1)).size());
@@ -156,13 +125,8 @@ void TeachingSession::attach(BoxSink& writer, grinnell::protocol::WordSink& word
 void TeachingSession::beginFrame(const Scene& scene, const std::vector<BoxPlace>& order) {
   m_total = int(order.size());
   m_delivered = 0;
-  m_modelled = VaxTime{};
-  if (m_plan.model || m_plan.pace.kind == Pace::Kind::Vax) {
-    m_modelled.setup = vaxFrameSetupTime(countFrameOperations(m_scene, m_geometry)).setup;
-    BoxStats prologue;
-    prologue.words = BoxWriter::prologueWords(m_writer);
-    m_modelled.display = vaxBoxTime(prologue).display;
-  }
+  m_model = VaxFrameModel{};
+  if (m_plan.model || m_plan.pace.kind == Pace::Kind::Vax) m_model.begin(m_scene, m_geometry, m_writer);
   m_inner->beginFrame(scene, order);
 }
 
@@ -175,14 +139,9 @@ void TeachingSession::deliver(const BoxPlace& place, const BufferBox& box) {
   if (m_plan.model || m_plan.pace.kind == Pace::Kind::Vax) {
     BoxStats stats = countBoxOperations(m_scene, m_geometry, box);
     stats.words = BoxWriter::boxWords(w, h, m_writer) + outline.size();
-    const VaxTime t = vaxBoxTime(stats);
     // Box 0 also waits for the frame's set-up and the prologue.
-    const double before = m_delivered == 0 ? m_modelled.total() : 0.0;
-    m_modelled.tiling += t.tiling;
-    m_modelled.shadows += t.shadows;
-    m_modelled.shading += t.shading;
-    m_modelled.display += t.display;
-    if (m_plan.pace.kind == Pace::Kind::Vax) wait = (before + t.total()) * m_plan.pace.scale;
+    const double seconds = m_model.add(stats, m_delivered == 0);
+    if (m_plan.pace.kind == Pace::Kind::Vax) wait = seconds * m_plan.pace.scale;
   }
   if (wait > 0.0 && !m_wait(wait)) return;  // the run was stopped during the wait: the box does not go
   m_inner->deliver(place, box);
@@ -242,6 +201,6 @@ bool TeachingSession::finish(fileio::OutputFile* frameList, fileio::OutputFile* 
   return true;
 }
 
-std::string TeachingSession::modelSummary() const { return vaxModelSummary(m_modelled, m_delivered); }
+std::string TeachingSession::modelSummary() const { return vaxModelSummary(m_model.frame(), m_delivered); }
 
 }  // namespace tempus::app

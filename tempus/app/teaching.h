@@ -17,19 +17,20 @@
 #include <grinnell/device/device.h>
 #include <grinnell/protocol/word_sink.h>
 #include <imageio/image_io.h>
-#include <tempus/box_overlay.h>
 #include <tempus/box_sink.h>
 #include <tempus/box_writer.h>
 #include <tempus/frame_geometry.h>
 #include <tempus/index_coder.h>
 #include <tempus/scene.h>
-#include <tempus/teaching_views.h>
-#include <tempus/vax_model.h>
+#include <tempus/teaching/box_overlay.h>
+#include <tempus/teaching/pace.h>
+#include <tempus/teaching/teaching_views.h>
+#include <tempus/teaching/vax_model.h>
 
 namespace tempus::app {
 
 struct TeachingArgs {
-  std::string pace;     // "", SECONDS, vax or vax:SCALE
+  std::string pace;     // "", SECONDS, vax or vax:SCALE (pace.h)
   bool outlines = false;
   std::string frames;   // a directory for one image per box
   std::string gif;      // an animated GIF of the arrival
@@ -37,15 +38,6 @@ struct TeachingArgs {
   bool legend = false;  // the view's legend in the written files too (the window always has it)
   std::string volumes;  // OBJECT[:LIGHT[:POINT]]
 };
-
-struct Pace {
-  enum class Kind { None, Seconds, Vax };
-  Kind kind = Kind::None;
-  double seconds = 0.0;  // per box, for Seconds
-  double scale = 1.0;    // the model's time times this, for Vax
-};
-// "0.25", "vax", "vax:0.01"; false with `error`.
-bool parsePace(const std::string& text, Pace& out, std::string& error);
 
 // The largest number of boxes --gif keeps (each frame is held in memory until the end).
 inline constexpr int MAX_GIF_FRAMES = 256;
@@ -95,7 +87,7 @@ class TeachingSession : public BoxSink {
   int framesWritten() const { return m_framesWritten; }
   const std::string& framesFolder() const { return m_plan.args.frames; }
   // The model's time so far (with --pace vax or plan.model), by stage.
-  const VaxTime& modelled() const { return m_modelled; }
+  const VaxTime& modelled() const { return m_model.frame(); }
   // "tempus: VAX-11/780 model: ..." for standard error.
   std::string modelSummary() const;
   // Called after each GIF frame is encoded (done, total); false stops the encoding, and finish
@@ -120,7 +112,7 @@ class TeachingSession : public BoxSink {
   const grinnell::device::Device* m_device = nullptr;
   std::function<bool(double)> m_wait;
   std::function<bool(int, int)> m_gifFrame;
-  VaxTime m_modelled;
+  VaxFrameModel m_model;
   int m_delivered = 0, m_total = 0, m_framesWritten = 0;
   std::vector<std::string> m_frameLines;  // frames.txt
   std::vector<imageio::Image> m_gif;

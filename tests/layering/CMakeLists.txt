@@ -17,5 +17,5 @@ add_test(NAME layering.includes_and_links
 # The checker must itself catch a violation: run it on a planted tree.
 add_test(NAME layering.detects_violations
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/planted
-          -DLINK_GRAPH=${CMAKE_CURRENT_SOURCE_DIR}/planted/link_graph.txt -DEXPECT_VIOLATIONS=5
+          -DLINK_GRAPH=${CMAKE_CURRENT_SOURCE_DIR}/planted/link_graph.txt -DEXPECT_VIOLATIONS=8
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)

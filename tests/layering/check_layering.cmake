@@ -4,7 +4,8 @@ cmake_minimum_required(VERSION 3.25)
 # The one rule between modules (docs/architecture.md): surfsup includes neither tempus nor
 # grinnell; grinnell includes neither tempus nor surfsup; grinnell's protocol includes nothing else
 # of grinnell; the tempus library includes no grinnell target but the protocol, no presenter and
-# no image I/O; and only the imageio library links OpenImageIO.
+# no image I/O, and neither includes nor links the teaching library above it; the teaching library
+# includes nothing the browser page cannot run; and only the imageio library links OpenImageIO.
 set(_failures "")
 
 function(check_dir dir forbidden_regex why)
@@ -33,13 +34,15 @@ check_dir(grinnell "${_inc}(tempus|surfsup)/" "grinnell must not include tempus 
 check_dir(grinnell/protocol "${_inc}(grinnell/(device|trace|link|window|presenter)|imageio/|GLFW/)" "grinnell::protocol must not include the device or anything above it")
 foreach(_d tempus/include tempus/src)
   check_dir(${_d} "${_inc}(grinnell/(device|trace|link|window|presenter)|imageio/|GLFW/|OpenImageIO/)" "the tempus library must not include the device, a presenter or image I/O")
+  check_dir(${_d} "${_inc}tempus/teaching/" "the tempus library must not include the teaching library above it")
 endforeach()
-foreach(_d surfsup tempus/include tempus/src grinnell)
+check_dir(tempus/teaching "${_inc}(grinnell/(device|trace|link|window|presenter)|imageio/|GLFW/|OpenImageIO/|fileio/|cli/|CLI/)" "the teaching library runs in the browser page: no device, presenter, image I/O, files or command line")
+foreach(_d surfsup tempus/include tempus/src tempus/teaching grinnell)
   check_dir(${_d} "${_inc}OpenImageIO/" "only imageio may use OpenImageIO")
 endforeach()
 check_dir(cli "${_inc}(surfsup|tempus|grinnell|imageio|perfplot|fileio|OpenImageIO|GLFW|glm|CLI)/" "cli depends on the standard library and POSIX only")
 check_dir(fileio "${_inc}(surfsup|tempus|grinnell|imageio|perfplot|OpenImageIO|GLFW|glm|CLI)/" "fileio depends on the standard library and POSIX only")
-check_dir(web "${_inc}(imageio/|grinnell/(trace|link|window)/|GLFW/|OpenImageIO/|CLI/|tiny_obj_loader|\\.\\./)" "the page runs the four libraries only, never the programs' code")
+check_dir(web "${_inc}(imageio/|grinnell/(trace|link|window)/|GLFW/|OpenImageIO/|CLI/|tiny_obj_loader|\\.\\./)" "the page runs the libraries only, never the programs' code")
 
 # Links: the transitive closure over the project's library targets.
 file(STRINGS "${LINK_GRAPH}" _graph)
@@ -84,6 +87,9 @@ foreach(_t IN LISTS _targets)
         set(_failures "${_failures}\n  library target 'fileio' links '${_d}' (it depends on the standard library and POSIX only)")
       endif()
     endforeach()
+  endif()
+  if(_t STREQUAL "tempus_core" AND "tempus_teaching" IN_LIST _seen)
+    set(_failures "${_failures}\n  library target 'tempus_core' links 'tempus_teaching' (the teaching library sits above the renderer)")
   endif()
   if(_oiio AND NOT _t STREQUAL "imageio")
     set(_failures "${_failures}\n  library target '${_t}' links OpenImageIO (only imageio may)")

@@ -1,12 +1,12 @@
-# The teaching features (docs/teaching.md): operation counts and the VAX-11/780 model, overlay
-# words, wireframes, false-colour views and the cursor pick, in memory (teaching_tests); and the
-# programs as subprocesses, one CTest entry each: the arrival frames, the GIF, outlines, views and
-# volumes through the device, pacing, errors, tempus reproduce and the gallery's images, and the
-# window under the tests' own Xvfb when there is one.
+# The teaching features (docs/teaching.md): operation counts and the VAX-11/780 model, the pace,
+# overlay words, wireframes, false-colour views and the cursor pick, in memory (teaching_tests);
+# and the programs as subprocesses, one CTest entry each: the arrival frames, the GIF, outlines,
+# views and volumes through the device, pacing, errors, tempus reproduce and the gallery's images,
+# and the window under the tests' own Xvfb when there is one.
 tempus_gtest(teaching_tests
-  SOURCES stats_model_test.cpp overlay_test.cpp views_test.cpp cursor_pick_test.cpp
+  SOURCES stats_model_test.cpp pace_test.cpp overlay_test.cpp views_test.cpp cursor_pick_test.cpp
           ${PROJECT_SOURCE_DIR}/tempus/app/cursor_inspect.cpp
-  LIBS Tempus::tempus_core Tempus::grinnell_device LABELS teaching)
+  LIBS Tempus::tempus_teaching Tempus::tempus_core Tempus::grinnell_device LABELS teaching)
 target_include_directories(teaching_tests PRIVATE ${PROJECT_SOURCE_DIR}/tempus/app)
 
 add_executable(teaching_check teaching_check.cpp)

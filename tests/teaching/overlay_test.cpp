@@ -8,9 +8,9 @@
 
 #include <grinnell/device/device.h>
 #include <grinnell/device/font.h>
-#include <tempus/box_overlay.h>
 #include <tempus/convex_solid.h>
-#include <tempus/volume_wireframe.h>
+#include <tempus/teaching/box_overlay.h>
+#include <tempus/teaching/volume_wireframe.h>
 
 namespace tempus {
 namespace {

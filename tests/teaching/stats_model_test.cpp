@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include <tempus/box_stats.h>
-#include <tempus/vax_model.h>
+#include <tempus/teaching/box_stats.h>
+#include <tempus/teaching/vax_model.h>
 
 #include "tempus/scene_fixture.h"
 

@@ -6,9 +6,9 @@
 #include <grinnell/device/device_sink.h>
 #include <tempus/box_writer.h>
 #include <tempus/shadows.h>
-#include <tempus/teaching_views.h>
+#include <tempus/teaching/teaching_views.h>
+#include <tempus/teaching/volume_wireframe.h>
 #include <tempus/tiling.h>
-#include <tempus/volume_wireframe.h>
 
 #include "tempus/scene_fixture.h"
 

@@ -7,5 +7,5 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(Tempus 0.2 REQUIRED)
 add_executable(render_raw render_raw.cpp)
-target_link_libraries(render_raw PRIVATE Tempus::tempus_core Tempus::surfsup Tempus::grinnell_device
-                      Tempus::fileio)
+target_link_libraries(render_raw PRIVATE Tempus::tempus_core Tempus::tempus_teaching Tempus::surfsup
+                      Tempus::grinnell_device Tempus::fileio)

@@ -4,7 +4,7 @@
 // Sources: the paper ("Pascal ... on a VAX 11/780 under VMS"); Emer and Clark (ISCA 1984) for the
 // 200 ns cycle and the average instruction; docs/vax-pace.md for each row.
 // Not emulated: timesharing, paging, the display's own time.
-#include "tempus/vax_model.h"
+#include "tempus/teaching/vax_model.h"
 
 #include <cmath>
 #include <cstdint>

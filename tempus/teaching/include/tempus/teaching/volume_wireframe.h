@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "tempus/box_overlay.h"
+#include "tempus/teaching/box_overlay.h"
 #include "tempus/camera.h"
 #include "tempus/convex_solid.h"
 #include "tempus/frame_geometry.h"

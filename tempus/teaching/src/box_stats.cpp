@@ -3,7 +3,7 @@
 // Models: the loops of the paper's pseudo-code over one buffer box.
 // Sources: the paper, "A Modified Depth-Buffer", "Mathematical Model Of The Penumbra Effect".
 // Not emulated: the machine's time; vax_model.h turns these counts into seconds.
-#include "tempus/box_stats.h"
+#include "tempus/teaching/box_stats.h"
 
 namespace tempus {
 

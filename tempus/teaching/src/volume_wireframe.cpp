@@ -4,7 +4,7 @@
 // Sources: the paper, Figure 1; docs/renderer.md, "Screen conventions" (Camera,
 // Image, Device).
 // Not emulated: nothing of 1984 (FIDELITY: a teaching view).
-#include "tempus/volume_wireframe.h"
+#include "tempus/teaching/volume_wireframe.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include <set>
 #include <utility>
 
-#include "tempus/teaching_views.h"
+#include "tempus/teaching/teaching_views.h"
 
 namespace tempus {
 

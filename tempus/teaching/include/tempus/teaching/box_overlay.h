@@ -1,8 +1,8 @@
 #pragma once
 // Drawings on the GMR-27's overlay plane, as command words: each buffer box's outline and number
-// (written after the box's own words), and line segments such as a shadow volume's wireframe.
-// Beside the box writer, this is the only other tempus component that writes words; it uses the
-// protocol's encoders only and never touches the image channels.
+// (written after the box's own words), line segments such as a shadow volume's wireframe, text,
+// and a view's legend (whose swatches go to the image channels). It uses the protocol's encoders
+// only. docs/architecture.md, "Who writes words", lists every component that makes words.
 //
 // Models: a host drawing with the display's own graphics: vectors by EGW through the GWRITE bit
 // of a register load (PGPLOT's four-word line), a chained outline under LUM EBA|LBA (it1.c's

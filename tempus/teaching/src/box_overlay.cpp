@@ -4,7 +4,7 @@
 // Sources: docs/reference/gmr27-sources.md, "Write mode", "Update mode", "The W bit", "Channels and
 // subchannels", "Vectors and rectangles", "Characters" and "Pixel stores".
 // Not emulated: nothing of 1984 (FIDELITY: overlay drawings are for teaching).
-#include "tempus/box_overlay.h"
+#include "tempus/teaching/box_overlay.h"
 
 #include <algorithm>
 

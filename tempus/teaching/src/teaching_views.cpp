@@ -5,7 +5,7 @@
 // Sources: the paper, "A Modified Depth-Buffer", "Mathematical Model Of The Penumbra Effect"
 // (step (4): "If shadow face affects this pixel ... Z_sf < Z_pixel or Z_sb > Z_pixel").
 // Not emulated: nothing of 1984 (FIDELITY: teaching views go beyond the paper).
-#include "tempus/teaching_views.h"
+#include "tempus/teaching/teaching_views.h"
 
 #include <algorithm>
 #include <cmath>

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "tempus/box_stats.h"
+#include "tempus/teaching/box_stats.h"
 
 namespace tempus {
 

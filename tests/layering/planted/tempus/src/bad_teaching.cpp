@@ -1,0 +1,1 @@
+#include <tempus/teaching/box_overlay.h>

@@ -1,0 +1,1 @@
+#include <grinnell/device/device.h>
