@@ -215,12 +215,9 @@ class Page {
       tempus::ViewSpec spec;
       std::string error;
       if (!tempus::parseViewSpec(view, spec, error)) return "--view: " + error;
-      const std::size_t mapSize = m_options.layout == tempus::DeviceLayout::Default ? 256 : 4096;
-      m_coder = tempus::makeViewCoder(spec, *m_scene, *m_geometry, mapSize, error);
-      if (!m_coder) return "--view: " + error;
-      m_options.indexCoder = m_coder.get();
+      m_coder = tempus::attachViewCoder(spec, *m_scene, *m_geometry, m_options, error);
+      if (!m_coder) return error;
       m_view = spec;
-      if (const auto refusal = tempus::boxWriterRefusal(m_scene->width, m_scene->height, m_options)) return *refusal;
     }
     if (!volumes.empty()) {
       // As tempus render --volumes makes it (volume_wireframe.h); its vectors follow the last box.

@@ -81,17 +81,8 @@ bool TeachingSession::bind(bool throughDevice, BoxWriterOptions& writer, std::st
     return false;
   }
   if (m_plan.view) {
-    const std::size_t mapSize = writer.layout == DeviceLayout::Default ? 256 : 4096;
-    m_coder = makeViewCoder(*m_plan.view, m_scene, m_geometry, mapSize, error);
-    if (!m_coder) {
-      error = "--view: " + error;
-      return false;
-    }
-    writer.indexCoder = m_coder.get();
-    if (const auto refusal = boxWriterRefusal(m_scene.width, m_scene.height, writer)) {
-      error = *refusal;
-      return false;
-    }
+    m_coder = attachViewCoder(*m_plan.view, m_scene, m_geometry, writer, error);
+    if (!m_coder) return false;
   }
   if (!m_plan.volumes.empty()) {
     auto wireframe = volumesWireframe(m_scene, m_geometry, m_plan.volumes, error);

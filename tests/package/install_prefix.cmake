@@ -15,7 +15,8 @@ set(prefix "${WORK}/moved")
 foreach(f bin/tempus bin/gmr27 bin/surfsup bin/perfplot lib/cmake/Tempus/TempusConfig.cmake
           lib/cmake/Tempus/TempusConfigVersion.cmake lib/cmake/Tempus/TempusTargets.cmake
           share/tempus/scenes/fig03.surf share/tempus/docs/architecture.md share/tempus/LICENSE
-          share/tempus/README.md include/tempus/renderer.h include/grinnell/device/device.h)
+          share/tempus/README.md include/tempus/renderer.h include/grinnell/device/device.h
+          include/tempus/teaching/pace.h)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "the install has no ${f}")
   endif()

@@ -275,6 +275,35 @@ TEST(TeachingViews, WriterRefusals) {
   EXPECT_EQ(boxWriterRefusal(64, 48, o), "a false-colour view loads its own palette into the colour maps (no --lut)");
 }
 
+// The coder as tempus render --view and the page put it into the box writer: the map of the
+// writer's device, and the writer's own refusals.
+TEST(TeachingViews, AttachedToTheWriter) {
+  const Rendered r(viewScene());
+  ViewSpec v;
+  std::string e;
+  ASSERT_TRUE(parseViewSpec("regions", v, e));
+  for (const DeviceLayout layout : {DeviceLayout::Default, DeviceLayout::Maryland}) {
+    BoxWriterOptions o;
+    o.layout = layout;
+    const auto view = attachViewCoder(v, r.scene, r.geometry, o, e);
+    ASSERT_NE(view, nullptr) << e;
+    EXPECT_EQ(o.indexCoder, view.get());
+    // The background is the map's last entry: 256 on the default unit, 4096 on the Maryland one.
+    EXPECT_EQ(view->palette().size(), layout == DeviceLayout::Default ? 256u : 4096u);
+    EXPECT_EQ(view->palette(), coder(r, "regions", view->palette().size())->palette());
+  }
+  BoxWriterOptions o;
+  o.encoding = BoxEncoding::ByteUnpacker;
+  EXPECT_EQ(attachViewCoder(v, r.scene, r.geometry, o, e), nullptr);
+  EXPECT_EQ(e, "a false-colour view is sent one index per WID word (no --unpacker)");
+  EXPECT_EQ(o.indexCoder, nullptr);
+  ASSERT_TRUE(parseViewSpec("flags:floor", v, e));
+  BoxWriterOptions plain;
+  EXPECT_EQ(attachViewCoder(v, r.scene, r.geometry, plain, e), nullptr);
+  EXPECT_EQ(e, "--view: object 'floor' casts no shadow (it is not a caster)");
+  EXPECT_EQ(plain.indexCoder, nullptr);
+}
+
 // The --volumes wireframe (volume_wireframe.h) as the program and the page draw it: for each
 // light asked, each point source asked, the volume's edges and then its cross (none at infinity).
 TEST(VolumesWireframe, TheVolumesAskedForInOrder) {

@@ -340,4 +340,23 @@ std::unique_ptr<IndexCoder> makeViewCoder(const ViewSpec& spec, const Scene& sce
   return std::make_unique<FlagsView>(geometry.volumes[geometry.volumeIndex(*caster, *light, point)], mapSize);
 }
 
+std::unique_ptr<IndexCoder> attachViewCoder(const ViewSpec& spec, const Scene& scene,
+                                            const FrameGeometry& geometry, BoxWriterOptions& writer,
+                                            std::string& error) {
+  writer.indexCoder = nullptr;
+  const std::size_t mapSize = writer.layout == DeviceLayout::Default ? 256 : 4096;
+  std::unique_ptr<IndexCoder> coder = makeViewCoder(spec, scene, geometry, mapSize, error);
+  if (!coder) {
+    error = "--view: " + error;
+    return nullptr;
+  }
+  writer.indexCoder = coder.get();
+  if (const auto refusal = boxWriterRefusal(scene.width, scene.height, writer)) {
+    error = *refusal;
+    writer.indexCoder = nullptr;
+    return nullptr;
+  }
+  return coder;
+}
+
 }  // namespace tempus

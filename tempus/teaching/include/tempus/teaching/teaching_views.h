@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "tempus/box_writer.h"
 #include "tempus/frame_geometry.h"
 #include "tempus/index_coder.h"
 #include "tempus/scene.h"
@@ -55,6 +56,14 @@ std::optional<std::size_t> findCaster(const Scene& scene, const FrameGeometry& g
 std::unique_ptr<IndexCoder> makeViewCoder(const ViewSpec& spec, const Scene& scene,
                                           const FrameGeometry& geometry, std::size_t mapSize,
                                           std::string& error);
+
+// The view's coder for `writer`'s device (a map of 256 entries on the default unit, 4096 on the
+// Maryland one), put into writer.indexCoder, and the writer checked again for the scene's image
+// (boxWriterRefusal), as tempus render --view and the browser page make it. Nothing with `error`
+// ("--view: ..." or the writer's refusal), and writer.indexCoder then null.
+std::unique_ptr<IndexCoder> attachViewCoder(const ViewSpec& spec, const Scene& scene,
+                                            const FrameGeometry& geometry, BoxWriterOptions& writer,
+                                            std::string& error);
 
 // The indices the views use, for the legends (docs/teaching.md) and the tests.
 namespace view_index {
