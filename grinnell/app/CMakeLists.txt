@@ -13,7 +13,8 @@ add_executable(gmr27
   live_window.cpp
   program_input.cpp
   unpacker_data.cpp)
-target_link_libraries(gmr27 PRIVATE tempus::version grinnell::device grinnell::trace grinnell::link imageio::imageio fileio::fileio cli::cli cmdline::cmdline CLI11::CLI11 tempus::cli_numbers)
+target_link_libraries(gmr27 PRIVATE tempus::version grinnell::device grinnell::trace grinnell::link fileio::fileio cli::cli cmdline::cmdline CLI11::CLI11 tempus::cli_numbers)
+tempus_link_imageio(gmr27)
 target_compile_definitions(gmr27 PRIVATE TEMPUS_VERSION="${PROJECT_VERSION}")
 if(TEMPUS_WINDOW)
   target_link_libraries(gmr27 PRIVATE grinnell::window)

@@ -1,30 +1,32 @@
-// OpenImageIO lives in imageio's sources (this file, image_stream.cpp and output_proxy.cpp): its
-// headers bundle their own fmt and its start-up is slow, so nothing else in the project sees it.
+// imageio's front: each call loads the image module on first use (codec_loader.h) and hands it the
+// program's OutputFile. No OpenImageIO here: a program that reads and writes no image never maps it.
 #include "imageio/image_io.h"
 
-#include <cstring>
-#include <memory>
-
-#include <OpenImageIO/imageio.h>
-
-#include "output_proxy.h"
+#include "codec_loader.h"
 
 namespace imageio {
 
-using detail::OutputProxy;
-using OIIO::ImageInput;
-using OIIO::ImageOutput;
-using OIIO::ImageSpec;
-using OIIO::TypeDesc;
+using detail::codecFor;
+using detail::FileOutput;
+using detail::loadCodec;
+
+namespace {
+
+// loadCodec() for reading `path`: `error` is "cannot read 'path': why" when it cannot be loaded.
+const codec::Codec* codecToRead(const std::string& path, std::string& error) {
+  std::string why;
+  const codec::Codec* codec = loadCodec(why);
+  if (!codec) error = "cannot read '" + path + "': " + why;
+  return codec;
+}
+
+}  // namespace
 
 bool writeImage(fileio::OutputFile& out, const Image& image, std::string& error) {
-  OutputProxy proxy(out);
-  auto encoder = detail::openEncoder(out, proxy, error);
-  if (!encoder) return false;
-  ImageSpec spec(image.width, image.height, image.channels, TypeDesc::UINT8);
-  detail::applyMetadata(spec, image.metadata, encoder->format_name());
-  const bool ok = encoder->open(out.path(), spec) && encoder->write_image(TypeDesc::UINT8, image.pixels.data());
-  return detail::finishEncoder(*encoder, ok, out, error);
+  const codec::Codec* codec = codecFor(out, error);
+  if (!codec) return false;
+  FileOutput output(out);
+  return codec->writeImage(output, image, error);
 }
 
 bool writeImage(const std::string& path, const Image& image, std::string& error) {
@@ -33,75 +35,23 @@ bool writeImage(const std::string& path, const Image& image, std::string& error)
 }
 
 std::optional<Image> readImage(const std::string& path, std::string& error) {
-  auto in = ImageInput::open(path);
-  if (!in) {
-    error = "cannot read '" + path + "': " + OIIO::geterror();
-    return std::nullopt;
-  }
-  const ImageSpec& spec = in->spec();
-  Image image;
-  image.width = spec.width;
-  image.height = spec.height;
-  image.channels = spec.nchannels;
-  image.pixels.resize(std::size_t(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, TypeDesc::UINT8, image.pixels.data())) {
-    error = "cannot read '" + path + "': " + in->geterror();
-    return std::nullopt;
-  }
-  in->close();
-  return image;
+  const codec::Codec* codec = codecToRead(path, error);
+  if (!codec) return std::nullopt;
+  return codec->readImage(path, error);
 }
 
 std::optional<Metadata> readMetadata(const std::string& path, std::string& error) {
-  auto in = ImageInput::open(path);
-  if (!in) {
-    error = "cannot read '" + path + "': " + OIIO::geterror();
-    return std::nullopt;
-  }
-  Metadata m;
-  const ImageSpec& spec = in->spec();
-  for (const OIIO::ParamValue& p : spec.extra_attribs) {
-    if (p.name() == "oiio:ColorSpace") {
-      m.colourSpace = p.get_string();
-    } else if (p.type() == TypeDesc::STRING) {
-      m.text.emplace_back(p.name().string(), p.get_string());
-    } else if (p.type() == OIIO::TypeMatrix44) {
-      std::array<float, 16> values{};
-      std::memcpy(values.data(), p.data(), sizeof values);
-      m.matrices.emplace_back(p.name().string(), values);
-    }
-  }
-  in->close();
-  return m;
+  const codec::Codec* codec = codecToRead(path, error);
+  if (!codec) return std::nullopt;
+  return codec->readMetadata(path, error);
 }
 
 bool writeGif(fileio::OutputFile& out, const std::vector<Image>& frames, int delayCentiseconds,
               std::string& error, const std::function<bool(int, int)>& frameDone) {
-  if (frames.empty()) {
-    out.fail("no frames");
-    error = out.error();
-    return false;
-  }
-  OutputProxy proxy(out);
-  auto encoder = detail::openEncoder(out, proxy, error);
-  if (!encoder) return false;
-  bool ok = true;
-  for (std::size_t i = 0; i < frames.size() && ok; ++i) {
-    const Image& f = frames[i];
-    ImageSpec spec(f.width, f.height, f.channels, TypeDesc::UINT8);
-    const int fps[2] = {100, delayCentiseconds > 0 ? delayCentiseconds : 1};
-    spec.attribute("FramesPerSecond", TypeDesc::TypeRational, fps);
-    spec.attribute("oiio:LoopCount", 0);
-    ok = encoder->open(out.path(), spec, i == 0 ? ImageOutput::Create : ImageOutput::AppendSubimage) &&
-         encoder->write_image(TypeDesc::UINT8, f.pixels.data());
-    if (ok && frameDone && !frameDone(int(i) + 1, int(frames.size()))) {
-      encoder->close();
-      out.fail("stopped");
-      error = "stopped";
-      return false;
-    }
-  }
-  return detail::finishEncoder(*encoder, ok, out, error);
+  const codec::Codec* codec = codecFor(out, error);
+  if (!codec) return false;
+  FileOutput output(out);
+  return codec->writeGif(output, frames, delayCentiseconds, error, frameDone);
 }
 
 const Channel* ChannelImage::find(const std::string& name) const {
@@ -112,78 +62,16 @@ const Channel* ChannelImage::find(const std::string& name) const {
 }
 
 bool writeExr(fileio::OutputFile& out, const ChannelImage& image, std::string& error) {
-  OutputProxy proxy(out);
-  auto encoder = detail::openEncoder(out, proxy, error);
-  if (!encoder) return false;
-  const int n = int(image.channels.size());
-  ImageSpec spec(image.width, image.height, n, TypeDesc::FLOAT);
-  spec.channelnames.clear();
-  spec.channelformats.clear();
-  for (const Channel& c : image.channels) {
-    spec.channelnames.push_back(c.name);
-    spec.channelformats.push_back(c.type == Channel::Type::Float ? TypeDesc::FLOAT
-                                                                 : TypeDesc::UINT32);
-  }
-  spec.alpha_channel = -1;
-  spec.z_channel = -1;
-  spec.attribute("compression", "zip");
-  detail::applyMetadata(spec, image.metadata, encoder->format_name());
-  // Both channel types are 4 bytes: interleave them into one native buffer.
-  const std::size_t pixels = std::size_t(image.width) * image.height;
-  std::vector<std::uint32_t> buffer(pixels * std::size_t(n));
-  for (int c = 0; c < n; ++c) {
-    const Channel& ch = image.channels[std::size_t(c)];
-    for (std::size_t i = 0; i < pixels; ++i) {
-      std::uint32_t bits = 0;
-      if (ch.type == Channel::Type::Float) {
-        std::memcpy(&bits, &ch.floats[i], 4);
-      } else {
-        bits = ch.uints[i];
-      }
-      buffer[i * std::size_t(n) + std::size_t(c)] = bits;
-    }
-  }
-  const bool ok = encoder->open(out.path(), spec) && encoder->write_image(TypeDesc::UNKNOWN, buffer.data());
-  return detail::finishEncoder(*encoder, ok, out, error);
+  const codec::Codec* codec = codecFor(out, error);
+  if (!codec) return false;
+  FileOutput output(out);
+  return codec->writeExr(output, image, error);
 }
 
 std::optional<ChannelImage> readExr(const std::string& path, std::string& error) {
-  auto in = ImageInput::open(path);
-  if (!in) {
-    error = "cannot read '" + path + "': " + OIIO::geterror();
-    return std::nullopt;
-  }
-  const ImageSpec& spec = in->spec();
-  ChannelImage image;
-  image.width = spec.width;
-  image.height = spec.height;
-  const std::size_t pixels = std::size_t(spec.width) * spec.height;
-  for (int c = 0; c < spec.nchannels; ++c) {
-    Channel ch;
-    ch.name = spec.channelnames[std::size_t(c)];
-    const TypeDesc t = spec.channelformat(c);
-    if (t == TypeDesc::UINT32 || t == TypeDesc::INT32) {
-      ch.type = Channel::Type::Uint;
-      ch.uints.resize(pixels);
-      if (!in->read_image(0, 0, c, c + 1, TypeDesc::UINT32, ch.uints.data())) {
-        error = "cannot read '" + path + "': " + in->geterror();
-        return std::nullopt;
-      }
-    } else {
-      ch.type = Channel::Type::Float;
-      ch.floats.resize(pixels);
-      if (!in->read_image(0, 0, c, c + 1, TypeDesc::FLOAT, ch.floats.data())) {
-        error = "cannot read '" + path + "': " + in->geterror();
-        return std::nullopt;
-      }
-    }
-    image.channels.push_back(std::move(ch));
-  }
-  for (const OIIO::ParamValue& p : spec.extra_attribs) {
-    if (p.type() == TypeDesc::STRING) image.metadata.text.emplace_back(p.name().string(), p.get_string());
-  }
-  in->close();
-  return image;
+  const codec::Codec* codec = codecToRead(path, error);
+  if (!codec) return std::nullopt;
+  return codec->readExr(path, error);
 }
 
 }  // namespace imageio

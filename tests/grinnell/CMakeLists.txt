@@ -78,7 +78,8 @@ endforeach()
 
 # A helper that compares decoded pixels with hand-written descriptions (never file bytes).
 add_executable(gmr27_test_tool gmr27_test_tool.cpp)
-target_link_libraries(gmr27_test_tool PRIVATE imageio::imageio grinnell::device grinnell::trace)
+target_link_libraries(gmr27_test_tool PRIVATE grinnell::device grinnell::trace)
+tempus_link_imageio(gmr27_test_tool)
 
 set(_p ${CMAKE_CURRENT_SOURCE_DIR}/programs)
 set(_s ${CMAKE_CURRENT_SOURCE_DIR}/scripts)

@@ -5,7 +5,9 @@ cmake_minimum_required(VERSION 3.25)
 # grinnell; grinnell includes neither tempus nor surfsup; grinnell's protocol includes nothing else
 # of grinnell; the tempus library includes no grinnell target but the protocol, no presenter and
 # no image I/O, and neither includes nor links the teaching library above it; the teaching library
-# includes nothing the browser page cannot run; and only the imageio library links OpenImageIO.
+# includes nothing the browser page cannot run; and only the image module (imageio/oiio, the
+# target imageio_oiio) sees and links OpenImageIO: not even imageio's front, which loads the
+# module at run time.
 set(_failures "")
 
 function(check_dir dir forbidden_regex why)
@@ -39,6 +41,9 @@ endforeach()
 check_dir(tempus/teaching "${_inc}(grinnell/(device|trace|link|window|presenter)|imageio/|GLFW/|OpenImageIO/|fileio/|cli/|CLI/)" "the teaching library runs in the browser page: no device, presenter, image I/O, files or command line")
 foreach(_d surfsup tempus/include tempus/src tempus/teaching grinnell)
   check_dir(${_d} "${_inc}OpenImageIO/" "only imageio may use OpenImageIO")
+endforeach()
+foreach(_d imageio/include imageio/src)
+  check_dir(${_d} "${_inc}OpenImageIO/" "only the image module (imageio/oiio) may use OpenImageIO: the front loads it at run time")
 endforeach()
 check_dir(cli "${_inc}(surfsup|tempus|grinnell|imageio|perfplot|fileio|OpenImageIO|GLFW|glm|CLI)/" "cli depends on the standard library and POSIX only")
 check_dir(fileio "${_inc}(surfsup|tempus|grinnell|imageio|perfplot|OpenImageIO|GLFW|glm|CLI)/" "fileio depends on the standard library and POSIX only")
@@ -91,8 +96,8 @@ foreach(_t IN LISTS _targets)
   if(_t STREQUAL "tempus_core" AND "tempus_teaching" IN_LIST _seen)
     set(_failures "${_failures}\n  library target 'tempus_core' links 'tempus_teaching' (the teaching library sits above the renderer)")
   endif()
-  if(_oiio AND NOT _t STREQUAL "imageio")
-    set(_failures "${_failures}\n  library target '${_t}' links OpenImageIO (only imageio may)")
+  if(_oiio AND NOT _t STREQUAL "imageio_oiio")
+    set(_failures "${_failures}\n  library target '${_t}' links OpenImageIO (only the image module imageio_oiio may)")
   endif()
 endforeach()
 

@@ -12,7 +12,8 @@ if(NOT code EQUAL 0)
 endif()
 file(RENAME "${WORK}/staged" "${WORK}/moved")
 set(prefix "${WORK}/moved")
-foreach(f bin/tempus bin/gmr27 bin/surfsup bin/perfplot lib/cmake/Tempus/TempusConfig.cmake
+foreach(f bin/tempus bin/gmr27 bin/surfsup bin/perfplot lib/tempus/libtempus-imageio.so
+          lib/cmake/Tempus/TempusConfig.cmake
           lib/cmake/Tempus/TempusConfigVersion.cmake lib/cmake/Tempus/TempusTargets.cmake
           share/tempus/scenes/fig03.surf share/tempus/docs/architecture.md share/tempus/LICENSE
           share/tempus/README.md include/tempus/renderer.h include/grinnell/device/device.h

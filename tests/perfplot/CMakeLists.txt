@@ -6,7 +6,7 @@ tempus_gtest(perfplot_tests
   LIBS perfplot::core Tempus::grinnell_device LABELS perfplot)
 
 add_executable(png_check png_check.cpp)
-target_link_libraries(png_check PRIVATE imageio::imageio)
+tempus_link_imageio(png_check)
 
 set(P $<TARGET_FILE:perfplot>)
 set(K $<TARGET_FILE:png_check>)

@@ -7,7 +7,7 @@ tempus_gtest(box_writer_tests
   LIBS Tempus::tempus_core Tempus::grinnell_device)
 
 add_executable(check_tool check_tool.cpp)
-target_link_libraries(check_tool PRIVATE imageio::imageio)
+tempus_link_imageio(check_tool)
 
 set(_scenes ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 set(_room ${_scenes}/colour_room.surf)

@@ -1,7 +1,7 @@
 # Frames larger than the device: they bypass it and stream to their files box by box. Each test
 # is one CTest entry driven by tests/programs/run_steps.cmake; images compare by decoded pixels.
 add_executable(records_check records_check.cpp)
-target_link_libraries(records_check PRIVATE imageio::imageio)
+tempus_link_imageio(records_check)
 
 set(T $<TARGET_FILE:tempus>)
 set(C $<TARGET_FILE:check_tool>)

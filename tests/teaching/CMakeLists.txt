@@ -10,7 +10,7 @@ tempus_gtest(teaching_tests
 target_include_directories(teaching_tests PRIVATE ${PROJECT_SOURCE_DIR}/tempus/app)
 
 add_executable(teaching_check teaching_check.cpp)
-target_link_libraries(teaching_check PRIVATE imageio::imageio)
+tempus_link_imageio(teaching_check)
 
 set(_scene ${CMAKE_CURRENT_SOURCE_DIR}/scenes/fig00.surf)
 set(_work ${CMAKE_CURRENT_BINARY_DIR}/work)

@@ -11,5 +11,6 @@ tempus_library(perfplot_core perfplot::core
 target_link_libraries(perfplot_core PUBLIC grinnell::protocol PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(perfplot main.cpp)
-target_link_libraries(perfplot PRIVATE tempus::version perfplot::core grinnell::device grinnell::trace imageio::imageio fileio::fileio cli::cli cmdline::cmdline
+target_link_libraries(perfplot PRIVATE tempus::version perfplot::core grinnell::device grinnell::trace fileio::fileio cli::cli cmdline::cmdline
                       CLI11::CLI11 tempus::cli_numbers)
+tempus_link_imageio(perfplot)

@@ -1,7 +1,9 @@
 #pragma once
-// The one image-I/O module: every image file the project reads or writes goes through here, and
-// only this module links OpenImageIO (its start-up cost and heavy dependencies stay at the edge;
-// libraries, unit tests and benchmarks never load it).
+// The one image-I/O module: every image file the project reads or writes goes through here. The
+// work is done by OpenImageIO in the image module (libtempus-imageio.so), which these functions
+// load the first time they are called: a program that reads and writes no image never maps
+// OpenImageIO, and libraries, unit tests and benchmarks never load it. When the module cannot be
+// loaded each function fails like any other I/O failure, its error saying why.
 //
 // Every file is written through fileio (fileio/output_file.h): OpenImageIO encodes into an
 // OutputFile, every byte checked, and the file appears only when it is committed, so a failure

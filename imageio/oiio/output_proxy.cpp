@@ -22,7 +22,7 @@ std::size_t OutputProxy::pread(void* data, std::size_t size, int64_t offset) {
   return m_out.readAt(data, size, std::uint64_t(offset));
 }
 
-std::unique_ptr<OIIO::ImageOutput> openEncoder(fileio::OutputFile& out, OutputProxy& proxy, std::string& error) {
+std::unique_ptr<OIIO::ImageOutput> openEncoder(codec::Output& out, OutputProxy& proxy, std::string& error) {
   auto encoder = OIIO::ImageOutput::create(out.path());
   std::string why;
   if (!encoder) {
@@ -57,7 +57,7 @@ void applyMetadata(OIIO::ImageSpec& spec, const Metadata& metadata, const std::s
   for (const auto& [name, m] : metadata.matrices) spec.attribute(name, OIIO::TypeMatrix44, m.data());
 }
 
-bool finishEncoder(OIIO::ImageOutput& encoder, bool ok, fileio::OutputFile& out, std::string& error) {
+bool finishEncoder(OIIO::ImageOutput& encoder, bool ok, codec::Output& out, std::string& error) {
   ok = encoder.close() && ok;
   if (!ok) {
     const std::string why = encoder.geterror();
