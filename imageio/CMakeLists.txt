@@ -32,7 +32,11 @@ set_target_properties(imageio_oiio PROPERTIES
 target_include_directories(imageio_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR}/src
                                                 $<TARGET_PROPERTY:fileio,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(imageio_oiio PRIVATE OpenImageIO::OpenImageIO)
-target_link_options(imageio_oiio PRIVATE -Wl,-z,defs)
+# (clang links no sanitizer runtime into a shared object, so there its symbols would count as
+# undefined: the check is left to the other builds.)
+if(NOT (TEMPUS_SANITIZE AND CMAKE_CXX_COMPILER_ID MATCHES "Clang"))
+  target_link_options(imageio_oiio PRIVATE -Wl,-z,defs)
+endif()
 install(TARGETS imageio_oiio LIBRARY DESTINATION ${_module_install_dir})
 
 # tempus_link_imageio(TARGET): an executable that reads or writes images links the front, is built
