@@ -7,6 +7,8 @@
 #include <fpmath/fpmath.h>
 #include <glm/geometric.hpp>
 
+#include "tempus/lanes.h"
+
 namespace tempus {
 
 namespace {
@@ -105,6 +107,111 @@ void cellReach(const BufferBox& box, const Scene& scene, std::size_t cell, std::
   for (std::size_t l = 0; l < scene.lights.size(); ++l) reachOf(box, l, scene.lights[l].n(), cell, out[l]);
 }
 
+namespace {
+
+// What the four-lane path needs of each object: whether its cells take it (not a light's own
+// shape, no specular term) and the diffuse factor kd C, the same product reflected() forms.
+struct LaneObject {
+  bool lanes = false;
+  Vec3 kdC{0.0};
+};
+
+// The lights as the four-lane path reads them.
+struct LaneLight {
+  bool atInfinity = false;
+  Vec3 toward{0.0};   // -direction, toward a source at infinity
+  Vec3 position{0.0};
+  Vec3 perPoint{0.0}; // I / n
+  double n = 0.0;
+  double c = 0.0;     // scene.c + 0, the divisor of a source at infinity
+};
+
+// Four neighbouring cells of the box, cells i to i + 3, shaded as shadePoint shades each: the
+// same operations in the same order on each lane (lanes.h), so the same bits. `take[k]` says
+// whether cell i + k is shaded here (`objectOf[k]` its object); the others are left to the caller.
+void shadeFour(BufferBox& box, const Scene& scene, const ShadingConstants& k, const std::vector<LaneObject>& objects,
+               const std::vector<LaneLight>& lights, std::size_t i, const bool* take, const int* objectOf) {
+  using namespace lanes;
+  // A lane not taken computes on an empty cell's values; its results are not stored.
+  const Vec3* p = box.P.data() + i;
+  const Vec3* nrm = box.N.data() + i;
+  const Vec3x4 P{F64x4{p[0].x, p[1].x, p[2].x, p[3].x}, F64x4{p[0].y, p[1].y, p[2].y, p[3].y},
+                 F64x4{p[0].z, p[1].z, p[2].z, p[3].z}};
+  const Vec3x4 N{F64x4{nrm[0].x, nrm[1].x, nrm[2].x, nrm[3].x}, F64x4{nrm[0].y, nrm[1].y, nrm[2].y, nrm[3].y},
+                 F64x4{nrm[0].z, nrm[1].z, nrm[2].z, nrm[3].z}};
+  Vec3x4 I, kdC;
+  const std::size_t o0 = take[0] ? std::size_t(objectOf[0]) : 0, o1 = take[1] ? std::size_t(objectOf[1]) : 0,
+                    o2 = take[2] ? std::size_t(objectOf[2]) : 0, o3 = take[3] ? std::size_t(objectOf[3]) : 0;
+  if (o0 == o1 && o1 == o2 && o2 == o3) {
+    const Vec3& a = k.ambient[o0];
+    const Vec3& d = objects[o0].kdC;
+    I = {splat(a.x), splat(a.y), splat(a.z)};  // Ia ka C
+    kdC = {splat(d.x), splat(d.y), splat(d.z)};
+  } else {
+    const Vec3 &a0 = k.ambient[o0], &a1 = k.ambient[o1], &a2 = k.ambient[o2], &a3 = k.ambient[o3];
+    const Vec3 &d0 = objects[o0].kdC, &d1 = objects[o1].kdC, &d2 = objects[o2].kdC, &d3 = objects[o3].kdC;
+    I = {F64x4{a0.x, a1.x, a2.x, a3.x}, F64x4{a0.y, a1.y, a2.y, a3.y}, F64x4{a0.z, a1.z, a2.z, a3.z}};
+    kdC = {F64x4{d0.x, d1.x, d2.x, d3.x}, F64x4{d0.y, d1.y, d2.y, d3.y}, F64x4{d0.z, d1.z, d2.z, d3.z}};
+  }
+  const std::size_t cells = box.cells();
+  const std::uint8_t* flags = box.flags.data() + i;
+  const std::uint32_t* darkness = box.darkness.data() + i;
+  const F64x4 zero = splat(0.0);
+  for (std::size_t li = 0; li < lights.size(); ++li) {
+    const LaneLight& light = lights[li];
+    Vec3x4 L;
+    F64x4 divisor;
+    I64x4 valid;
+    if (light.atInfinity) {
+      L = {splat(light.toward.x), splat(light.toward.y), splat(light.toward.z)};
+      divisor = splat(light.c);
+      valid = I64x4{-1, -1, -1, -1};
+    } else {
+      const Vec3x4 toLight{splat(light.position.x) - P.x, splat(light.position.y) - P.y,
+                           splat(light.position.z) - P.z};
+      const F64x4 d = lanes::sqrt(dot(toLight, toLight));  // glm::length
+      valid = (I64x4)(d > zero);                            // else the light adds nothing
+      L = {toLight.x / d, toLight.y / d, toLight.z / d};
+      divisor = splat(scene.c) + d;
+    }
+    // dl; the reach n - dl; and I_att = (I / n)(n - (n - reach)) as shadePoint and
+    // attenuatedIntensity form it.
+    const std::uint8_t* f = flags + li * cells;
+    const std::uint32_t* dk = darkness + li * cells;
+    const F64x4 dl{(f[0] & SF_EXISTS) ? double(dk[0]) : 0.0, (f[1] & SF_EXISTS) ? double(dk[1]) : 0.0,
+                   (f[2] & SF_EXISTS) ? double(dk[2]) : 0.0, (f[3] & SF_EXISTS) ? double(dk[3]) : 0.0};
+    const F64x4 n = splat(light.n);
+    const F64x4 lit = n - dl;
+    const F64x4 factor = n - (n - lit);
+    const F64x4 qx = (splat(light.perPoint.x) * factor) / divisor;
+    const F64x4 qy = (splat(light.perPoint.y) * factor) / divisor;
+    const F64x4 qz = (splat(light.perPoint.z) * factor) / divisor;
+    // reflected() without a specular term: kd C (L . N) where L . N > 0, else 0.
+    const F64x4 LN = dot(L, N);
+    const I64x4 facing = (I64x4)(LN > zero);
+    const F64x4 rx = select(facing, kdC.x * LN, zero);
+    const F64x4 ry = select(facing, kdC.y * LN, zero);
+    const F64x4 rz = select(facing, kdC.z * LN, zero);
+    I.x = select(valid, I.x + qx * rx, I.x);
+    I.y = select(valid, I.y + qy * ry, I.y);
+    I.z = select(valid, I.z + qz * rz, I.z);
+  }
+  Vec3* out = box.intensity.data() + i;
+  for (int lane = 0; lane < WIDTH; ++lane) {
+    if (take[lane]) out[lane] = Vec3(I.x[lane], I.y[lane], I.z[lane]);
+  }
+}
+
+}  // namespace
+
+Vec3 shadeCell(const BufferBox& box, const Scene& scene, std::size_t cell) {
+  if (box.object[cell] < 0) return Vec3(0.0);
+  const ShadingConstants k(scene);
+  std::vector<LightReach> reach;
+  cellReach(box, scene, cell, reach);
+  return shadePoint(k, scene, std::size_t(box.object[cell]), box.P[cell], box.N[cell], reach.data());
+}
+
 void shadeBox(BufferBox& box, const Scene& scene) {
   const ShadingConstants k(scene);
   const std::size_t cells = box.cells();
@@ -112,14 +219,52 @@ void shadeBox(BufferBox& box, const Scene& scene) {
   std::vector<LightReach> reach(lightCount);
   std::vector<int> counts;  // n of each light
   for (const SceneLight& l : scene.lights) counts.push_back(l.n());
-  for (std::size_t i = 0; i < cells; ++i) {
+  // One cell as shadeCell shades it, with the frame's constants made once.
+  const auto shadeOne = [&](std::size_t i) {
     if (box.object[i] < 0) {
       box.intensity[i] = Vec3(0.0);
-      continue;
+      return;
     }
     for (std::size_t l = 0; l < lightCount; ++l) reachOf(box, l, counts[l], i, reach[l]);
     box.intensity[i] = shadePoint(k, scene, std::size_t(box.object[i]), box.P[i], box.N[i], reach.data());
+  };
+  // The four-lane path takes a light's reach as n - dl: not with transmissions kept per point
+  // source, which the reach sums and per-point shading reads.
+  std::size_t i = 0;
+  if (!box.unionSets.hasTransmission()) {
+    std::vector<LaneObject> objects(scene.objects.size());
+    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+      const SceneObject& object = scene.objects[o];
+      objects[o].lanes = object.lightIndex < 0 && object.material.specular == 0.0;
+      objects[o].kdC = object.material.kd * object.material.colour;
+    }
+    std::vector<LaneLight> lights(lightCount);
+    for (std::size_t l = 0; l < lightCount; ++l) {
+      const SceneLight& light = scene.lights[l];
+      lights[l].atInfinity = light.atInfinity();
+      lights[l].toward = -light.direction;
+      lights[l].position = light.position;
+      lights[l].perPoint = k.perPoint[l];
+      lights[l].n = double(counts[l]);
+      lights[l].c = scene.c + 0.0;
+    }
+    for (; i + lanes::WIDTH <= cells; i += lanes::WIDTH) {
+      bool take[lanes::WIDTH];
+      int objectOf[lanes::WIDTH];
+      bool any = false;
+      for (int lane = 0; lane < lanes::WIDTH; ++lane) {
+        const int o = box.object[i + std::size_t(lane)];
+        objectOf[lane] = o;
+        take[lane] = o >= 0 && objects[std::size_t(o)].lanes;
+        any = any || take[lane];
+      }
+      if (any) shadeFour(box, scene, k, objects, lights, i, take, objectOf);
+      for (int lane = 0; lane < lanes::WIDTH; ++lane) {
+        if (!take[lane]) shadeOne(i + std::size_t(lane));
+      }
+    }
   }
+  for (; i < cells; ++i) shadeOne(i);
 }
 
 }  // namespace tempus

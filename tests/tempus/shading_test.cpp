@@ -1,12 +1,18 @@
 // 9. The shading formula evaluated by the test at known cells, and back-to-front compositing of
 // transparent planes against its closed form.
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include "scene_fixture.h"
 #include <tempus/encode8.h>
+#include <tempus/lanes.h>
+#include <tempus/shading.h>
 
 namespace tempus {
 namespace {
@@ -145,6 +151,98 @@ TEST(Shading, NormalsAreInterpolatedAtTheCellsPoint) {
     }
   }
   EXPECT_GT(triangles, 300);
+}
+
+// A lane's square root and quotient are the scalar's to the bit, the IEEE operations being
+// correctly rounded whatever carries them out: ordinary values, tiny and huge ones, subnormals,
+// zeros of both signs, infinities.
+TEST(Shading, ALaneGivesTheScalarsBits) {
+  std::mt19937_64 rng(25);
+  std::uniform_real_distribution<double> mantissa(1.0, 2.0);
+  std::uniform_int_distribution<int> exponent(-1074, 1023);
+  const auto value = [&] { return std::ldexp(mantissa(rng), exponent(rng)) * (rng() % 2 ? 1.0 : -1.0); };
+  const double special[] = {0.0, -0.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::denorm_min(),
+                            std::numeric_limits<double>::min(), std::numeric_limits<double>::max(), 1.0, 3.0};
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  int compared = 0;
+  for (int round = 0; round < 4096; ++round) {
+    double a[4], b[4];
+    for (int k = 0; k < 4; ++k) {
+      a[k] = round < 64 ? special[(round + k) % 8] : value();
+      b[k] = round < 64 ? special[(round / 8 + 3 * k) % 8] : value();
+    }
+    const lanes::F64x4 va{a[0], a[1], a[2], a[3]}, vb{b[0], b[1], b[2], b[3]};
+    const lanes::F64x4 q = va / vb, r = lanes::sqrt(va * va), s = va + vb * va;
+    for (int k = 0; k < 4; ++k) {
+      const double sq = std::sqrt(a[k] * a[k]);
+      const double quotient = a[k] / b[k];
+      const double sum = a[k] + b[k] * a[k];
+      // A NaN's payload is the machine's; that both are NaN is what must agree.
+      EXPECT_EQ(std::isnan(q[k]), std::isnan(quotient));
+      EXPECT_EQ(std::isnan(s[k]), std::isnan(sum));
+      if (!std::isnan(quotient)) {
+        EXPECT_EQ(bits(q[k]), bits(quotient)) << a[k] << " / " << b[k];
+      }
+      if (!std::isnan(sum)) {
+        EXPECT_EQ(bits(s[k]), bits(sum)) << a[k] << ", " << b[k];
+      }
+      EXPECT_EQ(bits(r[k]), bits(sq)) << a[k];
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 4 * 4096);
+  const lanes::F64x4 picked = lanes::select(lanes::I64x4{-1, 0, 0, -1}, lanes::splat(1.0), lanes::splat(-0.0));
+  EXPECT_EQ(bits(picked[0]), bits(1.0));
+  EXPECT_EQ(bits(picked[1]), bits(-0.0));
+  EXPECT_EQ(bits(picked[2]), bits(-0.0));
+  EXPECT_EQ(bits(picked[3]), bits(1.0));
+}
+
+// shadeBox, which shades four neighbouring cells at once where it can, leaves every cell the bits
+// shadeCell computes for it alone: boxes whose widths are not multiples of four, groups of four
+// that mix objects, uncovered cells, a specular object and a light's shape (shaded one by one),
+// a point, an infinite and a distributed light, under both fusions.
+TEST(Shading, FourCellsAtOnceKeepEachCellsBits) {
+  for (const bool unite : {false, true}) {
+    SceneFixture fx(101, 77);
+    fx.table.boxSize = 37;
+    auto& floor = fx.floor(9.0);
+    floor.material.colour = surfsup::Colour::fromRgb({0.9, 0.6, 0.3});
+    fx.box("dull", {1.5, 1.5, 1.5}, -1.0, 0.5);
+    auto& shiny = fx.box("shiny", {1.0, 1.0, 2.0}, 1.5, -0.5);
+    shiny.material.specular = 0.5;
+    shiny.material.glossiness = 12.0;
+    fx.camera({0, -9, 7}, {0, 0, 0.5}, 45.0);
+    fx.option("c", "1.5");
+    if (unite) {
+      fx.option("fusion", "union");
+      fx.option("light-shading", "points");
+    }
+    fx.pointLight("point", {3, 2, 5}, 0.7);
+    fx.infiniteLight("sun", {-0.4, 0.3, -1.0}, 0.4);
+    fx.squareLight("square", 1.0, {-2, -1, 4}, 12, surfsup::Sampling::Random, 7);
+    const Scene scene = fx.build();
+    CollectSink sink;
+    renderFrame(scene, prepareFrame(scene), sink, RenderOptions{});
+    int covered = 0, uncovered = 0, mixed = 0, specular = 0;
+    for (const BufferBox& b : sink.boxes) {
+      for (std::size_t i = 0; i < b.cells(); ++i) {
+        const Vec3 want = shadeCell(b, scene, i);
+        for (int c = 0; c < 3; ++c) {
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(b.intensity[i][c]), std::bit_cast<std::uint64_t>(want[c]))
+              << "box at " << b.rect.x0 << "," << b.rect.y0 << " cell " << i << " channel " << c;
+        }
+        const int o = b.object[i];
+        (o >= 0 ? covered : uncovered) += 1;
+        if (o >= 0 && scene.objects[std::size_t(o)].material.specular != 0.0) ++specular;
+        if (i % 4 == 3 && (b.object[i] != b.object[i - 1] || b.object[i - 1] != b.object[i - 3])) ++mixed;
+      }
+    }
+    EXPECT_GT(covered, 1000);
+    EXPECT_GT(uncovered, 0);
+    EXPECT_GT(mixed, 10);
+    EXPECT_GT(specular, 50);
+  }
 }
 
 }  // namespace

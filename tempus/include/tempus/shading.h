@@ -34,7 +34,13 @@ struct LightReach {
 // What reaches cell i of the box from every light.
 void cellReach(const BufferBox& box, const Scene& scene, std::size_t cell, std::vector<LightReach>& out);
 
-// Shades every covered cell of the box into box.intensity; uncovered cells are black.
+// The intensity of cell i of the box by the formula, one cell at a time (black where uncovered).
+Vec3 shadeCell(const BufferBox& box, const Scene& scene, std::size_t cell);
+
+// Shades every covered cell of the box into box.intensity; uncovered cells are black. The same
+// bits as shadeCell at every cell: where a light's reach is n - dl (no transmissions kept) and an
+// object has no specular term and is not a light's shape, four neighbouring cells are shaded at
+// once (tempus/lanes.h), each lane by the same operations in the same order.
 void shadeBox(BufferBox& box, const Scene& scene);
 
 }  // namespace tempus
