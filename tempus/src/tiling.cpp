@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "tempus/lanes.h"
+
 namespace tempus {
 
 void tilePolygons(BufferBox& box, const std::vector<TilePolygon>& polygons,
@@ -70,31 +72,66 @@ Vec3 surfaceNormal(const SceneObject& object, int face, const Vec3& p) {
   return glm::normalize(n / total);
 }
 
+namespace {
+
+// The cell's normal from its world point P: its face's, or interpolated, and turned to the eye on
+// a two-sided object.
+inline void resolveCell(BufferBox& box, const Scene& scene, const Vec3& eye, std::size_t i, const Vec3& P) {
+  const SceneObject& o = scene.objects[std::size_t(box.object[i])];
+  const std::size_t f = std::size_t(box.face[i]);
+  // surfaceNormal's own first case, taken here without the call for the common flat face.
+  Vec3 N = flatFace(o.mesh.faces[f]) ? o.planes[f].normal : surfaceNormal(o, box.face[i], P);
+  if (o.twoSided() && glm::dot(o.planes[f].normal, eye - P) < 0.0) {
+    N = -N;
+  }
+  box.P[i] = P;
+  box.N[i] = N;
+}
+
+}  // namespace
+
 // FIDELITY: "possibly an interpolated value that is computed during the tiling process": the
 // normal is interpolated after tiling, once per visible cell, at its world point P (mean value
 // coordinates of the face's vertex normals), not for every fragment the tiler writes.
 void resolveCells(BufferBox& box, const Scene& scene) {
+  using namespace lanes;
   const Camera& camera = scene.camera;
-  // The ray's column part once per column of the box (camera.worldPoint's own arithmetic).
-  std::vector<Vec3> columns;
-  columns.reserve(std::size_t(box.width()));
-  for (int x = box.rect.x0; x < box.rect.x1; ++x) columns.push_back(camera.rayColumn(x + 0.5));
+  // The ray's column part once per column of the box (camera.worldPoint's own arithmetic), its
+  // channels side by side for four columns at a time.
+  const std::size_t width = std::size_t(box.width());
+  std::vector<double> columns(3 * width);
+  double* cx = columns.data();
+  double* cy = cx + width;
+  double* cz = cy + width;
+  for (std::size_t k = 0; k < width; ++k) {
+    const Vec3 c = camera.rayColumn(box.rect.x0 + double(k) + 0.5);
+    cx[k] = c.x, cy[k] = c.y, cz[k] = c.z;
+  }
   const Vec3 eye = camera.eye();
+  const F64x4 ex = splat(eye.x), ey = splat(eye.y), ez = splat(eye.z);
   for (int y = box.rect.y0; y < box.rect.y1; ++y) {
     const Vec3 rowPart = camera.rayRow(y + 0.5);
-    for (int x = box.rect.x0; x < box.rect.x1; ++x) {
-      const std::size_t i = box.index(x, y);
-      if (box.object[i] < 0) continue;
-      const SceneObject& o = scene.objects[std::size_t(box.object[i])];
-      const Vec3 P = eye + (columns[std::size_t(x - box.rect.x0)] + rowPart) / box.w[i];
-      const std::size_t f = std::size_t(box.face[i]);
-      // surfaceNormal's own first case, taken here without the call for the common flat face.
-      Vec3 N = flatFace(o.mesh.faces[f]) ? o.planes[f].normal : surfaceNormal(o, box.face[i], P);
-      if (o.twoSided() && glm::dot(o.planes[f].normal, eye - P) < 0.0) {
-        N = -N;
+    const std::size_t row = box.index(box.rect.x0, y);
+    const int* objects = box.object.data() + row;
+    const double* w = box.w.data() + row;
+    std::size_t k = 0;
+    // P = eye + (column + row) / w, four cells at once: the same operations in the same order
+    // on each lane as on one cell below (tempus/lanes.h), so the same bits.
+    for (; k + WIDTH <= width; k += WIDTH) {
+      if ((objects[k] & objects[k + 1] & objects[k + 2] & objects[k + 3]) < 0) continue;  // all uncovered
+      const F64x4 wv{w[k], w[k + 1], w[k + 2], w[k + 3]};
+      const F64x4 px = ex + (F64x4{cx[k], cx[k + 1], cx[k + 2], cx[k + 3]} + splat(rowPart.x)) / wv;
+      const F64x4 py = ey + (F64x4{cy[k], cy[k + 1], cy[k + 2], cy[k + 3]} + splat(rowPart.y)) / wv;
+      const F64x4 pz = ez + (F64x4{cz[k], cz[k + 1], cz[k + 2], cz[k + 3]} + splat(rowPart.z)) / wv;
+      for (int lane = 0; lane < WIDTH; ++lane) {
+        if (objects[k + std::size_t(lane)] < 0) continue;
+        resolveCell(box, scene, eye, row + k + std::size_t(lane), Vec3(px[lane], py[lane], pz[lane]));
       }
-      box.P[i] = P;
-      box.N[i] = N;
+    }
+    for (; k < width; ++k) {
+      if (objects[k] < 0) continue;
+      const Vec3 P = eye + (Vec3(cx[k], cy[k], cz[k]) + rowPart) / w[k];
+      resolveCell(box, scene, eye, row + k, P);
     }
   }
 }
