@@ -13,6 +13,10 @@ add_library(tests::support ALIAS test_support)
 target_include_directories(test_support PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(test_support PUBLIC Tempus::surfsup glm::glm)
 
+# The library alone when only the benchmark's peer needs it (bench/embree/peer.cmake).
+if(NOT TEMPUS_TESTS)
+  return()
+endif()
 tempus_gtest(support_tests
   SOURCES convex2d_test.cpp raycast_test.cpp shadow_planes_test.cpp visible_fraction_test.cpp
   LIBS tests::support
