@@ -52,7 +52,7 @@ const Scene& sceneOf(int which) {
 void tempusFrame(benchmark::State& state, const Scene& scene) { bench::renderFrames(state, scene, int(state.range(0))); }
 
 // The ray tracer's frame, after the comparison.
-void embreeFrame(benchmark::State& state, const Scene& scene) {
+void embreeFrame(benchmark::State& state, const Scene& scene, bench::peer::Rays rays) {
   const int threads = int(state.range(0));
   bench::peer::FrameCounts ours, theirs;
   {
@@ -61,7 +61,7 @@ void embreeFrame(benchmark::State& state, const Scene& scene) {
     ro.threads = 2;
     tempus::renderFrame(scene, tempus::prepareFrame(scene), sink, ro);
   }
-  bench::peer::EmbreeFrame peer(scene, threads);
+  bench::peer::EmbreeFrame peer(scene, threads, rays);
   peer.trace(theirs, threads);
   const bench::peer::Comparison c = bench::peer::compare(scene, ours, theirs);
   state.counters["compared"] = double(c.compared);
@@ -86,19 +86,22 @@ void embreeFrame(benchmark::State& state, const Scene& scene) {
       benchmark::Counter(double(peer.shadowRays()) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
 }
 
-// peer/SCENE_RENDERER/THREADS: SCENE 0 is Figure 15, 1 the same with 1,024 point sources and union.
-void peer(benchmark::State& state, int which, bool embree) {
+// peer/SCENE_RENDERER/THREADS: SCENE fig15 is Figure 15, union1024 the same with 1,024 point
+// sources and union; RENDERER is TEMPUS or Embree, its shadow rays in packets of 16 or one by one.
+enum class By { Tempus, EmbreePackets, EmbreeSingle };
+void peer(benchmark::State& state, int which, By by) {
   const Scene& scene = sceneOf(which);
-  if (embree) {
-    embreeFrame(state, scene);
-  } else {
+  if (by == By::Tempus) {
     tempusFrame(state, scene);
+  } else {
+    embreeFrame(state, scene, by == By::EmbreePackets ? bench::peer::Rays::Packets : bench::peer::Rays::Single);
   }
 }
 
 }  // namespace
 
-BENCHMARK_CAPTURE(peer, fig15_tempus, 0, false)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(peer, fig15_embree, 0, true)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(peer, union1024_tempus, 1, false)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(peer, union1024_embree, 1, true)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(peer, fig15_tempus, 0, By::Tempus)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(peer, fig15_embree, 0, By::EmbreePackets)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(peer, fig15_embree_single, 0, By::EmbreeSingle)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(peer, union1024_tempus, 1, By::Tempus)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(peer, union1024_embree, 1, By::EmbreePackets)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

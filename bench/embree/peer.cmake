@@ -2,10 +2,16 @@
 # and of its test (tests/embree): built when Debian's libembree-dev (Embree 3) is found, left out
 # with a note when it is not. Included by bench/ and tests/embree; the first defines the target.
 # Sets TEMPUS_EMBREE_PEER to whether the target exists.
-if(TARGET tempus_embree_peer)
-  set(TEMPUS_EMBREE_PEER ON)
+get_property(_tempus_embree_looked GLOBAL PROPERTY TEMPUS_EMBREE_LOOKED)
+if(_tempus_embree_looked)
+  if(TARGET tempus_embree_peer)
+    set(TEMPUS_EMBREE_PEER ON)
+  else()
+    set(TEMPUS_EMBREE_PEER OFF)
+  endif()
   return()
 endif()
+set_property(GLOBAL PROPERTY TEMPUS_EMBREE_LOOKED ON)
 set(TEMPUS_EMBREE_PEER OFF)
 find_package(embree 3 CONFIG QUIET GLOBAL)
 if(NOT embree_FOUND)

@@ -100,6 +100,7 @@ struct EmbreeFrame::Impl {
   // Per object, the face of each of its triangles.
   std::vector<std::vector<int>> triangleFace;
   double offset = 0.0;
+  bool packets = true;
 
   explicit Impl(const tempus::Scene& s) : scene(s) {}
 
@@ -137,6 +138,58 @@ struct EmbreeFrame::Impl {
     return rs;
   }
 
+  // The shadow ray's origin: P moved off its face (normal N) to the side `toward` points to.
+  Vec3 origin(const Vec3& P, const Vec3& N, const Vec3& toward) const {
+    return P + (glm::dot(N, toward) < 0.0 ? -offset : offset) * N;
+  }
+
+  // Whether the shadow ray from P to point source q or, `atInfinity`, along the ray `toward` (q
+  // unused) is blocked; 1 when it is.
+  std::uint32_t occluded1(RTCScene rs, RTCIntersectContext& context, const Vec3& P, const Vec3& N,
+                          const Vec3& q, const Vec3& toward, bool atInfinity) const {
+    const Vec3 o = origin(P, N, atInfinity ? toward : q - P);
+    const Vec3 dir = atInfinity ? toward : q - o;
+    RTCRay r{};
+    r.org_x = float(o.x);
+    r.org_y = float(o.y);
+    r.org_z = float(o.z);
+    r.dir_x = float(dir.x);
+    r.dir_y = float(dir.y);
+    r.dir_z = float(dir.z);
+    r.tnear = 0.0f;
+    r.tfar = atInfinity ? std::numeric_limits<float>::infinity() : 1.0f;
+    r.mask = MASK_CASTER;
+    rtcOccluded1(rs, &context, &r);
+    return r.tfar < 0.0f ? 1u : 0u;  // Embree sets tfar to -inf when the ray is blocked
+  }
+
+  // The shadow rays from P to points[first] and up to 15 more, as one packet; how many are blocked.
+  std::uint32_t occluded16(RTCScene rs, RTCIntersectContext& context, const Vec3& P, const Vec3& N,
+                           const std::vector<Vec3>& points, std::size_t first) const {
+    alignas(64) RTCRay16 r{};
+    alignas(64) int valid[16] = {};
+    const std::size_t count = std::min<std::size_t>(16, points.size() - first);
+    for (std::size_t k = 0; k < count; ++k) {
+      const Vec3& q = points[first + k];
+      const Vec3 o = origin(P, N, q - P);
+      const Vec3 dir = q - o;
+      r.org_x[k] = float(o.x);
+      r.org_y[k] = float(o.y);
+      r.org_z[k] = float(o.z);
+      r.dir_x[k] = float(dir.x);
+      r.dir_y[k] = float(dir.y);
+      r.dir_z[k] = float(dir.z);
+      r.tnear[k] = 0.0f;
+      r.tfar[k] = 1.0f;
+      r.mask[k] = MASK_CASTER;
+      valid[k] = -1;
+    }
+    rtcOccluded16(valid, rs, &context, &r);
+    std::uint32_t blocked = 0;
+    for (std::size_t k = 0; k < count; ++k) blocked += r.tfar[k] < 0.0f ? 1u : 0u;
+    return blocked;
+  }
+
   // Traces row y into `out`; returns the shadow rays cast.
   std::uint64_t traceRow(RTCScene rs, int y, FrameCounts& out) const {
     const tempus::Camera& cam = scene.camera;
@@ -171,24 +224,17 @@ struct EmbreeFrame::Impl {
       for (std::size_t l = 0; l < scene.lights.size(); ++l) {
         const tempus::SceneLight& light = scene.lights[l];
         std::uint32_t blocked = 0;
-        for (const Vec3& q : light.points) {
-          const Vec3 toward = light.atInfinity() ? -light.direction : q - P;
-          const Vec3 o = P + (glm::dot(N, toward) < 0.0 ? -offset : offset) * N;
-          const Vec3 dir = light.atInfinity() ? toward : q - o;
-          RTCRay r{};
-          r.org_x = float(o.x);
-          r.org_y = float(o.y);
-          r.org_z = float(o.z);
-          r.dir_x = float(dir.x);
-          r.dir_y = float(dir.y);
-          r.dir_z = float(dir.z);
-          r.tnear = 0.0f;
-          r.tfar = light.atInfinity() ? std::numeric_limits<float>::infinity() : 1.0f;
-          r.mask = MASK_CASTER;
-          rtcOccluded1(rs, &context, &r);
-          blocked += r.tfar < 0.0f;  // Embree sets tfar to -inf when the ray is blocked
+        if (light.atInfinity()) {
+          blocked = occluded1(rs, context, P, N, P, -light.direction, true);
           ++rays;
-          if (light.atInfinity()) break;
+        } else if (packets) {
+          for (std::size_t k = 0; k < light.points.size(); k += 16) {
+            blocked += occluded16(rs, context, P, N, light.points, k);
+          }
+          rays += light.points.size();
+        } else {
+          for (const Vec3& q : light.points) blocked += occluded1(rs, context, P, N, q, q, false);
+          rays += light.points.size();
         }
         out.blocked[l * pixels + p] = blocked;
       }
@@ -197,7 +243,8 @@ struct EmbreeFrame::Impl {
   }
 };
 
-EmbreeFrame::EmbreeFrame(const tempus::Scene& scene, int threads) : m_impl(new Impl(scene)) {
+EmbreeFrame::EmbreeFrame(const tempus::Scene& scene, int threads, Rays rays) : m_impl(new Impl(scene)) {
+  m_impl->packets = rays == Rays::Packets;
   try {
     check(scene);
   } catch (...) {

@@ -52,13 +52,17 @@ class RecordsSink : public tempus::BoxSink {
   FrameCounts& m_out;
 };
 
+// How the shadow rays of a point are handed to Embree: one call per ray, or one per packet of up
+// to 16 rays (the point's rays to 16 point sources of a light, which share their origin).
+enum class Rays { Single, Packets };
+
 // The scene's opaque drawn faces and its casters in one Embree scene (a ray mask tells them apart),
-// on a device with `threads` threads for its own work. Throws std::invalid_argument for what the
+// on a device with `threads` threads for its own work, shadow rays given as `rays` says. Throws std::invalid_argument for what the
 // peer does not trace: transparent objects, a light's casting shape, a face that is not convex,
 // a scene rendered without shadows.
 class EmbreeFrame {
  public:
-  EmbreeFrame(const tempus::Scene& scene, int threads);
+  EmbreeFrame(const tempus::Scene& scene, int threads, Rays rays = Rays::Packets);
   ~EmbreeFrame();
   EmbreeFrame(const EmbreeFrame&) = delete;
   EmbreeFrame& operator=(const EmbreeFrame&) = delete;

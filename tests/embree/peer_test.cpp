@@ -71,9 +71,9 @@ FrameCounts renderWithTempus(const tempus::Scene& scene) {
   return out;
 }
 
-FrameCounts trace(const tempus::Scene& scene, int threads) {
+FrameCounts trace(const tempus::Scene& scene, int threads, bench::peer::Rays rays = bench::peer::Rays::Packets) {
   FrameCounts out;
-  bench::peer::EmbreeFrame peer(scene, threads);
+  bench::peer::EmbreeFrame peer(scene, threads, rays);
   peer.trace(out, threads);
   return out;
 }
@@ -127,6 +127,17 @@ TEST(EmbreePeer, TheTraceIsTheSameOnOneAndTwoThreads) {
   EXPECT_EQ(one.object, two.object);
   EXPECT_EQ(one.face, two.face);
   EXPECT_EQ(one.blocked, two.blocked);
+}
+
+TEST(EmbreePeer, SingleRaysCountAsPackets) {
+  for (const std::string& text : {fig15With(30, false), severalCasters("union")}) {
+    const tempus::Scene scene = sceneFrom(text, 128);
+    const FrameCounts packets = trace(scene, 1);
+    const FrameCounts single = trace(scene, 1, bench::peer::Rays::Single);
+    EXPECT_EQ(packets.object, single.object);
+    EXPECT_EQ(packets.blocked, single.blocked);
+    EXPECT_EQ(bench::peer::compare(scene, renderWithTempus(scene), single).mismatches, 0);
+  }
 }
 
 TEST(EmbreePeer, TheComparisonCatchesAChangedCount) {
