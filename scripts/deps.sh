@@ -20,6 +20,15 @@ tempus_install_deps() {
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
 
+# Optional, for the benchmark only: Embree, the ray tracer the benchmark runs beside the renderer
+# (bench/embree/, docs/performance.md "Beside a ray tracer"). `bench` builds without it and leaves
+# the peer out; scripts/make-perf-plots and scripts/test (for the peer's test) install it.
+TEMPUS_BENCH_PACKAGES=(libembree-dev)
+
+tempus_install_bench_deps() {
+  tempus_install_deps "${TEMPUS_BENCH_PACKAGES[@]}"
+}
+
 # The browser page (scripts/web) and its tests: Debian's emscripten and chromium, node and npm
 # (Debian's, unless a node is already on PATH), and web/'s npm packages from its lock file
 # (puppeteer-core, which downloads no browser, and pngjs). With --no-tests: emscripten only.

@@ -52,8 +52,7 @@ const Scene& sceneOf(int which) {
 void tempusFrame(benchmark::State& state, const Scene& scene) { bench::renderFrames(state, scene, int(state.range(0))); }
 
 // The ray tracer's frame, after the comparison.
-void embreeFrame(benchmark::State& state, const Scene& scene, bench::peer::Rays rays) {
-  const int threads = int(state.range(0));
+void embreeFrame(benchmark::State& state, const Scene& scene, int threads, bench::peer::Rays rays) {
   bench::peer::FrameCounts ours, theirs;
   {
     bench::peer::RecordsSink sink(ours);
@@ -94,12 +93,20 @@ void peer(benchmark::State& state, int which, By by) {
   if (by == By::Tempus) {
     tempusFrame(state, scene);
   } else {
-    embreeFrame(state, scene, by == By::EmbreePackets ? bench::peer::Rays::Packets : bench::peer::Rays::Single);
+    embreeFrame(state, scene, int(state.range(0)), by == By::EmbreePackets ? bench::peer::Rays::Packets : bench::peer::Rays::Single);
   }
+}
+
+// peerPointSources/N/THREADS: Embree on Figure 15's scene with n point sources, the paper's Max
+// rule (one caster, so the levels are counts): the ray tracer's side of `pointSources/N/THREADS`.
+void peerPointSources(benchmark::State& state) {
+  const Scene scene = fig15With(int(state.range(0)), false);
+  embreeFrame(state, scene, int(state.range(1)), bench::peer::Rays::Packets);
 }
 
 }  // namespace
 
+BENCHMARK(peerPointSources)->ArgsProduct({{1, 4, 16, 64, 256, 1024}, {2}})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(peer, fig15_tempus, 0, By::Tempus)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(peer, fig15_embree, 0, By::EmbreePackets)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(peer, fig15_embree_single, 0, By::EmbreeSingle)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
