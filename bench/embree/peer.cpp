@@ -135,6 +135,11 @@ struct EmbreeFrame::Impl {
       rtcReleaseGeometry(g);
     }
     rtcCommitScene(rs);
+    const RTCError e = rtcGetDeviceError(device);
+    if (e != RTC_ERROR_NONE) {
+      rtcReleaseScene(rs);
+      throw std::runtime_error("Embree could not build the scene (error " + std::to_string(int(e)) + ")");
+    }
     return rs;
   }
 
