@@ -20,8 +20,9 @@
 namespace bench::peer {
 
 // A shadow ray starts this far (relative to the scene's size, at least 1) from the surface it
-// leaves, on the point source's side of it, so that it does not meet the face it starts on. The
-// float rounding of a hit point in the scenes benchmarked is about a hundredth of it.
+// leaves, on the point source's side of it, so that it does not meet the face it starts on. In
+// Figure 15 (28 units across) that is 2.8e-6, some five times the single-precision rounding of a
+// coordinate 10 units from the origin; the tests find no cell where the ray meets its own face.
 inline constexpr double OFFSET_RELATIVE = 1e-7;
 // A cell whose counts differ is set aside when its point lies within this distance (relative to
 // the scene's size, at least 1) of a shadow volume's side face, by the independent answer in
