@@ -1,4 +1,5 @@
-# The programs' command-line numbers (decimal, overflow-checked, finite), header only: every
+# The programs' command-line numbers (decimal, overflow-checked, finite) and enumerated options
+# (one table of words each, cli/choices.h), header only: every
 # program links it.
 add_library(cli_numbers INTERFACE)
 add_library(tempus::cli_numbers ALIAS cli_numbers)

@@ -97,7 +97,7 @@ class FrameRecorder : public tempus::BoxSink {
 };
 
 std::string lightSampling(surfsup::Sampling s) {
-  return s == surfsup::Sampling::Random ? "random" : s == surfsup::Sampling::Lattice ? "lattice" : "stratified";
+  return std::string(surfsup::SAMPLING_NAMES[std::size_t(s)]);
 }
 
 class Page {

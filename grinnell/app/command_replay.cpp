@@ -169,12 +169,8 @@ int replayCommand(const ReplayOptions& o) {
     printError(name + ": the trace names " + error);
     return EXIT_BAD_INPUT;
   }
-  EventsMode mode = EventsMode::Off;
-  if (!parseEventsMode(o.events, mode, error)) {
-    printError(error);
-    return EXIT_BAD_INPUT;
-  }
-  if (o.output.empty() && o.events.empty() && !o.window && !o.strict) {
+  const EventsMode mode = o.events;
+  if (o.output.empty() && o.events == EventsMode::Off && !o.window && !o.strict) {
     printError("nothing to do: add -o FILE or --check");
     return EXIT_BAD_INPUT;
   }

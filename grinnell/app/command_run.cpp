@@ -99,11 +99,7 @@ int runCommand(const RunOptions& o) {
   for (const std::string& input : o.inputs) inputs.push_back({input, "the input"});
   if (refuseSameFile({{o.output, "-o"}}, inputs)) return EXIT_BAD_INPUT;
   std::string error;
-  EventsMode mode = EventsMode::Off;
-  if (!parseEventsMode(o.events, mode, error)) {
-    printError(error);
-    return EXIT_BAD_INPUT;
-  }
+  const EventsMode mode = o.events;
   std::vector<Program> programs(o.inputs.size());
   for (std::size_t i = 0; i < o.inputs.size(); ++i) {
     if (const int code = loadProgram(o.inputs[i], o.raw, programs[i]); code != EXIT_OK) return code;
@@ -128,7 +124,7 @@ int runCommand(const RunOptions& o) {
   }
 
   const bool anyStrict = o.strict || std::find(strict.begin(), strict.end(), true) != strict.end();
-  if (o.output.empty() && !o.check && o.events.empty() && !anyStrict) {
+  if (o.output.empty() && !o.check && o.events == EventsMode::Off && !anyStrict) {
     printError("nothing to do: add -o FILE or --check");
     return EXIT_BAD_INPUT;
   }

@@ -89,11 +89,7 @@ int serveCommand(const ServeOptions& o) {
     printError(error);
     return EXIT_BAD_INPUT;
   }
-  EventsMode mode = EventsMode::Off;
-  if (!parseEventsMode(o.events, mode, error)) {
-    printError(error);
-    return EXIT_BAD_INPUT;
-  }
+  const EventsMode mode = o.events;
   mode_t socketMode = 0600;
   gid_t socketGroup = gid_t(-1);
   if (!parseMode(o.mode, socketMode, error) || (!o.group.empty() && !parseGroup(o.group, socketGroup, error))) {

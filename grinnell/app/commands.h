@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "event_report.h"
+
 namespace gmr27 {
 
 struct RunOptions {
@@ -14,7 +16,7 @@ struct RunOptions {
   std::string size;              // "WxH"; empty: the whole displayed frame
   bool strict = false;
   bool check = false;
-  std::string events;            // "": off; "summary"; "all" (event_report.h)
+  EventsMode events = EventsMode::Off;  // event_report.h
 };
 int runCommand(const RunOptions& options);
 
@@ -39,7 +41,7 @@ struct ReplayOptions {
   std::string output;
   double pace = 0.0;  // seconds per box
   bool strict = false;
-  std::string events;      // "": off; "summary"; "all" (event_report.h)
+  EventsMode events = EventsMode::Off;  // event_report.h
   bool window = false;     // show the video output live
   int scale = 1;           // window pixels per device pixel
   double hold = -1.0;      // after the trace: keep the window this long (negative: until Escape)
@@ -57,7 +59,7 @@ struct ServeOptions {
   bool window = false;
   int scale = 1;
   bool noQueue = false;  // a client arriving while another is served is told the device is busy
-  std::string events;    // "": off; "summary"; "all" (event_report.h)
+  EventsMode events = EventsMode::Off;  // event_report.h
   bool quiet = false;    // no line per client
   // Deadlines in seconds and the cap on connections without HELLO (docs/live.md, "The server").
   double helloTimeout = 5.0;

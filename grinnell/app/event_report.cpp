@@ -6,20 +6,6 @@ namespace gmr27 {
 
 namespace dev = grinnell::device;
 
-bool parseEventsMode(const std::string& text, EventsMode& mode, std::string& error) {
-  if (text.empty()) {
-    mode = EventsMode::Off;
-  } else if (text == "summary") {
-    mode = EventsMode::Summary;
-  } else if (text == "all") {
-    mode = EventsMode::All;
-  } else {
-    error = "--events takes no value (a summary) or =all (every event), not '" + text + "'";
-    return false;
-  }
-  return true;
-}
-
 EventReport::EventReport(EventsMode mode, bool strict, std::string prefix)
     : m_mode(mode), m_strict(strict), m_prefix(std::move(prefix)) {}
 

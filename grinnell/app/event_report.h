@@ -6,15 +6,16 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include <grinnell/device/events.h>
 
 namespace gmr27 {
 
 enum class EventsMode { Off, Summary, All };
-
-// The --events value: "" (not given), "summary" (given alone) or "all".
-bool parseEventsMode(const std::string& text, EventsMode& mode, std::string& error);
+// The --events words, by mode: "summary" is what --events alone gives; Off has no word (the option
+// not given).
+inline constexpr std::array<std::string_view, 3> EVENTS_MODE_NAMES{"", "summary", "all"};
 
 class EventReport {
  public:

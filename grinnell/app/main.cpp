@@ -15,6 +15,7 @@
 #include <iostream>
 
 #include <CLI/CLI.hpp>
+#include <cli/choices.h>
 #include <cli/exit_codes.h>
 #include <cmdline/usage_error.h>
 #include <cli/numbers.h>
@@ -45,7 +46,8 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--strict", run.strict, "Fail at the first error event (a word a correct program would not send); notes are printed");
   runCmd->add_flag("--check", run.check, "Evaluate the script's .expect statements");
   runCmd->add_flag("--events{summary}", run.events,
-                   "Summarise the device's events (each kind's count and first word); --events=all lists each");
+                   "Summarise the device's events (each kind's count and first word); --events=all lists each")
+      ->transform(cli::choice(gmr27::EVENTS_MODE_NAMES));
 
   gmr27::AsmOptions as;
   CLI::App* asmCmd = app.add_subcommand("asm", "Assemble a word script into raw words or a trace");
@@ -69,7 +71,8 @@ int main(int argc, char** argv) {
       ->check(cli::finite(0.0, 3600.0));
   repCmd->add_flag("--strict", rep.strict, "Fail at the first error event (a word a correct program would not send); notes are printed");
   repCmd->add_flag("--events{summary}", rep.events,
-                   "Summarise the device's events (each kind's count and first word); --events=all lists each");
+                   "Summarise the device's events (each kind's count and first word); --events=all lists each")
+      ->transform(cli::choice(gmr27::EVENTS_MODE_NAMES));
   repCmd->add_flag("--window", rep.window,
                    "Show the video output live in a window (keys: H; Space pauses, N steps, Escape stops)");
   repCmd->add_flag("--paused", rep.paused, "With --window: start paused, before the first box");
@@ -92,7 +95,8 @@ int main(int argc, char** argv) {
   serveCmd->add_flag("--no-queue", serve.noQueue,
                      "Tell a client that arrives while another is served that the device is busy, rather than queue it");
   serveCmd->add_flag("--events{summary}", serve.events,
-                     "Summarise the device's events when stopped; --events=all lists each as it happens");
+                     "Summarise the device's events when stopped; --events=all lists each as it happens")
+      ->transform(cli::choice(gmr27::EVENTS_MODE_NAMES));
   serveCmd->add_flag("--quiet", serve.quiet, "No line per client");
   serveCmd->add_option("--hello-timeout", serve.helloTimeout,
                        "Seconds a new connection has to say HELLO before it is dropped")

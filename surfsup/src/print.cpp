@@ -133,9 +133,8 @@ class Printer {
       m_out << at(l.where) << "\n";
       m_out << "    intensity " << colour(l.intensity) << "\n";
       if (l.kind != LightKind::Distributed) continue;
-      static const char* const SAMPLING[] = {"random", "lattice", "stratified"};
       m_out << "    transform: " << transform(l.transform) << "\n";
-      m_out << "    " << l.points << " point sources, sampling " << SAMPLING[int(l.sampling)];
+      m_out << "    " << l.points << " point sources, sampling " << SAMPLING_NAMES[std::size_t(l.sampling)];
       if (l.sampling != Sampling::Lattice) m_out << ", seed " << l.seed;
       m_out << "; drawn: " << (l.drawn ? "yes" : "no")
             << "; casts shadows: " << (l.castsShadows ? "yes" : "no") << "\n";

@@ -8,6 +8,8 @@
 #include <cli/exit_codes.h>
 #include <surfsup/diagnostics.h>
 #include <surfsup/symbol_table.h>
+#include <tempus/box_writer.h>
+#include <tempus/renderer.h>
 #include <tempus/scene.h>
 
 #include "teaching.h"
@@ -26,7 +28,7 @@ using cli::EXIT_TERMINATED;
 // distributed light's point-source set. The scene file is not touched.
 struct SceneEdits {
   std::vector<std::string> options;  // "NAME=VALUE", each replacing or adding that option
-  std::string sampling;              // random | lattice | stratified; empty: as written
+  std::optional<surfsup::Sampling> sampling;  // nothing: as written
   std::optional<int> points;         // n for every distributed light
 };
 
@@ -40,11 +42,11 @@ struct RenderArgs {
   int threads = 0;
   bool noShadows = false;
   std::optional<std::uint64_t> seed;
-  std::string order = "rows";
+  BoxOrder order = BoxOrder::RowMajor;
   bool quiet = false;
   // The device path (docs/box-writer.md).
-  std::string config = "default";  // default | maryland
-  std::string lut = "identity";    // identity | gamma | invert
+  DeviceLayout config = DeviceLayout::Default;
+  ColourMapKind lut = ColourMapKind::Identity;
   std::string trace;               // record every word and box mark to this trace file
   bool unpacker = false;           // send the boxes through the byte unpacker
   std::string device = "local";    // where the device is: local (in this process) or unix:PATH

@@ -12,23 +12,9 @@ namespace {
 
 std::string sceneName(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
-const char* colourMapName(ColourMapKind kind) {
-  switch (kind) {
-    case ColourMapKind::Identity: return "identity";
-    case ColourMapKind::Gamma: return "gamma";
-    case ColourMapKind::Invert: return "invert";
-  }
-  return "identity";
-}
+const char* colourMapName(ColourMapKind kind) { return COLOUR_MAP_NAMES[std::size_t(kind)].data(); }
 
-const char* samplingName(surfsup::Sampling s) {
-  switch (s) {
-    case surfsup::Sampling::Random: return "random";
-    case surfsup::Sampling::Lattice: return "lattice";
-    case surfsup::Sampling::Stratified: return "stratified";
-  }
-  return "random";
-}
+const char* samplingName(surfsup::Sampling s) { return surfsup::SAMPLING_NAMES[std::size_t(s)].data(); }
 
 const char* lightKindName(surfsup::LightKind k) {
   switch (k) {

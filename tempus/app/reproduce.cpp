@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include <cli/progress.h>
@@ -70,99 +71,105 @@ struct Figure {
 // A figure stopped by the run gate before it was complete (not an exit code).
 constexpr int FIGURE_STOPPED = -1;
 
-// One figure through the shared device: 0, FIGURE_STOPPED, or the exit code of its failure
-// (reported).
-int renderFigure(const fs::path& scenePath, const fs::path& outDir, const ReproduceArgs& args,
-                 BoxOrder order, grinnell::device::Device& device, DeviceRoute& route, Figure& figure,
-                 BoxPool& pool, cli::RunGate& gate, cli::Progress& progress, const std::string& counting) {
-  BoxWriterOptions writerOptions;
+// One figure's scene, read and checked, its teaching plan and its session bound to the writer's
+// options; the exit code of a failure (reported), or EXIT_OK.
+struct FigureSetup {
   surfsup::SymbolTable table;
-  auto scene = loadScene(scenePath.string(), SceneOverrides{}, &table);
-  if (!scene) return EXIT_BAD_INPUT;
-  const fs::path output = outDir / (scenePath.stem().string() + ".png");
-  if (refuseSameFiles({{output.string(), "the figure"}}, table)) return EXIT_BAD_INPUT;
-  writerOptions.zoom = displayZoom(table);  // Figures 9 and 14: the zoom/pan card after the frame
-  if (const auto refusal = boxWriterRefusal(scene->width, scene->height, writerOptions)) {
-    std::cerr << "tempus: error: " << scenePath.string() << ": " << *refusal << "\n";
-    return EXIT_BAD_INPUT;
+  std::optional<Scene> scene;
+  BoxWriterOptions writer;
+  TeachingPlan plan;
+  std::optional<FrameGeometry> geometry;
+  std::optional<TeachingSession> session;
+};
+
+int setUpFigure(const fs::path& scenePath, const fs::path& output, const ReproduceArgs& args, FigureSetup& f) {
+  f.scene = loadScene(scenePath.string(), SceneOverrides{}, &f.table);
+  if (!f.scene) return EXIT_BAD_INPUT;
+  if (refuseSameFiles({{output.string(), "the figure"}}, f.table)) return EXIT_BAD_INPUT;
+  f.writer.zoom = displayZoom(f.table);  // Figures 9 and 14: the zoom/pan card after the frame
+  std::string error;
+  if (const auto refusal = boxWriterRefusal(f.scene->width, f.scene->height, f.writer)) {
+    error = scenePath.string() + ": " + *refusal;
   }
   TeachingArgs teachingArgs;
   teachingArgs.pace = args.pace;
   teachingArgs.outlines = args.outlines;
-  TeachingPlan plan;
-  std::string error;
-  if (!planTeaching(teachingArgs, plan, error)) {
-    std::cerr << "tempus: error: " << error << "\n";
-    return EXIT_BAD_INPUT;
+  int code = EXIT_BAD_INPUT;
+  if (error.empty() && planTeaching(teachingArgs, f.plan, error)) {
+    f.plan.model = true;
+    f.geometry.emplace(prepareFrame(*f.scene, f.plan.frameOptions()));
+    f.session.emplace(f.plan, *f.scene, *f.geometry);
+    if (f.session->bind(true, f.writer, error, code)) return EXIT_OK;
   }
-  plan.model = true;
-  const FrameGeometry geometry = prepareFrame(*scene, plan.frameOptions());
-  TeachingSession session(plan, *scene, geometry);
-  int code = EXIT_OK;
-  if (!session.bind(true, writerOptions, error, code)) {
-    std::cerr << "tempus: error: " << error << "\n";
-    return code;
-  }
+  std::cerr << "tempus: error: " << error << "\n";
+  return code;
+}
+
+// One figure through the shared device: 0, FIGURE_STOPPED, or the exit code of its failure
+// (reported).
+int renderFigure(const fs::path& scenePath, const fs::path& outDir, const ReproduceArgs& args,
+                 grinnell::device::Device& device, DeviceRoute& route, Figure& figure, BoxPool& pool,
+                 cli::RunGate& gate, cli::Progress& progress, const std::string& counting) {
+  const fs::path output = outDir / (scenePath.stem().string() + ".png");
+  FigureSetup f;
+  if (const int code = setUpFigure(scenePath, output, args, f); code != EXIT_OK) return code;
+  const Scene& scene = *f.scene;
   grinnell::device::DeviceSink deviceSink(device);
   WordTee words(route.sinks(deviceSink, nullptr));
-  BoxWriter writer(words, writerOptions);
-  session.attach(writer, words, device, [&gate](double s) { return gate.pace(s); });
+  BoxWriter writer(words, f.writer);
+  f.session->attach(writer, words, device, [&gate](double s) { return gate.pace(s); });
   RenderOptions options;
   options.pool = &pool;  // every figure reuses the boxes of the one before
   options.threads = args.threads > 0 ? args.threads : std::max(1, int(std::thread::hardware_concurrency()));
-  options.order = order;
-  options.exactRecords = plan.exactRecords();
+  options.order = args.order;
+  options.exactRecords = f.plan.exactRecords();
   options.proceed = [&gate](int delivered, int) { return gate.beforeBox(delivered); };
   options.progress = [&](int done, int) {
     gate.afterBox(done);
     progress.update(done);
   };
-  const std::string stem = scenePath.stem().string();
-  progress.begin(stem + " (" + counting + ")", scene->boxCount(), "box");
-  gate.begin(stem, scene->boxCount());
-  route.nameWindow(stem, scene->boxCount(), scene->width, scene->height);
-  if (!renderFrame(*scene, geometry, session, options)) return FIGURE_STOPPED;
+  figure.stem = scenePath.stem().string();
+  progress.begin(figure.stem + " (" + counting + ")", scene.boxCount(), "box");
+  gate.begin(figure.stem, scene.boxCount());
+  route.nameWindow(figure.stem, scene.boxCount(), scene.width, scene.height);
+  if (!renderFrame(scene, *f.geometry, *f.session, options)) return FIGURE_STOPPED;
   route.windowDone();
+  std::string error;
   if (!writer.ok()) {
     std::cerr << "tempus: error: " << scenePath.string() << ": the box writer stopped: " << writer.error() << "\n";
     return EXIT_BAD_INPUT;
   }
-  figure.stem = scenePath.stem().string();
-  figure.image = videoWindow(device, scene->width, scene->height);
+  figure.image = videoWindow(device, scene.width, scene.height);
   if (!imageio::writeImage(output.string(), figure.image, error)) {
     std::cerr << "tempus: error: " << error << "\n";
     return EXIT_ENVIRONMENT;
   }
   progress.clear();
-  std::printf("wrote %s  %dx%d, %d boxes; %s\n", output.string().c_str(), scene->width, scene->height,
-              scene->boxCount(), session.modelSummary().c_str());
+  std::printf("wrote %s  %dx%d, %d boxes; %s\n", output.string().c_str(), scene.width, scene.height,
+              scene.boxCount(), f.session->modelSummary().c_str());
   std::fflush(stdout);
   return EXIT_OK;
 }
 
-}  // namespace
+// The figures' folder: --scenes, else ./scenes, else the scenes installed with tempus.
+std::string sceneFolder(const ReproduceArgs& args) {
+  if (!args.scenes.empty()) return args.scenes;
+  if (fs::is_directory("scenes")) return "scenes";
+  const auto installed = installedData("scenes");
+  return installed ? installed->string() : "scenes";
+}
 
-int runReproduce(const ReproduceArgs& args) {
-  BoxOrder order;
-  if (!parseBoxOrder(args.order, order)) {
-    std::cerr << "tempus: error: --order '" << args.order
-              << "': expected rows, bottom-up, serpentine, columns or centre-out\n";
-    return EXIT_BAD_INPUT;
-  }
+// The run's checks before any figure: the pace, the scenes and the output folder. The exit code
+// of a failure (reported), or EXIT_OK.
+int checkReproduce(const ReproduceArgs& args, std::vector<fs::path>& scenes) {
   Pace pace;
   std::string error;
   if (!parsePace(args.pace, pace, error)) {
     std::cerr << "tempus: error: " << error << "\n";
     return EXIT_BAD_INPUT;
   }
-  std::string sceneDir = args.scenes;
-  if (sceneDir.empty()) {
-    sceneDir = "scenes";
-    if (!fs::is_directory(sceneDir)) {
-      if (const auto installed = installedData("scenes")) sceneDir = installed->string();
-    }
-  }
-  const std::vector<fs::path> scenes = figureScenes(sceneDir);
+  const std::string sceneDir = sceneFolder(args);
+  scenes = figureScenes(sceneDir);
   if (scenes.empty()) {
     std::cerr << "tempus: error: no figure scenes (fig*.surf) in '" << sceneDir
               << "': run from the repository's top folder or give --scenes DIR\n";
@@ -175,95 +182,140 @@ int runReproduce(const ReproduceArgs& args) {
               << (ec ? ec.message() : "not a folder") << "\n";
     return EXIT_ENVIRONMENT;
   }
+  return EXIT_OK;
+}
 
-  // One device for every figure, and one window on it: each frame's prologue resets the maps,
-  // the video path and the zoom and erases the picture, so no figure sees the one before.
-  grinnell::device::Device device(deviceConfig(DeviceLayout::Default));
-  std::uint64_t events = 0;
-  std::string firstEvent;
-  device.setEventHandler([&](const grinnell::device::Event& e) {
-    if (events++ == 0) firstEvent = e.str();
-  });
-  DeviceRoute route;
+// One device for every figure, and one window on it: each frame's prologue resets the maps, the
+// video path and the zoom and erases the picture, so no figure sees the one before.
+class Reproduction {
+ public:
+  explicit Reproduction(const ReproduceArgs& args)
+      : m_args(args), m_device(deviceConfig(DeviceLayout::Default)),
+        m_progress("tempus", cli::Progress::modeFor(args.quiet)) {
+    m_device.setEventHandler([this](const grinnell::device::Event& e) {
+      if (m_events++ == 0) m_firstEvent = e.str();
+    });
+  }
+
+  int run(const std::vector<fs::path>& scenes) {
+    if (const int code = openWindow(); code != EXIT_OK) return code;
+    // Space, N and Escape in the window, SIGINT and SIGTERM: the gate before each box.
+    cli::catchStopSignals();
+    m_gate.emplace(m_route.runGate(m_progress));
+    if (m_args.paused) m_gate->startPaused();
+    m_route.setRunKeys(*m_gate);
+    if (const int code = renderFigures(scenes); code != EXIT_OK) return code;
+    return writeSheet();
+  }
+
+ private:
+  int openWindow();
+  int renderFigures(const std::vector<fs::path>& scenes);
+  int writeSheet();
+  // A stop: the figures finished are kept, the one in progress and the sheet are not written.
+  int stopped(const std::string& where) {
+    m_progress.clear();
+    std::cerr << "tempus: " << where << "; no contact sheet\n";
+    noteKeptFigures(m_sheet.size(), m_args.out);
+    return m_gate->stopExitCode();
+  }
+
+  const ReproduceArgs& m_args;
+  grinnell::device::Device m_device;
+  std::uint64_t m_events = 0;
+  std::string m_firstEvent;
+  DeviceRoute m_route;
+  cli::Progress m_progress;
+  std::optional<cli::RunGate> m_gate;
+  std::vector<SheetEntry> m_sheet;
+};
+
+int Reproduction::openWindow() {
+  std::string error;
   int code = EXIT_OK;
-  route.setWindowScale(args.scale);
-  if (!args.noWindow && displayPresent() && !route.open("local", true, device, DeviceLayout::Default, error, code)) {
+  m_route.setWindowScale(m_args.scale);
+  if (!m_args.noWindow && displayPresent() &&
+      !m_route.open("local", true, m_device, DeviceLayout::Default, error, code)) {
     std::cerr << "tempus: error: " << error << "\n";
     return code;
   }
-
-  if (route.windowOpen()) {
+  if (m_route.windowOpen()) {
     std::printf("showing each figure in the window as its boxes arrive (H lists the keys, Space pauses, N "
                 "steps, Escape stops)\n");
-  } else if (args.paused) {
+  } else if (m_args.paused) {
     std::cerr << "tempus: error: --paused needs the window (a display, and no --no-window)\n";
     return EXIT_BAD_INPUT;
   }
-  // Space, N and Escape in the window, SIGINT and SIGTERM: the gate before each box.
-  cli::catchStopSignals();
-  cli::Progress progress("tempus", cli::Progress::modeFor(args.quiet));
-  cli::RunGate gate = route.runGate(progress);
-  if (args.paused) gate.startPaused();
-  route.setRunKeys(gate);
-  std::vector<SheetEntry> sheet;
-  // A stop: the figures finished are kept, the one in progress and the sheet are not written.
-  const auto stopped = [&](const std::string& where) {
-    progress.clear();
-    std::cerr << "tempus: " << where << "; no contact sheet\n";
-    noteKeptFigures(sheet.size(), args.out);
-    return gate.stopExitCode();
-  };
+  return EXIT_OK;
+}
+
+int Reproduction::renderFigures(const std::vector<fs::path>& scenes) {
+  cli::RunGate& gate = *m_gate;
   int worst = EXIT_OK;
   BoxPool pool;
   for (std::size_t k = 0; k < scenes.size(); ++k) {
-    const fs::path& scene = scenes[k];
     Figure figure;
     const std::string counting = "figure " + std::to_string(k + 1) + " of " + std::to_string(scenes.size());
-    const int result = renderFigure(scene, args.out, args, order, device, route, figure, pool, gate, progress, counting);
+    const int result =
+        renderFigure(scenes[k], m_args.out, m_args, m_device, m_route, figure, pool, gate, m_progress, counting);
     if (result == FIGURE_STOPPED) return stopped(gate.stopLine() + "; it is not written");
     if (result != EXIT_OK) {
       worst = std::max(worst, result);
       continue;
     }
-    sheet.push_back({figureLabel(figure.stem), std::move(figure.image)});
-    if (route.windowOpen()) gate.pace(args.hold);
+    m_sheet.push_back({figureLabel(figure.stem), std::move(figure.image)});
+    if (m_route.windowOpen()) gate.pace(m_args.hold);
     if (gate.stopRequested()) return stopped("stopped after " + figure.stem);
   }
   if (worst != EXIT_OK) {
-    std::cerr << "tempus: error: " << scenes.size() - sheet.size() << " of " << scenes.size()
+    std::cerr << "tempus: error: " << scenes.size() - m_sheet.size() << " of " << scenes.size()
               << " figures failed; no contact sheet\n";
-    noteKeptFigures(sheet.size(), args.out);
-    return worst;
+    noteKeptFigures(m_sheet.size(), m_args.out);
   }
-  grinnell::device::DeviceSink deviceSink(device);
-  WordTee words(route.sinks(deviceSink, nullptr));
-  const imageio::Image contact = composeContactSheet(sheet, words, device);
-  if (gate.stopRequested()) return stopped("stopped before the contact sheet");
-  const fs::path sheetPath = fs::path(args.out) / "contact-sheet.png";
+  return worst;
+}
+
+int Reproduction::writeSheet() {
+  grinnell::device::DeviceSink deviceSink(m_device);
+  WordTee words(m_route.sinks(deviceSink, nullptr));
+  const imageio::Image contact = composeContactSheet(m_sheet, words, m_device);
+  if (m_gate->stopRequested()) return stopped("stopped before the contact sheet");
+  const fs::path sheetPath = fs::path(m_args.out) / "contact-sheet.png";
+  std::string error;
   if (!imageio::writeImage(sheetPath.string(), contact, error)) {
     std::cerr << "tempus: error: " << error << "\n";
-    noteKeptFigures(sheet.size(), args.out);
+    noteKeptFigures(m_sheet.size(), m_args.out);
     return EXIT_ENVIRONMENT;
   }
-  std::printf("wrote %s  %dx%d, %zu figures\n", sheetPath.string().c_str(), contact.width,
-              contact.height, sheet.size());
+  std::printf("wrote %s  %dx%d, %zu figures\n", sheetPath.string().c_str(), contact.width, contact.height,
+              m_sheet.size());
   std::fflush(stdout);
-  progress.finish("wrote " + std::to_string(sheet.size()) + " figures and the contact sheet in '" + args.out + "'");
-  if (events > 0) {
-    std::cerr << "tempus: warning: the device reported " << events << " event(s); the first: "
-              << firstEvent << "\n";
+  m_progress.finish("wrote " + std::to_string(m_sheet.size()) + " figures and the contact sheet in '" +
+                    m_args.out + "'");
+  if (m_events > 0) {
+    std::cerr << "tempus: warning: the device reported " << m_events << " event(s); the first: " << m_firstEvent
+              << "\n";
   }
-  if (!route.finish(error)) {
+  if (!m_route.finish(error)) {
     std::cerr << "tempus: error: " << error << "\n";
     return EXIT_ENVIRONMENT;
   }
-  if (route.windowOpen()) {
-    gate.complete(false);
-    std::cerr << "tempus: every figure is complete: the window closes in " << args.hold
+  if (m_route.windowOpen()) {
+    m_gate->complete(false);
+    std::cerr << "tempus: every figure is complete: the window closes in " << m_args.hold
               << " s (Escape or closing it: at once)\n";
-    route.hold(args.hold);
+    m_route.hold(m_args.hold);
   }
   return EXIT_OK;
+}
+
+}  // namespace
+
+int runReproduce(const ReproduceArgs& args) {
+  std::vector<fs::path> scenes;
+  if (const int code = checkReproduce(args, scenes); code != EXIT_OK) return code;
+  Reproduction reproduction(args);
+  return reproduction.run(scenes);
 }
 
 }  // namespace tempus::app

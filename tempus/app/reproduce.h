@@ -7,6 +7,8 @@
 // present it also shows each figure arriving box by box in one window (--no-window: never).
 #include <string>
 
+#include <tempus/renderer.h>
+
 namespace tempus::app {
 
 struct ReproduceArgs {
@@ -15,7 +17,7 @@ struct ReproduceArgs {
   bool noWindow = false;
   std::string pace;           // as tempus render --pace (the window's pace; 0 s per box by default)
   bool outlines = false;      // box outlines and numbers on the overlay, in the window and the files
-  std::string order = "rows";
+  BoxOrder order = BoxOrder::RowMajor;
   int threads = 0;
   int scale = 1;              // window pixels per device pixel, 1 to 4
   double hold = 1.0;          // seconds each finished figure stays in the window

@@ -1,4 +1,5 @@
 #include "teaching_cli.h"
+#include <cli/choices.h>
 #include <cli/numbers.h>
 
 namespace tempus::app {
@@ -43,8 +44,7 @@ CLI::App* addReproduceCommand(CLI::App& app, ReproduceArgs& args) {
   cmd->add_option("--pace", args.pace,
                   "Seconds per box, or vax / vax:SCALE (docs/vax-pace.md); default 0");
   cmd->add_flag("--outlines", args.outlines, "Box outlines and numbers on the overlay (also in the files)");
-  cmd->add_option("--order", args.order,
-                  "Box order: rows (default), bottom-up, serpentine, columns, centre-out");
+  cmd->add_option("--order", args.order, "Box order (default rows)")->transform(cli::choice(BOX_ORDER_NAMES));
   cmd->add_option("--threads", args.threads, "Threads computing boxes (0: one per core)")
       ->transform(cli::decimal<int>())->check(CLI::Range(0, 256));
   cmd->add_flag("--paused", args.paused, "Start paused in the window, before the first box (Space resumes, N steps)");

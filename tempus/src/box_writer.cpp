@@ -115,32 +115,32 @@ DisplayZoom displayZoom(const surfsup::SymbolTable& table) {
   return z;
 }
 
-bool parseDeviceLayout(const std::string& name, DeviceLayout& out) {
-  if (name == "default") {
-    out = DeviceLayout::Default;
-  } else if (name == "maryland") {
-    out = DeviceLayout::Maryland;
-  } else {
-    return false;
+namespace {
+
+// The enumerator whose name in `names` is `name`; false when none is.
+template <typename E, std::size_t N>
+bool parseNamed(const std::array<std::string_view, N>& names, const std::string& name, E& out) {
+  for (std::size_t i = 0; i < N; ++i) {
+    if (names[i] == name) {
+      out = E(i);
+      return true;
+    }
   }
-  return true;
+  return false;
+}
+
+}  // namespace
+
+bool parseDeviceLayout(const std::string& name, DeviceLayout& out) {
+  return parseNamed(DEVICE_LAYOUT_NAMES, name, out);
 }
 
 bool parseColourMapKind(const std::string& name, ColourMapKind& out) {
-  if (name == "identity") {
-    out = ColourMapKind::Identity;
-  } else if (name == "gamma") {
-    out = ColourMapKind::Gamma;
-  } else if (name == "invert") {
-    out = ColourMapKind::Invert;
-  } else {
-    return false;
-  }
-  return true;
+  return parseNamed(COLOUR_MAP_NAMES, name, out);
 }
 
 const char* deviceLayoutName(DeviceLayout layout) {
-  return layout == DeviceLayout::Default ? "default" : "maryland";
+  return DEVICE_LAYOUT_NAMES[std::size_t(layout)].data();
 }
 
 std::optional<std::string> boxWriterRefusal(int width, int height, const BoxWriterOptions& o) {

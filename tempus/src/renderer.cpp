@@ -13,16 +13,9 @@
 
 namespace tempus {
 
-const std::vector<std::string>& boxOrderNames() {
-  static const std::vector<std::string> names = {"rows", "bottom-up", "serpentine", "columns",
-                                                 "centre-out"};
-  return names;
-}
-
 bool parseBoxOrder(const std::string& name, BoxOrder& out) {
-  const auto& names = boxOrderNames();
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == name) {
+  for (std::size_t i = 0; i < BOX_ORDER_NAMES.size(); ++i) {
+    if (BOX_ORDER_NAMES[i] == name) {
       out = BoxOrder(i);
       return true;
     }

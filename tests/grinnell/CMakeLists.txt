@@ -234,7 +234,7 @@ grinnell_expect(events_none EXIT 0 FIXTURES boxes_trace ARGS replay ${_o}/boxes.
 grinnell_expect(strict_note EXIT 0 ARGS run --strict ${_p}/self_test_note.gws
   STDERR "self_test_note.gws:5:1: note: word 1 \\(0130001 LPA 01\\): internal test 2 is shown as its initial screen only \\[self-test\\]")
 grinnell_expect(events_bad_value EXIT 2 ARGS run ${_p}/picture.gws --events=some
-  STDERR "--events takes no value \\(a summary\\) or =all")
+  STDERR "--events: expected summary or all, not 'some'")
 # One device for a run's programs: scripts that ask for different configurations are refused.
 grinnell_expect(sequence_config EXIT 2 ABSENT ${_o}/seq.png
   ARGS run ${_p}/default_only.gws ${_p}/maryland_only.gws -o ${_o}/seq.png

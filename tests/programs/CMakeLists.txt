@@ -71,9 +71,18 @@ program_test(unpacker_needs_default
   STEP1 "${_r}|--config|maryland|--unpacker|-o|m.png"
   EXIT1 2 STDERR1 "byte unpacker" ABSENT1 "${_work}/unpacker_needs_default/m.png")
 program_test(unknown_config
-  STEP1 "${_r}|--config|utah|-o|a.png" EXIT1 2 STDERR1 "--config 'utah': expected default or maryland")
+  STEP1 "${_r}|--config|utah|-o|a.png" EXIT1 2 STDERR1 "--config: expected default or maryland, not 'utah'")
 program_test(unknown_lut
-  STEP1 "${_r}|--lut|sepia|-o|a.png" EXIT1 2 STDERR1 "--lut 'sepia': expected identity, gamma or invert")
+  STEP1 "${_r}|--lut|sepia|-o|a.png" EXIT1 2 STDERR1 "--lut: expected identity, gamma or invert, not 'sepia'")
+# The enumerated options are parsed by the command line from their tables (cli/choices.h), so
+# render and reproduce refuse a word the same way, naming every word allowed.
+program_test(unknown_order
+  STEP1 "${_r}|--order|diagonal|-o|a.png" EXIT1 2
+  STDERR1 "--order: expected rows, bottom-up, serpentine, columns or centre-out, not 'diagonal'"
+  ABSENT1 "${_work}/unknown_order/a.png"
+  STEP2 "${T}|reproduce|--no-window|--order|diagonal|--out|figures" EXIT2 2
+  STDERR2 "--order: expected rows, bottom-up, serpentine, columns or centre-out, not 'diagonal'"
+  ABSENT2 "${_work}/unknown_order/figures")
 program_test(device_bad_address
   STEP1 "${_r}|--device|localhost:7027|-o|a.png"
   EXIT1 2 STDERR1 "--device: 'localhost:7027' is not a device address \\(expected unix:PATH\\) or local"

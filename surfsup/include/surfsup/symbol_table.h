@@ -49,6 +49,8 @@ struct Instance {
 
 enum class LightKind { Point, Infinite, Distributed };
 enum class Sampling { Random, Lattice, Stratified };
+// The samplings' names, by enumerator.
+inline constexpr std::array<std::string_view, 3> SAMPLING_NAMES{"random", "lattice", "stratified"};
 
 struct Light {
   std::string name;

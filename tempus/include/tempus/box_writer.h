@@ -24,10 +24,12 @@
 // a 64 x 64 box; 9 + h (w + 1) in the Maryland configuration; with the byte unpacker
 // 2 + 3 (9 + h (ceil(w / 2) + 2)) for a box no wider than 510; a false-colour view (index_coder.h)
 // 9 + h (w + 1) in either configuration.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <grinnell/protocol/word.h>
@@ -60,8 +62,12 @@ enum class BoxEncoding {
   ByteUnpacker,  // two pixels per word through the byte unpacker (default configuration only)
 };
 
-bool parseDeviceLayout(const std::string& name, DeviceLayout& out);   // "default", "maryland"
-bool parseColourMapKind(const std::string& name, ColourMapKind& out); // "identity", "gamma", "invert"
+// The names of the configurations and of the colour maps, by enumerator: the one table of each
+// that the command line, the page, the trace header and the file metadata read.
+inline constexpr std::array<std::string_view, 2> DEVICE_LAYOUT_NAMES{"default", "maryland"};
+inline constexpr std::array<std::string_view, 3> COLOUR_MAP_NAMES{"identity", "gamma", "invert"};
+bool parseDeviceLayout(const std::string& name, DeviceLayout& out);
+bool parseColourMapKind(const std::string& name, ColourMapKind& out);
 const char* deviceLayoutName(DeviceLayout layout);
 
 // The view the zoom/pan card shows once the frame is in memory: the paper's "zoomed in" Figures 9

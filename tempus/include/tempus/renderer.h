@@ -7,11 +7,13 @@
 // from the calling thread, so sinks need no locking and traces are the same for any thread count.
 // Every cell depends only on its global pixel position, so image and record bytes are the same for
 // any box size and thread count.
+#include <array>
 #include <cstddef>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tempus/box_sink.h"
@@ -30,7 +32,9 @@ enum class BoxOrder {
   ColumnMajor, // left column first, top to bottom
   CentreOut,   // nearest the image centre first
 };
-const std::vector<std::string>& boxOrderNames();
+// The orders' names, by enumerator: the one table the command lines and the page read.
+inline constexpr std::array<std::string_view, 5> BOX_ORDER_NAMES{"rows", "bottom-up", "serpentine", "columns",
+                                                                 "centre-out"};
 bool parseBoxOrder(const std::string& name, BoxOrder& out);
 
 std::vector<BoxPlace> boxOrder(const Scene& scene, BoxOrder order);
