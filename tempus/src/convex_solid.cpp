@@ -27,15 +27,41 @@ ConvexSolid ConvexSolid::box(const Vec3& lo, const Vec3& hi, int tag) {
   return s;
 }
 
-void ConvexSolid::clip(const Plane& plane, int tag, double epsilon) {
-  if (m_faces.empty()) return;
-  std::vector<double> s(m_vertices.size(), 0.0);
-  bool anyOut = false, anyIn = false;
-  for (std::size_t i = 0; i < m_vertices.size(); ++i) {
-    double d = plane.distance(m_vertices[i]);
+namespace {
+
+// Each vertex's distance from the plane, 0 within `epsilon` of it.
+std::vector<double> signedDistances(const std::vector<Vec3>& vertices, const Plane& plane, double epsilon) {
+  std::vector<double> s(vertices.size(), 0.0);
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    double d = plane.distance(vertices[i]);
     if (std::abs(d) <= epsilon) d = 0.0;
     s[i] = d;
   }
+  return s;
+}
+
+// The cap's vertices in `cap`, walking the cap edges from the smallest vertex; false unless they
+// close one loop through every edge (at least three).
+bool closeCap(const std::map<int, int>& capNext, std::vector<int>& cap) {
+  if (capNext.size() < 3) return false;
+  const int start = capNext.begin()->first;
+  int cur = start;
+  for (std::size_t guard = 0; guard <= capNext.size(); ++guard) {
+    cap.push_back(cur);
+    const auto it = capNext.find(cur);
+    if (it == capNext.end()) break;
+    cur = it->second;
+    if (cur == start) break;
+  }
+  return cur == start && cap.size() == capNext.size();
+}
+
+}  // namespace
+
+void ConvexSolid::clip(const Plane& plane, int tag, double epsilon) {
+  if (m_faces.empty()) return;
+  std::vector<double> s = signedDistances(m_vertices, plane, epsilon);
+  bool anyOut = false, anyIn = false;
   for (const Face& f : m_faces) {
     for (int i : f.v) {
       anyOut |= s[std::size_t(i)] > 0.0;
@@ -85,19 +111,8 @@ void ConvexSolid::clip(const Plane& plane, int tag, double epsilon) {
     kept.push_back(std::move(out));
   }
   m_faces = std::move(kept);
-  if (capNext.size() >= 3) {
-    Face cap{{}, plane, tag};
-    const int start = capNext.begin()->first;
-    int cur = start;
-    for (std::size_t guard = 0; guard <= capNext.size(); ++guard) {
-      cap.v.push_back(cur);
-      const auto it = capNext.find(cur);
-      if (it == capNext.end()) break;
-      cur = it->second;
-      if (cur == start) break;
-    }
-    if (cur == start && cap.v.size() == capNext.size()) m_faces.push_back(std::move(cap));
-  }
+  Face cap{{}, plane, tag};
+  if (closeCap(capNext, cap.v)) m_faces.push_back(std::move(cap));
   if (m_faces.size() < 4) {
     m_faces.clear();
     m_vertices.clear();

@@ -141,11 +141,9 @@ VolumeOnScreen projectVolume(const Camera& camera, const ShadowVolume& vol) {
   return out;
 }
 
-}  // namespace
-
-FrameGeometry prepareFrame(const Scene& scene, const FrameOptions& options) {
-  FrameGeometry g;
-  const Camera& camera = scene.camera;
+// The drawn objects tiled: the opaque polygons in scene order, the transparent objects' farthest
+// first.
+void tileObjects(const Scene& scene, FrameGeometry& g) {
   g.objectBounds.resize(scene.objects.size());
   std::vector<std::pair<double, int>> transparent;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -155,7 +153,7 @@ FrameGeometry prepareFrame(const Scene& scene, const FrameOptions& options) {
     if (o.transparent) {
       // FIDELITY: "Transparent objects are sorted by z values": by the view depth of each
       // object's centroid, one value per object.
-      transparent.push_back({camera.toView(o.mesh.centroid()).z, int(i)});
+      transparent.push_back({scene.camera.toView(o.mesh.centroid()).z, int(i)});
       g.transparent.push_back(std::move(polys));
     } else {
       for (auto& p : polys) g.opaque.push_back(std::move(p));
@@ -173,15 +171,48 @@ FrameGeometry prepareFrame(const Scene& scene, const FrameOptions& options) {
     sorted.push_back(std::move(g.transparent[i]));
   }
   g.transparent = std::move(sorted);
+}
 
-  if (!scene.shadows) return g;
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    if (scene.objects[i].casts) g.casters.push_back(int(i));
+// The shadow volume of caster `o` for one point source, on screen; `vol` gets the paper's solid
+// when the volumes are the paper's.
+VolumeOnScreen casterVolume(const Scene& scene, const SceneObject& o, const PointSource& ps,
+                            const surfsup::Bounds& bounds, ShadowVolume& vol) {
+  if (scene.volumes == VolumeMode::Counting && !o.parts.empty()) {
+    // Counts add up over the parts, so the caster's count is above zero exactly where some part
+    // shadows the cell.
+    VolumeOnScreen vs;
+    for (const CasterPart& part : o.parts) {
+      SceneObject piece;
+      piece.mesh = part.mesh;
+      piece.planes = part.planes;
+      VolumeOnScreen pv = buildCountedVolume(piece, ps, scene.camera);
+      vs.bounds = vs.bounds.unite(pv.bounds);
+      for (auto& f : pv.faces) vs.faces.push_back(std::move(f));
+    }
+    vs.lit = classifyLitFaces(o, ps);
+    return vs;
   }
-  for (const SceneLight& l : scene.lights) {
-    g.lightOffset.push_back(g.pointsPerCaster);
-    g.pointsPerCaster += std::size_t(l.n());
+  if (scene.volumes == VolumeMode::Counting) return buildCountedVolume(o, ps, scene.camera);
+  vol = buildShadowVolume(o, ps, bounds, scene.camera);
+  return projectVolume(scene.camera, vol);
+}
+
+// Point source k of light `l` leaves the caster's faces not in vs.lit dark: counted and flagged.
+void noteDarkFaces(CasterFaces& cf, const SceneObject& o, const SceneLight& l, const VolumeOnScreen& vs, int k) {
+  if (cf.darkCount.empty()) {
+    cf.words = (l.n() + 31) / 32;
+    cf.darkCount.assign(o.planes.size(), 0u);
+    cf.darkBits.assign(o.planes.size() * std::size_t(cf.words), 0u);
   }
+  for (std::size_t f = 0; f < o.planes.size() && f < vs.lit.size(); ++f) {
+    if (vs.lit[f]) continue;
+    ++cf.darkCount[f];
+    cf.darkBits[f * std::size_t(cf.words) + std::size_t(k) / 32] |= 1u << (unsigned(k) % 32);
+  }
+}
+
+// One volume per caster, light and point source, in that order.
+void buildVolumes(const Scene& scene, const FrameOptions& options, FrameGeometry& g) {
   const surfsup::Bounds bounds = volumeBounds(scene);
   g.casterFaces.resize(g.casters.size() * scene.lights.size());
   g.volumes.reserve(g.casters.size() * g.pointsPerCaster);
@@ -196,54 +227,40 @@ FrameGeometry prepareFrame(const Scene& scene, const FrameOptions& options) {
         ps.position = l.points[std::size_t(k)];
         ps.direction = l.direction;
         ShadowVolume vol;
-        VolumeOnScreen vs;
         // A light's own shape never shadows that light's point sources, which lie on it.
         // FIDELITY: "The light rays emanate from the surface of the source", in all directions:
         // a light of several faces (a cube) shines through its own body, which never blocks
         // its own point sources (docs/conformance.md gives what a self-blocking one would change).
-        if (o.lightIndex != int(li)) {
-          if (scene.volumes == VolumeMode::Counting && !o.parts.empty()) {
-            // Counts add up over the parts, so the caster's count is above zero exactly where
-            // some part shadows the cell.
-            for (const CasterPart& part : o.parts) {
-              SceneObject piece;
-              piece.mesh = part.mesh;
-              piece.planes = part.planes;
-              VolumeOnScreen pv = buildCountedVolume(piece, ps, camera);
-              vs.bounds = vs.bounds.unite(pv.bounds);
-              for (auto& f : pv.faces) vs.faces.push_back(std::move(f));
-            }
-            vs.lit = classifyLitFaces(o, ps);
-          } else if (scene.volumes == VolumeMode::Counting) {
-            vs = buildCountedVolume(o, ps, camera);
-          } else {
-            vol = buildShadowVolume(o, ps, bounds, camera);
-            vs = projectVolume(camera, vol);
-          }
-        }
+        const bool own = o.lightIndex == int(li);
+        VolumeOnScreen vs = own ? VolumeOnScreen{} : casterVolume(scene, o, ps, bounds, vol);
         // Front faces first: the shadow pass notes blocked cells while rendering the back faces.
-        std::stable_partition(vs.faces.begin(), vs.faces.end(),
-                              [](const VolumeFace& f) { return f.front; });
+        std::stable_partition(vs.faces.begin(), vs.faces.end(), [](const VolumeFace& f) { return f.front; });
         vs.object = c;
         vs.light = int(li);
         vs.point = k;
-        if (o.lightIndex == int(li)) vs.lit.assign(o.planes.size(), true);
-        CasterFaces& cf = g.casterFaces[ci * scene.lights.size() + li];
-        if (cf.darkCount.empty()) {
-          cf.words = (l.n() + 31) / 32;
-          cf.darkCount.assign(o.planes.size(), 0u);
-          cf.darkBits.assign(o.planes.size() * std::size_t(cf.words), 0u);
-        }
-        for (std::size_t f = 0; f < o.planes.size() && f < vs.lit.size(); ++f) {
-          if (vs.lit[f]) continue;
-          ++cf.darkCount[f];
-          cf.darkBits[f * std::size_t(cf.words) + std::size_t(k) / 32] |= 1u << (unsigned(k) % 32);
-        }
+        if (own) vs.lit.assign(o.planes.size(), true);
+        noteDarkFaces(g.casterFaces[ci * scene.lights.size() + li], o, l, vs, k);
         g.volumes.push_back(std::move(vs));
         if (options.keepSolids) g.solids.push_back(std::move(vol));
       }
     }
   }
+}
+
+}  // namespace
+
+FrameGeometry prepareFrame(const Scene& scene, const FrameOptions& options) {
+  FrameGeometry g;
+  tileObjects(scene, g);
+  if (!scene.shadows) return g;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (scene.objects[i].casts) g.casters.push_back(int(i));
+  }
+  for (const SceneLight& l : scene.lights) {
+    g.lightOffset.push_back(g.pointsPerCaster);
+    g.pointsPerCaster += std::size_t(l.n());
+  }
+  buildVolumes(scene, options, g);
   return g;
 }
 
