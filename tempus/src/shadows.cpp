@@ -55,32 +55,50 @@ void resetPointSourceLevels(BufferBox& box, int light, const PixelRect& area) {
   }
 }
 
-void renderShadowFace(BufferBox& box, int light, const VolumeFace& face, int caster,
-                      VolumeMode mode, const TileMask* tiles, const PixelRect* clip) {
+namespace {
+
+// Counting behind the cell: back faces +1, front faces -1; a front face on the cell counts as
+// behind it and a back face on it does not, so a cell on a face is outside.
+void countShadowFace(BufferBox& box, const VolumeFace& face) {
   const DepthPlane& plane = face.poly.depth;
   const int x0 = box.rect.x0;
   const std::size_t width = std::size_t(box.width());
-  if (mode == VolumeMode::Counting) {
-    // Counting behind the cell: back faces +1, front faces -1; a front face on the cell counts as
-    // behind it and a back face on it does not, so a cell on a face is outside.
-    rasterizeSpans(face.poly, box.rect, [&](int y, int xs, int xe) {
-      const double rowDepth = plane.row(y + 0.5);
-      const std::size_t row = std::size_t(y - box.rect.y0) * width;
-      for (int x = xs; x <= xe; ++x) {
-        const std::size_t i = row + std::size_t(x - x0);
-        if (box.object[i] < 0) continue;
-        const double wFace = plane.a * (x + 0.5) + rowDepth;
-        const double wCell = box.w[i];
-        const double tol = SHADOW_DEPTH_TOLERANCE * wCell;
-        if (face.front) {
-          if (wFace < wCell + tol) --box.faceCount[i];
-        } else if (wFace < wCell - tol) {
-          ++box.faceCount[i];
-        }
+  rasterizeSpans(face.poly, box.rect, [&](int y, int xs, int xe) {
+    const double rowDepth = plane.row(y + 0.5);
+    const std::size_t row = std::size_t(y - box.rect.y0) * width;
+    for (int x = xs; x <= xe; ++x) {
+      const std::size_t i = row + std::size_t(x - x0);
+      if (box.object[i] < 0) continue;
+      const double wFace = plane.a * (x + 0.5) + rowDepth;
+      const double wCell = box.w[i];
+      const double tol = SHADOW_DEPTH_TOLERANCE * wCell;
+      if (face.front) {
+        if (wFace < wCell + tol) --box.faceCount[i];
+      } else if (wFace < wCell - tol) {
+        ++box.faceCount[i];
       }
-    });
-    return;
+    }
+  });
+}
+
+// The face's spans within `area`, through the tile mask when there is one.
+template <typename Spans>
+void rasterizeFace(const VolumeFace& face, const PixelRect& area, const TileMask* tiles, const Spans& spans) {
+  if (tiles) {
+    rasterizeTileSpans(face.poly, area, *tiles, spans);
+  } else {
+    rasterizeSpans(face.poly, area, spans);
   }
+}
+
+}  // namespace
+
+void renderShadowFace(BufferBox& box, int light, const VolumeFace& face, int caster,
+                      VolumeMode mode, const TileMask* tiles, const PixelRect* clip) {
+  if (mode == VolumeMode::Counting) return countShadowFace(box, face);
+  const DepthPlane& plane = face.poly.depth;
+  const int x0 = box.rect.x0;
+  const std::size_t width = std::size_t(box.width());
   // The arrays are reached through local pointers, with the record arrays offset to the light:
   // a store through the flags bytes may alias anything, so members read in the loop would be read
   // again after every store.
@@ -134,17 +152,7 @@ void renderShadowFace(BufferBox& box, int light, const VolumeFace& face, int cas
   };
   // The polygon owns the same centres whatever the clip: a smaller one only leaves rows out.
   const PixelRect area = clip ? clip->intersect(box.rect) : box.rect;
-  if (face.front) {
-    if (tiles) {
-      rasterizeTileSpans(face.poly, area, *tiles, front);
-    } else {
-      rasterizeSpans(face.poly, area, front);
-    }
-  } else if (tiles) {
-    rasterizeTileSpans(face.poly, area, *tiles, back);
-  } else {
-    rasterizeSpans(face.poly, area, back);
-  }
+  face.front ? rasterizeFace(face, area, tiles, front) : rasterizeFace(face, area, tiles, back);
 }
 
 void blockRect(BufferBox& box, const Scene& scene, int light, int caster, int point,
