@@ -95,6 +95,111 @@ std::size_t BoxPool::kept() const {
   return m_boxes.size();
 }
 
+namespace {
+
+// One frame's boxes between the threads that render them and the caller that delivers them, in
+// the order they arrive (renderFrame says how the threads share the work).
+class FrameSchedule {
+ public:
+  FrameSchedule(const Scene& scene, const FrameGeometry& geometry, BoxSink& sink, const RenderOptions& options,
+                const std::vector<BoxPlace>& order, BoxPool& pool, int threads)
+      : m_scene(scene), m_geometry(geometry), m_sink(sink), m_options(options), m_order(order), m_pool(pool),
+        m_total(int(order.size())), m_window(4 * threads), m_slots(std::size_t(m_window)),
+        m_ready(std::size_t(m_window), -1) {}
+
+  // A helper thread: renders the next box while there is room, until the frame is done or stopped.
+  void help() {
+    std::unique_lock lock(m_mutex);
+    for (;;) {
+      while (!m_stopping && m_next < m_total && m_next >= m_delivered + m_window) {
+        ++m_helpersWaiting;
+        m_roomMade.wait(lock);
+        --m_helpersWaiting;
+      }
+      if (m_stopping || m_next >= m_total) return;
+      const int k = renderNext(lock);
+      if (m_callerWaiting && k == m_delivered) m_boxDone.notify_one();
+    }
+  }
+
+  // The calling thread: delivers every box in order, rendering boxes itself while the next to
+  // deliver is not ready; false when `proceed` stopped the frame.
+  bool deliverAll() {
+    std::unique_lock lock(m_mutex);
+    while (m_delivered < m_total) {
+      const std::size_t slot = std::size_t(m_delivered % m_window);
+      if (m_ready[slot] == m_delivered) {
+        if (!deliver(lock, slot)) return false;
+      } else if (m_next < m_total && m_next < m_delivered + m_window) {
+        renderNext(lock);
+      } else {
+        m_callerWaiting = true;
+        m_boxDone.wait(lock);  // the loop checks again: a wake-up without the box changes nothing
+        m_callerWaiting = false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  // Takes the next box, renders it with the lock released, and puts it in its slot; returns it.
+  int renderNext(std::unique_lock<std::mutex>& lock) {
+    const int k = m_next++;
+    lock.unlock();
+    std::unique_ptr<BufferBox> box = m_pool.take();
+    box->exactRecords = m_options.exactRecords;
+    renderBox(m_scene, m_geometry, m_order[std::size_t(k)].rect, *box);
+    lock.lock();
+    m_slots[std::size_t(k % m_window)] = std::move(box);
+    m_ready[std::size_t(k % m_window)] = k;
+    return k;
+  }
+
+  // The ready box in `slot` to the sink, unless `proceed` says no (false: the helpers stop).
+  bool deliver(std::unique_lock<std::mutex>& lock, std::size_t slot) {
+    const int k = m_delivered;
+    if (m_options.proceed) {
+      lock.unlock();
+      const bool go = m_options.proceed(k, m_total);
+      lock.lock();
+      if (!go) {
+        m_stopping = true;
+        m_roomMade.notify_all();
+        return false;
+      }
+    }
+    std::unique_ptr<BufferBox> box = std::move(m_slots[slot]);
+    m_ready[slot] = -1;
+    lock.unlock();
+    m_sink.deliver(m_order[std::size_t(k)], *box);  // e. the finished box to the sink
+    if (m_options.progress) m_options.progress(k + 1, m_total);
+    m_pool.give(std::move(box));
+    lock.lock();
+    m_delivered = k + 1;
+    if (m_helpersWaiting > 0) m_roomMade.notify_all();
+    return true;
+  }
+
+  const Scene& m_scene;
+  const FrameGeometry& m_geometry;
+  BoxSink& m_sink;
+  const RenderOptions& m_options;
+  const std::vector<BoxPlace>& m_order;
+  BoxPool& m_pool;
+  const int m_total, m_window;
+  std::vector<std::unique_ptr<BufferBox>> m_slots;
+  std::vector<int> m_ready;
+  std::mutex m_mutex;
+  std::condition_variable m_boxDone;   // a helper finished the box the caller waits for
+  std::condition_variable m_roomMade;  // the caller delivered a box: a helper may take another
+  int m_next = 0, m_delivered = 0;
+  bool m_stopping = false;  // proceed said no: helpers take no further box
+  bool m_callerWaiting = false;
+  int m_helpersWaiting = 0;
+};
+
+}  // namespace
+
 bool renderFrame(const Scene& scene, const FrameGeometry& geometry, BoxSink& sink,
                  const RenderOptions& options) {
   const std::vector<BoxPlace> order = boxOrder(scene, options.order);
@@ -106,83 +211,16 @@ bool renderFrame(const Scene& scene, const FrameGeometry& geometry, BoxSink& sin
   // The calling thread is one of the `threads` workers (the only one with one thread): it renders
   // boxes too, and delivers each in display order as soon as it is ready, so it sleeps only when
   // the box it must deliver next is still being rendered by another thread and no box is left
-  // that it may take. Each thread is
-  // woken only when it has something to do: the caller when the box it waits for is done, a helper
-  // when a delivery makes room. At most `window` boxes are in flight, so memory stays bounded by
-  // the boxes in flight, never a frame. Delivered boxes go back to the pool and are used again.
-  const int window = 4 * threads;
-  std::vector<std::unique_ptr<BufferBox>> slots(static_cast<std::size_t>(window));
-  std::vector<int> ready(static_cast<std::size_t>(window), -1);
-  std::mutex mutex;
-  std::condition_variable boxDone;   // a helper finished the box the caller waits for
-  std::condition_variable roomMade;  // the caller delivered a box: a helper may take another
-  int next = 0, delivered = 0;
-  bool stopping = false;  // proceed said no: helpers take no further box
-  bool callerWaiting = false;
-  int helpersWaiting = 0;
-  // Takes the next box, renders it with the lock released, and puts it in its slot; returns it.
-  const auto renderNext = [&](std::unique_lock<std::mutex>& lock) {
-    const int k = next++;
-    lock.unlock();
-    std::unique_ptr<BufferBox> box = pool.take();
-    box->exactRecords = options.exactRecords;
-    renderBox(scene, geometry, order[std::size_t(k)].rect, *box);
-    lock.lock();
-    slots[std::size_t(k % window)] = std::move(box);
-    ready[std::size_t(k % window)] = k;
-    return k;
-  };
-  const auto helper = [&] {
-    std::unique_lock lock(mutex);
-    for (;;) {
-      while (!stopping && next < total && next >= delivered + window) {
-        ++helpersWaiting;
-        roomMade.wait(lock);
-        --helpersWaiting;
-      }
-      if (stopping || next >= total) return;
-      const int k = renderNext(lock);
-      if (callerWaiting && k == delivered) boxDone.notify_one();
-    }
-  };
+  // that it may take. Each thread is woken only when it has something to do: the caller when the
+  // box it waits for is done, a helper when a delivery makes room. At most 4 x `threads` boxes
+  // are in flight, so memory stays bounded by the boxes in flight, never a frame. Delivered boxes
+  // go back to the pool and are used again.
+  FrameSchedule schedule(scene, geometry, sink, options, order, pool, threads);
   std::vector<std::thread> helpers;
-  for (int t = 1; t < threads; ++t) helpers.emplace_back(helper);
-  {
-    std::unique_lock lock(mutex);
-    while (delivered < total) {
-      const std::size_t slot = std::size_t(delivered % window);
-      if (ready[slot] == delivered) {
-        const int k = delivered;
-        if (options.proceed) {
-          lock.unlock();
-          const bool go = options.proceed(k, total);
-          lock.lock();
-          if (!go) {
-            stopping = true;
-            roomMade.notify_all();
-            break;
-          }
-        }
-        std::unique_ptr<BufferBox> box = std::move(slots[slot]);
-        ready[slot] = -1;
-        lock.unlock();
-        sink.deliver(order[std::size_t(k)], *box);  // e. the finished box to the sink
-        if (options.progress) options.progress(k + 1, total);
-        pool.give(std::move(box));
-        lock.lock();
-        delivered = k + 1;
-        if (helpersWaiting > 0) roomMade.notify_all();
-      } else if (next < total && next < delivered + window) {
-        renderNext(lock);
-      } else {
-        callerWaiting = true;
-        boxDone.wait(lock);  // the loop checks again: a wake-up without the box changes nothing
-        callerWaiting = false;
-      }
-    }
-  }
+  for (int t = 1; t < threads; ++t) helpers.emplace_back([&schedule] { schedule.help(); });
+  const bool complete = schedule.deliverAll();
   for (std::thread& t : helpers) t.join();
-  if (stopping) return false;
+  if (!complete) return false;
   sink.endFrame();
   return true;
 }
