@@ -52,6 +52,45 @@ class SendSink : public proto::WordSink {
   std::chrono::steady_clock::time_point m_last{};
 };
 
+// What is sent: a trace (its header read here, its body as it is sent) or an assembled script,
+// and the configuration it was written for ("" when it names none).
+struct SendInput {
+  bool trace = false;
+  std::istringstream in;
+  grinnell::trace::TraceReadResult head;
+  proto::Script script;
+  std::string config;
+};
+
+// Reads the trace's header, or assembles the word script (noting the .expect statements send does
+// not check). EXIT_OK, or the exit code of the error it has printed.
+int prepareInput(const std::string& bytes, const std::string& name, bool raw, SendInput& s) {
+  s.trace = classifyInput(bytes, raw) == InputKind::Trace;
+  s.in.str(bytes);
+  if (s.trace) {
+    s.head = grinnell::trace::readTraceHeader(s.in);
+    if (!s.head.headerOk) {
+      printError(name + ": " + s.head.error);
+      return EXIT_BAD_INPUT;
+    }
+    s.config = s.head.header.config;
+    return EXIT_OK;
+  }
+  Program program;
+  if (const int code = makeProgram(bytes, name, raw, program); code != EXIT_OK) return code;
+  s.script = std::move(program.script);
+  std::size_t expects = 0;
+  for (const proto::Directive& d : s.script.directives) {
+    if (d.name == "config" && !d.args.empty()) s.config = d.args[0].text;
+    expects += d.name == "expect";
+  }
+  if (expects > 0) {
+    std::cerr << name << ": note: " << expects
+              << " .expect statements are not checked by send (gmr27 run --check checks them)\n";
+  }
+  return EXIT_OK;
+}
+
 }  // namespace
 
 int sendCommand(const SendOptions& o) {
@@ -60,32 +99,9 @@ int sendCommand(const SendOptions& o) {
   if (!bytes) return readCode;
   std::string error;
   const std::string name = o.input == "-" ? "<stdin>" : o.input;
-  const bool trace = classifyInput(*bytes, o.raw) == InputKind::Trace;
-  proto::Script script;
-  std::string config;
-  std::istringstream in(*bytes);
-  grinnell::trace::TraceReadResult head;
-  if (trace) {
-    head = grinnell::trace::readTraceHeader(in);
-    if (!head.headerOk) {
-      printError(name + ": " + head.error);
-      return EXIT_BAD_INPUT;
-    }
-    config = head.header.config;
-  } else {
-    Program program;
-    if (const int code = makeProgram(*bytes, name, o.raw, program); code != EXIT_OK) return code;
-    script = std::move(program.script);
-    std::size_t expects = 0;
-    for (const proto::Directive& d : script.directives) {
-      if (d.name == "config" && !d.args.empty()) config = d.args[0].text;
-      expects += d.name == "expect";
-    }
-    if (expects > 0) {
-      std::cerr << name << ": note: " << expects
-                << " .expect statements are not checked by send (gmr27 run --check checks them)\n";
-    }
-  }
+  SendInput input;
+  if (const int code = prepareInput(*bytes, name, o.raw, input); code != EXIT_OK) return code;
+  const std::string& config = input.config;
 
   grinnell::link::LinkOptions link;
   link.wait = !o.noWait;
@@ -101,14 +117,14 @@ int sendCommand(const SendOptions& o) {
   }
   SendSink paced(*sink, o.pace);
   int status = EXIT_OK;
-  if (trace) {
-    const grinnell::trace::TraceReadResult body = grinnell::trace::readTraceBody(in, head, paced);
+  if (input.trace) {
+    const grinnell::trace::TraceReadResult body = grinnell::trace::readTraceBody(input.in, input.head, paced);
     if (!body.ok) {
       printError(name + ": " + body.error + "; the words before it were sent");
       status = EXIT_BAD_INPUT;
     }
   } else {
-    feedScript(script, paced);
+    feedScript(input.script, paced);
   }
   if (!sink->finish(error)) {
     printError(error);

@@ -75,6 +75,64 @@ bool checkOutput(const std::string& path, std::string& error) {
   return imageio::writeImage(*out, probe, error);  // not committed: the destructor removes it
 }
 
+// The link server's settings from the command line; the caller sets what a box mark does.
+grinnell::link::ServerOptions serverOptions(const ServeOptions& o, mode_t socketMode, gid_t socketGroup) {
+  grinnell::link::ServerOptions options;
+  options.queue = !o.noQueue;
+  options.helloTimeout = o.helloTimeout;
+  options.idleTimeout = o.idleTimeout;
+  options.replyTimeout = o.replyTimeout;
+  options.maxConnecting = std::size_t(o.maxConnecting);
+  options.socketMode = socketMode;
+  options.socketGroup = socketGroup;
+  if (!o.quiet) options.log = note;
+  return options;
+}
+
+// SIGINT and SIGTERM stop the server (onStopSignal); a client gone away (SIGPIPE) does not.
+void catchStopSignals(grinnell::link::DeviceServer& server) {
+  g_server = &server;
+  struct sigaction action {};
+  action.sa_handler = onStopSignal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  std::signal(SIGPIPE, SIG_IGN);
+}
+
+// Serves clients until a signal stops the server or the window is closed, then executes what
+// they sent before the stop.
+void serveUntilStopped(grinnell::link::DeviceServer& server, LiveWindow* window) {
+  while (!server.stopped()) {
+    server.poll(window ? 10 : -1);
+    if (window) {
+      window->service(server.serving());
+      if (window->quit()) {
+        note("the window was closed");
+        break;
+      }
+    }
+  }
+  server.drain();  // whatever clients sent before the stop is executed before the picture is written
+  g_server = nullptr;
+  if (g_signal != 0) note(std::string("stopped by ") + (g_signal == SIGINT ? "SIGINT" : "SIGTERM"));
+}
+
+// The clients' picture into -o (when given): EXIT_OK, or EXIT_RUNTIME when it cannot be written.
+int writeClientsPicture(const dev::Device& device, const grinnell::link::DeviceServer& server, int width,
+                        int height, const std::string& output) {
+  if (output.empty()) return EXIT_OK;
+  std::string error;
+  if (!writeVideo(device, width, height, output, error)) {
+    printError(error);
+    return EXIT_RUNTIME;
+  }
+  const std::uint64_t n = server.clientsServed();
+  note("wrote " + output + " (" + std::to_string(device.counters().words) + " words from " +
+       std::to_string(n) + (n == 1 ? " client)" : " clients)"));
+  return EXIT_OK;
+}
+
 }  // namespace
 
 int serveCommand(const ServeOptions& o) {
@@ -106,15 +164,7 @@ int serveCommand(const ServeOptions& o) {
   device.setEventHandler([&](const dev::Event& e) { events.add(e, "the device"); });
 
   std::unique_ptr<LiveWindow> window;
-  grinnell::link::ServerOptions options;
-  options.queue = !o.noQueue;
-  options.helloTimeout = o.helloTimeout;
-  options.idleTimeout = o.idleTimeout;
-  options.replyTimeout = o.replyTimeout;
-  options.maxConnecting = std::size_t(o.maxConnecting);
-  options.socketMode = socketMode;
-  options.socketGroup = socketGroup;
-  if (!o.quiet) options.log = note;
+  grinnell::link::ServerOptions options = serverOptions(o, socketMode, socketGroup);
   // Each box is shown as it begins, so the picture grows box by box as in 1984.
   options.onMark = [&](const grinnell::protocol::BoxMark&) {
     if (window) {
@@ -132,42 +182,11 @@ int serveCommand(const ServeOptions& o) {
     if (!window) printError(error + "; serving without a window");
   }
 
-  g_server = &server;
-  struct sigaction action {};
-  action.sa_handler = onStopSignal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-  std::signal(SIGPIPE, SIG_IGN);
+  catchStopSignals(server);
   note("listening at " + o.socket + " (configuration " + config->spec() + "); SIGINT or SIGTERM stops it");
-
-  while (!server.stopped()) {
-    server.poll(window ? 10 : -1);
-    if (window) {
-      window->service(server.serving());
-      if (window->quit()) {
-        note("the window was closed");
-        break;
-      }
-    }
-  }
-  server.drain();  // whatever clients sent before the stop is executed before the picture is written
-  g_server = nullptr;
-  if (g_signal != 0) note(std::string("stopped by ") + (g_signal == SIGINT ? "SIGINT" : "SIGTERM"));
+  serveUntilStopped(server, window.get());
   events.summarise("the device");
-
-  int status = EXIT_OK;
-  if (!o.output.empty()) {
-    if (writeVideo(device, width, height, o.output, error)) {
-      const std::uint64_t n = server.clientsServed();
-      note("wrote " + o.output + " (" + std::to_string(device.counters().words) + " words from " +
-           std::to_string(n) + (n == 1 ? " client)" : " clients)"));
-    } else {
-      printError(error);
-      status = EXIT_RUNTIME;
-    }
-  }
-  return status;  // the server's destructor removes the socket
+  return writeClientsPicture(device, server, width, height, o.output);  // the server's destructor removes the socket
 }
 
 }  // namespace gmr27

@@ -25,14 +25,10 @@
 #include "commands.h"
 #include "host_io.h"
 
-int main(int argc, char** argv) {
-  fileio::checkStandardOutputAtExit("gmr27: ");
-  CLI::App app{"gmr27: the Grinnell GMR-27 display generator, emulated.\n"
-               "Each subcommand's --help lists its exit codes."};
-  app.set_version_flag("--version", tempus_version::line("gmr27"));
-  app.require_subcommand(1);
+namespace {
 
-  gmr27::RunOptions run;
+// Each subcommand and its options, in the order --help lists them.
+CLI::App* addRun(CLI::App& app, gmr27::RunOptions& run) {
   CLI::App* runCmd = app.add_subcommand("run", "Execute a word script and write the video output");
   runCmd->add_option("INPUT", run.inputs,
                      "Word scripts or raw words, run in turn on one device ('-' or nothing: standard input)");
@@ -48,22 +44,28 @@ int main(int argc, char** argv) {
   runCmd->add_flag("--events{summary}", run.events,
                    "Summarise the device's events (each kind's count and first word); --events=all lists each")
       ->transform(cli::choice(gmr27::EVENTS_MODE_NAMES));
+  return runCmd;
+}
 
-  gmr27::AsmOptions as;
+CLI::App* addAsm(CLI::App& app, gmr27::AsmOptions& as) {
   CLI::App* asmCmd = app.add_subcommand("asm", "Assemble a word script into raw words or a trace");
   asmCmd->add_option("SCRIPT", as.script, "Word script ('-' or nothing: standard input)");
   asmCmd->add_option("-o,--output", as.output, "Output file ('-': standard output)");
   asmCmd->add_flag("--trace", as.trace, "Write a trace file (with box marks and reads) instead of raw words");
   asmCmd->add_option("--config", as.config, "Configuration recorded in the trace (overrides .config)");
   asmCmd->add_option("--size", as.size, "Image size recorded in the trace, WxH");
+  return asmCmd;
+}
 
-  gmr27::DisasmOptions dis;
+CLI::App* addDisasm(CLI::App& app, gmr27::DisasmOptions& dis) {
   CLI::App* disCmd = app.add_subcommand("disasm", "List raw 16-bit little-endian words or a trace as mnemonics");
   disCmd->add_option("FILE", dis.input, "Raw words or a trace ('-' or nothing: standard input)");
   disCmd->add_flag("--offsets", dis.offsets, "Follow each word with its offset and octal value");
   disCmd->add_flag("--raw", dis.raw, "Read the input as raw 16-bit little-endian words");
+  return disCmd;
+}
 
-  gmr27::ReplayOptions rep;
+CLI::App* addReplay(CLI::App& app, gmr27::ReplayOptions& rep) {
   CLI::App* repCmd = app.add_subcommand("replay", "Execute a trace file and write the video output");
   repCmd->add_option("TRACE", rep.trace, "Trace file ('-' or nothing: standard input)");
   repCmd->add_option("-o,--output", rep.output, "Write the video output to FILE (the trace's WxH window)");
@@ -82,8 +84,10 @@ int main(int argc, char** argv) {
       ->check(cli::finite(0.0, 3600.0));
   repCmd->add_option("--screenshot", rep.screenshot, "After the trace, write the window's pixels to FILE");
   repCmd->add_flag("--quiet", rep.quiet, "No progress line and no final line on stderr");
+  return repCmd;
+}
 
-  gmr27::ServeOptions serve;
+CLI::App* addServe(CLI::App& app, gmr27::ServeOptions& serve) {
   CLI::App* serveCmd = app.add_subcommand(
       "serve", "Serve the device on a UNIX socket: host programs in turn, the picture kept (docs/live.md)");
   serveCmd->add_option("--socket", serve.socket, "The socket to create (a stale one is replaced)")->required();
@@ -114,8 +118,10 @@ int main(int argc, char** argv) {
                        "The socket's permission bits, octal, at least 0600 (0660: the group may connect too)")
       ->capture_default_str();
   serveCmd->add_option("--group", serve.group, "The socket's group, a name or a number (with --mode 0660)");
+  return serveCmd;
+}
 
-  gmr27::SendOptions send;
+CLI::App* addSend(CLI::App& app, gmr27::SendOptions& send) {
   CLI::App* sendCmd = app.add_subcommand("send", "Send a trace or a word script to a device server; print each read's words");
   sendCmd->add_option("FILE", send.input, "Trace, word script or raw words ('-' or nothing: standard input)");
   sendCmd->add_flag("--raw", send.raw, "Read the input as raw 16-bit little-endian words");
@@ -123,7 +129,30 @@ int main(int argc, char** argv) {
   sendCmd->add_flag("--no-wait", send.noWait, "Fail with 'device busy' rather than wait for another client");
   sendCmd->add_option("--pace", send.pace, "Seconds to spend on each box (paced by the box marks)")
       ->check(cli::finite(0.0, 3600.0));
+  return sendCmd;
+}
 
+}  // namespace
+
+int main(int argc, char** argv) {
+  fileio::checkStandardOutputAtExit("gmr27: ");
+  CLI::App app{"gmr27: the Grinnell GMR-27 display generator, emulated.\n"
+               "Each subcommand's --help lists its exit codes."};
+  app.set_version_flag("--version", tempus_version::line("gmr27"));
+  app.require_subcommand(1);
+
+  gmr27::RunOptions run;
+  CLI::App* runCmd = addRun(app, run);
+  gmr27::AsmOptions as;
+  CLI::App* asmCmd = addAsm(app, as);
+  gmr27::DisasmOptions dis;
+  CLI::App* disCmd = addDisasm(app, dis);
+  gmr27::ReplayOptions rep;
+  CLI::App* repCmd = addReplay(app, rep);
+  gmr27::ServeOptions serve;
+  CLI::App* serveCmd = addServe(app, serve);
+  gmr27::SendOptions send;
+  CLI::App* sendCmd = addSend(app, send);
   for (CLI::App* cmd : {runCmd, asmCmd, disCmd, repCmd, serveCmd, sendCmd}) {
     cmd->footer(cli::footerFor("gmr27 " + cmd->get_name()));
   }
