@@ -101,29 +101,21 @@ bool checkObjNumbers(std::string_view text, std::string& error) {
   return true;
 }
 
-}  // namespace
+// A face's corner: its vertex and normal indices as the file has them (normal -1: none).
+struct Corner {
+  int vertex;
+  int normal;
+};
 
-std::optional<Polyhedron> importObj(const std::string& text, std::string& error) {
-  if (!checkObjNumbers(text, error)) return std::nullopt;
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = false;  // faces are kept as written
-  config.vertex_color = false;
-  tinyobj::ObjReader reader;
-  if (!reader.ParseFromString(text, "", config)) {
-    error = reader.Error().empty() ? "the OBJ text could not be parsed" : firstLine(reader.Error());
-    return std::nullopt;
-  }
+// Every face of every shape, checked against the file's vertex and normal counts; `allNormals`
+// when every corner has a normal. False (with `error`) at the first face that is cut short or
+// names a vertex or normal the file does not have.
+bool collectFaces(const tinyobj::ObjReader& reader, std::vector<std::vector<Corner>>& faces, bool& allNormals,
+                  std::string& error) {
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   const long long vertexCount = (long long)(attrib.vertices.size() / 3);
   const long long normalCount = (long long)(attrib.normals.size() / 3);
-
-  // Every face of every shape, with its corners' vertex and normal indices as the file has them.
-  struct Corner {
-    int vertex;
-    int normal;
-  };
-  std::vector<std::vector<Corner>> faces;
-  bool allNormals = true;
+  allNormals = true;
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
     std::size_t offset = 0;
     for (const unsigned char n : shape.mesh.num_face_vertices) {
@@ -131,20 +123,20 @@ std::optional<Polyhedron> importObj(const std::string& text, std::string& error)
       for (std::size_t k = 0; k < n; ++k) {
         if (offset + k >= shape.mesh.indices.size()) {
           error = "face " + std::to_string(faces.size()) + " is cut short";
-          return std::nullopt;
+          return false;
         }
         const tinyobj::index_t& idx = shape.mesh.indices[offset + k];
         if (idx.vertex_index < 0 || idx.vertex_index >= vertexCount) {
           error = "face " + std::to_string(faces.size()) + " refers to vertex " +
                   std::to_string(idx.vertex_index + 1) + ", but the file has " +
                   std::to_string(vertexCount) + " vertices";
-          return std::nullopt;
+          return false;
         }
         if (idx.normal_index >= normalCount) {
           error = "face " + std::to_string(faces.size()) + " refers to normal " +
                   std::to_string(idx.normal_index + 1) + ", but the file has " +
                   std::to_string(normalCount) + " normals";
-          return std::nullopt;
+          return false;
         }
         if (idx.normal_index < 0) allNormals = false;
         face.push_back({idx.vertex_index, idx.normal_index});
@@ -153,12 +145,14 @@ std::optional<Polyhedron> importObj(const std::string& text, std::string& error)
       faces.push_back(std::move(face));
     }
   }
-  if (faces.empty()) {
-    error = "the file has no faces";
-    return std::nullopt;
-  }
+  return true;
+}
 
-  // Keep only the vertices and normals the faces use, in the file's order.
+// The polyhedron of the faces, keeping only the vertices and normals they use, in the file's
+// order (the normals only when every corner has one). Nothing (with `error`) when a normal used
+// has no direction.
+std::optional<Polyhedron> keepUsed(const tinyobj::attrib_t& attrib, const std::vector<std::vector<Corner>>& faces,
+                                   bool allNormals, std::string& error) {
   Polyhedron p;
   std::map<int, int> vertexMap;
   std::map<int, int> normalMap;
@@ -193,6 +187,28 @@ std::optional<Polyhedron> importObj(const std::string& text, std::string& error)
     p.faces.push_back(std::move(f));
   }
   return p;
+}
+
+}  // namespace
+
+std::optional<Polyhedron> importObj(const std::string& text, std::string& error) {
+  if (!checkObjNumbers(text, error)) return std::nullopt;
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = false;  // faces are kept as written
+  config.vertex_color = false;
+  tinyobj::ObjReader reader;
+  if (!reader.ParseFromString(text, "", config)) {
+    error = reader.Error().empty() ? "the OBJ text could not be parsed" : firstLine(reader.Error());
+    return std::nullopt;
+  }
+  std::vector<std::vector<Corner>> faces;
+  bool allNormals = true;
+  if (!collectFaces(reader, faces, allNormals, error)) return std::nullopt;
+  if (faces.empty()) {
+    error = "the file has no faces";
+    return std::nullopt;
+  }
+  return keepUsed(reader.GetAttrib(), faces, allNormals, error);
 }
 
 }  // namespace surfsup

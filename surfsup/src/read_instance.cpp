@@ -4,30 +4,12 @@
 
 namespace surfsup {
 
-void readInstance(ReadContext& ctx, const std::string& file, const Line& line, Diagnostics& d) {
-  StatementArgs args(file, line, d);
-  const auto name = args.name("the instance");
-  if (!name) return;
-  const Token& nameToken = *args.last();
-  const auto existing = ctx.instanceWhere.find(*name);
-  if (existing != ctx.instanceWhere.end()) {
-    args.error(nameToken, "duplicate instance name '" + *name + "' " +
-                              firstDefined(existing->second));
-  }
-  const auto objectName = args.name("the object of instance '" + *name + "'");
-  if (!objectName) return;
-  const Token& objectToken = *args.last();
-  const ObjectDef* object = ctx.table.findObject(*objectName);
-  if (object == nullptr && ctx.failedObjects.count(*objectName) == 0) {
-    args.error(objectToken, "undefined object '" + *objectName +
-                                "' (an object must be defined before it is used)");
-  }
+namespace {
 
-  Instance inst;
-  inst.name = *name;
-  inst.object = *objectName;
-  inst.where = args.start();
-  bool materialFailed = false;
+// The parameter table: the transforms, then the material (`materialFailed` when it names one that
+// failed, reported where it is defined), whether it casts shadows and whether it is drawn.
+std::vector<StatementArgs::Param> instanceParams(ReadContext& ctx, StatementArgs& args, Instance& inst,
+                                                 bool& materialFailed) {
   std::vector<StatementArgs::Param> params = transformParams(args, inst.transform);
   params.push_back({"material",
                     [&] {
@@ -63,7 +45,36 @@ void readInstance(ReadContext& ctx, const std::string& file, const Line& line, D
                       return v.has_value();
                     },
                     false, ""});
-  args.params(params, "instance '" + *name + "'");
+  return params;
+}
+
+}  // namespace
+
+void readInstance(ReadContext& ctx, const std::string& file, const Line& line, Diagnostics& d) {
+  StatementArgs args(file, line, d);
+  const auto name = args.name("the instance");
+  if (!name) return;
+  const Token& nameToken = *args.last();
+  const auto existing = ctx.instanceWhere.find(*name);
+  if (existing != ctx.instanceWhere.end()) {
+    args.error(nameToken, "duplicate instance name '" + *name + "' " +
+                              firstDefined(existing->second));
+  }
+  const auto objectName = args.name("the object of instance '" + *name + "'");
+  if (!objectName) return;
+  const Token& objectToken = *args.last();
+  const ObjectDef* object = ctx.table.findObject(*objectName);
+  if (object == nullptr && ctx.failedObjects.count(*objectName) == 0) {
+    args.error(objectToken, "undefined object '" + *objectName +
+                                "' (an object must be defined before it is used)");
+  }
+
+  Instance inst;
+  inst.name = *name;
+  inst.object = *objectName;
+  inst.where = args.start();
+  bool materialFailed = false;
+  args.params(instanceParams(ctx, args, inst, materialFailed), "instance '" + *name + "'");
   ctx.instanceWhere.emplace(*name, inst.where);
   if (args.failed() || materialFailed || object == nullptr) return;
 

@@ -9,6 +9,7 @@
 // the count, the sampling and the seed.
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -31,12 +32,11 @@ const char* kindName(LightKind kind) {
   return "?";
 }
 
-}  // namespace
-
-void readLight(ReadContext& ctx, const std::string& file, const Line& line, Diagnostics& d) {
-  StatementArgs args(file, line, d);
+// The light's name and kind, its first two words, into `light`; false when either is missing or
+// not one (the error reported).
+bool readNameAndKind(ReadContext& ctx, StatementArgs& args, Light& light) {
   const auto name = args.name("the light");
-  if (!name) return;
+  if (!name) return false;
   const Token& nameToken = *args.last();
   const auto existing = ctx.lightWhere.find(*name);
   if (existing != ctx.lightWhere.end()) {
@@ -44,8 +44,7 @@ void readLight(ReadContext& ctx, const std::string& file, const Line& line, Diag
   }
   const Token* kindToken = args.peek();
   const auto kindWord = args.word("the kind of light '" + *name + "'");
-  if (!kindWord) return;
-  Light light;
+  if (!kindWord) return false;
   light.name = *name;
   light.where = args.start();
   if (*kindWord == "point") {
@@ -57,26 +56,36 @@ void readLight(ReadContext& ctx, const std::string& file, const Line& line, Diag
   } else {
     args.error(*kindToken, "unknown kind of light '" + *kindWord +
                                "'; expected point, infinite or distributed");
-    return;
+    return false;
   }
   ctx.lightWhere.emplace(*name, light.where);
+  return true;
+}
 
+// A distributed light's shape, the object named after its kind, and the token that names it.
+struct LightShape {
   const ObjectDef* object = nullptr;
-  const Token* objectToken = nullptr;
-  bool objectFailed = false;
-  if (light.kind == LightKind::Distributed) {
-    const auto shape = args.name("the shape (an object) of light '" + *name + "'");
-    if (!shape) return;
-    objectToken = args.last();
-    light.shapeObject = *shape;
-    object = ctx.table.findObject(*shape);
-    objectFailed = ctx.failedObjects.count(*shape) != 0;
-    if (object == nullptr && !objectFailed) {
-      args.error(*objectToken, "undefined object '" + *shape +
-                                   "' (an object must be defined before it is used)");
-    }
-  }
+  const Token* token = nullptr;
+};
 
+// Reads the shape's name; false when it is missing (the error reported). An object not defined
+// before is reported here, one that failed was reported where it is defined.
+bool readShapeName(ReadContext& ctx, StatementArgs& args, Light& light, LightShape& shape) {
+  const auto name = args.name("the shape (an object) of light '" + light.name + "'");
+  if (!name) return false;
+  shape.token = args.last();
+  light.shapeObject = *name;
+  shape.object = ctx.table.findObject(*name);
+  const bool objectFailed = ctx.failedObjects.count(*name) != 0;
+  if (shape.object == nullptr && !objectFailed) {
+    args.error(*shape.token, "undefined object '" + *name +
+                                 "' (an object must be defined before it is used)");
+  }
+  return true;
+}
+
+// The parameter table: each keyword's reader, and the kinds of light it is unused for.
+std::vector<StatementArgs::Param> lightParams(StatementArgs& args, Light& light) {
   const std::string unused = std::string("for a ") + kindName(light.kind) + " light";
   const bool point = light.kind == LightKind::Point;
   const bool infinite = light.kind == LightKind::Infinite;
@@ -172,35 +181,57 @@ void readLight(ReadContext& ctx, const std::string& file, const Line& line, Diag
                       return v.has_value();
                     },
                     false, distributed ? "" : unused});
-  const auto given = args.params(params, "light '" + *name + "'");
+  return params;
+}
 
+// What the parameters given must hold together: each kind's required ones, and no seed for a
+// lattice.
+void checkGiven(StatementArgs& args, const Light& light, const std::map<std::string, const Token*>& given) {
   const auto require = [&](const char* key) {
     if (given.count(key) == 0) {
-      args.error(light.where, std::string("light '") + *name + "' needs '" + key + "' (a " +
+      args.error(light.where, std::string("light '") + light.name + "' needs '" + key + "' (a " +
                                   kindName(light.kind) + " light)");
     }
   };
-  if (point) require("position");
-  if (infinite) require("direction");
+  if (light.kind == LightKind::Point) require("position");
+  if (light.kind == LightKind::Infinite) require("direction");
   require("intensity");
-  if (distributed) require("points");
+  if (light.kind == LightKind::Distributed) require("points");
   const auto seed = given.find("seed");
   if (seed != given.end() && light.sampling == Sampling::Lattice) {
     args.error(*seed->second, "parameter 'seed' is unused with 'sampling lattice' (a lattice "
                               "has no randomness)");
   }
-  if (args.failed()) return;
-  if (distributed) {
-    if (object == nullptr) return;
-    light.shape = object->local.transformed(composeTransform(light.transform));
-    light.shapeValidation = validateAs(light.shape, "light '" + light.name + "'");
-    if (!requireRenderable(light.shapeValidation, light.where, {}, d)) return;
-    if (!(light.shape.area() > 0.0)) {
-      args.error(*objectToken, "light '" + light.name + "': its shape '" + light.shapeObject +
-                                   "' has no area, so it cannot emit light");
-      return;
-    }
+}
+
+// A distributed light's shape placed by its transform, which must be renderable and have an area;
+// false when it is not (the error reported).
+bool placeShape(StatementArgs& args, Light& light, const LightShape& shape, Diagnostics& d) {
+  if (shape.object == nullptr) return false;
+  light.shape = shape.object->local.transformed(composeTransform(light.transform));
+  light.shapeValidation = validateAs(light.shape, "light '" + light.name + "'");
+  if (!requireRenderable(light.shapeValidation, light.where, {}, d)) return false;
+  if (!(light.shape.area() > 0.0)) {
+    args.error(*shape.token, "light '" + light.name + "': its shape '" + light.shapeObject +
+                                 "' has no area, so it cannot emit light");
+    return false;
   }
+  return true;
+}
+
+}  // namespace
+
+void readLight(ReadContext& ctx, const std::string& file, const Line& line, Diagnostics& d) {
+  StatementArgs args(file, line, d);
+  Light light;
+  if (!readNameAndKind(ctx, args, light)) return;
+  const bool distributed = light.kind == LightKind::Distributed;
+  LightShape shape;
+  if (distributed && !readShapeName(ctx, args, light, shape)) return;
+  const auto given = args.params(lightParams(args, light), "light '" + light.name + "'");
+  checkGiven(args, light, given);
+  if (args.failed()) return;
+  if (distributed && !placeShape(args, light, shape, d)) return;
   ctx.table.lights.push_back(std::move(light));
 }
 

@@ -73,6 +73,88 @@ std::optional<Polyhedron> importFile(ReadContext& ctx, const std::string& file,
   return p;
 }
 
+// "box X Y Z".
+std::optional<Polyhedron> readBox(StatementArgs& args) {
+  const auto x = positive(args, "the x size of 'box'");
+  const auto y = x ? positive(args, "the y size of 'box'") : std::nullopt;
+  const auto z = y ? positive(args, "the z size of 'box'") : std::nullopt;
+  if (!z) return std::nullopt;
+  args.expectEnd("the size of 'box'");
+  return primitives::box(*x, *y, *z);
+}
+
+// "rectangle W H".
+std::optional<Polyhedron> readRectangle(StatementArgs& args) {
+  const auto w = positive(args, "the width of 'rectangle'");
+  const auto h = w ? positive(args, "the height of 'rectangle'") : std::nullopt;
+  if (!h) return std::nullopt;
+  args.expectEnd("the height of 'rectangle'");
+  return primitives::rectangle(*w, *h);
+}
+
+// "polygon X Y Z X Y Z X Y Z ...", at least three points.
+std::optional<Polyhedron> readPolygon(StatementArgs& args, const Token& shapeToken) {
+  std::vector<Vec3> points;
+  bool ok = true;
+  while (ok && !args.done()) {
+    const auto v = args.vec3("a point of 'polygon' (X Y Z)");
+    if (v) points.push_back(*v);
+    ok = v.has_value();
+  }
+  if (!ok) return std::nullopt;
+  if (points.size() < 3) {
+    args.error(shapeToken, "'polygon' needs at least 3 points (9 numbers), found " +
+                               std::to_string(points.size()));
+    return std::nullopt;
+  }
+  return primitives::polygon(points);
+}
+
+// "ngon N R".
+std::optional<Polyhedron> readNgon(StatementArgs& args) {
+  const auto n = count(args, "the number of sides of 'ngon'", 3, MAX_PRIMITIVE_FACES);
+  const auto r = n ? positive(args, "the radius of 'ngon'") : std::nullopt;
+  if (!r) return std::nullopt;
+  args.expectEnd("the radius of 'ngon'");
+  return primitives::ngon(*n, *r);
+}
+
+// "sphere RINGS SEGMENTS R", within the faces a primitive may have.
+std::optional<Polyhedron> readSphere(StatementArgs& args) {
+  const auto rings = count(args, "the rings of 'sphere'", 2, MAX_PRIMITIVE_FACES);
+  const auto segments =
+      rings ? count(args, "the segments of 'sphere'", 3, MAX_PRIMITIVE_FACES) : std::nullopt;
+  if (!segments) return std::nullopt;
+  if ((long long)*rings * *segments > MAX_PRIMITIVE_FACES) {
+    args.error(*args.last(), "'sphere' has too many faces: rings x segments must be at most " +
+                                 std::to_string(MAX_PRIMITIVE_FACES));
+    return std::nullopt;
+  }
+  const auto r = positive(args, "the radius of 'sphere'");
+  if (!r) return std::nullopt;
+  args.expectEnd("the radius of 'sphere'");
+  return primitives::sphere(*rings, *segments, *r);
+}
+
+// The object's shape after its name: a primitive and its sizes, an OBJ file or a mesh. Nothing
+// when it has an error (reported).
+std::optional<Polyhedron> readShape(ReadContext& ctx, const std::string& file, const Statement& s,
+                                    StatementArgs& args, const std::string& shape,
+                                    const Token& shapeToken, const std::string& name,
+                                    std::vector<SourceLocation>& faceWhere) {
+  if (shape == "box") return readBox(args);
+  if (shape == "rectangle") return readRectangle(args);
+  if (shape == "polygon") return readPolygon(args, shapeToken);
+  if (shape == "ngon") return readNgon(args);
+  if (shape == "prism" || shape == "cylinder" || shape == "pyramid") return roundSolid(args, shape);
+  if (shape == "sphere") return readSphere(args);
+  if (shape == "obj") return importFile(ctx, file, args);
+  if (shape == "mesh") return readMesh(file, s, args, faceWhere);
+  args.error(shapeToken, "unknown shape '" + shape + "' for object '" + name +
+                             "'; expected one of: " + SHAPES);
+  return std::nullopt;
+}
+
 }  // namespace
 
 void readObject(ReadContext& ctx, const std::string& file, const Statement& s, Diagnostics& d) {
@@ -91,70 +173,9 @@ void readObject(ReadContext& ctx, const std::string& file, const Statement& s, D
   }
   const Token* shapeToken = args.peek();
   const auto shape = args.word("the shape of object '" + *name + "'");
-  std::optional<Polyhedron> p;
   std::vector<SourceLocation> faceWhere;
-  if (shape) {
-    if (*shape == "box") {
-      const auto x = positive(args, "the x size of 'box'");
-      const auto y = x ? positive(args, "the y size of 'box'") : std::nullopt;
-      const auto z = y ? positive(args, "the z size of 'box'") : std::nullopt;
-      if (z) {
-        args.expectEnd("the size of 'box'");
-        p = primitives::box(*x, *y, *z);
-      }
-    } else if (*shape == "rectangle") {
-      const auto w = positive(args, "the width of 'rectangle'");
-      const auto h = w ? positive(args, "the height of 'rectangle'") : std::nullopt;
-      if (h) {
-        args.expectEnd("the height of 'rectangle'");
-        p = primitives::rectangle(*w, *h);
-      }
-    } else if (*shape == "polygon") {
-      std::vector<Vec3> points;
-      bool ok = true;
-      while (ok && !args.done()) {
-        const auto v = args.vec3("a point of 'polygon' (X Y Z)");
-        if (v) points.push_back(*v);
-        ok = v.has_value();
-      }
-      if (ok && points.size() < 3) {
-        args.error(*shapeToken, "'polygon' needs at least 3 points (9 numbers), found " +
-                                    std::to_string(points.size()));
-      } else if (ok) {
-        p = primitives::polygon(points);
-      }
-    } else if (*shape == "ngon") {
-      const auto n = count(args, "the number of sides of 'ngon'", 3, MAX_PRIMITIVE_FACES);
-      const auto r = n ? positive(args, "the radius of 'ngon'") : std::nullopt;
-      if (r) {
-        args.expectEnd("the radius of 'ngon'");
-        p = primitives::ngon(*n, *r);
-      }
-    } else if (*shape == "prism" || *shape == "cylinder" || *shape == "pyramid") {
-      p = roundSolid(args, *shape);
-    } else if (*shape == "sphere") {
-      const auto rings = count(args, "the rings of 'sphere'", 2, MAX_PRIMITIVE_FACES);
-      const auto segments =
-          rings ? count(args, "the segments of 'sphere'", 3, MAX_PRIMITIVE_FACES) : std::nullopt;
-      if (segments && (long long)*rings * *segments > MAX_PRIMITIVE_FACES) {
-        args.error(*args.last(), "'sphere' has too many faces: rings x segments must be at most " +
-                                     std::to_string(MAX_PRIMITIVE_FACES));
-      } else if (segments) {
-        const auto r = positive(args, "the radius of 'sphere'");
-        if (r) {
-          args.expectEnd("the radius of 'sphere'");
-          p = primitives::sphere(*rings, *segments, *r);
-        }
-      }
-    } else if (*shape == "obj") {
-      p = importFile(ctx, file, args);
-    } else if (*shape == "mesh") {
-      p = readMesh(file, s, args, faceWhere);
-    } else {
-      args.error(*shapeToken, "unknown shape '" + *shape + "' for object '" + *name +
-                                  "'; expected one of: " + SHAPES);
-    }
-  }
+  std::optional<Polyhedron> p =
+      shape ? readShape(ctx, file, s, args, *shape, *shapeToken, *name, faceWhere) : std::nullopt;
   if (p && !args.failed() && p->faces.size() > std::size_t(MAX_OBJECT_FACES)) {
     args.error(*shapeToken, "object '" + *name + "' has " + std::to_string(p->faces.size()) +
                                 " faces, more than the " + std::to_string(MAX_OBJECT_FACES) +
