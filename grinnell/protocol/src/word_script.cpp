@@ -51,6 +51,12 @@ class Assembler {
   void line(std::string_view text);
   void command(Opcode op, const std::vector<Tok>& toks);
   void directive(const std::vector<Tok>& toks);
+  // The directive's helpers; toks[0] is the directive itself. A number from lo to hi at toks[k]:
+  std::optional<long long> directiveNumber(const std::vector<Tok>& toks, std::size_t k, long long lo,
+                                           long long hi, std::string_view what);
+  bool noMoreAfter(const std::vector<Tok>& toks, std::size_t k);  // nothing from toks[k] on
+  bool beforeWords(const Tok& head);  // no command word yet
+  void keepDirective(const std::vector<Tok>& toks, std::size_t count);  // into the script
   void endRepeat(const Tok& at);
   void emit(Word w, int column);
   void error(int column, std::string message);
@@ -58,6 +64,10 @@ class Assembler {
   // Parses term ('|' term)* from toks[i...]; advances i. Negative numbers stand alone.
   std::optional<long long> expression(const std::vector<Tok>& toks, std::size_t& i,
                                       std::span<const Symbol> symbols, std::string_view what);
+  // One term of an expression: a number, or one of `symbols` by name (any case).
+  std::optional<long long> term(const Tok& t, std::span<const Symbol> symbols, std::string_view what);
+  // The operand (or LPR's two) from toks[i...] into `in`; advances i. False on an error.
+  bool operands(Opcode op, const std::vector<Tok>& toks, std::size_t& i, Instruction& in);
   // Checks that v fits an unsigned field of `bits` bits (negative values down to -(2^bits - 1)
   // are taken as two's complement) and returns it cut to the field.
   std::optional<unsigned> fit(long long v, int bits, const Tok& at, std::string_view what);
@@ -138,44 +148,17 @@ std::optional<long long> Assembler::expression(const std::vector<Tok>& toks, std
       return std::nullopt;
     }
     const Tok& t = toks[i];
-    long long term = 0;
-    if (t.kind == TokKind::Number) {
-      const std::optional<long long> v = parseNumber(t.text);
-      if (!v) {
-        error(t.column, "'" + std::string(t.text) +
-                            "' is not a number (octal 0777, decimal 511, hex 0x1FF, 'A')");
-        return std::nullopt;
-      }
-      term = *v;
-    } else {
-      bool found = false;
-      for (const Symbol& s : symbols) {
-        if (equalsIgnoringCase(s.name, t.text)) {
-          term = s.value;
-          found = true;
-          break;
-        }
-      }
-      if (!found) {
-        std::string message = "unknown name '" + std::string(t.text) + "' in " + std::string(what);
-        if (!symbols.empty()) {
-          message += " (expected a number or one of";
-          for (const Symbol& s : symbols) message += " " + std::string(s.name);
-          message += ")";
-        }
-        error(t.column, message);
-        return std::nullopt;
-      }
-    }
-    if (term < 0) {
+    const std::optional<long long> v = term(t, symbols, what);
+    if (!v) return std::nullopt;
+    if (*v < 0) {
       if (terms > 0) {
         error(t.column, "a negative number cannot be combined with '|'");
         return std::nullopt;
       }
       negative = true;
-      value = term;
+      value = *v;
     } else {
-      value |= term;
+      value |= *v;
     }
     ++terms;
     ++i;
@@ -189,6 +172,27 @@ std::optional<long long> Assembler::expression(const std::vector<Tok>& toks, std
     }
     return value;
   }
+}
+
+std::optional<long long> Assembler::term(const Tok& t, std::span<const Symbol> symbols, std::string_view what) {
+  if (t.kind == TokKind::Number) {
+    const std::optional<long long> v = parseNumber(t.text);
+    if (!v) {
+      error(t.column, "'" + std::string(t.text) + "' is not a number (octal 0777, decimal 511, hex 0x1FF, 'A')");
+    }
+    return v;
+  }
+  for (const Symbol& s : symbols) {
+    if (equalsIgnoringCase(s.name, t.text)) return s.value;
+  }
+  std::string message = "unknown name '" + std::string(t.text) + "' in " + std::string(what);
+  if (!symbols.empty()) {
+    message += " (expected a number or one of";
+    for (const Symbol& s : symbols) message += " " + std::string(s.name);
+    message += ")";
+  }
+  error(t.column, message);
+  return std::nullopt;
 }
 
 std::optional<unsigned> Assembler::fit(long long v, int bits, const Tok& at, std::string_view what) {
@@ -213,6 +217,38 @@ void Assembler::emit(Word w, int column) {
   m_out.wordPos.push_back({m_line, column});
 }
 
+bool Assembler::operands(Opcode op, const std::vector<Tok>& toks, std::size_t& i, Instruction& in) {
+  const OpcodeLayout& l = layout(op);
+  const std::string name(l.mnemonic);
+  auto at = [&](std::size_t k) -> const Tok& { return toks[k < toks.size() ? k : toks.size() - 1]; };
+  const std::size_t first = i;
+  const std::optional<long long> v = expression(toks, i, symbolsOf(op), "the operand of " + name);
+  if (!v) return false;
+  if (op == Opcode::LPR && i < toks.size() && toks[i].kind != TokKind::Plus) {
+    // Two operands: the register number and its 9-bit data.
+    const std::size_t second = i;
+    const std::optional<long long> data = expression(toks, i, {}, "the data of LPR");
+    if (!data) return false;
+    const std::optional<unsigned> reg = fit(*v, 3, at(first), "LPR register");
+    const std::optional<unsigned> d = fit(*data, 9, at(second), "LPR data");
+    if (!reg || !d) return false;
+    in.reg = *reg;
+    in.operand = *d;
+  } else if (op == Opcode::LPR) {
+    const std::optional<unsigned> all = fit(*v, 12, at(first), "LPR operand");
+    if (!all) return false;
+    in.reg = *all >> 9;
+    in.operand = *all & 0777;
+  } else {
+    int bits = 0;
+    for (unsigned m = l.operandMask; m != 0; m >>= 1) bits += int(m & 1u);
+    const std::optional<unsigned> f = fit(*v, bits, at(first), name + " operand");
+    if (!f) return false;
+    in.operand = *f;
+  }
+  return true;
+}
+
 void Assembler::command(Opcode op, const std::vector<Tok>& toks) {
   const OpcodeLayout& l = layout(op);
   const std::string name(l.mnemonic);
@@ -231,33 +267,7 @@ void Assembler::command(Opcode op, const std::vector<Tok>& toks) {
     error(toks[0].column, name + " needs an operand");
     return;
   }
-  if (hasOperand) {
-    const std::size_t first = i;
-    const std::optional<long long> v = expression(toks, i, symbolsOf(op), "the operand of " + name);
-    if (!v) return;
-    if (op == Opcode::LPR && i < toks.size() && toks[i].kind != TokKind::Plus) {
-      // Two operands: the register number and its 9-bit data.
-      const std::size_t second = i;
-      const std::optional<long long> data = expression(toks, i, {}, "the data of LPR");
-      if (!data) return;
-      const std::optional<unsigned> reg = fit(*v, 3, at(first), "LPR register");
-      const std::optional<unsigned> d = fit(*data, 9, at(second), "LPR data");
-      if (!reg || !d) return;
-      in.reg = *reg;
-      in.operand = *d;
-    } else if (op == Opcode::LPR) {
-      const std::optional<unsigned> all = fit(*v, 12, at(first), "LPR operand");
-      if (!all) return;
-      in.reg = *all >> 9;
-      in.operand = *all & 0777;
-    } else {
-      int bits = 0;
-      for (unsigned m = l.operandMask; m != 0; m >>= 1) bits += int(m & 1u);
-      const std::optional<unsigned> f = fit(*v, bits, at(first), name + " operand");
-      if (!f) return;
-      in.operand = *f;
-    }
-  }
+  if (hasOperand && !operands(op, toks, i, in)) return;
   if (i < toks.size() && toks[i].kind == TokKind::Plus) {
     const std::size_t plus = i++;
     const std::optional<long long> v = expression(toks, i, {}, "don't-care bits after '+'");
@@ -281,54 +291,65 @@ void Assembler::command(Opcode op, const std::vector<Tok>& toks) {
   emit(encodeInstruction(in), toks[0].column);
 }
 
+std::optional<long long> Assembler::directiveNumber(const std::vector<Tok>& toks, std::size_t k, long long lo,
+                                                   long long hi, std::string_view what) {
+  const Tok& head = toks.front();
+  const std::string_view name = head.text.substr(1);
+  if (k >= toks.size() || toks[k].kind != TokKind::Number) {
+    error(k < toks.size() ? toks[k].column : head.column, dotted(name) + " needs " + std::string(what));
+    return std::nullopt;
+  }
+  const std::optional<long long> v = parseNumber(toks[k].text);
+  if (!v || *v < lo || *v > hi) {
+    error(toks[k].column, dotted(name) + " needs " + std::string(what) + " from " + std::to_string(lo) +
+                              " to " + std::to_string(hi));
+    return std::nullopt;
+  }
+  return v;
+}
+
+bool Assembler::noMoreAfter(const std::vector<Tok>& toks, std::size_t k) {
+  if (k < toks.size()) {
+    error(toks[k].column, "unexpected '" + std::string(toks[k].text) + "' after ." +
+                              std::string(toks.front().text.substr(1)));
+    return false;
+  }
+  return true;
+}
+
+bool Assembler::beforeWords(const Tok& head) {
+  if (!m_out.words.empty() || !m_repeats.empty()) {
+    error(head.column, dotted(head.text.substr(1)) + " must come before the first command word");
+    return false;
+  }
+  return true;
+}
+
+void Assembler::keepDirective(const std::vector<Tok>& toks, std::size_t count) {
+  const Tok& head = toks.front();
+  if (m_out.directives.size() >= m_options.maxDirectives) {
+    error(head.column, "the script expands to more than " + std::to_string(m_options.maxDirectives) +
+                           " directives");
+    m_overflow = true;
+    return;
+  }
+  Directive d;
+  d.name = std::string(head.text.substr(1));
+  for (std::size_t k = 1; k < toks.size(); ++k) d.args.push_back({std::string(toks[k].text), toks[k].column});
+  d.pos = {m_line, head.column};
+  d.wordOffset = m_out.words.size();
+  d.count = count;
+  m_out.directives.push_back(std::move(d));
+}
+
 void Assembler::directive(const std::vector<Tok>& toks) {
   const Tok& head = toks.front();
   const std::string_view name = head.text.substr(1);
-  auto number = [&](std::size_t k, long long lo, long long hi, std::string_view what)
-      -> std::optional<long long> {
-    if (k >= toks.size() || toks[k].kind != TokKind::Number) {
-      error(k < toks.size() ? toks[k].column : head.column,
-            dotted(name) + " needs " + std::string(what));
-      return std::nullopt;
-    }
-    const std::optional<long long> v = parseNumber(toks[k].text);
-    if (!v || *v < lo || *v > hi) {
-      error(toks[k].column, dotted(name) + " needs " + std::string(what) + " from " +
-                                std::to_string(lo) + " to " + std::to_string(hi));
-      return std::nullopt;
-    }
-    return v;
+  const auto number = [&](std::size_t k, long long lo, long long hi, std::string_view what) {
+    return directiveNumber(toks, k, lo, hi, what);
   };
-  auto noMore = [&](std::size_t k) {
-    if (k < toks.size()) {
-      error(toks[k].column, "unexpected '" + std::string(toks[k].text) + "' after ." + std::string(name));
-      return false;
-    }
-    return true;
-  };
-  auto beforeWords = [&]() {
-    if (!m_out.words.empty() || !m_repeats.empty()) {
-      error(head.column, dotted(name) + " must come before the first command word");
-      return false;
-    }
-    return true;
-  };
-  auto keep = [&](std::size_t count) {
-    if (m_out.directives.size() >= m_options.maxDirectives) {
-      error(head.column, "the script expands to more than " +
-                             std::to_string(m_options.maxDirectives) + " directives");
-      m_overflow = true;
-      return;
-    }
-    Directive d;
-    d.name = std::string(name);
-    for (std::size_t k = 1; k < toks.size(); ++k) d.args.push_back({std::string(toks[k].text), toks[k].column});
-    d.pos = {m_line, head.column};
-    d.wordOffset = m_out.words.size();
-    d.count = count;
-    m_out.directives.push_back(std::move(d));
-  };
-
+  const auto noMore = [&](std::size_t k) { return noMoreAfter(toks, k); };
+  const auto keep = [&](std::size_t count) { keepDirective(toks, count); };
   if (name == "word") {
     std::size_t i = 1;
     const std::optional<long long> v = expression(toks, i, {}, "the value of .word");
@@ -360,15 +381,15 @@ void Assembler::directive(const std::vector<Tok>& toks) {
       error(head.column, ".config needs one configuration name (default or maryland)");
       return;
     }
-    if (beforeWords()) keep(0);
+    if (beforeWords(head)) keep(0);
   } else if (name == "set") {
     if (toks.size() != 3 || toks[1].kind != TokKind::Name) {
       error(head.column, ".set needs an option name and a value, like '.set lsm-masks-wid off'");
       return;
     }
-    if (beforeWords()) keep(0);
+    if (beforeWords(head)) keep(0);
   } else if (name == "strict") {
-    if (noMore(1) && beforeWords()) keep(0);
+    if (noMore(1) && beforeWords(head)) keep(0);
   } else if (name == "expect") {
     if (toks.size() < 2) {
       error(head.column, ".expect needs what to check, like '.expect Ea 0123'");

@@ -45,6 +45,66 @@ std::string where(std::uint64_t byte, std::uint64_t word) {
   return " (byte " + std::to_string(byte) + ", word offset " + std::to_string(word) + ")";
 }
 
+// A record type's name in messages; nullptr for a type the format does not have.
+const char* recordName(std::uint8_t type) {
+  return type == RECORD_WORDS ? "word block"
+         : type == RECORD_MARK ? "box mark"
+         : type == RECORD_READ ? "read record"
+         : type == RECORD_END  ? "end record"
+                               : nullptr;
+}
+
+// The rest of a record whose type byte has been read: its payload (a word block's words with
+// it) and its checksum, which must match. "" or what is wrong.
+std::string readRecord(Input& input, std::uint8_t type, const char* name, std::vector<std::uint8_t>& payload) {
+  const std::size_t size = type == RECORD_MARK ? 20 : type == RECORD_END ? 16 : 4;
+  payload.resize(size);
+  if (input.get(payload.data(), size) != size) {
+    return "truncated trace: the file ends inside a " + std::string(name);
+  }
+  if (type == RECORD_WORDS) {
+    const std::uint32_t count = get32(payload.data());
+    if (count == 0 || count > MAX_BLOCK_WORDS) {
+      return "corrupt trace: a word block of " + std::to_string(count) + " words";
+    }
+    payload.resize(4 + 2 * std::size_t(count));
+    const std::size_t more = 2 * std::size_t(count);
+    if (input.get(payload.data() + 4, more) != more) return "truncated trace: the file ends inside a word block";
+  }
+  std::array<std::uint8_t, 4> tail{};
+  if (input.get(tail.data(), 4) != 4) return "truncated trace: the file ends inside a " + std::string(name);
+  std::uint32_t crc = crc32(&type, 1);
+  crc = crc32(payload.data(), payload.size(), crc);
+  if (crc != get32(tail.data())) return "corrupt trace: the checksum of a " + std::string(name) + " does not match";
+  return {};
+}
+
+// A word block, box mark or read record handed to the sink and counted in `r`. "" or what is
+// wrong.
+std::string deliver(std::uint8_t type, const std::vector<std::uint8_t>& payload, std::vector<protocol::Word>& words,
+                    protocol::WordSink& sink, TraceReadResult& r) {
+  if (type == RECORD_WORDS) {
+    const std::size_t count = (payload.size() - 4) / 2;
+    words.resize(count);
+    for (std::size_t k = 0; k < count; ++k) words[k] = protocol::Word(get16(payload.data() + 4 + 2 * k));
+    sink.write(std::span<const protocol::Word>(words));
+    r.words += count;
+  } else if (type == RECORD_MARK) {
+    const std::uint8_t* p = payload.data();
+    protocol::BoxMark m{int(get32(p)), int(get32(p + 4)), int(get32(p + 8)), int(get32(p + 12)),
+                        int(get32(p + 16))};
+    sink.mark(m);
+    ++r.marks;
+  } else {  // a read
+    const std::uint32_t count = get32(payload.data());
+    if (count > MAX_BLOCK_WORDS) return "corrupt trace: a read of " + std::to_string(count) + " words";
+    std::vector<protocol::Word> buffer(count);
+    sink.read(buffer);
+    ++r.reads;
+  }
+  return {};
+}
+
 }  // namespace
 
 TraceReadResult readTraceHeader(std::istream& in) {
@@ -120,84 +180,29 @@ TraceReadResult readTraceBody(std::istream& in, const TraceReadResult& head, pro
     if (input.get(&type, 1) != 1) {
       return fail("truncated trace: the file ends without its end record", start);
     }
-    const char* name = type == RECORD_WORDS ? "word block"
-                       : type == RECORD_MARK ? "box mark"
-                       : type == RECORD_READ ? "read record"
-                       : type == RECORD_END  ? "end record"
-                                             : nullptr;
+    const char* name = recordName(type);
     if (!name) {
       char hex[8];
       std::snprintf(hex, sizeof hex, "0x%02x", unsigned(type));
       return fail("corrupt trace: unknown record type " + std::string(hex), start);
     }
-    std::size_t size = type == RECORD_MARK ? 20 : type == RECORD_END ? 16 : 4;
-    payload.resize(size);
-    if (input.get(payload.data(), size) != size) {
-      return fail("truncated trace: the file ends inside a " + std::string(name), start);
+    if (std::string e = readRecord(input, type, name, payload); !e.empty()) return fail(std::move(e), start);
+    if (type != RECORD_END) {
+      if (std::string e = deliver(type, payload, words, sink, r); !e.empty()) return fail(std::move(e), start);
+      continue;
     }
-    if (type == RECORD_WORDS) {
-      const std::uint32_t count = get32(payload.data());
-      if (count == 0 || count > MAX_BLOCK_WORDS) {
-        return fail("corrupt trace: a word block of " + std::to_string(count) + " words", start);
-      }
-      payload.resize(4 + 2 * std::size_t(count));
-      const std::size_t more = 2 * std::size_t(count);
-      if (input.get(payload.data() + 4, more) != more) {
-        return fail("truncated trace: the file ends inside a word block", start);
-      }
-      size = payload.size();
+    const std::uint64_t totalWords = get64(payload.data());
+    const std::uint64_t totalMarks = get64(payload.data() + 8);
+    if (totalWords != r.words || totalMarks != r.marks) {
+      return fail("corrupt trace: the end record counts " + std::to_string(totalWords) + " words and " +
+                      std::to_string(totalMarks) + " marks, the trace holds " + std::to_string(r.words) +
+                      " and " + std::to_string(r.marks),
+                  start);
     }
-    std::array<std::uint8_t, 4> tail{};
-    if (input.get(tail.data(), 4) != 4) {
-      return fail("truncated trace: the file ends inside a " + std::string(name), start);
-    }
-    std::uint32_t crc = crc32(&type, 1);
-    crc = crc32(payload.data(), size, crc);
-    if (crc != get32(tail.data())) {
-      return fail("corrupt trace: the checksum of a " + std::string(name) + " does not match", start);
-    }
-    switch (type) {
-      case RECORD_WORDS: {
-        const std::size_t count = (size - 4) / 2;
-        words.resize(count);
-        for (std::size_t k = 0; k < count; ++k) words[k] = protocol::Word(get16(payload.data() + 4 + 2 * k));
-        sink.write(std::span<const protocol::Word>(words));
-        r.words += count;
-        break;
-      }
-      case RECORD_MARK: {
-        const std::uint8_t* p = payload.data();
-        protocol::BoxMark m{int(get32(p)), int(get32(p + 4)), int(get32(p + 8)), int(get32(p + 12)),
-                            int(get32(p + 16))};
-        sink.mark(m);
-        ++r.marks;
-        break;
-      }
-      case RECORD_READ: {
-        const std::uint32_t count = get32(payload.data());
-        if (count > MAX_BLOCK_WORDS) {
-          return fail("corrupt trace: a read of " + std::to_string(count) + " words", start);
-        }
-        std::vector<protocol::Word> buffer(count);
-        sink.read(buffer);
-        ++r.reads;
-        break;
-      }
-      default: {  // the end record
-        const std::uint64_t totalWords = get64(payload.data());
-        const std::uint64_t totalMarks = get64(payload.data() + 8);
-        if (totalWords != r.words || totalMarks != r.marks) {
-          return fail("corrupt trace: the end record counts " + std::to_string(totalWords) + " words and " +
-                          std::to_string(totalMarks) + " marks, the trace holds " + std::to_string(r.words) +
-                          " and " + std::to_string(r.marks),
-                      start);
-        }
-        if (!input.atEnd()) return fail("corrupt trace: bytes follow the end record", input.offset());
-        r.ok = true;
-        r.error.clear();
-        return r;
-      }
-    }
+    if (!input.atEnd()) return fail("corrupt trace: bytes follow the end record", input.offset());
+    r.ok = true;
+    r.error.clear();
+    return r;
   }
 }
 
