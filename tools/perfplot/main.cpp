@@ -127,14 +127,9 @@ std::string defaultYLabel(const std::string& field, const std::string& unit) {
   return unit.empty() ? label : label + " (" + unit + ")";
 }
 
-int run(const Args& args) {
-  int width = 0, height = 0;
-  if (!parseSize(args.size, width, height)) return fail(EXIT_BAD_INPUT, "--size takes WxH, like 512x384, not '" + args.size + "'");
-  if (std::min(width, height) < perfplot::MIN_CHART_SIZE || std::max(width, height) > perfplot::MAX_CHART_SIZE) {
-    return fail(EXIT_BAD_INPUT, "--size " + args.size + ": the chart must be 128 to 512 pixels each way (the "
-                                "device's memory is 512 x 512)");
-  }
-  perfplot::SeriesRequest request;
+// The series asked for by --x-arg, --y and each --series. EXIT_OK, or the exit code of the error
+// it has printed.
+int seriesRequest(const Args& args, perfplot::SeriesRequest& request) {
   request.xArg = args.xArg;
   request.field = args.y;
   request.maxSeries = perfplot::MAX_SERIES;
@@ -148,6 +143,32 @@ int run(const Args& args) {
     if (!perfplot::parseSeriesSpec(text, spec, error)) return fail(EXIT_BAD_INPUT, error);
     request.specs.push_back(spec);
   }
+  return EXIT_OK;
+}
+
+// The chart's title, axis labels (by default the argument's number and the measure's name and
+// unit), scales and size.
+perfplot::ChartOptions chartOptions(const Args& args, const std::string& unit, int width, int height) {
+  perfplot::ChartOptions options;
+  options.title = args.title;
+  options.xLabel = args.xLabel.empty() ? "argument " + std::to_string(args.xArg) : args.xLabel;
+  options.yLabel = args.yLabel.empty() ? defaultYLabel(args.y, unit) : args.yLabel;
+  options.xScale = args.logX ? perfplot::AxisScale::Log : perfplot::AxisScale::Linear;
+  options.yScale = args.logY ? perfplot::AxisScale::Log : perfplot::AxisScale::Linear;
+  options.width = width;
+  options.height = height;
+  return options;
+}
+
+int run(const Args& args) {
+  int width = 0, height = 0;
+  if (!parseSize(args.size, width, height)) return fail(EXIT_BAD_INPUT, "--size takes WxH, like 512x384, not '" + args.size + "'");
+  if (std::min(width, height) < perfplot::MIN_CHART_SIZE || std::max(width, height) > perfplot::MAX_CHART_SIZE) {
+    return fail(EXIT_BAD_INPUT, "--size " + args.size + ": the chart must be 128 to 512 pixels each way (the "
+                                "device's memory is 512 x 512)");
+  }
+  perfplot::SeriesRequest request;
+  if (const int code = seriesRequest(args, request); code != EXIT_OK) return code;
 
   if (refuseSameFile(args)) return EXIT_BAD_INPUT;
   std::string text, error;
@@ -168,14 +189,7 @@ int run(const Args& args) {
   }
   for (const std::string& note : set.notes) std::cerr << "perfplot: note: " << note << "\n";
 
-  perfplot::ChartOptions options;
-  options.title = args.title;
-  options.xLabel = args.xLabel.empty() ? "argument " + std::to_string(args.xArg) : args.xLabel;
-  options.yLabel = args.yLabel.empty() ? defaultYLabel(args.y, set.unit) : args.yLabel;
-  options.xScale = args.logX ? perfplot::AxisScale::Log : perfplot::AxisScale::Linear;
-  options.yScale = args.logY ? perfplot::AxisScale::Log : perfplot::AxisScale::Linear;
-  options.width = width;
-  options.height = height;
+  const perfplot::ChartOptions options = chartOptions(args, set.unit, width, height);
   perfplot::ChartLayout layout;
   if (!perfplot::layoutChart(options, set.series, layout, error)) return fail(EXIT_BAD_INPUT, error);
   for (const std::string& note : layout.notes) std::cerr << "perfplot: note: " << note << "\n";

@@ -36,6 +36,29 @@ bool parseLinkAddress(std::string_view address, std::string& path, std::string& 
   return true;
 }
 
+namespace {
+
+// Connects the socket to the server's at `path` (again when a signal interrupts it): "" or why it
+// cannot, with what to do.
+std::string connectSocket(int fd, const sockaddr_un& sa, socklen_t size, const std::string& path) {
+  int rc;
+  do {
+    rc = ::connect(fd, reinterpret_cast<const sockaddr*>(&sa), size);
+  } while (rc != 0 && errno == EINTR);
+  if (rc == 0) return {};
+  const int e = errno;
+  if (e == ENOENT) {
+    return "no device server at '" + path + "': the socket does not exist (start one with: gmr27 serve --socket " +
+           path + ")";
+  }
+  if (e == ECONNREFUSED) {
+    return "no device server listens at '" + path + "': connection refused (a server that stopped, or not a socket)";
+  }
+  return "cannot connect to '" + path + "': " + detail::errnoText(e);
+}
+
+}  // namespace
+
 std::unique_ptr<LinkSink> LinkSink::connect(std::string_view address, const LinkOptions& options,
                                             std::string& error) {
   std::string path;
@@ -53,22 +76,7 @@ std::unique_ptr<LinkSink> LinkSink::connect(std::string_view address, const Link
     error = std::move(message);
     return nullptr;
   };
-  int rc;
-  do {
-    rc = ::connect(fd, reinterpret_cast<const sockaddr*>(&sa), size);
-  } while (rc != 0 && errno == EINTR);
-  if (rc != 0) {
-    const int e = errno;
-    if (e == ENOENT) {
-      return closeWith("no device server at '" + path +
-                       "': the socket does not exist (start one with: gmr27 serve --socket " + path + ")");
-    }
-    if (e == ECONNREFUSED) {
-      return closeWith("no device server listens at '" + path +
-                       "': connection refused (a server that stopped, or not a socket)");
-    }
-    return closeWith("cannot connect to '" + path + "': " + detail::errnoText(e));
-  }
+  if (std::string why = connectSocket(fd, sa, size, path); !why.empty()) return closeWith(std::move(why));
 
   std::uint8_t flags[4];
   putU32(flags, options.wait ? 0u : HELLO_NO_WAIT);

@@ -39,6 +39,58 @@ Placement placeFrame(int width, int height, int windowWidth, int windowHeight) {
   return p;
 }
 
+namespace {
+
+// Why GLFW could not start, and what to do instead.
+std::string noDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  return std::string("no display") +
+         (display && *display ? " at DISPLAY=" + std::string(display) : " (DISPLAY is not set)") + ": " +
+         g_glfwError + "; use -o FILE to write the picture to a file, or run under xvfb-run";
+}
+
+// The window asked of GLFW: resizable, with the program's X class, 8 bits a gun without sRGB,
+// double-buffered, OpenGL 3.0.
+void setWindowHints(const WindowOptions& options) {
+  glfwDefaultWindowHints();
+  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+  glfwWindowHintString(GLFW_X11_CLASS_NAME, options.className.c_str());
+  glfwWindowHintString(GLFW_X11_INSTANCE_NAME, options.className.c_str());
+  glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);
+  glfwWindowHint(GLFW_RED_BITS, 8);
+  glfwWindowHint(GLFW_GREEN_BITS, 8);
+  glfwWindowHint(GLFW_BLUE_BITS, 8);
+  glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_TRUE);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+}
+
+// The texture each frame is drawn into, 8 bits a gun, nearest-neighbour scaled, and the
+// framebuffer it is read through. False when the driver cannot read from it.
+bool makeFrameTexture(int width, int height, GLuint& texture, GLuint& framebuffer) {
+  glDisable(GL_DITHER);
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, width, height, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+  glGenFramebuffers(1, &framebuffer);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture, 0);
+  return glCheckFramebufferStatus(GL_READ_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+// A black window.
+void showBlack(GLFWwindow* win) {
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glfwSwapBuffers(win);
+}
+
+}  // namespace
+
 struct Window::Gl {
   GLFWwindow* window = nullptr;
   GLuint texture = 0;
@@ -54,23 +106,10 @@ std::unique_ptr<Window> Window::open(int width, int height, const WindowOptions&
   glfwSetErrorCallback(onGlfwError);
   g_glfwError.clear();
   if (!glfwInit()) {
-    const char* display = std::getenv("DISPLAY");
-    error = std::string("no display") +
-            (display && *display ? " at DISPLAY=" + std::string(display) : " (DISPLAY is not set)") +
-            ": " + g_glfwError + "; use -o FILE to write the picture to a file, or run under xvfb-run";
+    error = noDisplay();
     return nullptr;
   }
-  glfwDefaultWindowHints();
-  glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
-  glfwWindowHintString(GLFW_X11_CLASS_NAME, options.className.c_str());
-  glfwWindowHintString(GLFW_X11_INSTANCE_NAME, options.className.c_str());
-  glfwWindowHint(GLFW_SRGB_CAPABLE, GLFW_FALSE);
-  glfwWindowHint(GLFW_RED_BITS, 8);
-  glfwWindowHint(GLFW_GREEN_BITS, 8);
-  glfwWindowHint(GLFW_BLUE_BITS, 8);
-  glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_TRUE);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 0);
+  setWindowHints(options);
   const int w = width * options.scale, h = height * options.scale;
   GLFWwindow* win = glfwCreateWindow(w, h, options.title.c_str(), nullptr, nullptr);
   if (!win) {
@@ -111,25 +150,11 @@ std::unique_ptr<Window> Window::open(int width, int height, const WindowOptions&
     if (me) me->redraw();
   });
 
-  glDisable(GL_DITHER);
-  glDisable(GL_FRAMEBUFFER_SRGB);
-  glGenTextures(1, &gl.texture);
-  glBindTexture(GL_TEXTURE_2D, gl.texture);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, width, height, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
-  glGenFramebuffers(1, &gl.framebuffer);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl.framebuffer);
-  glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, gl.texture, 0);
-  if (glCheckFramebufferStatus(GL_READ_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+  if (!makeFrameTexture(width, height, gl.texture, gl.framebuffer)) {
     error = "the OpenGL driver cannot read from an RGB8 texture; use -o FILE to write the picture to a file";
     return nullptr;
   }
-  // A black window until the first frame.
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, 0);
-  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glfwSwapBuffers(win);
+  showBlack(win);  // until the first frame
   return self;
 }
 

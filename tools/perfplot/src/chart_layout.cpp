@@ -79,6 +79,122 @@ std::string deviceText(std::string_view text) {
   return out;
 }
 
+namespace {
+
+// From the top: the title (double size when it fits), the y axis label. The top line left for
+// the frame.
+int placeTitles(const ChartOptions& options, int usable, ChartLayout& layout) {
+  const int w = layout.width;
+  int top = layout.height - 1 - MARGIN;
+  if (std::string title = deviceText(options.title); !title.empty()) {
+    const int scale = textWidth(title, 2) <= usable ? 2 : 1;
+    title = fitted(title, usable / scale, "the title", layout.notes);
+    const int y = top - TEXT_CELL_HEIGHT * scale + 1;
+    layout.texts.push_back(TextItem{title, (w - textWidth(title, scale)) / 2, y, scale});
+    top = y - 6;
+  }
+  if (std::string label = deviceText(options.yLabel); !label.empty()) {
+    label = fitted(label, usable, "the y axis label", layout.notes);
+    const int y = top - TEXT_CELL_HEIGHT + 1;
+    layout.texts.push_back(TextItem{label, MARGIN, y, 1});
+    top = y - 5;
+  }
+  return top;
+}
+
+// From the bottom: the legend's rows, as many as its entries need. Their count.
+int placeLegend(const std::vector<Series>& series, int usable, ChartLayout& layout) {
+  std::vector<std::vector<int>> rows(1);
+  std::vector<std::string> names;
+  int rowWidth = 0;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    std::string name = fitted(deviceText(series[k].label), usable - SAMPLE - 4, "a legend label", layout.notes);
+    const int width = SAMPLE + 4 + textWidth(name);
+    if (!rows.back().empty() && rowWidth + ENTRY_GAP + width > usable) {
+      rows.emplace_back();
+      rowWidth = 0;
+    }
+    rowWidth += (rows.back().empty() ? 0 : ENTRY_GAP) + width;
+    rows.back().push_back(int(k));
+    names.push_back(name);
+  }
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const int y = MARGIN + int(rows.size() - 1 - r) * ROW;
+    int x = MARGIN;
+    for (int k : rows[r]) {
+      layout.legend.push_back(LegendItem{k, x, x + SAMPLE - 1, y + TEXT_CELL_HEIGHT / 2});
+      layout.texts.push_back(TextItem{names[std::size_t(k)], x + SAMPLE + 4, y, 1});
+      x += SAMPLE + 4 + textWidth(names[std::size_t(k)]) + ENTRY_GAP;
+    }
+  }
+  return int(rows.size());
+}
+
+// The y axis: the most ticks that keep their labels 3 lines apart.
+void fitYTicks(const std::vector<double>& ys, const ChartOptions& options, ChartLayout& layout) {
+  for (int n = std::min(11, (layout.plot.y1 - layout.plot.y0) / 12 + 1); n >= 2; --n) {
+    layout.y = makeAxis(ys, options.yScale, n, options.yScale == AxisScale::Linear);
+    layout.yTicks.clear();
+    bool fits = true;
+    for (const Tick& t : layout.y.ticks) {
+      const int line = layout.yPixel(t.value);
+      if (!layout.yTicks.empty() && line - layout.yTicks.back() < TEXT_CELL_HEIGHT + 3) fits = false;
+      layout.yTicks.push_back(line);
+    }
+    if (fits) break;
+  }
+}
+
+// The x axis: the most ticks whose labels, centred and kept inside the window, are a cell apart.
+// Each label's left edge.
+std::vector<int> fitXTicks(const std::vector<double>& xs, const ChartOptions& options, ChartLayout& layout) {
+  const int w = layout.width;
+  std::vector<int> labelX;
+  for (int n = std::min(12, (layout.plot.x1 - layout.plot.x0) / 20 + 1); n >= 2; --n) {
+    layout.x = makeAxis(xs, options.xScale, n, false);
+    layout.xTicks.clear();
+    labelX.clear();
+    bool fits = true;
+    int lastRight = -TEXT_CELL_WIDTH;
+    for (const Tick& t : layout.x.ticks) {
+      const int element = layout.xPixel(t.value), width = textWidth(t.label);
+      const int left = std::clamp(element - width / 2, MARGIN, w - MARGIN - width);
+      if (left < lastRight + TEXT_CELL_WIDTH) fits = false;
+      lastRight = left + width;
+      layout.xTicks.push_back(element);
+      labelX.push_back(left);
+    }
+    if (fits) break;
+  }
+  return labelX;
+}
+
+// The y axis's tick labels, right-aligned to the left of the frame.
+void placeYTickLabels(ChartLayout& layout) {
+  for (std::size_t k = 0; k < layout.y.ticks.size(); ++k) {
+    const std::string& label = layout.y.ticks[k].label;
+    layout.texts.push_back(TextItem{label, layout.frame.x0 - TICK - LABEL_GAP - textWidth(label),
+                                    layout.yTicks[k] - TEXT_CELL_HEIGHT / 2, 1});
+  }
+}
+
+// The x axis's tick labels at `labelX` on line `tickLabelY`, and its label (when there is one)
+// centred under the plot on line `xLabelY`, kept inside the window.
+void placeXLabels(const std::vector<int>& labelX, int tickLabelY, const std::string& xLabel, int xLabelY,
+                  ChartLayout& layout) {
+  const int w = layout.width;
+  for (std::size_t k = 0; k < layout.x.ticks.size(); ++k) {
+    layout.texts.push_back(TextItem{layout.x.ticks[k].label, labelX[k], tickLabelY, 1});
+  }
+  if (!xLabel.empty()) {
+    const int centre = (layout.plot.x0 + layout.plot.x1) / 2;
+    const int left = std::clamp(centre - textWidth(xLabel) / 2, MARGIN, w - MARGIN - textWidth(xLabel));
+    layout.texts.push_back(TextItem{xLabel, left, xLabelY, 1});
+  }
+}
+
+}  // namespace
+
 bool layoutChart(const ChartOptions& options, const std::vector<Series>& series, ChartLayout& layout,
                  std::string& error) {
   const int w = options.width, h = options.height;
@@ -104,48 +220,10 @@ bool layoutChart(const ChartOptions& options, const std::vector<Series>& series,
   layout.height = h;
   const int usable = w - 2 * MARGIN;
 
-  // From the top: the title (double size when it fits), the y axis label.
-  int top = h - 1 - MARGIN;
-  if (std::string title = deviceText(options.title); !title.empty()) {
-    const int scale = textWidth(title, 2) <= usable ? 2 : 1;
-    title = fitted(title, usable / scale, "the title", layout.notes);
-    const int y = top - TEXT_CELL_HEIGHT * scale + 1;
-    layout.texts.push_back(TextItem{title, (w - textWidth(title, scale)) / 2, y, scale});
-    top = y - 6;
-  }
-  if (std::string label = deviceText(options.yLabel); !label.empty()) {
-    label = fitted(label, usable, "the y axis label", layout.notes);
-    const int y = top - TEXT_CELL_HEIGHT + 1;
-    layout.texts.push_back(TextItem{label, MARGIN, y, 1});
-    top = y - 5;
-  }
-  layout.frame.y1 = top;
+  layout.frame.y1 = placeTitles(options, usable, layout);
 
-  // From the bottom: the legend's rows, the x axis label, the tick labels.
-  std::vector<std::vector<int>> rows(1);
-  std::vector<std::string> names;
-  int rowWidth = 0;
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    std::string name = fitted(deviceText(series[k].label), usable - SAMPLE - 4, "a legend label", layout.notes);
-    const int width = SAMPLE + 4 + textWidth(name);
-    if (!rows.back().empty() && rowWidth + ENTRY_GAP + width > usable) {
-      rows.emplace_back();
-      rowWidth = 0;
-    }
-    rowWidth += (rows.back().empty() ? 0 : ENTRY_GAP) + width;
-    rows.back().push_back(int(k));
-    names.push_back(name);
-  }
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const int y = MARGIN + int(rows.size() - 1 - r) * ROW;
-    int x = MARGIN;
-    for (int k : rows[r]) {
-      layout.legend.push_back(LegendItem{k, x, x + SAMPLE - 1, y + TEXT_CELL_HEIGHT / 2});
-      layout.texts.push_back(TextItem{names[std::size_t(k)], x + SAMPLE + 4, y, 1});
-      x += SAMPLE + 4 + textWidth(names[std::size_t(k)]) + ENTRY_GAP;
-    }
-  }
-  int bottom = MARGIN + int(rows.size()) * ROW + 3;
+  const int legendRows = placeLegend(series, usable, layout);
+  int bottom = MARGIN + legendRows * ROW + 3;
   std::string xLabel = fitted(deviceText(options.xLabel), usable, "the x axis label", layout.notes);
   const int xLabelY = bottom;
   if (!xLabel.empty()) bottom += TEXT_CELL_HEIGHT + 4;
@@ -158,19 +236,7 @@ bool layoutChart(const ChartOptions& options, const std::vector<Series>& series,
     return false;
   }
 
-  // The y axis: the most ticks that keep their labels 3 lines apart.
-  const std::vector<double> ys = valuesOf(series, false), xs = valuesOf(series, true);
-  for (int n = std::min(11, (layout.plot.y1 - layout.plot.y0) / 12 + 1); n >= 2; --n) {
-    layout.y = makeAxis(ys, options.yScale, n, options.yScale == AxisScale::Linear);
-    layout.yTicks.clear();
-    bool fits = true;
-    for (const Tick& t : layout.y.ticks) {
-      const int line = layout.yPixel(t.value);
-      if (!layout.yTicks.empty() && line - layout.yTicks.back() < TEXT_CELL_HEIGHT + 3) fits = false;
-      layout.yTicks.push_back(line);
-    }
-    if (fits) break;
-  }
+  fitYTicks(valuesOf(series, false), options, layout);
   int labelWidth = 0;
   for (const Tick& t : layout.y.ticks) labelWidth = std::max(labelWidth, textWidth(t.label));
   layout.frame.x0 = MARGIN + labelWidth + LABEL_GAP + TICK;
@@ -181,38 +247,10 @@ bool layoutChart(const ChartOptions& options, const std::vector<Series>& series,
     error = "a " + std::to_string(w) + "x" + std::to_string(h) + " chart leaves no room to plot beside its text (a larger --size, or less text)";
     return false;
   }
-  for (std::size_t k = 0; k < layout.y.ticks.size(); ++k) {
-    const std::string& label = layout.y.ticks[k].label;
-    layout.texts.push_back(TextItem{label, layout.frame.x0 - TICK - LABEL_GAP - textWidth(label),
-                                    layout.yTicks[k] - TEXT_CELL_HEIGHT / 2, 1});
-  }
+  placeYTickLabels(layout);
 
-  // The x axis: the most ticks whose labels, centred and kept inside the window, are a cell apart.
-  std::vector<int> labelX;
-  for (int n = std::min(12, (layout.plot.x1 - layout.plot.x0) / 20 + 1); n >= 2; --n) {
-    layout.x = makeAxis(xs, options.xScale, n, false);
-    layout.xTicks.clear();
-    labelX.clear();
-    bool fits = true;
-    int lastRight = -TEXT_CELL_WIDTH;
-    for (const Tick& t : layout.x.ticks) {
-      const int element = layout.xPixel(t.value), width = textWidth(t.label);
-      const int left = std::clamp(element - width / 2, MARGIN, w - MARGIN - width);
-      if (left < lastRight + TEXT_CELL_WIDTH) fits = false;
-      lastRight = left + width;
-      layout.xTicks.push_back(element);
-      labelX.push_back(left);
-    }
-    if (fits) break;
-  }
-  for (std::size_t k = 0; k < layout.x.ticks.size(); ++k) {
-    layout.texts.push_back(TextItem{layout.x.ticks[k].label, labelX[k], tickLabelY, 1});
-  }
-  if (!xLabel.empty()) {
-    const int centre = (layout.plot.x0 + layout.plot.x1) / 2;
-    const int left = std::clamp(centre - textWidth(xLabel) / 2, MARGIN, w - MARGIN - textWidth(xLabel));
-    layout.texts.push_back(TextItem{xLabel, left, xLabelY, 1});
-  }
+  const std::vector<int> labelX = fitXTicks(valuesOf(series, true), options, layout);
+  placeXLabels(labelX, tickLabelY, xLabel, xLabelY, layout);
   return true;
 }
 

@@ -160,19 +160,42 @@ double median(std::vector<double> values) {
   return n % 2 == 1 ? values[mid] : (values[mid - 1] + values[mid]) / 2.0;
 }
 
+namespace {
+
+// One series for each benchmark family no spec names yet, in the order the runs have them.
+void addFamilies(const std::vector<RunGroup>& groups, std::vector<SeriesSpec>& specs) {
+  for (const RunGroup& g : groups) {
+    const std::string family = familyOf(g.name);
+    const bool known = std::any_of(specs.begin(), specs.end(), [&](const SeriesSpec& s) { return s.label == family; });
+    if (!known) specs.push_back(SeriesSpec{family, "^" + regexEscape(family) + "(/|$)"});
+  }
+}
+
+// The series' points sorted by x, which must differ (stable, so equal x keep the runs' order in
+// the message). False (with `error`) when two have the same x.
+bool sortByX(Series& series, bool byFamily, SourceError& error) {
+  std::stable_sort(series.points.begin(), series.points.end(),
+                   [](const SeriesPoint& a, const SeriesPoint& b) { return a.x < b.x; });
+  for (std::size_t i = 1; i < series.points.size(); ++i) {
+    if (series.points[i].x == series.points[i - 1].x) {
+      error = SourceError{0, 0, "series '" + series.label + "': '" + series.points[i - 1].run + "' and '" +
+                                    series.points[i].run + "' have the same x; " +
+                                    (byFamily ? "choose the runs with --series LABEL=REGEX" : "narrow its pattern")};
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 bool extractSeries(const std::vector<BenchmarkRun>& runs, const SeriesRequest& request, SeriesSet& out,
                    SourceError& error) {
   out = SeriesSet{};
   const std::vector<RunGroup> groups = groupRuns(runs);
   const bool byFamily = request.specs.empty();
   std::vector<SeriesSpec> specs = request.specs;
-  if (byFamily) {
-    for (const RunGroup& g : groups) {
-      const std::string family = familyOf(g.name);
-      const bool known = std::any_of(specs.begin(), specs.end(), [&](const SeriesSpec& s) { return s.label == family; });
-      if (!known) specs.push_back(SeriesSpec{family, "^" + regexEscape(family) + "(/|$)"});
-    }
-  }
+  if (byFamily) addFamilies(groups, specs);
   Extractor extractor(request, out);
   for (const SeriesSpec& spec : specs) {
     const std::string quoted = "--series '" + spec.label + "=" + spec.pattern + "'";
@@ -197,16 +220,7 @@ bool extractSeries(const std::vector<BenchmarkRun>& runs, const SeriesRequest& r
       error = SourceError{0, 0, quoted + ": not a usable regular expression (" + e.what() + ")"};
       return false;
     }
-    std::stable_sort(series.points.begin(), series.points.end(),
-                     [](const SeriesPoint& a, const SeriesPoint& b) { return a.x < b.x; });
-    for (std::size_t i = 1; i < series.points.size(); ++i) {
-      if (series.points[i].x == series.points[i - 1].x) {
-        error = SourceError{0, 0, "series '" + spec.label + "': '" + series.points[i - 1].run + "' and '" +
-                                      series.points[i].run + "' have the same x; " +
-                                      (byFamily ? "choose the runs with --series LABEL=REGEX" : "narrow its pattern")};
-        return false;
-      }
-    }
+    if (!sortByX(series, byFamily, error)) return false;
     if (series.points.empty()) {
       if (!byFamily) {
         error = SourceError{0, 0, quoted + " matches no benchmark run with a value to plot"};
