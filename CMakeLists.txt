@@ -9,6 +9,9 @@ option(TEMPUS_TESTS "Build the test suite" ON)
 option(TEMPUS_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(TEMPUS_WERROR "Treat warnings as errors" OFF)
 option(TEMPUS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The DCHECK invariants (check/include/check/check.h) are checked wherever NDEBUG is not defined;
+# this turns them on in every build type (the asan preset sets it).
+option(TEMPUS_DCHECK "Check the DCHECK invariants in every build type" OFF)
 # The browser page (web/, docs/teaching.md): with emscripten, only the libraries it runs (surfsup,
 # grinnell::protocol, grinnell::device, tempus and tempus::teaching) and the page's module are
 # built; no OpenImageIO, GLFW, CLI11, traces, link, programs, tests or benchmarks.
@@ -48,6 +51,7 @@ include(TempusCommit)
 tempus_commit(TEMPUS_COMMIT ${PROJECT_SOURCE_DIR})
 tempus_commit_configure_depends(${PROJECT_SOURCE_DIR})
 
+add_subdirectory(check)
 add_subdirectory(fpmath)
 add_subdirectory(fileio)
 add_subdirectory(version)

@@ -14,8 +14,9 @@ include(CMakePackageConfigHelpers)
 # and a project using the package spell them the same way.
 set(_package_libraries
   grinnell_protocol grinnell_device grinnell_trace surfsup_core tempus_core tempus_teaching
-  fpmath fileio tempus_version)
+  fpmath fileio tempus_version tempus_check)
 set_target_properties(surfsup_core PROPERTIES EXPORT_NAME surfsup)
+set_target_properties(tempus_check PROPERTIES EXPORT_NAME check)
 set_target_properties(tempus_version PROPERTIES EXPORT_NAME version)
 foreach(_lib IN LISTS _package_libraries)
   get_target_property(_name ${_lib} EXPORT_NAME)

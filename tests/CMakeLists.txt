@@ -37,6 +37,6 @@ function(steps_test prefix label name)
 endfunction()
 
 add_subdirectory(layering)
-foreach(sub fpmath fileio cli support surfsup grinnell tempus programs imageio live figures scale teaching perfplot web docs package embree)
+foreach(sub check fpmath fileio cli support surfsup grinnell tempus programs imageio live figures scale teaching perfplot web docs package embree)
   add_subdirectory(${sub})
 endforeach()

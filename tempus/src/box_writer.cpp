@@ -10,10 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <span>
 
+#include <check/check.h>
 #include <fpmath/fpmath.h>
 #include <grinnell/protocol/encode.h>
 #include <grinnell/protocol/mode_bits.h>
@@ -243,11 +242,8 @@ void BoxWriter::reserve(std::size_t words) {
 
 void BoxWriter::flush() {
   const std::size_t n = std::size_t(m_out - m_buffer.data());
-  // Invariant: boxWords() and prologueWords() count exactly the words written.
-  if (n != m_buffer.size()) {
-    std::fprintf(stderr, "box writer: wrote %zu words where %zu were counted\n", n, m_buffer.size());
-    std::abort();
-  }
+  // boxWords(), prologueWords() and epilogueWords() count exactly the words written.
+  CHECK_EQ(n, m_buffer.size());
   m_sink.write(std::span<const Word>(m_buffer.data(), n));
   m_words += n;
   m_out = m_buffer.data();
@@ -358,6 +354,7 @@ void BoxWriter::codeBox(const BoxPlace& place, const BufferBox& box) {
   std::uint8_t* green = red + cells;
   std::uint8_t* blue = green + cells;
   for (int y = r.y0; y < r.y1; ++y) {
+    DCHECK_LE(box.index(r.x0, y) + w, box.intensity.size());
     const Vec3* I = box.intensity.data() + box.index(r.x0, y);
     for (std::size_t x = 0; x < w; ++x) {
       red[x] = encode8(I[x].r);  // the one intensity-to-code function
@@ -373,6 +370,10 @@ void BoxWriter::codeBox(const BoxPlace& place, const BufferBox& box) {
 // UNVERIFIED: the paper does not give the words its host sent; these are the ULISP/gxap image
 // pattern (gmr27-sources.md, "Box words"; docs/box-writer.md, "The words of one box").
 void BoxWriter::boxSetUp(unsigned channels, int x0, int bottomLine) {
+  DCHECK_GE(x0, 0);
+  DCHECK_LT(x0, m_width);
+  DCHECK_GE(bottomLine, 0);
+  DCHECK_LT(bottomLine, m_height);
   emit(enc::LDC(channels));
   emit(enc::LSM(07777));
   emit(enc::LWM(WRITE_MODE));
@@ -424,6 +425,7 @@ void BoxWriter::perPixelBox(const PixelRect& r) {
   // Image row Y is device line H - 1 - Y (docs/renderer.md, "Screen conventions": Device): the
   // box's bottom row, image row y1 - 1, is device line H - y1, and the rows go up from there.
   const int bottom = m_height - r.y1;
+  DCHECK_EQ(m_codes.size(), 3 * cells);  // codeBox's three planes of the box's cells
   if (m_options.layout == DeviceLayout::Maryland) {
     // One pass: blue 11-8, green 7-4, red 3-0, the top four bits of each code.
     boxSetUp(MARYLAND_IMAGE, r.x0, bottom);
@@ -431,6 +433,7 @@ void BoxWriter::perPixelBox(const PixelRect& r) {
       const std::uint8_t* red = m_codes.data() + std::size_t(h - 1 - k) * std::size_t(w);
       const std::uint8_t* green = red + cells;
       const std::uint8_t* blue = green + cells;
+      DCHECK_LE(std::size_t(w), room());
       for (int x = 0; x < w; ++x) {
         m_out[x] = enc::WID((unsigned(blue[x] >> 4) << 8) | (unsigned(green[x] >> 4) << 4) |
                             unsigned(red[x] >> 4));
@@ -444,6 +447,7 @@ void BoxWriter::perPixelBox(const PixelRect& r) {
     boxSetUp(1u << ch, r.x0, bottom);
     for (int k = 0; k < h; ++k) {
       const std::uint8_t* c = m_codes.data() + ch * cells + std::size_t(h - 1 - k) * std::size_t(w);
+      DCHECK_LE(std::size_t(w), room());
       for (int x = 0; x < w; ++x) m_out[x] = enc::WID(c[x]);  // one WID per pixel
       m_out += w;
       emit(enc::SLU(ROW_UPDATE));  // next line up, back to element x0
@@ -456,17 +460,15 @@ void BoxWriter::indexBox(const BoxPlace& place, const BufferBox& box) {
   const int w = r.x1 - r.x0, h = r.y1 - r.y0;
   m_indices.clear();
   m_options.indexCoder->indices(box, r, m_indices);
-  // Invariant: the coder gives one index per cell of the box.
-  if (m_indices.size() != std::size_t(w) * std::size_t(h)) {
-    std::fprintf(stderr, "box writer: the view gave %zu indices for a %dx%d box\n", m_indices.size(), w, h);
-    std::abort();
-  }
+  // The coder gives one index per cell of the box.
+  CHECK_EQ(m_indices.size(), std::size_t(w) * std::size_t(h));
   const unsigned top = mapSize(m_options.layout) - 1;
   // One pass into every image channel at once (LDC 07 on the default unit, 03 on the Maryland
   // one), rows from the bottom up as for the intensities.
   boxSetUp(m_options.layout == DeviceLayout::Default ? 07u : MARYLAND_IMAGE, r.x0, m_height - r.y1);
   for (int k = 0; k < h; ++k) {
     const unsigned* row = m_indices.data() + std::size_t(h - 1 - k) * std::size_t(w);
+    DCHECK_LE(std::size_t(w), room());
     for (int x = 0; x < w; ++x) m_out[x] = enc::WID(std::min(row[x], top));
     m_out += w;
     emit(enc::SLU(ROW_UPDATE));
@@ -477,6 +479,7 @@ void BoxWriter::unpackedBox(const PixelRect& r) {
   const int w = r.x1 - r.x0, h = r.y1 - r.y0;
   const std::size_t cells = std::size_t(w) * std::size_t(h);
   const int bottom = m_height - r.y1;
+  DCHECK_EQ(m_codes.size(), 3 * cells);
   // UNVERIFIED: the byte-unpacker form of gmr27-sources.md, "Box words" (`SPD 0121000`, an
   // `LPR 0141040` per row, `SPD 0` at the end); the unpacker stays selected while the set-up words
   // run, as it1.c keeps it selected among LDC, LSM and LEA.

@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 
+#include <check/check.h>
 #include <glm/geometric.hpp>
 
 #include "tempus/tile_shortcuts.h"
@@ -157,6 +158,9 @@ void renderShadowFace(BufferBox& box, int light, const VolumeFace& face, int cas
 
 void blockRect(BufferBox& box, const Scene& scene, int light, int caster, int point,
                const PixelRect& rect) {
+  // The rows run from box.index(rect.x0, y) for rect's width: rect lies inside the box.
+  DCHECK_GE(rect.x0, box.rect.x0);
+  DCHECK_LE(rect.x1, box.rect.x1);
   const std::size_t base = box.record(light, 0);
   const int* objects = box.object.data();
   std::uint8_t* flags = box.flags.data() + base;
@@ -206,10 +210,14 @@ void updateObjectLevels(BufferBox& box, const Scene& scene, int light, const Pix
   // (Sf_i <> NIL) AND (Sb_i <> NIL) AND both point source levels = 1: the cells the back faces
   // noted.
   if (!mark) {
-    for (std::uint32_t i : box.blockedCells) ++levels[i];
+    for (std::uint32_t i : box.blockedCells) {
+      DCHECK_LT(i, box.cells());
+      ++levels[i];
+    }
     return;
   }
   for (std::uint32_t i : box.blockedCells) {
+    DCHECK_LT(i, box.cells());
     ++levels[i];
     mark(i);
   }
@@ -230,8 +238,14 @@ void updateCasterCells(BufferBox& box, const Scene& scene, const FrameGeometry& 
   const std::size_t cellCount = box.cells();
   const std::size_t n = std::size_t(scene.lights[std::size_t(light)].n());
   float* transmission = unite ? box.unionSets.transmission(light) : nullptr;
+  // The face's words are the light's words of a cell, one bit for each of its n point sources.
+  DCHECK(!unite || cf.words == box.unionSets.words(light));
+  DCHECK_EQ(std::size_t(cf.words), (n + 31) / 32);
   for (std::uint32_t i : cells) {
+    DCHECK_LT(i, cellCount);
     const std::size_t f = std::size_t(box.face[i]);
+    DCHECK_LT(f, cf.darkCount.size());
+    DCHECK_LE((f + 1) * std::size_t(cf.words), cf.darkBits.size());
     const std::uint32_t dark = cf.darkCount[f];
     if (dark == 0) continue;
     flags[i] |= SF_EXISTS | SB_EXISTS;  // createSf, and Sb_i
@@ -245,6 +259,7 @@ void updateCasterCells(BufferBox& box, const Scene& scene, const FrameGeometry& 
     float* t = transmission + std::size_t(i) * n;
     for (std::size_t w = 0; w < std::size_t(cf.words); ++w) {
       for (std::uint32_t word = bits[w]; word != 0; word &= word - 1) {
+        DCHECK_LT(32 * w + std::size_t(std::countr_zero(word)), n);
         t[32 * w + std::size_t(std::countr_zero(word))] *= pass;
       }
     }
@@ -272,6 +287,7 @@ void smoothTerminatorCells(BufferBox& box, const Scene& scene, const FrameGeomet
   const SceneLight& l = scene.lights[std::size_t(light)];
   const std::size_t base = box.record(light, 0);
   for (std::uint32_t i : byNormal) {
+    DCHECK_LT(i, box.cells());
     for (int k = 0; k < l.n(); ++k) {
       if (smoothCellLit(box.P[i], box.N[i], l, k)) continue;
       box.flags[base + i] |= SF_EXISTS | SB_EXISTS;  // createSf, and Sb_i
@@ -292,6 +308,7 @@ void updateDarknessLevels(BufferBox& box, const Scene& scene) {
       // different point sources.
       const std::size_t words = std::size_t(box.unionSets.words(light));
       const std::uint32_t* planes = box.unionSets.plane(light, 0);
+      DCHECK_EQ(box.unionSets.cells(), cells);  // word k of cell i at planes[k * cells + i]
       for (std::size_t i = 0; i < cells; ++i) {
         if (!(flags[i] & SF_EXISTS)) continue;  // If Sf <> NIL
         std::uint32_t count = 0;
@@ -450,7 +467,7 @@ bool chooseTiles(Pass& p, const VolumeStep& s) {
   bool any = false;
   for (int ty = 0; ty < t.down; ++ty) {
     for (int tx = 0; tx < t.across; ++tx) {
-      const std::size_t k = std::size_t(ty * t.across + tx);
+      const std::size_t k = t.index(tx, ty);
       const PixelRect tr = t.rect(p.box, tx, ty);
       t.chosen[k] = 0;
       if (t.wMin[k] > t.wMax[k] || tr.intersect(s.area).empty()) continue;
@@ -488,6 +505,9 @@ void renderByTiles(Pass& p, const VolumeStep& s) {
   chosenBands(p.box, t, p.bands);
   for (const VolumeFace& f : s.vol.faces) {
     for (const PixelRect& band : p.bands) {
+      // Within the box, so within the mask's rows of tiles.
+      DCHECK_GE(band.y0, p.box.rect.y0);
+      DCHECK_LE(band.y1, p.box.rect.y1);
       renderShadowFace(p.box, s.light, f, s.caster, p.scene.volumes, &mask, &band);
     }
   }

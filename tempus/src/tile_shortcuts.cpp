@@ -80,6 +80,7 @@ TileStats tileStats(const BufferBox& box, int exclude) {
       const std::size_t i = box.index(x, y);
       if (box.object[i] < 0 || box.object[i] == exclude) continue;
       const std::size_t k = std::size_t(((y - box.rect.y0) >> TILE_SHIFT) * t.across + ((x - box.rect.x0) >> TILE_SHIFT));
+      DCHECK_LT(k, t.wMin.size());
       t.wMin[k] = std::min(t.wMin[k], box.w[i]);
       t.wMax[k] = std::max(t.wMax[k], box.w[i]);
     }
@@ -96,6 +97,7 @@ TileStats tileStats(const BufferBox& box, int exclude) {
 void chosenBands(const BufferBox& box, const TileStats& tiles, std::vector<PixelRect>& bands) {
   bands.clear();
   for (int ty = 0; ty < tiles.down; ++ty) {
+    DCHECK_LT(tiles.index(tiles.across - 1, ty), tiles.chosen.size());
     const std::uint8_t* row = tiles.chosen.data() + std::size_t(ty * tiles.across);
     int first = 0, last = tiles.across - 1;
     while (first <= last && !row[first]) ++first;

@@ -1,5 +1,7 @@
 # The layering test: fails when a module includes upward, a library other than the image module
-# (imageio_oiio) links OpenImageIO, or fileio (the one writer, at the bottom) includes or links anything of the project. The link graph is written at generate time from the targets' own properties.
+# (imageio_oiio) links OpenImageIO, or fileio (the one writer, at the bottom) or check (the
+# invariant checks, under everything) includes or links anything of the project. The link graph is
+# written at generate time from the targets' own properties.
 get_property(_libs GLOBAL PROPERTY TEMPUS_LIBRARY_TARGETS)
 get_property(_aliases GLOBAL PROPERTY TEMPUS_LIBRARY_ALIASES)
 set(_graph "")
@@ -18,5 +20,5 @@ add_test(NAME layering.includes_and_links
 # The checker must itself catch a violation: run it on a planted tree.
 add_test(NAME layering.detects_violations
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/planted
-          -DLINK_GRAPH=${CMAKE_CURRENT_SOURCE_DIR}/planted/link_graph.txt -DEXPECT_VIOLATIONS=10
+          -DLINK_GRAPH=${CMAKE_CURRENT_SOURCE_DIR}/planted/link_graph.txt -DEXPECT_VIOLATIONS=12
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)

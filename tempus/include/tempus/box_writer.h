@@ -32,6 +32,7 @@
 #include <string_view>
 #include <vector>
 
+#include <check/check.h>
 #include <grinnell/protocol/word.h>
 #include <grinnell/protocol/word_sink.h>
 #include <surfsup/symbol_table.h>
@@ -145,7 +146,12 @@ class BoxWriter : public BoxSink {
   // The words of one box (or of the prologue) are built in m_buffer, sized beforehand by
   // boxWords() or prologueWords(), then written to the sink in one piece.
   void reserve(std::size_t words);
-  void emit(grinnell::protocol::Word w) { *m_out++ = w; }
+  void emit(grinnell::protocol::Word w) {
+    DCHECK_GT(room(), 0u);
+    *m_out++ = w;
+  }
+  // The words m_buffer has left.
+  std::size_t room() const { return m_buffer.size() - std::size_t(m_out - m_buffer.data()); }
   void flush();
   void codeBox(const BoxPlace& place, const BufferBox& box);
   void boxSetUp(unsigned channels, int x0, int bottomLine);

@@ -18,6 +18,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <check/check.h>
+
 #include "tempus/camera.h"
 #include "tempus/raster.h"
 
@@ -40,6 +42,8 @@ struct BlockedMark {
   float pass = 0.0f;
 
   explicit operator bool() const { return bits != nullptr; }
+  // The callers check that `cell` is one of the box's (UnionSets::mark checks the arrays hold
+  // every cell).
   void operator()(std::size_t cell) const {
     bits[cell] |= bit;
     if (transmission) transmission[cell * n] *= pass;
@@ -63,28 +67,40 @@ class UnionSets {
   void allocate(const std::vector<int>& points, std::size_t cells, bool withTransmission);
   void clear();
   bool empty() const { return m_words.empty(); }
+  std::size_t cells() const { return m_cells; }
   bool hasTransmission() const { return !m_transmission.empty(); }
 
   // 32-bit words per cell for the light.
-  int words(int light) const { return m_words[std::size_t(light)]; }
+  int words(int light) const {
+    DCHECK_GE(light, 0);
+    DCHECK_LT(light, m_words.size());
+    return m_words[std::size_t(light)];
+  }
   // Word `word` of the light's blocked sets of every cell, indexed by cell; word w + 1 of a cell
   // lies `cells` words after its word w.
-  std::uint32_t* plane(int light, int word) {
-    return m_bits.data() + m_bitOffset[std::size_t(light)] + std::size_t(word) * m_cells;
-  }
+  std::uint32_t* plane(int light, int word) { return m_bits.data() + planeOffset(light, word); }
   const std::uint32_t* plane(int light, int word) const {
-    return m_bits.data() + m_bitOffset[std::size_t(light)] + std::size_t(word) * m_cells;
+    return m_bits.data() + planeOffset(light, word);
   }
   // The light's transmissions, [cell * n + k]; nullptr without them.
   float* transmission(int light) {
-    return hasTransmission() ? m_transmission.data() + m_transmissionOffset[std::size_t(light)] : nullptr;
+    return hasTransmission() ? m_transmission.data() + transmissionOffset(light) : nullptr;
   }
   const float* transmission(int light) const {
-    return hasTransmission() ? m_transmission.data() + m_transmissionOffset[std::size_t(light)] : nullptr;
+    return hasTransmission() ? m_transmission.data() + transmissionOffset(light) : nullptr;
   }
   // The mark of point source `point` of `light`, of `n` point sources, through a caster passing
   // `pass` of its light.
   BlockedMark mark(int light, int point, std::size_t n, float pass) {
+    // n point sources take the light's words, and its n transmissions per cell end at the next
+    // light's.
+    DCHECK_EQ(std::size_t(words(light)), (n + 31) / 32);
+    DCHECK_GE(point, 0);
+    DCHECK_LT(point, n);
+    DCHECK(!hasTransmission() || transmissionOffset(light) + n * m_cells <=
+                                     (std::size_t(light) + 1 < m_transmissionOffset.size()
+                                          ? m_transmissionOffset[std::size_t(light) + 1]
+                                          : m_transmission.size()));
     float* t = transmission(light);
     return BlockedMark{plane(light, point / 32), 1u << (unsigned(point) % 32),
                        t ? t + std::size_t(point) : nullptr, n, pass};
@@ -95,6 +111,19 @@ class UnionSets {
   }
 
  private:
+  // Word `word` of the light's sets: inside the light's words, whose last plane ends in m_bits.
+  std::size_t planeOffset(int light, int word) const {
+    DCHECK_GE(word, 0);
+    DCHECK_LT(word, words(light));
+    DCHECK_LE(m_bitOffset[std::size_t(light)] + (std::size_t(word) + 1) * m_cells, m_bits.size());
+    return m_bitOffset[std::size_t(light)] + std::size_t(word) * m_cells;
+  }
+  std::size_t transmissionOffset(int light) const {
+    DCHECK_GE(light, 0);
+    DCHECK_LT(light, m_transmissionOffset.size());
+    return m_transmissionOffset[std::size_t(light)];
+  }
+
   std::size_t m_cells = 0;
   std::vector<std::uint32_t> m_bits;
   std::vector<int> m_words;              // per light: words per cell
@@ -146,9 +175,18 @@ struct BufferBox {
   int height() const { return rect.y1 - rect.y0; }
   std::size_t cells() const { return std::size_t(width()) * std::size_t(height()); }
   std::size_t index(int x, int y) const {
+    DCHECK_GE(x, rect.x0);
+    DCHECK_LT(x, rect.x1);
+    DCHECK_GE(y, rect.y0);
+    DCHECK_LT(y, rect.y1);
     return std::size_t(y - rect.y0) * std::size_t(width()) + std::size_t(x - rect.x0);
   }
-  std::size_t record(int light, std::size_t cell) const { return std::size_t(light) * cells() + cell; }
+  std::size_t record(int light, std::size_t cell) const {
+    DCHECK_GE(light, 0);
+    DCHECK_LT(light, lights);
+    DCHECK_LT(cell, cells());
+    return std::size_t(light) * cells() + cell;
+  }
   bool covered(std::size_t cell) const { return object[cell] >= 0; }
 
   // Word `word` of the cell's blocked set for the light: point sources 32 * word to 32 * word + 31.

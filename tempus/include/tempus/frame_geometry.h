@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <check/check.h>
+
 #include "tempus/raster.h"
 #include "tempus/scene.h"
 #include "tempus/shadow_volume.h"
@@ -68,6 +70,11 @@ struct FrameGeometry {
   std::vector<ShadowVolume> solids;  // the world-space volumes, kept when asked (inspection)
 
   std::size_t volumeIndex(std::size_t caster, int light, int point) const {
+    DCHECK_LT(caster, casters.size());
+    DCHECK_GE(light, 0);
+    DCHECK_LT(light, lightOffset.size());
+    DCHECK_GE(point, 0);
+    DCHECK_LT(lightOffset[std::size_t(light)] + std::size_t(point), pointsPerCaster);
     return caster * pointsPerCaster + lightOffset[std::size_t(light)] + std::size_t(point);
   }
 };

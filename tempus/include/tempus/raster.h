@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include <check/check.h>
 #include <glm/vec2.hpp>
 
 #include "tempus/camera.h"
@@ -141,7 +142,13 @@ void rasterizeSpans(const ScreenPolygon& poly, const PixelRect& clip, Span&& spa
   if (r.empty()) return;
   for (int y = r.y0; y < r.y1; ++y) {
     int xs, xe;
-    if (rowSpan(poly, r, y, xs, xe)) span(y, xs, xe);
+    if (rowSpan(poly, r, y, xs, xe)) {
+      // The callers index their arrays by the span: it lies inside the clip.
+      DCHECK_GE(xs, r.x0);
+      DCHECK_LE(xs, xe);
+      DCHECK_LT(xe, r.x1);
+      span(y, xs, xe);
+    }
   }
 }
 
@@ -160,7 +167,7 @@ struct TileMask {
   int x0 = 0, y0 = 0;   // the box's corner
   int shift = 3;        // tiles of 2^shift pixels
   int across = 0;       // tiles per row
-  const std::uint8_t* chosen = nullptr;
+  const std::uint8_t* chosen = nullptr;  // the caller's clip keeps to its rows
 };
 
 // As rasterizeSpans, but cut to the chosen tiles: span(y, xs, xe) for each run of a row inside
@@ -170,6 +177,9 @@ void rasterizeTileSpans(const ScreenPolygon& poly, const PixelRect& clip, const 
                         Span&& span) {
   const int size = 1 << mask.shift;
   rasterizeSpans(poly, clip, [&](int y, int xs, int xe) {
+    DCHECK_GE(y, mask.y0);
+    DCHECK_GE(xs, mask.x0);
+    DCHECK_LT((xe - mask.x0) >> mask.shift, mask.across);
     const std::uint8_t* row = mask.chosen + std::size_t(((y - mask.y0) >> mask.shift) * mask.across);
     // Chosen tiles side by side make one run.
     for (int t = (xs - mask.x0) >> mask.shift, last = (xe - mask.x0) >> mask.shift; t <= last; ++t) {

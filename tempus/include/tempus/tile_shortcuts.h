@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <check/check.h>
+
 #include "tempus/buffer_box.h"
 #include "tempus/frame_geometry.h"
 #include "tempus/raster.h"
@@ -40,7 +42,16 @@ struct TileStats {
   double boxMin = 0.0, boxMax = 0.0;  // over the whole box
   std::vector<std::uint8_t> chosen;   // per tile: to be rasterized
 
+  // Tile (tx, ty), index ty * across + tx.
+  std::size_t index(int tx, int ty) const {
+    DCHECK_GE(tx, 0);
+    DCHECK_LT(tx, across);
+    DCHECK_GE(ty, 0);
+    DCHECK_LT(ty, down);
+    return std::size_t(ty * across + tx);
+  }
   PixelRect rect(const BufferBox& box, int tx, int ty) const {
+    DCHECK_LT(index(tx, ty), wMin.size());
     return PixelRect{box.rect.x0 + tx * TILE, box.rect.y0 + ty * TILE,
                      std::min(box.rect.x1, box.rect.x0 + (tx + 1) * TILE),
                      std::min(box.rect.y1, box.rect.y0 + (ty + 1) * TILE)};

@@ -1,0 +1,1 @@
+#include <fileio/output_file.h>
