@@ -1,6 +1,7 @@
 #include "cmdline/usage_error.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <iostream>
 #include <vector>
 

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
+#include <streambuf>
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,6 +1,8 @@
 #include "fileio/same_file.h"
 
+#include <cstddef>
 #include <filesystem>
+#include <system_error>
 
 #include <sys/stat.h>
 

@@ -1,6 +1,7 @@
 #include "target.h"
 
 #include <cerrno>
+#include <cstddef>
 #include <vector>
 
 #include <fcntl.h>

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <mutex>
 #include <random>
+#include <utility>
 
 namespace fileio {
 

@@ -1,5 +1,10 @@
 // gmr27 asm: assemble a word script into raw little-endian words or a trace file.
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
 
 #include <grinnell/device/script_runner.h>
 #include <grinnell/protocol/word_script.h>

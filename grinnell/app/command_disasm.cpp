@@ -1,9 +1,16 @@
 // gmr27 disasm: list raw words, a trace or a script's words as word-script text, one mnemonic
 // per word (byte-unpacker data as data).
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <iostream>
-#include <sstream>
-#include <streambuf>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include <grinnell/device/config.h>
 #include <grinnell/protocol/disassembler.h>

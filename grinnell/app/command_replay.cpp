@@ -1,12 +1,19 @@
 // gmr27 replay: execute a trace on the device (paced by its box marks), show it live in a window
 // when asked, and write the video output.
 #include <chrono>
+#include <cstddef>
 #include <filesystem>
-#include <fstream>
+#include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <span>
 #include <sstream>
+#include <string>
+#include <string_view>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <cli/progress.h>
 #include <cli/run_gate.h>

@@ -2,7 +2,11 @@
 // device (which keeps its state between them, as the real one did between programs), and write
 // its video output.
 #include <algorithm>
+#include <cstddef>
 #include <iostream>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <grinnell/device/script_runner.h>
 #include <grinnell/protocol/word_script.h>

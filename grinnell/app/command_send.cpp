@@ -1,9 +1,17 @@
 // gmr27 send: a trace, a word script or raw words to a device server over the link, with its box
 // marks and host reads; each read's words are printed (docs/live.md).
 #include <chrono>
+#include <cstddef>
+#include <functional>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <span>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <grinnell/link/link_sink.h>
 #include <grinnell/protocol/disassembler.h>

@@ -2,8 +2,14 @@
 // in a window when asked, its picture written to a file when it stops (docs/live.md).
 #include <cerrno>
 #include <csignal>
+#include <cstdint>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include <grp.h>
 

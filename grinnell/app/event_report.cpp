@@ -1,6 +1,9 @@
 #include "event_report.h"
 
+#include <cstddef>
 #include <iostream>
+#include <string_view>
+#include <utility>
 
 namespace gmr27 {
 

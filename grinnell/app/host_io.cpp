@@ -1,11 +1,12 @@
 #include "host_io.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <fstream>
+#include <exception>
 #include <iostream>
-#include <iterator>
-#include <sstream>
+#include <memory>
+#include <span>
+#include <stdexcept>
+#include <utility>
 
 #include <fileio/commit_group.h>
 #include <fileio/input_file.h>

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <utility>
+#include <vector>
 
 #include <cli/stop_signals.h>
 #include <imageio/image_io.h>

@@ -12,7 +12,9 @@
 //   gmr27 send [FILE] --device unix:PATH [--no-wait] [--pace SECONDS_PER_BOX]
 //
 // Each subcommand's --help ends with its exit codes, from the one table (cli/exit_codes.h).
-#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <cli/choices.h>

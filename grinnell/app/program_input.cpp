@@ -1,7 +1,9 @@
 #include "program_input.h"
 
 #include <iostream>
-#include <iterator>
+#include <optional>
+#include <streambuf>
+#include <utility>
 
 #include <grinnell/trace/trace_format.h>
 

@@ -2,6 +2,7 @@
 // What a gmr27 command was given: a trace, a word script or raw words, told apart by their bytes
 // (docs/gmr27.md, "Inputs"). Raw words are what `gmr27 asm` writes by default and what a DR11-B
 // carried: 16-bit little-endian words with nothing around them.
+#include <cstddef>
 #include <cstdint>
 #include <istream>
 #include <streambuf>

@@ -1,5 +1,8 @@
 #include "unpacker_data.h"
 
+#include <cstdint>
+#include <string_view>
+
 #include <grinnell/protocol/disassembler.h>
 #include <grinnell/protocol/opcode.h>
 

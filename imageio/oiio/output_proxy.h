@@ -4,6 +4,7 @@
 // an image output is written the way every output is (fileio/output_file.h), a FIFO or
 // /dev/stdout can take an image, and a large image streams to its temporary without being held
 // in memory. Only the image module's sources, the files that see OpenImageIO, include this.
+#include <cstddef>
 #include <memory>
 #include <string>
 

@@ -10,7 +10,10 @@
 
 #include <climits>
 #include <cmath>
+#include <cstddef>
 #include <map>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include <tiny_obj_loader.h>

@@ -2,6 +2,11 @@
 // statistics and validation results a user needs to see why an object casts or does not.
 #include "surfsup/print.h"
 
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
 #include "surfsup/options.h"
 #include "text_format.h"
 

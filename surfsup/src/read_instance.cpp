@@ -1,5 +1,11 @@
 // The "instance" statement: an object placed in the world with transforms applied in the order
 // written and a material. Validation runs again on the world-space surface, which TEMPUS uses.
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "read_context.h"
 
 namespace surfsup {

@@ -1,6 +1,7 @@
 // The "material" statement: the terms of the paper's shading formula for a surface,
 // keyword-value pairs in any order, each at most once.
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>

@@ -1,5 +1,6 @@
 // The statements that set the scene once: camera, image, box, ambient, and the render options.
 #include <cmath>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>

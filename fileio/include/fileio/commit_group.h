@@ -14,6 +14,7 @@
 // one removed). Last, the outputs written in place or through (InPlace, WriteThrough), which
 // cannot be taken back once written: a failure there still takes back every rename. When all
 // succeeded, the backups are removed.
+#include <cstddef>
 #include <string>
 #include <vector>
 

@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <cstdlib>
+#include <string>
 
 #include <grinnell/device/device.h>
 #include <grinnell/device/font.h>

@@ -7,6 +7,13 @@
 // "All words following the first RPD in the buffer receive data words"), "Video control",
 // "Interrupt reads" and "Digitizer".
 // Not emulated: the TV digitizer (its LPR and LPD are accepted and do nothing).
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+
 #include <grinnell/device/device.h>
 #include <grinnell/protocol/disassembler.h>
 

@@ -12,6 +12,7 @@
 // again and again until stopped: the device draws each once).
 // UNVERIFIED: the screens are UMD's re-creations for their 480-line 4:4:4 unit; every unit gets
 // the same words (on the default unit the channel bits name its own channels).
+#include <string>
 #include <string_view>
 #include <vector>
 

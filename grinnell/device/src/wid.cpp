@@ -11,6 +11,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 #include <grinnell/device/device.h>
 #include <grinnell/protocol/disassembler.h>

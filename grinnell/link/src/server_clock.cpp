@@ -1,6 +1,8 @@
 // The device server's pausable clock (see server_clock.h).
 #include <grinnell/link/server_clock.h>
 
+#include <utility>
+
 namespace grinnell::link {
 
 namespace {

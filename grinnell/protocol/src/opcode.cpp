@@ -7,6 +7,7 @@
 
 #include <cctype>
 #include <cstddef>
+#include <string>
 
 namespace grinnell::protocol {
 namespace {

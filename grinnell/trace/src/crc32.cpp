@@ -1,6 +1,8 @@
 // CRC-32 of the trace's records: zlib's crc32(), which is the IEEE 802.3 polynomial, reflected.
 // zlib takes its length as a uInt, so a longer buffer goes through in pieces.
 #include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <limits>
 
 #include <zlib.h>

@@ -1,6 +1,8 @@
 // The live view (see live_view.h).
 #include <grinnell/window/live_view.h>
 
+#include <optional>
+
 #include <grinnell/protocol/disassembler.h>
 
 namespace grinnell::window {

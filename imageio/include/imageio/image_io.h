@@ -10,6 +10,7 @@
 // never leaves a partial file behind. The functions that take an OutputFile end its content but
 // do not commit it: a run with several outputs commits them together (fileio/commit_group.h).
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <optional>

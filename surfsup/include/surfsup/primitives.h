@@ -2,6 +2,8 @@
 // SurfsUp's primitive shapes. Each passes every validation check that applies to it: the solids
 // are closed, outward and convex; the planar shapes are open, planar and convex. Every shape is
 // centred on the origin but the pyramid, whose base lies in z = 0.
+#include <vector>
+
 #include "surfsup/polyhedron.h"
 
 namespace surfsup::primitives {
