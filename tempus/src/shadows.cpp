@@ -50,7 +50,9 @@ void resetPointSourceLevels(BufferBox& box, int light, const PixelRect& area) {
   box.lightEpoch[std::size_t(light)] = ++box.epochCounter;
   box.blockedCells.clear();
   if (box.faceCount.empty()) return;
+  // An area that misses the box has no cells to reset (and no index inside it to start from).
   const PixelRect r = area.intersect(box.rect);
+  if (r.empty()) return;
   for (int y = r.y0; y < r.y1; ++y) {
     std::fill_n(box.faceCount.begin() + std::ptrdiff_t(box.index(r.x0, y)), r.x1 - r.x0, 0);
   }
