@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <string_view>
 
+#include <surfsup/diagnostics.h>
 #include <surfsup/options.h>
 #include <surfsup/reader.h>
 #include <tempus/frame_geometry.h>

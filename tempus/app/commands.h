@@ -6,7 +6,6 @@
 #include <vector>
 
 #include <cli/exit_codes.h>
-#include <surfsup/diagnostics.h>
 #include <surfsup/symbol_table.h>
 #include <tempus/box_writer.h>
 #include <tempus/renderer.h>

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 
 #include <tempus/box_writer.h>
 #include <tempus/teaching/box_overlay.h>

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <ostream>
+#include <span>
 
 #include <grinnell/protocol/encode.h>
 #include <grinnell/protocol/mode_bits.h>

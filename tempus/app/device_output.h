@@ -3,7 +3,9 @@
 // sinks at once (the device and a trace), the device configuration for a layout, and the image
 // the file gets: the W x H window of the video output whose bottom-left is device (0, 0)
 // (docs/renderer.md, "Screen conventions": Device).
+#include <cstddef>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include <grinnell/device/config.h>

@@ -1,7 +1,8 @@
 #include "device_route.h"
 
 #include <algorithm>
-#include <chrono>
+#include <chrono>  // iwyu maps std::chrono to libstdc++'s bits/chrono.h
+#include <functional>
 #include <iostream>
 #include <thread>
 

@@ -1,6 +1,11 @@
 #include "file_metadata.h"
 
+#include <array>
+#include <cstddef>
 #include <filesystem>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #ifndef TEMPUS_VERSION
 #error "TEMPUS_VERSION is defined by the build (tempus/CMakeLists.txt)"

@@ -15,9 +15,12 @@
 // writes the device's picture; an image wider or taller than 512 bypasses the device.
 //
 // Each subcommand's --help ends with its exit codes, from the one table (cli/exit_codes.h).
+#include <array>
+#include <cstdint>
 #include <string>
+#include <vector>
 
-#include <CLI/CLI.hpp>
+#include <CLI/CLI.hpp>  // CLI11's one documented header; iwyu names its parts
 #include <cli/choices.h>
 #include <cli/exit_codes.h>
 #include <cmdline/usage_error.h>

@@ -3,11 +3,17 @@
 // rendered, the legend and notes said, everything committed, then the window's afterlife. Each
 // phase is a method of RenderRun that returns false on failure, after saying why with fail() or
 // stopped(); runRender prints that line and returns its exit code, in one place.
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include <cli/progress.h>
 #include <cli/run_gate.h>

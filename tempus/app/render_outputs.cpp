@@ -1,6 +1,9 @@
 #include "render_outputs.h"
 
+#include <algorithm>
+#include <cstddef>
 #include <iostream>
+#include <optional>
 
 #include <fileio/commit_group.h>
 

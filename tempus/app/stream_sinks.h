@@ -2,8 +2,11 @@
 // Sinks that stream a frame too large for the device straight to files, box by box, so memory is
 // bounded by the boxes in flight (the speed-and-scale issue's large images): the image coded by
 // encode8, and the cell records as a tiled OpenEXR file.
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <imageio/image_stream.h>
 #include <tempus/box_sink.h>

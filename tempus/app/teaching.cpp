@@ -1,11 +1,12 @@
 #include "teaching.h"
 
 #include <algorithm>
-#include <chrono>
+#include <chrono>  // iwyu maps std::chrono to libstdc++'s bits/chrono.h
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <system_error>
 #include <thread>
 
 #include <tempus/teaching/box_overlay.h>

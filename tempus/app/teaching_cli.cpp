@@ -1,4 +1,7 @@
 #include "teaching_cli.h"
+
+#include <array>
+
 #include <cli/choices.h>
 #include <cli/numbers.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The command-line options of the teaching features and of tempus reproduce, kept beside them so
 // main.cpp only wires them in.
-#include <CLI/CLI.hpp>
+#include <CLI/CLI.hpp>  // CLI11's one documented header; iwyu names its parts
 
 #include "commands.h"
 #include "reproduce.h"

@@ -11,15 +11,15 @@
 // Exit codes: 0 success; 1 a file could not be read or written; 2 bad input (usage, JSON errors
 // as file:line:col: error:, runs or series that cannot be plotted).
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
+#include <cstddef>
 #include <iostream>
-#include <iterator>
-#include <sstream>
+#include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include <CLI/CLI.hpp>
+#include <CLI/CLI.hpp>  // CLI11's one documented header; iwyu names its parts
 #include <cli/exit_codes.h>
 #include <cmdline/usage_error.h>
 #include <cli/numbers.h>

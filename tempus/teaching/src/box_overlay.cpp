@@ -7,6 +7,7 @@
 #include "tempus/teaching/box_overlay.h"
 
 #include <algorithm>
+#include <cstddef>
 
 #include <grinnell/protocol/encode.h>
 #include <grinnell/protocol/mode_bits.h>

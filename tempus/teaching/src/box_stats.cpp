@@ -5,6 +5,9 @@
 // Not emulated: the machine's time; vax_model.h turns these counts into seconds.
 #include "tempus/teaching/box_stats.h"
 
+#include <cstddef>
+#include <vector>
+
 namespace tempus {
 
 std::uint64_t coveredCentres(const ScreenPolygon& poly, const PixelRect& clip) {

@@ -1,6 +1,8 @@
 // Google Benchmark's JSON entries as runs (see bench_results.h).
 #include "perfplot/bench_results.h"
 
+#include <cstddef>
+
 namespace perfplot {
 
 std::optional<double> BenchmarkRun::number(std::string_view key) const {

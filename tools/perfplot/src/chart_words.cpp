@@ -7,6 +7,10 @@
 // Not emulated: nothing of 1984 (FIDELITY: a chart tool of this project, drawn as a host would).
 #include "perfplot/chart_words.h"
 
+#include <cstddef>
+#include <string>
+#include <utility>
+
 #include <grinnell/protocol/encode.h>
 #include <grinnell/protocol/mode_bits.h>
 

@@ -4,11 +4,14 @@
 // which can only be white space, ',' and ':'.
 #include "perfplot/json.h"
 
-#include <charconv>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <limits>
+#include <system_error>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 

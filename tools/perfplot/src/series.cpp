@@ -4,8 +4,12 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstddef>
+#include <map>
 #include <regex>
+#include <system_error>
 #include <unordered_map>
+#include <utility>
 
 namespace perfplot {
 
