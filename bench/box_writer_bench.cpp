@@ -4,6 +4,8 @@
 // (docs/box-writer.md quotes the median). The byte-unpacker and Maryland (512 x 480) forms are
 // measured beside it.
 #include <algorithm>
+#include <cstddef>
+#include <utility>
 #include <vector>
 
 #include <benchmark/benchmark.h>

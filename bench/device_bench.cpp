@@ -4,6 +4,7 @@
 // --benchmark_report_aggregates_only=true).
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
 #include <vector>
 
 #include <grinnell/device/device.h>

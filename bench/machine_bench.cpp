@@ -2,6 +2,7 @@
 // over two, no memory traffic and no sharing. On a machine whose two cores slow each other down
 // (shared caches, power, a hypervisor's scheduling), no renderer can go faster than this ratio;
 // docs/performance.md quotes it beside the frame's speed-up.
+#include <cstddef>
 #include <cstdint>
 #include <thread>
 #include <vector>

@@ -2,9 +2,9 @@
 // renders from the loaded scene and keeps nothing from the last one but the point sets, which are
 // made once per light as in the paper. Run by hand:
 //   cmake --preset bench && cmake --build --preset bench && build/bench/bench/bench
-#include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <benchmark/benchmark.h>
 

@@ -2,17 +2,14 @@
 // casters and the buffer box size (the paper's own time/space trade-off: "the number of buffer
 // boxes vs. the size of the buffer boxes"). Each iteration renders the frame from the loaded scene
 // (point sets made once), into a sink that keeps nothing. docs/performance.md has the tables.
-#include <cstdio>
-#include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <benchmark/benchmark.h>
 
 #include <surfsup/reader.h>
-#include <tempus/box_sink.h>
-#include <tempus/frame_geometry.h>
-#include <tempus/renderer.h>
 
 #include "bench_frames.h"
 

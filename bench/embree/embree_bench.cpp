@@ -6,8 +6,10 @@
 // Before timing, each Embree benchmark renders the frame with TEMPUS, traces it once and compares
 // the counts cell by cell (peer::compare): it stops with an error when a cell away from the shadow
 // faces differs, and reports the counts as counters. Built only when Embree is found.
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <benchmark/benchmark.h>
 

@@ -2,15 +2,15 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <utility>
 
-#include <embree3/rtcore.h>
-#include <glm/geometric.hpp>
+#include <embree3/rtcore.h>  // Embree's one documented header; iwyu names its parts
+#include <glm/geometric.hpp>  // glm::dot and glm::cross; iwyu names GLM's detail headers
 
 #include "support/shadow_planes.h"
 

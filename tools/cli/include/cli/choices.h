@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-#include <CLI/CLI.hpp>
+#include <CLI/CLI.hpp>  // CLI11's one documented header; iwyu names its parts
 
 namespace cli {
 

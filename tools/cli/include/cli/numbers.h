@@ -12,7 +12,7 @@
 #include <string>
 #include <system_error>
 
-#include <CLI/CLI.hpp>
+#include <CLI/CLI.hpp>  // CLI11's one documented header; iwyu names its parts
 
 namespace cli {
 
