@@ -97,51 +97,74 @@ VideoFrame Device::video() const {
   return f;
 }
 
-void Device::video(VideoFrame& f) const {
-  const int width = MEMORY_SIZE;
-  const int height = m_config.displayedLines;
-  f.width = width;
-  f.height = height;
-  f.rgb.resize(std::size_t(width) * std::size_t(height) * 3);
+// What one frame reads, resolved before its first pixel: the planes shown, the maps as byte
+// tables, and for each screen column the memory column it shows (-1 for black).
+struct Device::VideoSetup {
+  int width = MEMORY_SIZE;
+  int height = 0;
+  bool packed = false;
+  const std::uint8_t* p0 = nullptr;  // red, or Maryland's low byte
+  const std::uint8_t* p1 = nullptr;  // green, or Maryland's high byte
+  const std::uint8_t* g1 = nullptr;  // what the green gun shows through its map
+  const std::uint8_t* g2 = nullptr;  // what the blue gun shows through its map
+  const std::uint8_t* ov = nullptr;  // the overlay when it is shown
+  std::array<std::array<std::uint8_t, 256>, 3> maps{};
+  bool zoom = false;
+  unsigned factor = 1;
+  bool centre = false, wrap = false;
+  std::array<int, MEMORY_SIZE> xs{};
+};
 
+Device::VideoSetup Device::videoSetup() const {
+  VideoSetup s;
+  s.height = m_config.displayedLines;
   static const std::array<std::uint8_t, RefreshMemory::PLANE_SIZE> ZERO{};
   auto planeOf = [&](ChannelRole role) -> const std::uint8_t* {
     const int ch = channelOf(m_config, role);
     return ch >= 0 ? m_memory.plane(ch).data() : ZERO.data();
   };
-  const bool packed = m_config.video == VideoPath::Packed444;
-  const std::uint8_t* p0 = planeOf(packed ? ChannelRole::ImageLow : ChannelRole::Red);
-  const std::uint8_t* p1 = planeOf(packed ? ChannelRole::ImageHigh : ChannelRole::Green);
-  const std::uint8_t* p2 = packed ? ZERO.data() : planeOf(ChannelRole::Blue);
+  s.packed = m_config.video == VideoPath::Packed444;
+  s.p0 = planeOf(s.packed ? ChannelRole::ImageLow : ChannelRole::Red);
+  s.p1 = planeOf(s.packed ? ChannelRole::ImageHigh : ChannelRole::Green);
+  const std::uint8_t* p2 = s.packed ? ZERO.data() : planeOf(ChannelRole::Blue);
   const int overlayCh = channelOf(m_config, ChannelRole::Overlay);
-  const std::uint8_t* ov =
-      overlayCh >= 0 && m_overlayShown ? m_memory.plane(overlayCh).data() : nullptr;
+  s.ov = overlayCh >= 0 && m_overlayShown ? m_memory.plane(overlayCh).data() : nullptr;
 
   // The three maps as byte tables for this frame (identity when bypassed). In grey mode every
   // gun shows the red channel through the red map. UNVERIFIED: the default unit's grey mode.
-  std::array<std::array<std::uint8_t, 256>, 3> maps{};
-  if (!packed) {
+  if (!s.packed) {
     for (int m = 0; m < 3; ++m) {
       const int src = m_grey ? 0 : m;
       for (unsigned i = 0; i < 256; ++i) {
-        maps[std::size_t(m)][i] = std::uint8_t(m_maps.bypass() ? i : m_maps.entry(src, i));
+        s.maps[std::size_t(m)][i] = std::uint8_t(m_maps.bypass() ? i : m_maps.entry(src, i));
       }
     }
   }
-  const std::uint8_t* g1 = m_grey ? p0 : p1;
-  const std::uint8_t* g2 = m_grey ? p0 : p2;
+  s.g1 = m_grey ? s.p0 : s.p1;
+  s.g2 = m_grey ? s.p0 : p2;
 
-  const bool zoom = m_config.peripheralBit(Peripheral::ZoomPan) >= 0 && m_zoom.enabled();
-  const unsigned factor = m_zoom.factor();
-  const bool centre = m_config.panCentre, wrap = m_zoom.wrap();
-  std::array<int, MEMORY_SIZE> xs{};
-  for (int c = 0; c < width; ++c) {
-    xs[std::size_t(c)] = zoom ? zoomed(c, width / 2, m_zoom.x(), factor, centre, wrap) : c;
+  s.zoom = m_config.peripheralBit(Peripheral::ZoomPan) >= 0 && m_zoom.enabled();
+  s.factor = m_zoom.factor();
+  s.centre = m_config.panCentre;
+  s.wrap = m_zoom.wrap();
+  for (int c = 0; c < s.width; ++c) {
+    s.xs[std::size_t(c)] = s.zoom ? zoomed(c, s.width / 2, m_zoom.x(), s.factor, s.centre, s.wrap) : c;
   }
+  return s;
+}
 
+void Device::videoPicture(VideoFrame& f, const VideoSetup& s) const {
+  // Locals, so that the stores to the frame (bytes, which may alias anything) do not make the
+  // loop read them again for every pixel.
+  const int width = s.width, height = s.height;
+  const bool packed = s.packed;
+  const std::uint8_t *const p0 = s.p0, *const p1 = s.p1, *const g1 = s.g1, *const g2 = s.g2;
+  const std::uint8_t* const ov = s.ov;
+  const std::array<std::uint8_t, 3>* const packedRgb = m_packedRgb.data();
+  const auto& maps = s.maps;
   for (int row = 0; row < height; ++row) {
     const int shown = height - 1 - row;  // displayed line, 0 at the bottom
-    const int my = zoom ? zoomed(shown, height / 2, m_zoom.y(), factor, centre, wrap) : shown;
+    const int my = s.zoom ? zoomed(shown, height / 2, m_zoom.y(), s.factor, s.centre, s.wrap) : shown;
     std::uint8_t* out = f.rgb.data() + std::size_t(row) * std::size_t(width) * 3;
     if (my < 0) {
       std::fill(out, out + std::size_t(width) * 3, std::uint8_t(0));
@@ -149,14 +172,14 @@ void Device::video(VideoFrame& f) const {
     }
     const std::size_t line = std::size_t((unsigned(my) + m_reg.scroll) & 0777u) * MEMORY_SIZE;
     for (int c = 0; c < width; ++c, out += 3) {
-      const int x = xs[std::size_t(c)];
+      const int x = s.xs[std::size_t(c)];
       if (x < 0) {
         out[0] = out[1] = out[2] = 0;
         continue;
       }
       const std::size_t i = line + std::size_t(x);
       if (packed) {
-        const std::array<std::uint8_t, 3>& rgb = m_packedRgb[(unsigned(p1[i]) << 8) | p0[i]];
+        const std::array<std::uint8_t, 3>& rgb = packedRgb[(unsigned(p1[i]) << 8) | p0[i]];
         out[0] = rgb[0];
         out[1] = rgb[1];
         out[2] = rgb[2];
@@ -168,13 +191,16 @@ void Device::video(VideoFrame& f) const {
       if (ov && ov[i]) out[0] = out[1] = out[2] = 255;  // the white overlay
     }
   }
+}
 
-  // Cursors, drawn over the picture at the screen position of their memory point.
+// Cursors, drawn over the picture at the screen position of their memory point.
+void Device::videoCursors(VideoFrame& f, const VideoSetup& s) const {
+  const int width = s.width, height = s.height;
   auto screenOf = [&](unsigned mx, unsigned myMem, int& col, int& row) {
     const int shownLine = int((myMem - m_reg.scroll) & 0777u);
-    if (zoom) {
-      col = unzoomed(int(mx), width / 2, m_zoom.x(), factor, centre, wrap);
-      row = height - 1 - unzoomed(shownLine, height / 2, m_zoom.y(), factor, centre, wrap);
+    if (s.zoom) {
+      col = unzoomed(int(mx), width / 2, m_zoom.x(), s.factor, s.centre, s.wrap);
+      row = height - 1 - unzoomed(shownLine, height / 2, m_zoom.y(), s.factor, s.centre, s.wrap);
     } else {
       col = int(mx);
       row = height - 1 - shownLine;
@@ -187,7 +213,7 @@ void Device::video(VideoFrame& f) const {
     const unsigned cx = sum ? (m_reg.Ea + m_reg.Eb) & 0777u : m_reg.Ea;
     const unsigned cy = sum ? (m_reg.La + m_reg.Lb) & 0777u : m_reg.La;
     screenOf(cx, cy, col, row);
-    const int scale = zoom ? int(factor) : 1;
+    const int scale = s.zoom ? int(s.factor) : 1;
     for (int d = 0; d < CELL_WIDTH * scale; ++d) put(f, col - scale / 2 + d, row, WHITE);
   }
   if (m_config.peripheralBit(Peripheral::Cursors) >= 0) {
@@ -204,6 +230,15 @@ void Device::video(VideoFrame& f) const {
     screenOf(m_zoom.x(), m_zoom.y(), col, row);
     cross(f, col, row, 8, WHITE);
   }
+}
+
+void Device::video(VideoFrame& f) const {
+  const VideoSetup setup = videoSetup();
+  f.width = setup.width;
+  f.height = setup.height;
+  f.rgb.resize(std::size_t(f.width) * std::size_t(f.height) * 3);
+  videoPicture(f, setup);
+  videoCursors(f, setup);
 }
 
 }  // namespace grinnell::device

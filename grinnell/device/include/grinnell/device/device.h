@@ -134,6 +134,12 @@ class Device {
   void report(EventKind kind, std::string_view what);
   void rebuildPackedVideo();
   void refreshPackedEntry(unsigned index);
+  // The video output's steps (video.cpp): what a frame reads, resolved once; the picture through
+  // zoom, scroll, maps and overlay; the cursors drawn over it.
+  struct VideoSetup;
+  VideoSetup videoSetup() const;
+  void videoPicture(VideoFrame& frame, const VideoSetup& setup) const;
+  void videoCursors(VideoFrame& frame, const VideoSetup& setup) const;
 
   Config m_config;
   Registers m_reg;
