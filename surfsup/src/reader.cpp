@@ -154,30 +154,39 @@ void readStatement(ReadContext& ctx, const std::string& file, const Statement& s
   }
 }
 
-void readFile(ReadContext& ctx, const std::string& path, const SourceLocation* includedAt,
-              Diagnostics* includeErrors) {
-  const std::string key = std::filesystem::path(path).lexically_normal().string();
+// Whether `path` may be read from where it is included: not a cycle, not too deep, not one file
+// too many. Otherwise the including statement's diagnostics say why.
+bool mayInclude(ReadContext& ctx, const std::string& path, const std::string& key,
+                const SourceLocation* includedAt, Diagnostics* includeErrors) {
   if (std::find(ctx.stack.begin(), ctx.stack.end(), key) != ctx.stack.end()) {
     std::string chain;
     for (const std::string& f : ctx.chain) chain += f + " -> ";
     includeErrors->error(*includedAt, "include cycle: " + chain + path);
-    return;
+    return false;
   }
   if (int(ctx.stack.size()) >= MAX_INCLUDE_DEPTH) {
     includeErrors->error(*includedAt, "includes are nested deeper than " +
                                           std::to_string(MAX_INCLUDE_DEPTH) + " files");
-    return;
+    return false;
   }
   // Every read counts, a file included twice twice: a chain of files that each include the next
   // one twice would otherwise read 2^depth files.
   if (ctx.filesRead >= MAX_FILES_READ) {
     includeErrors->error(*includedAt, "more than " + std::to_string(MAX_FILES_READ) +
                                           " files read for one scene (a file included twice counts twice)");
-    return;
+    return false;
   }
+  return true;
+}
+
+// The file's text through the context's reader, or nothing after an error naming the file (at
+// the including statement when there is one).
+std::optional<std::string> readText(ReadContext& ctx, const std::string& path,
+                                    const SourceLocation* includedAt,
+                                    Diagnostics* includeErrors) {
   ++ctx.filesRead;
   std::string readError;
-  const std::optional<std::string> text = ctx.reader(path, readError);
+  std::optional<std::string> text = ctx.reader(path, readError);
   if (!text) {
     if (includedAt != nullptr) {
       includeErrors->error(*includedAt,
@@ -185,8 +194,43 @@ void readFile(ReadContext& ctx, const std::string& path, const SourceLocation* i
     } else {
       ctx.out.error({path, 0, 0}, "cannot read file: " + readError);
     }
-    return;
   }
+  return text;
+}
+
+// Reads the file's statements in order, each statement's diagnostics merged with the lexer's
+// pending ones by line, until the report is capped.
+void readStatements(ReadContext& ctx, const std::string& path,
+                    const std::vector<Statement>& statements, Diagnostics& pending,
+                    FileReport& report) {
+  std::size_t next = 0;
+  for (const Statement& s : statements) {
+    report.flushPending(pending, next, s.line->number);
+    if (report.capped()) break;
+    const bool bad = s.line->bad || std::any_of(s.body.begin(), s.body.end(),
+                                                [](const Line* l) { return l->bad; });
+    if (bad) {
+      // Already reported by the lexer; reading the rest of the statement would only guess.
+      if (keyword(*s.line) == "object" && s.line->tokens.size() >= 2) {
+        ctx.failedObjects.emplace(s.line->tokens[1].text,
+                                  SourceLocation{path, s.line->number, s.line->tokens[0].column});
+      }
+      continue;
+    }
+    Diagnostics d;
+    readStatement(ctx, path, s, d);
+    report.emitAll(d);
+    if (report.capped()) break;
+  }
+  report.flushPending(pending, next, -1);
+}
+
+void readFile(ReadContext& ctx, const std::string& path, const SourceLocation* includedAt,
+              Diagnostics* includeErrors) {
+  const std::string key = std::filesystem::path(path).lexically_normal().string();
+  if (!mayInclude(ctx, path, key, includedAt, includeErrors)) return;
+  const std::optional<std::string> text = readText(ctx, path, includedAt, includeErrors);
+  if (!text) return;
   if (std::find(ctx.table.files.begin(), ctx.table.files.end(), path) == ctx.table.files.end()) {
     ctx.table.files.push_back(path);
   }
@@ -210,26 +254,7 @@ void readFile(ReadContext& ctx, const std::string& path, const SourceLocation* i
   }
   ctx.stack.push_back(key);
   ctx.chain.push_back(path);
-  std::size_t next = 0;
-  for (const Statement& s : statements) {
-    report.flushPending(pending, next, s.line->number);
-    if (report.capped()) break;
-    const bool bad = s.line->bad || std::any_of(s.body.begin(), s.body.end(),
-                                                [](const Line* l) { return l->bad; });
-    if (bad) {
-      // Already reported by the lexer; reading the rest of the statement would only guess.
-      if (keyword(*s.line) == "object" && s.line->tokens.size() >= 2) {
-        ctx.failedObjects.emplace(s.line->tokens[1].text,
-                                  SourceLocation{path, s.line->number, s.line->tokens[0].column});
-      }
-      continue;
-    }
-    Diagnostics d;
-    readStatement(ctx, path, s, d);
-    report.emitAll(d);
-    if (report.capped()) break;
-  }
-  report.flushPending(pending, next, -1);
+  readStatements(ctx, path, statements, pending, report);
   ctx.stack.pop_back();
   ctx.chain.pop_back();
 }
