@@ -123,6 +123,63 @@ class Comparer {
     }
   }
 
+  void object(const std::string& path, const ObjectDef& a, const ObjectDef& b) {
+    field(path + ".name", a.name, b.name);
+    field(path + ".source", a.source, b.source);
+    polyhedron(path, a.local, b.local);
+    validation(path, a.validation, b.validation);
+  }
+  void instance(const Instance& x, const Instance& y) {
+    const std::string p = "instance '" + x.name + "'";
+    field(p + ".name", x.name, y.name);
+    field(p + ".object", x.object, y.object);
+    transform(p + ".transform", x.transform, y.transform);
+    field(p + ".matrix", x.matrix, y.matrix);
+    polyhedron(p + ".world", x.world, y.world);
+    validation(p, x.validation, y.validation);
+    material(p + ".material", x.material, y.material);
+    field(p + ".castsShadows", x.castsShadows, y.castsShadows);
+    field(p + ".castsGiven", x.castsGiven, y.castsGiven);
+    field(p + ".drawn", x.drawn, y.drawn);
+  }
+  void light(const Light& x, const Light& y) {
+    const std::string p = "light '" + x.name + "'";
+    field(p + ".name", x.name, y.name);
+    field(p + ".kind", x.kind, y.kind);
+    colour(p + ".intensity", x.intensity, y.intensity);
+    field(p + ".position", x.position, y.position);
+    field(p + ".direction", x.direction, y.direction);
+    field(p + ".shapeObject", x.shapeObject, y.shapeObject);
+    transform(p + ".transform", x.transform, y.transform);
+    polyhedron(p + ".shape", x.shape, y.shape);
+    validation(p + ".shape", x.shapeValidation, y.shapeValidation);
+    field(p + ".points", x.points, y.points);
+    field(p + ".sampling", x.sampling, y.sampling);
+    field(p + ".seed", x.seed, y.seed);
+    field(p + ".drawn", x.drawn, y.drawn);
+    field(p + ".castsShadows", x.castsShadows, y.castsShadows);
+  }
+  // The camera, the image and box sizes and the ambient light.
+  void view(const SymbolTable& a, const SymbolTable& b) {
+    field("camera.given", a.camera.given, b.camera.given);
+    field("camera.eye", a.camera.eye, b.camera.eye);
+    field("camera.lookAt", a.camera.lookAt, b.camera.lookAt);
+    field("camera.up", a.camera.up, b.camera.up);
+    field("camera.fovDegrees", a.camera.fovDegrees, b.camera.fovDegrees);
+    field("camera.nearPlane", a.camera.nearPlane, b.camera.nearPlane);
+    field("image.width", a.width, b.width);
+    field("image.height", a.height, b.height);
+    field("box", a.boxSize, b.boxSize);
+    colour("ambient", a.ambient, b.ambient);
+  }
+  void options(const std::vector<OptionValue>& a, const std::vector<OptionValue>& b) {
+    if (a.size() != b.size()) differ("options");
+    for (std::size_t i = 0; m_same && i < a.size(); ++i) {
+      field("option " + a[i].name, a[i].name, b[i].name);
+      field("option " + a[i].name + " value", a[i].value, b[i].value);
+    }
+  }
+
  private:
   std::string* m_why;
   bool m_same = true;
@@ -136,11 +193,7 @@ bool equivalent(const SymbolTable& a, const SymbolTable& b, std::string* why) {
   if (a.objects.size() != b.objects.size()) c.differ("objects");
   for (auto ia = a.objects.begin(), ib = b.objects.begin();
        c.same() && ia != a.objects.end(); ++ia, ++ib) {
-    const std::string p = "object '" + ia->first + "'";
-    c.field(p + ".name", ia->second.name, ib->second.name);
-    c.field(p + ".source", ia->second.source, ib->second.source);
-    c.polyhedron(p, ia->second.local, ib->second.local);
-    c.validation(p, ia->second.validation, ib->second.validation);
+    c.object("object '" + ia->first + "'", ia->second, ib->second);
   }
   if (a.materials.size() != b.materials.size()) c.differ("materials");
   for (auto ia = a.materials.begin(), ib = b.materials.begin();
@@ -149,55 +202,12 @@ bool equivalent(const SymbolTable& a, const SymbolTable& b, std::string* why) {
   }
   if (a.instances.size() != b.instances.size()) c.differ("instances");
   for (std::size_t i = 0; c.same() && i < a.instances.size(); ++i) {
-    const Instance& x = a.instances[i];
-    const Instance& y = b.instances[i];
-    const std::string p = "instance '" + x.name + "'";
-    c.field(p + ".name", x.name, y.name);
-    c.field(p + ".object", x.object, y.object);
-    c.transform(p + ".transform", x.transform, y.transform);
-    c.field(p + ".matrix", x.matrix, y.matrix);
-    c.polyhedron(p + ".world", x.world, y.world);
-    c.validation(p, x.validation, y.validation);
-    c.material(p + ".material", x.material, y.material);
-    c.field(p + ".castsShadows", x.castsShadows, y.castsShadows);
-    c.field(p + ".castsGiven", x.castsGiven, y.castsGiven);
-    c.field(p + ".drawn", x.drawn, y.drawn);
+    c.instance(a.instances[i], b.instances[i]);
   }
   if (a.lights.size() != b.lights.size()) c.differ("lights");
-  for (std::size_t i = 0; c.same() && i < a.lights.size(); ++i) {
-    const Light& x = a.lights[i];
-    const Light& y = b.lights[i];
-    const std::string p = "light '" + x.name + "'";
-    c.field(p + ".name", x.name, y.name);
-    c.field(p + ".kind", x.kind, y.kind);
-    c.colour(p + ".intensity", x.intensity, y.intensity);
-    c.field(p + ".position", x.position, y.position);
-    c.field(p + ".direction", x.direction, y.direction);
-    c.field(p + ".shapeObject", x.shapeObject, y.shapeObject);
-    c.transform(p + ".transform", x.transform, y.transform);
-    c.polyhedron(p + ".shape", x.shape, y.shape);
-    c.validation(p + ".shape", x.shapeValidation, y.shapeValidation);
-    c.field(p + ".points", x.points, y.points);
-    c.field(p + ".sampling", x.sampling, y.sampling);
-    c.field(p + ".seed", x.seed, y.seed);
-    c.field(p + ".drawn", x.drawn, y.drawn);
-    c.field(p + ".castsShadows", x.castsShadows, y.castsShadows);
-  }
-  c.field("camera.given", a.camera.given, b.camera.given);
-  c.field("camera.eye", a.camera.eye, b.camera.eye);
-  c.field("camera.lookAt", a.camera.lookAt, b.camera.lookAt);
-  c.field("camera.up", a.camera.up, b.camera.up);
-  c.field("camera.fovDegrees", a.camera.fovDegrees, b.camera.fovDegrees);
-  c.field("camera.nearPlane", a.camera.nearPlane, b.camera.nearPlane);
-  c.field("image.width", a.width, b.width);
-  c.field("image.height", a.height, b.height);
-  c.field("box", a.boxSize, b.boxSize);
-  c.colour("ambient", a.ambient, b.ambient);
-  if (a.options.size() != b.options.size()) c.differ("options");
-  for (std::size_t i = 0; c.same() && i < a.options.size(); ++i) {
-    c.field("option " + a.options[i].name, a.options[i].name, b.options[i].name);
-    c.field("option " + a.options[i].name + " value", a.options[i].value, b.options[i].value);
-  }
+  for (std::size_t i = 0; c.same() && i < a.lights.size(); ++i) c.light(a.lights[i], b.lights[i]);
+  c.view(a, b);
+  c.options(a.options, b.options);
   return c.same();
 }
 
