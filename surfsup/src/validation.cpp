@@ -189,7 +189,22 @@ class Checker {
     }
   }
 
+  // A face that fails one of these steps is reported once and left out of the checks after it.
   void checkFace(int f) {
+    if (!faceVerticesDistinct(f) || !faceEdgesHaveLength(f) || !faceHasArea(f)) {
+      m_faceUsable[std::size_t(f)] = false;
+      return;
+    }
+    const auto [n, d] = m_p.facePlane(std::size_t(f));
+    if (!faceIsPlanar(f, n, d)) {
+      m_faceUsable[std::size_t(f)] = false;
+      return;
+    }
+    checkFaceConvex(f, n);
+  }
+
+  // At least 3 vertices, none of them used twice.
+  bool faceVerticesDistinct(int f) {
     const Face& face = m_p.faces[std::size_t(f)];
     const std::string where = "face " + std::to_string(f);
     const std::size_t k = face.vertices.size();
@@ -199,8 +214,7 @@ class Checker {
               where + " has " + std::to_string(distinct.size()) +
                   (distinct.size() == 1 ? " distinct vertex" : " distinct vertices") +
                   ": a face needs at least 3"});
-      m_faceUsable[std::size_t(f)] = false;
-      return;
+      return false;
     }
     if (distinct.size() != k) {
       for (std::size_t i = 0; i < k; ++i) {
@@ -211,47 +225,56 @@ class Checker {
           break;
         }
       }
-      m_faceUsable[std::size_t(f)] = false;
-      return;
+      return false;
     }
+    return true;
+  }
+
+  // Every edge longer than the edge tolerance.
+  bool faceEdgesHaveLength(int f) {
+    const Face& face = m_p.faces[std::size_t(f)];
+    const std::size_t k = face.vertices.size();
     for (std::size_t i = 0; i < k; ++i) {
       const int a = face.vertices[i];
       const int b = face.vertices[(i + 1) % k];
       if (glm::length(m_p.vertices[std::size_t(b)] - m_p.vertices[std::size_t(a)]) <= m_edge) {
         report({Check::NonDegenerate, f, -1, std::min(a, b), std::max(a, b),
-                where + " has an edge of zero length, " + std::to_string(a) + "-" +
-                    std::to_string(b)});
-        m_faceUsable[std::size_t(f)] = false;
-        return;
+                "face " + std::to_string(f) + " has an edge of zero length, " +
+                    std::to_string(a) + "-" + std::to_string(b)});
+        return false;
       }
     }
+    return true;
+  }
+
+  // An area above the area tolerance.
+  bool faceHasArea(int f) {
     const double area = m_p.faceArea(std::size_t(f));
-    if (!(area > m_area)) {
-      report({Check::NonDegenerate, f, -1, -1, -1,
-              where + " has no area (" + formatReal(area) + ", at most the tolerance " +
-                  formatReal(m_area) + ")"});
-      m_faceUsable[std::size_t(f)] = false;
-      return;
-    }
-    const auto [n, d] = m_p.facePlane(std::size_t(f));
+    if (area > m_area) return true;
+    report({Check::NonDegenerate, f, -1, -1, -1,
+            "face " + std::to_string(f) + " has no area (" + formatReal(area) +
+                ", at most the tolerance " + formatReal(m_area) + ")"});
+    return false;
+  }
+
+  // Every vertex within the distance tolerance of the face's plane n.x + d = 0; the farthest
+  // one is named otherwise.
+  bool faceIsPlanar(int f, const Vec3& n, double d) {
     double worst = 0.0;
     int worstVertex = -1;
-    for (int i : face.vertices) {
+    for (int i : m_p.faces[std::size_t(f)].vertices) {
       const double dist = std::abs(glm::dot(n, m_p.vertices[std::size_t(i)]) + d);
       if (dist > worst) {
         worst = dist;
         worstVertex = i;
       }
     }
-    if (worst > m_distance) {
-      report({Check::Planar, f, worstVertex, -1, -1,
-              where + " is not planar: vertex " + std::to_string(worstVertex) + " is " +
-                  formatReal(worst) + " from the face's plane (tolerance " +
-                  formatReal(m_distance) + ")"});
-      m_faceUsable[std::size_t(f)] = false;
-      return;
-    }
-    checkFaceConvex(f, n);
+    if (worst <= m_distance) return true;
+    report({Check::Planar, f, worstVertex, -1, -1,
+            "face " + std::to_string(f) + " is not planar: vertex " + std::to_string(worstVertex) +
+                " is " + formatReal(worst) + " from the face's plane (tolerance " +
+                formatReal(m_distance) + ")"});
+    return false;
   }
 
   // A convex polygon turns the same way (left, seen from its normal) at every vertex, within
