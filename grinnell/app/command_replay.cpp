@@ -115,95 +115,102 @@ std::unique_ptr<fileio::OutputFile> takeScreenshot(LiveWindow& window, const std
   return shot;
 }
 
-}  // namespace
-
-int replayCommand(const ReplayOptions& o) {
-  if (refuseSameFile({{o.output, "-o"}, {o.screenshot, "--screenshot"}}, {{o.trace, "the trace"}})) {
-    return EXIT_BAD_INPUT;
-  }
-  std::string error;
-  const std::string name = o.trace == "-" ? "<stdin>" : o.trace;
-  fileio::OpenedInput input = fileio::openInputFile(o.trace);
-  if (input.status != fileio::InputStatus::Ok) {
-    printError(input.error);
-    return input.status == fileio::InputStatus::BadInput ? EXIT_BAD_INPUT : EXIT_RUNTIME;
-  }
-  // The trace is read as it arrives; what is not a trace is held (up to the bound) only to say
-  // what it is.
-  std::string magic = readSome(*input.stream, grinnell::trace::TRACE_MAGIC.size());
-  if (!grinnell::trace::looksLikeTrace(magic)) {
-    std::string bytes = std::move(magic);
-    while (*input.stream && bytes.size() <= MAX_INPUT_BYTES) bytes += readSome(*input.stream, 65536);
-    printError(bytes.size() > MAX_INPUT_BYTES ? name + " is not a trace" : notATrace(bytes, name));
-    return EXIT_BAD_INPUT;
-  }
-  PrefixedBuf buffer(std::move(magic), *input.stream);
-  std::istream traceStream(&buffer);
-  std::istream* in = &traceStream;
-  cli::Progress progress("gmr27", cli::Progress::modeFor(o.quiet));
-  // With a window, or a progress line on a terminal, the body is read twice (its box marks
-  // first, for the status lines and the estimate), so the trace is held, within MAX_INPUT_BYTES;
-  // otherwise it is replayed as it arrives. A trace too big to hold is refused with a window;
-  // without one it is replayed as it arrives, and only the final line is printed.
+// The trace as it is read: the bytes read to tell that it is one put back before the rest of the
+// input, and, when its box marks are counted first, the whole of it held. `in` is where the
+// header and the body are read from.
+struct TraceInput {
+  fileio::OpenedInput input;
+  std::unique_ptr<PrefixedBuf> buffer;
+  std::unique_ptr<std::istream> stream;
   std::istringstream held;
   std::unique_ptr<PrefixedBuf> rest;
   std::unique_ptr<std::istream> restStream;
-  bool counted = false;
-  if (o.window || progress.mode() == cli::Progress::Mode::Live) {
-    std::string whole;
-    while (traceStream && whole.size() <= MAX_INPUT_BYTES) whole += readSome(traceStream, 65536);
-    if (whole.size() <= MAX_INPUT_BYTES) {
-      held.str(std::move(whole));
-      in = &held;
-      counted = true;
-    } else if (o.window) {
-      printError(name + ": a trace shown in the window is held whole, and this one is over " +
-                 std::to_string(MAX_INPUT_BYTES >> 20) + " MiB");
-      return EXIT_BAD_INPUT;
-    } else {
-      rest = std::make_unique<PrefixedBuf>(std::move(whole), traceStream);
-      restStream = std::make_unique<std::istream>(rest.get());
-      in = restStream.get();
-    }
+  std::istream* in = nullptr;
+  bool counted = false;  // held whole, so its body can be read twice
+};
+
+// Opens the trace, read as it arrives; what is not a trace is held (up to the bound) only to say
+// what it is. Returns EXIT_OK, or the exit code after printing what went wrong.
+int openTrace(const std::string& path, const std::string& name, TraceInput& t) {
+  t.input = fileio::openInputFile(path);
+  if (t.input.status != fileio::InputStatus::Ok) {
+    printError(t.input.error);
+    return t.input.status == fileio::InputStatus::BadInput ? EXIT_BAD_INPUT : EXIT_RUNTIME;
   }
-  const trc::TraceReadResult head = trc::readTraceHeader(*in);
+  std::string magic = readSome(*t.input.stream, grinnell::trace::TRACE_MAGIC.size());
+  if (!grinnell::trace::looksLikeTrace(magic)) {
+    std::string bytes = std::move(magic);
+    while (*t.input.stream && bytes.size() <= MAX_INPUT_BYTES) bytes += readSome(*t.input.stream, 65536);
+    printError(bytes.size() > MAX_INPUT_BYTES ? name + " is not a trace" : notATrace(bytes, name));
+    return EXIT_BAD_INPUT;
+  }
+  t.buffer = std::make_unique<PrefixedBuf>(std::move(magic), *t.input.stream);
+  t.stream = std::make_unique<std::istream>(t.buffer.get());
+  t.in = t.stream.get();
+  return EXIT_OK;
+}
+
+// With a window, or a progress line on a terminal, the body is read twice (its box marks first,
+// for the status lines and the estimate), so the trace is held, within MAX_INPUT_BYTES;
+// otherwise it is replayed as it arrives. A trace too big to hold is refused with a window;
+// without one it is replayed as it arrives, and only the final line is printed. Returns EXIT_OK,
+// or the exit code after printing what went wrong.
+int holdTrace(bool window, bool liveProgress, const std::string& name, TraceInput& t) {
+  if (!window && !liveProgress) return EXIT_OK;
+  std::string whole;
+  while (*t.stream && whole.size() <= MAX_INPUT_BYTES) whole += readSome(*t.stream, 65536);
+  if (whole.size() <= MAX_INPUT_BYTES) {
+    t.held.str(std::move(whole));
+    t.in = &t.held;
+    t.counted = true;
+  } else if (window) {
+    printError(name + ": a trace shown in the window is held whole, and this one is over " +
+               std::to_string(MAX_INPUT_BYTES >> 20) + " MiB");
+    return EXIT_BAD_INPUT;
+  } else {
+    t.rest = std::make_unique<PrefixedBuf>(std::move(whole), *t.stream);
+    t.restStream = std::make_unique<std::istream>(t.rest.get());
+    t.in = t.restStream.get();
+  }
+  return EXIT_OK;
+}
+
+// The device configuration the trace's header names, or nothing after printing what is wrong
+// with the header.
+std::optional<dev::Config> traceConfig(const trc::TraceReadResult& head, const std::string& name) {
   if (!head.headerOk) {
     printError(name + ": " + head.error);
-    return EXIT_BAD_INPUT;
+    return std::nullopt;
   }
-  const std::optional<dev::Config> config = dev::Config::parse(head.header.config, error);
-  if (!config) {
-    printError(name + ": the trace names " + error);
-    return EXIT_BAD_INPUT;
-  }
-  const EventsMode mode = o.events;
-  if (o.output.empty() && o.events == EventsMode::Off && !o.window && !o.strict) {
-    printError("nothing to do: add -o FILE or --check");
-    return EXIT_BAD_INPUT;
-  }
-  // The boxes to come, for the status lines and the progress: one pass over the body counting its
-  // marks.
-  int boxes = 0;
-  if (counted) {
-    MarkCounter counter;
-    static_cast<void>(trc::readTraceBody(*in, head, counter));
-    boxes = counter.marks;
-    in->clear();
-    in->seekg(0);
-    static_cast<void>(trc::readTraceHeader(*in));
-  }
-  dev::Device device(*config);
-  device.setStrict(o.strict);
-  EventReport events(mode, o.strict);
-  device.setEventHandler([&](const dev::Event& e) { events.add(e, name); });
-  std::unique_ptr<LiveWindow> window;
-  if (o.window) {
-    window = LiveWindow::open(device, o.scale, "gmr27 replay " + std::filesystem::path(name).filename().string(), error);
-    if (!window) printError(error + "; replaying without a window");
-  }
-  cli::catchStopSignals();
-  LiveWindow* view = window.get();
-  cli::RunGate gate(
+  std::string error;
+  std::optional<dev::Config> config = dev::Config::parse(head.header.config, error);
+  if (!config) printError(name + ": the trace names " + error);
+  return config;
+}
+
+// The live view of the replay, or none (after saying so) when the window cannot be opened.
+std::unique_ptr<LiveWindow> openWindow(dev::Device& device, int scale, const std::string& name) {
+  std::string error;
+  std::unique_ptr<LiveWindow> window = LiveWindow::open(
+      device, scale, "gmr27 replay " + std::filesystem::path(name).filename().string(), error);
+  if (!window) printError(error + "; replaying without a window");
+  return window;
+}
+
+// The boxes to come, for the status lines and the progress: one pass over the held body counting
+// its marks, after which `in` is back at the body's start.
+int countBoxes(std::istream& in, const trc::TraceReadResult& head) {
+  MarkCounter counter;
+  static_cast<void>(trc::readTraceBody(in, head, counter));
+  in.clear();
+  in.seekg(0);
+  static_cast<void>(trc::readTraceHeader(in));
+  return counter.marks;
+}
+
+// The run's gate: its waits keep the window (if any) alive, or sleep without one.
+cli::RunGate makeGate(LiveWindow* view, cli::Progress& progress) {
+  return cli::RunGate(
       "gmr27",
       [view](double s) {
         if (view && s > 0.0) {
@@ -215,6 +222,97 @@ int replayCommand(const ReplayOptions& o) {
         }
       },
       [view] { return view && view->quit(); }, &progress);
+}
+
+// The finished picture in the window: the screenshot taken (into `shot`, committed later with
+// the video output), then held. Returns EXIT_OK, or the exit code after printing what went wrong.
+int finishWindow(const ReplayOptions& o, LiveWindow& window, cli::RunGate& gate,
+                 cli::Progress& progress, std::unique_ptr<fileio::OutputFile>& shot) {
+  window.done();
+  gate.complete(o.hold != 0.0);
+  window.show();
+  std::string error;
+  if (!o.screenshot.empty() && !(shot = takeScreenshot(window, o.screenshot, error))) {
+    printError(error);
+    return EXIT_RUNTIME;
+  }
+  // The time the finished picture is held counts toward no progress time.
+  const auto holdStart = std::chrono::steady_clock::now();
+  window.hold(o.hold);
+  progress.exclude(std::chrono::duration<double>(std::chrono::steady_clock::now() - holdStart).count());
+  return EXIT_OK;
+}
+
+// What a replay that ran to the trace's end leaves to report and write.
+struct ReplayEnd {
+  const trc::TraceReadResult& head;
+  const trc::TraceReadResult& body;
+  int boxes;
+  fileio::OutputFile* shot;
+};
+
+// The trace's and strict mode's errors, the video output and the final line. Returns the exit
+// code.
+int writeReplay(const ReplayOptions& o, const std::string& name, const std::string& traceName,
+                const dev::Device& device, const ReplayEnd& end, cli::Progress& progress) {
+  int status = EXIT_OK;
+  if (!end.body.ok) {
+    printError(name + ": " + end.body.error);
+    status = EXIT_BAD_INPUT;
+  }
+  if (device.halted()) {
+    printError(name + ": strict mode: " + device.haltEvent()->str());
+    status = EXIT_BAD_INPUT;
+  }
+  // The picture of every word executed is written even after a damaged record: it is the whole
+  // state of the device, as a real frame buffer would hold it when the link broke. The
+  // screenshot and the picture are committed together.
+  std::vector<fileio::OutputFile*> others;
+  if (end.shot) others.push_back(end.shot);
+  std::string error;
+  if (!writeVideoWith(device, end.head.header.width, end.head.header.height, o.output, others, error)) {
+    printError(error);
+    return EXIT_RUNTIME;
+  }
+  if (!o.output.empty() && status != EXIT_OK) {
+    printError("wrote '" + o.output + "' from the " + std::to_string(device.counters().words) +
+               " words executed before the error");
+  }
+  if (status == EXIT_OK) {
+    const std::string count = " (" + std::to_string(end.boxes) + (end.boxes == 1 ? " box)" : " boxes)");
+    progress.finish(o.output.empty() ? "replayed " + traceName + count + "; nothing written (no -o)"
+                                     : "wrote " + o.output + count);
+  }
+  return status;
+}
+
+}  // namespace
+
+int replayCommand(const ReplayOptions& o) {
+  if (refuseSameFile({{o.output, "-o"}, {o.screenshot, "--screenshot"}}, {{o.trace, "the trace"}})) {
+    return EXIT_BAD_INPUT;
+  }
+  const std::string name = o.trace == "-" ? "<stdin>" : o.trace;
+  TraceInput t;
+  if (const int s = openTrace(o.trace, name, t); s != EXIT_OK) return s;
+  cli::Progress progress("gmr27", cli::Progress::modeFor(o.quiet));
+  const bool live = progress.mode() == cli::Progress::Mode::Live;
+  if (const int s = holdTrace(o.window, live, name, t); s != EXIT_OK) return s;
+  const trc::TraceReadResult head = trc::readTraceHeader(*t.in);
+  const std::optional<dev::Config> config = traceConfig(head, name);
+  if (!config) return EXIT_BAD_INPUT;
+  if (o.output.empty() && o.events == EventsMode::Off && !o.window && !o.strict) {
+    printError("nothing to do: add -o FILE or --check");
+    return EXIT_BAD_INPUT;
+  }
+  const int boxes = t.counted ? countBoxes(*t.in, head) : 0;
+  dev::Device device(*config);
+  device.setStrict(o.strict);
+  EventReport events(o.events, o.strict);
+  device.setEventHandler([&](const dev::Event& e) { events.add(e, name); });
+  const std::unique_ptr<LiveWindow> window = o.window ? openWindow(device, o.scale, name) : nullptr;
+  cli::catchStopSignals();
+  cli::RunGate gate = makeGate(window.get(), progress);
   if (o.paused) {
     if (!window) {
       printError("--paused needs the window");
@@ -230,60 +328,22 @@ int replayCommand(const ReplayOptions& o) {
   progress.begin(traceName, boxes, "box");
   gate.begin(traceName, boxes);
   PacedDevice sink(device, o.pace, window.get(), gate, progress);
-  const trc::TraceReadResult body = trc::readTraceBody(*in, head, sink);
+  const trc::TraceReadResult body = trc::readTraceBody(*t.in, head, sink);
   sink.end();
+  progress.clear();
   if (sink.stopped()) {
     // A stop before the trace's end writes nothing: the picture is not complete.
-    progress.clear();
     std::cerr << "gmr27: " << gate.stopLine() << "; nothing written\n";
     return gate.stopExitCode();
   }
-  progress.clear();
   std::unique_ptr<fileio::OutputFile> shot;
   if (window) {
-    window->done();
-    gate.complete(o.hold != 0.0);
-    window->show();
-    if (!o.screenshot.empty() && !(shot = takeScreenshot(*window, o.screenshot, error))) {
-      printError(error);
-      return EXIT_RUNTIME;
-    }
-    // The time the finished picture is held counts toward no progress time.
-    const auto holdStart = std::chrono::steady_clock::now();
-    window->hold(o.hold);
-    progress.exclude(std::chrono::duration<double>(std::chrono::steady_clock::now() - holdStart).count());
+    if (const int s = finishWindow(o, *window, gate, progress, shot); s != EXIT_OK) return s;
   }
   const bool noScreenshot = !window && !o.screenshot.empty();
   if (noScreenshot) printError("--screenshot needs the window; '" + o.screenshot + "' is not written");
-
   events.summarise(name);
-  int status = EXIT_OK;
-  if (!body.ok) {
-    printError(name + ": " + body.error);
-    status = EXIT_BAD_INPUT;
-  }
-  if (device.halted()) {
-    printError(name + ": strict mode: " + device.haltEvent()->str());
-    status = EXIT_BAD_INPUT;
-  }
-  // The picture of every word executed is written even after a damaged record: it is the whole
-  // state of the device, as a real frame buffer would hold it when the link broke. The
-  // screenshot and the picture are committed together.
-  std::vector<fileio::OutputFile*> others;
-  if (shot) others.push_back(shot.get());
-  if (!writeVideoWith(device, head.header.width, head.header.height, o.output, others, error)) {
-    printError(error);
-    return EXIT_RUNTIME;
-  }
-  if (!o.output.empty() && status != EXIT_OK) {
-    printError("wrote '" + o.output + "' from the " + std::to_string(device.counters().words) +
-               " words executed before the error");
-  }
-  if (status == EXIT_OK) {
-    const std::string count = " (" + std::to_string(sink.boxes()) + (sink.boxes() == 1 ? " box)" : " boxes)");
-    progress.finish(o.output.empty() ? "replayed " + traceName + count + "; nothing written (no -o)"
-                                     : "wrote " + o.output + count);
-  }
+  const int status = writeReplay(o, name, traceName, device, {head, body, sink.boxes(), shot.get()}, progress);
   return status == EXIT_OK && noScreenshot ? EXIT_RUNTIME : status;
 }
 
