@@ -126,6 +126,69 @@ struct LaneLight {
   double c = 0.0;     // scene.c + 0, the divisor of a source at infinity
 };
 
+// The four cells' ambient terms Ia ka C, where their intensity starts, and their diffuse factors
+// kd C; one object's values splat when the four cells show the same object.
+void laneMaterials(const ShadingConstants& k, const std::vector<LaneObject>& objects, const bool* take,
+                   const int* objectOf, lanes::Vec3x4& I, lanes::Vec3x4& kdC) {
+  using namespace lanes;
+  const std::size_t o0 = take[0] ? std::size_t(objectOf[0]) : 0, o1 = take[1] ? std::size_t(objectOf[1]) : 0,
+                    o2 = take[2] ? std::size_t(objectOf[2]) : 0, o3 = take[3] ? std::size_t(objectOf[3]) : 0;
+  if (o0 == o1 && o1 == o2 && o2 == o3) {
+    const Vec3& a = k.ambient[o0];
+    const Vec3& d = objects[o0].kdC;
+    I = {splat(a.x), splat(a.y), splat(a.z)};  // Ia ka C
+    kdC = {splat(d.x), splat(d.y), splat(d.z)};
+  } else {
+    const Vec3 &a0 = k.ambient[o0], &a1 = k.ambient[o1], &a2 = k.ambient[o2], &a3 = k.ambient[o3];
+    const Vec3 &d0 = objects[o0].kdC, &d1 = objects[o1].kdC, &d2 = objects[o2].kdC, &d3 = objects[o3].kdC;
+    I = {F64x4{a0.x, a1.x, a2.x, a3.x}, F64x4{a0.y, a1.y, a2.y, a3.y}, F64x4{a0.z, a1.z, a2.z, a3.z}};
+    kdC = {F64x4{d0.x, d1.x, d2.x, d3.x}, F64x4{d0.y, d1.y, d2.y, d3.y}, F64x4{d0.z, d1.z, d2.z, d3.z}};
+  }
+}
+
+// One light's term added to the four lanes of I, at points P with normals N and diffuse factors
+// kdC; `f` and `dk` are the four cells' flags and darkness for this light, `c` the scene's
+// distance constant.
+void addLaneLight(lanes::Vec3x4& I, const lanes::Vec3x4& P, const lanes::Vec3x4& N, const lanes::Vec3x4& kdC,
+                  const LaneLight& light, double c, const std::uint8_t* f, const std::uint32_t* dk) {
+  using namespace lanes;
+  const F64x4 zero = splat(0.0);
+  Vec3x4 L;
+  F64x4 divisor;
+  I64x4 valid;
+  if (light.atInfinity) {
+    L = {splat(light.toward.x), splat(light.toward.y), splat(light.toward.z)};
+    divisor = splat(light.c);
+    valid = I64x4{-1, -1, -1, -1};
+  } else {
+    const Vec3x4 toLight{splat(light.position.x) - P.x, splat(light.position.y) - P.y,
+                         splat(light.position.z) - P.z};
+    const F64x4 d = lanes::sqrt(dot(toLight, toLight));  // glm::length
+    valid = (I64x4)(d > zero);                            // else the light adds nothing
+    L = {toLight.x / d, toLight.y / d, toLight.z / d};
+    divisor = splat(c) + d;
+  }
+  // dl; the reach n - dl; and I_att = (I / n)(n - (n - reach)) as shadePoint and
+  // attenuatedIntensity form it.
+  const F64x4 dl{(f[0] & SF_EXISTS) ? double(dk[0]) : 0.0, (f[1] & SF_EXISTS) ? double(dk[1]) : 0.0,
+                 (f[2] & SF_EXISTS) ? double(dk[2]) : 0.0, (f[3] & SF_EXISTS) ? double(dk[3]) : 0.0};
+  const F64x4 n = splat(light.n);
+  const F64x4 lit = n - dl;
+  const F64x4 factor = n - (n - lit);
+  const F64x4 qx = (splat(light.perPoint.x) * factor) / divisor;
+  const F64x4 qy = (splat(light.perPoint.y) * factor) / divisor;
+  const F64x4 qz = (splat(light.perPoint.z) * factor) / divisor;
+  // reflected() without a specular term: kd C (L . N) where L . N > 0, else 0.
+  const F64x4 LN = dot(L, N);
+  const I64x4 facing = (I64x4)(LN > zero);
+  const F64x4 rx = select(facing, kdC.x * LN, zero);
+  const F64x4 ry = select(facing, kdC.y * LN, zero);
+  const F64x4 rz = select(facing, kdC.z * LN, zero);
+  I.x = select(valid, I.x + qx * rx, I.x);
+  I.y = select(valid, I.y + qy * ry, I.y);
+  I.z = select(valid, I.z + qz * rz, I.z);
+}
+
 // Four neighbouring cells of the box, cells i to i + 3, shaded as shadePoint shades each: the
 // same operations in the same order on each lane (lanes.h), so the same bits. `take[k]` says
 // whether cell i + k is shaded here (`objectOf[k]` its object); the others are left to the caller.
@@ -140,61 +203,12 @@ void shadeFour(BufferBox& box, const Scene& scene, const ShadingConstants& k, co
   const Vec3x4 N{F64x4{nrm[0].x, nrm[1].x, nrm[2].x, nrm[3].x}, F64x4{nrm[0].y, nrm[1].y, nrm[2].y, nrm[3].y},
                  F64x4{nrm[0].z, nrm[1].z, nrm[2].z, nrm[3].z}};
   Vec3x4 I, kdC;
-  const std::size_t o0 = take[0] ? std::size_t(objectOf[0]) : 0, o1 = take[1] ? std::size_t(objectOf[1]) : 0,
-                    o2 = take[2] ? std::size_t(objectOf[2]) : 0, o3 = take[3] ? std::size_t(objectOf[3]) : 0;
-  if (o0 == o1 && o1 == o2 && o2 == o3) {
-    const Vec3& a = k.ambient[o0];
-    const Vec3& d = objects[o0].kdC;
-    I = {splat(a.x), splat(a.y), splat(a.z)};  // Ia ka C
-    kdC = {splat(d.x), splat(d.y), splat(d.z)};
-  } else {
-    const Vec3 &a0 = k.ambient[o0], &a1 = k.ambient[o1], &a2 = k.ambient[o2], &a3 = k.ambient[o3];
-    const Vec3 &d0 = objects[o0].kdC, &d1 = objects[o1].kdC, &d2 = objects[o2].kdC, &d3 = objects[o3].kdC;
-    I = {F64x4{a0.x, a1.x, a2.x, a3.x}, F64x4{a0.y, a1.y, a2.y, a3.y}, F64x4{a0.z, a1.z, a2.z, a3.z}};
-    kdC = {F64x4{d0.x, d1.x, d2.x, d3.x}, F64x4{d0.y, d1.y, d2.y, d3.y}, F64x4{d0.z, d1.z, d2.z, d3.z}};
-  }
+  laneMaterials(k, objects, take, objectOf, I, kdC);
   const std::size_t cells = box.cells();
   const std::uint8_t* flags = box.flags.data() + i;
   const std::uint32_t* darkness = box.darkness.data() + i;
-  const F64x4 zero = splat(0.0);
   for (std::size_t li = 0; li < lights.size(); ++li) {
-    const LaneLight& light = lights[li];
-    Vec3x4 L;
-    F64x4 divisor;
-    I64x4 valid;
-    if (light.atInfinity) {
-      L = {splat(light.toward.x), splat(light.toward.y), splat(light.toward.z)};
-      divisor = splat(light.c);
-      valid = I64x4{-1, -1, -1, -1};
-    } else {
-      const Vec3x4 toLight{splat(light.position.x) - P.x, splat(light.position.y) - P.y,
-                           splat(light.position.z) - P.z};
-      const F64x4 d = lanes::sqrt(dot(toLight, toLight));  // glm::length
-      valid = (I64x4)(d > zero);                            // else the light adds nothing
-      L = {toLight.x / d, toLight.y / d, toLight.z / d};
-      divisor = splat(scene.c) + d;
-    }
-    // dl; the reach n - dl; and I_att = (I / n)(n - (n - reach)) as shadePoint and
-    // attenuatedIntensity form it.
-    const std::uint8_t* f = flags + li * cells;
-    const std::uint32_t* dk = darkness + li * cells;
-    const F64x4 dl{(f[0] & SF_EXISTS) ? double(dk[0]) : 0.0, (f[1] & SF_EXISTS) ? double(dk[1]) : 0.0,
-                   (f[2] & SF_EXISTS) ? double(dk[2]) : 0.0, (f[3] & SF_EXISTS) ? double(dk[3]) : 0.0};
-    const F64x4 n = splat(light.n);
-    const F64x4 lit = n - dl;
-    const F64x4 factor = n - (n - lit);
-    const F64x4 qx = (splat(light.perPoint.x) * factor) / divisor;
-    const F64x4 qy = (splat(light.perPoint.y) * factor) / divisor;
-    const F64x4 qz = (splat(light.perPoint.z) * factor) / divisor;
-    // reflected() without a specular term: kd C (L . N) where L . N > 0, else 0.
-    const F64x4 LN = dot(L, N);
-    const I64x4 facing = (I64x4)(LN > zero);
-    const F64x4 rx = select(facing, kdC.x * LN, zero);
-    const F64x4 ry = select(facing, kdC.y * LN, zero);
-    const F64x4 rz = select(facing, kdC.z * LN, zero);
-    I.x = select(valid, I.x + qx * rx, I.x);
-    I.y = select(valid, I.y + qy * ry, I.y);
-    I.z = select(valid, I.z + qz * rz, I.z);
+    addLaneLight(I, P, N, kdC, lights[li], scene.c, flags + li * cells, darkness + li * cells);
   }
   Vec3* out = box.intensity.data() + i;
   for (int lane = 0; lane < WIDTH; ++lane) {
