@@ -23,7 +23,8 @@ class NullSink : public tempus::BoxSink {
         (box.P.capacity() + box.N.capacity() + box.intensity.capacity()) * sizeof(tempus::Vec3) +
         box.flags.capacity() +
         (box.objectLevel.capacity() + box.darkness.capacity() + box.sfEpoch.capacity() +
-         box.sbEpoch.capacity()) * 4 +
+         box.sbEpoch.capacity()) *
+            4 +
         box.unionSets.capacityBytes() + box.faceCount.capacity() * 4;
     boxBytes = std::max(boxBytes, bytes);
   }
@@ -35,7 +36,8 @@ class NullSink : public tempus::BoxSink {
 // frame does (their contents are set again for every box); with `fresh` every frame allocates its
 // boxes anew, as a one-frame `tempus render` does. Counters: the largest box's records, the
 // boxes kept, and the records in memory at the peak.
-inline void renderFrames(benchmark::State& state, const tempus::Scene& scene, int threads, bool fresh = false) {
+inline void renderFrames(benchmark::State& state, const tempus::Scene& scene, int threads,
+                         bool fresh = false) {
   NullSink sink;
   tempus::BoxPool pool;
   tempus::RenderOptions ro;

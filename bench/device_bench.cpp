@@ -23,10 +23,11 @@ namespace lwm = grinnell::protocol::lwm;
 
 // One colour channel of a box, as docs/box-writer.md writes it ("The words of one box").
 void box(std::vector<Word>& w, unsigned channel, unsigned x0, unsigned y0, unsigned size) {
-  w.insert(w.end(), {enc::LDC(channel), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA), enc::LEB(1),
-                     enc::LLB(1), enc::LEC(x0), enc::LEA(x0), enc::LLA(y0)});
+  w.insert(w.end(), {enc::LDC(channel), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA),
+                     enc::LEB(1), enc::LLB(1), enc::LEC(x0), enc::LEA(x0), enc::LLA(y0)});
   for (unsigned r = 0; r < size; ++r) {
-    for (unsigned c = 0; c < size; ++c) w.push_back(enc::WID((x0 + c + 3 * (y0 + r) + channel) & 0377));
+    for (unsigned c = 0; c < size; ++c)
+      w.push_back(enc::WID((x0 + c + 3 * (y0 + r) + channel) & 0377));
     w.push_back(enc::SLU(lum::LBA | lum::EC));
   }
 }
@@ -43,8 +44,8 @@ std::vector<Word> frameWords() {
 
 // A long WID stream along one line (LUM EBA, Eb 1): the fast path's best case.
 void BM_WidStream(benchmark::State& state) {
-  std::vector<Word> w{enc::LDC(1), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA), enc::LEB(1),
-                      enc::LEA(0), enc::LLA(0)};
+  std::vector<Word> w{enc::LDC(1), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA),
+                      enc::LEB(1), enc::LEA(0),     enc::LLA(0)};
   for (int i = 0; i < 1 << 20; ++i) w.push_back(enc::WID(unsigned(i) & 0377));
   Device d;
   for (auto _ : state) {
@@ -57,8 +58,9 @@ BENCHMARK(BM_WidStream)->Unit(benchmark::kMillisecond);
 
 // ULISP's full-screen loop: 512 WID words and an SLU per line, 512 lines, three channels at once.
 void BM_WidFullScreenRows(benchmark::State& state) {
-  std::vector<Word> w{enc::LDC(7), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA), enc::LEB(1),
-                      enc::LLB(1), enc::LEC(0), enc::LEA(0), enc::LLA(0)};
+  std::vector<Word> w{enc::LDC(7),        enc::LSM(07777), enc::LWM(lwm::Z),
+                      enc::LUM(lum::EBA), enc::LEB(1),     enc::LLB(1),
+                      enc::LEC(0),        enc::LEA(0),     enc::LLA(0)};
   for (unsigned y = 0; y < 512; ++y) {
     for (unsigned x = 0; x < 512; ++x) w.push_back(enc::WID((x ^ y) & 0377));
     w.push_back(enc::SLU(lum::LBA | lum::EC));

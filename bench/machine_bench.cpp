@@ -25,7 +25,9 @@ void machineSpin(benchmark::State& state) {
     std::vector<std::uint64_t> out(static_cast<std::size_t>(threads));
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t) {
-      pool.emplace_back([&out, t, threads] { out[std::size_t(t)] = spin(total / std::uint64_t(threads), std::uint64_t(t)); });
+      pool.emplace_back([&out, t, threads] {
+        out[std::size_t(t)] = spin(total / std::uint64_t(threads), std::uint64_t(t));
+      });
     }
     for (std::thread& t : pool) t.join();
     benchmark::DoNotOptimize(out.data());

@@ -87,12 +87,29 @@ void stages(benchmark::State& state, const char* scene, int stage) {
 BENCHMARK_CAPTURE(stages, volumes_fig15, "fig15.surf", 0)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(stages, tiling_fig15, "fig15.surf", 1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(stages, tiling_shadows_fig15, "fig15.surf", 2)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(stages, tiling_shadows_shading_fig15, "fig15.surf", 3)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(frame, fig07_1thread, "fig07.surf", 1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(frame, fig15_1thread, "fig15.surf", 1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(frame, fig15_2threads, "fig15.surf", 2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(frame, fig07_2threads, "fig07.surf", 2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(frame, fig15_1thread_fresh, "fig15.surf", 1, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(frame, fig15_2threads_fresh, "fig15.surf", 2, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(frameThroughDevice, fig15_1thread, "fig15.surf", 1)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(frameThroughDevice, fig15_2threads, "fig15.surf", 2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(stages, tiling_shadows_shading_fig15, "fig15.surf", 3)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(frame, fig07_1thread, "fig07.surf", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(frame, fig15_1thread, "fig15.surf", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(frame, fig15_2threads, "fig15.surf", 2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(frame, fig07_2threads, "fig07.surf", 2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(frame, fig15_1thread_fresh, "fig15.surf", 1, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(frame, fig15_2threads_fresh, "fig15.surf", 2, true)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(frameThroughDevice, fig15_1thread, "fig15.surf", 1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(frameThroughDevice, fig15_2threads, "fig15.surf", 2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();

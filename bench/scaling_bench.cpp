@@ -21,7 +21,8 @@ using tempus::Scene;
 Scene sceneFromText(const std::string& text, const tempus::SceneOverrides& overrides = {}) {
   const std::string dir = std::string(TEMPUS_SOURCE_DIR) + "/scenes/";
   const surfsup::FileReader disk = surfsup::diskReader();
-  const surfsup::FileReader reader = [&](const std::string& path, std::string& error) -> std::optional<std::string> {
+  const surfsup::FileReader reader = [&](const std::string& path,
+                                         std::string& error) -> std::optional<std::string> {
     if (path == dir + "bench.surf") return text;
     return disk(path, error);
   };
@@ -35,30 +36,36 @@ Scene sceneFromText(const std::string& text, const tempus::SceneOverrides& overr
 
 // Figure 15's box and light with n point sources.
 std::string fig15With(int n, bool unite) {
-  std::string s = "include \"figures/parallelepiped.surf\"\n"
-                  "light lamp distributed lamp-half-side rotate x 180 translate 0 0 2 intensity hsv 0 0 4.5 points " +
-                  std::to_string(n) + " seed 15\n";
+  std::string s =
+      "include \"figures/parallelepiped.surf\"\n"
+      "light lamp distributed lamp-half-side rotate x 180 translate 0 0 2 intensity hsv 0 0 4.5 "
+      "points " +
+      std::to_string(n) + " seed 15\n";
   if (unite) s += "option fusion union\n";
   return s;
 }
 
 // k x k boxes (k^2 casters) on a floor under Figure 15's light (n = 30).
 std::string gridOfCasters(int count) {
-  std::string s = "object floor rectangle 40 40\nobject cube box 0.6 0.6 0.6\nobject panel rectangle 3 3\n"
-                  "material grey colour hsv 0 0 0.8 ka 0.3 kd 0.8\ninstance ground floor material grey\n";
+  std::string s =
+      "object floor rectangle 40 40\nobject cube box 0.6 0.6 0.6\nobject panel rectangle 3 3\n"
+      "material grey colour hsv 0 0 0.8 ka 0.3 kd 0.8\ninstance ground floor material grey\n";
   int side = 1;
   while (side * side < count) ++side;
   for (int i = 0; i < count; ++i) {
     const double x = (i % side - (side - 1) / 2.0) * 1.2, y = (i / side - (side - 1) / 2.0) * 1.2;
-    s += "instance c" + std::to_string(i) + " cube material grey translate " + std::to_string(x) + " " +
-         std::to_string(y) + " 0.3\n";
+    s += "instance c" + std::to_string(i) + " cube material grey translate " + std::to_string(x) +
+         " " + std::to_string(y) + " 0.3\n";
   }
-  s += "light lamp distributed panel rotate x 180 translate 0 0 6 intensity hsv 0 0 8 points 30 seed 1\n"
+  s += "light lamp distributed panel rotate x 180 translate 0 0 6 intensity hsv 0 0 8 points 30 "
+       "seed 1\n"
        "camera eye 0 -16 14 look 0 0 0 up 0 0 1 fov 40\nambient hsv 0 0 0.4\noption c 2\n";
   return s;
 }
 
-void render(benchmark::State& state, const Scene& s, int threads) { bench::renderFrames(state, s, threads); }
+void render(benchmark::State& state, const Scene& s, int threads) {
+  bench::renderFrames(state, s, threads);
+}
 
 void pointSources(benchmark::State& state) {
   const Scene s = sceneFromText(fig15With(int(state.range(0)), false));
@@ -91,8 +98,27 @@ void boxSize(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(pointSources)->ArgsProduct({{1, 4, 16, 64, 256, 1024}, {1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(pointSources)
+    ->ArgsProduct({{1, 4, 16, 64, 256, 1024}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(unionFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(imageSize)->Arg(512)->Arg(1024)->Arg(2048)->Arg(4096)->Arg(8192)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(imageSize)
+    ->Arg(512)
+    ->Arg(1024)
+    ->Arg(2048)
+    ->Arg(4096)
+    ->Arg(8192)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK(casters)->Arg(1)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(boxSize)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Arg(512)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(boxSize)
+    ->Arg(16)
+    ->Arg(32)
+    ->Arg(64)
+    ->Arg(128)
+    ->Arg(256)
+    ->Arg(512)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();

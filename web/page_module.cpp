@@ -113,8 +113,8 @@ class Page {
   // diagnostics as the programs print them; the scene is usable when ok() is true. A scene that
   // fails leaves the last good one (its frame, records and words) as it was.
   std::string load(const std::string& path, val edits) {
-    Loaded last{std::move(m_table), std::move(m_scene), std::move(m_geometry), std::move(m_boxes),
-                std::move(m_fileLights), m_fileFusion};
+    Loaded last{std::move(m_table), std::move(m_scene),      std::move(m_geometry),
+                std::move(m_boxes), std::move(m_fileLights), m_fileFusion};
     std::string diagnostics = read(path, edits);
     m_ok = m_scene.has_value();
     if (!m_ok) {
@@ -150,7 +150,8 @@ class Page {
     if (text.isString()) {
       const std::string own = text.as<std::string>();
       const surfsup::FileReader disk = surfsup::diskReader();
-      const surfsup::FileReader reader = [&](const std::string& file, std::string& error) -> std::optional<std::string> {
+      const surfsup::FileReader reader = [&](const std::string& file,
+                                             std::string& error) -> std::optional<std::string> {
         if (file == path) return own;
         return disk(file, error);
       };
@@ -161,12 +162,14 @@ class Page {
     if (!read) {
       // What surfsup check prints on standard error for the file: the diagnostics and the count.
       const int n = diagnostics.errorCount();
-      return diagnostics.str() + path + ": " + std::to_string(n) + (n == 1 ? " error\n" : " errors\n");
+      return diagnostics.str() + path + ": " + std::to_string(n) +
+             (n == 1 ? " error\n" : " errors\n");
     }
     if (diagnostics.hasErrors()) return diagnostics.str();
     m_fileLights = m_table.lights;
     m_fileFusion = m_table.option("fusion");
-    std::string edited = applyEdits(edits["options"], edits["points"].as<int>(), edits["sampling"].as<std::string>());
+    std::string edited = applyEdits(edits["options"], edits["points"].as<int>(),
+                                    edits["sampling"].as<std::string>());
     if (edits["lights"].isArray()) edited += applyLightEdits(edits["lights"]);
     if (!edited.empty()) return diagnostics.str() + edited;
     tempus::SceneOverrides overrides;
@@ -191,15 +194,19 @@ class Page {
     tempus::BoxOrder boxOrder;
     if (!m_scene) return "no scene is loaded";
     if (!tempus::parseBoxOrder(order, boxOrder)) return "unknown order '" + order + "'";
-    if (!tempus::parseDeviceLayout(config, m_options.layout)) return "unknown configuration '" + config + "'";
-    if (!tempus::parseColourMapKind(lut, m_options.colourMap)) return "unknown colour map '" + lut + "'";
+    if (!tempus::parseDeviceLayout(config, m_options.layout))
+      return "unknown configuration '" + config + "'";
+    if (!tempus::parseColourMapKind(lut, m_options.colourMap))
+      return "unknown colour map '" + lut + "'";
     m_options.zoom = tempus::displayZoom(m_table);
     m_options.indexCoder = nullptr;
     m_coder.reset();
     m_view.reset();
-    if (const auto refusal = tempus::boxWriterRefusal(m_scene->width, m_scene->height, m_options)) return *refusal;
+    if (const auto refusal = tempus::boxWriterRefusal(m_scene->width, m_scene->height, m_options))
+      return *refusal;
     m_wireframe.clear();
-    const std::string volumes = settings["volumes"].isString() ? settings["volumes"].as<std::string>() : "";
+    const std::string volumes =
+        settings["volumes"].isString() ? settings["volumes"].as<std::string>() : "";
     std::vector<std::string> volumeParts;
     if (!volumes.empty()) {
       std::string error;
@@ -208,7 +215,8 @@ class Page {
     // As tempus render prepares it: the world-space volumes kept when they are to be drawn.
     tempus::FrameOptions frameOptions;
     frameOptions.keepSolids = !volumes.empty();
-    m_geometry = std::make_unique<tempus::FrameGeometry>(tempus::prepareFrame(*m_scene, frameOptions));
+    m_geometry =
+        std::make_unique<tempus::FrameGeometry>(tempus::prepareFrame(*m_scene, frameOptions));
     const std::string view = settings["view"].isString() ? settings["view"].as<std::string>() : "";
     if (!view.empty()) {
       // As tempus render --view makes it: the view's coder in the box writer (teaching_views.h).
@@ -269,7 +277,8 @@ class Page {
   std::string wireframeListing() const {
     std::string out;
     if (m_wireframe.empty()) return out;
-    for (const Word w : tempus::segmentWords(m_wireframe, m_options.layout)) out += grinnell::protocol::disassemble(w) + "\n";
+    for (const Word w : tempus::segmentWords(m_wireframe, m_options.layout))
+      out += grinnell::protocol::disassemble(w) + "\n";
     return out;
   }
 
@@ -325,7 +334,8 @@ class Page {
     val casters = val::array();
     for (std::size_t o = 0; m_geometry && o < m_scene->objects.size(); ++o) {
       std::string error;
-      if (tempus::findCaster(*m_scene, *m_geometry, int(o), error)) casters.call<void>("push", m_scene->objects[o].name);
+      if (tempus::findCaster(*m_scene, *m_geometry, int(o), error))
+        casters.call<void>("push", m_scene->objects[o].name);
     }
     out.set("casters", casters);
     out.set("zoom", int(m_options.zoom.factor));
@@ -354,10 +364,11 @@ class Page {
   std::string boxListing(int k) const {
     const RecordedBox& b = m_boxes.at(std::size_t(k));
     const tempus::PixelRect& r = b.place.rect;
-    std::string out = "; box " + std::to_string(b.place.index) + ": x " + std::to_string(r.x0) + " y " +
-                      std::to_string(r.y0) + " w " + std::to_string(r.x1 - r.x0) + " h " +
+    std::string out = "; box " + std::to_string(b.place.index) + ": x " + std::to_string(r.x0) +
+                      " y " + std::to_string(r.y0) + " w " + std::to_string(r.x1 - r.x0) + " h " +
                       std::to_string(r.y1 - r.y0) + "\n";
-    for (std::size_t i = b.begin; i < b.end; ++i) out += grinnell::protocol::disassemble(m_words.words[i]) + "\n";
+    for (std::size_t i = b.begin; i < b.end; ++i)
+      out += grinnell::protocol::disassemble(m_words.words[i]) + "\n";
     return out;
   }
 
@@ -375,10 +386,12 @@ class Page {
     out.set("shading", t.shading);
     out.set("display", t.display);
     out.set("total", t.total());
-    out.set("text", "box " + std::to_string(b.place.index) + ": " + tempus::formatDuration(t.total()) +
-                        " (tiling " + tempus::formatDuration(t.tiling) + ", shadows " +
-                        tempus::formatDuration(t.shadows) + ", shading " + tempus::formatDuration(t.shading) +
-                        ", display " + tempus::formatDuration(t.display) + ")");
+    out.set("text", "box " + std::to_string(b.place.index) + ": " +
+                        tempus::formatDuration(t.total()) + " (tiling " +
+                        tempus::formatDuration(t.tiling) + ", shadows " +
+                        tempus::formatDuration(t.shadows) + ", shading " +
+                        tempus::formatDuration(t.shading) + ", display " +
+                        tempus::formatDuration(t.display) + ")");
     return out;
   }
   std::string frameCost() const {
@@ -412,7 +425,8 @@ class Page {
     switch (m_view->kind) {
       case tempus::ViewKind::Objects:
         entry(0, "nothing tiled");
-        for (std::size_t k = 0; k < m_scene->objects.size(); ++k) entry(k + 1, "object " + std::to_string(k) + " '" + m_scene->objects[k].name + "'");
+        for (std::size_t k = 0; k < m_scene->objects.size(); ++k)
+          entry(k + 1, "object " + std::to_string(k) + " '" + m_scene->objects[k].name + "'");
         break;
       case tempus::ViewKind::Regions:
         entry(vi::LIT, "lit (dl = 0)");
@@ -443,7 +457,8 @@ class Page {
         const std::size_t step = std::max<std::size_t>(1, levels / 16);
         const auto name = [&](std::size_t i) {
           if (levels == std::size_t(n)) return "dl " + std::to_string(i);
-          return "dl about " + std::to_string((i * std::size_t(n) + levels / 2) / levels) + " (scaled)";
+          return "dl about " + std::to_string((i * std::size_t(n) + levels / 2) / levels) +
+                 " (scaled)";
         };
         for (std::size_t i = 0; i <= levels; i += step) entry(i, name(i));
         if (levels % step != 0) entry(levels, name(levels));
@@ -468,7 +483,9 @@ class Page {
       const auto start = std::chrono::steady_clock::now();
       const tempus::FrameGeometry geometry = tempus::prepareFrame(*m_scene);
       tempus::renderFrame(*m_scene, geometry, sink, options);
-      out.call<void>("push", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+      out.call<void>("push", std::chrono::duration<double, std::milli>(
+                                 std::chrono::steady_clock::now() - start)
+                                 .count());
     }
     return out;
   }
@@ -478,7 +495,8 @@ class Page {
     const grinnell::device::VideoFrame frame = m_device->video();
     m_rgba.resize(std::size_t(frame.width) * std::size_t(frame.height) * 4);
     for (std::size_t i = 0, n = frame.rgb.size() / 3; i < n; ++i) {
-      for (int c = 0; c < 3; ++c) m_rgba[4 * i + std::size_t(c)] = frame.rgb[3 * i + std::size_t(c)];
+      for (int c = 0; c < 3; ++c)
+        m_rgba[4 * i + std::size_t(c)] = frame.rgb[3 * i + std::size_t(c)];
       m_rgba[4 * i + 3] = 255;
     }
     m_videoWidth = frame.width;
@@ -502,10 +520,12 @@ class Page {
     std::string errors;
     const int count = options["length"].as<int>();
     for (int i = 0; i < count; ++i) {
-      const std::string name = options[i][0].as<std::string>(), value = options[i][1].as<std::string>();
+      const std::string name = options[i][0].as<std::string>(),
+                        value = options[i][1].as<std::string>();
       const surfsup::OptionSpec* spec = surfsup::findOption(name);
-      const std::optional<std::string> problem =
-          spec ? surfsup::checkOptionValue(*spec, value) : std::optional<std::string>("unknown option");
+      const std::optional<std::string> problem = spec
+                                                     ? surfsup::checkOptionValue(*spec, value)
+                                                     : std::optional<std::string>("unknown option");
       if (problem) {
         errors += "page: error: option " + name + " " + value + ": " + *problem + "\n";
         continue;
@@ -520,9 +540,14 @@ class Page {
       }
       if (!replaced) m_table.options.push_back(edited);
     }
-    if (points < 0 || points > surfsup::MAX_POINTS_PER_LIGHT) errors += "page: error: points " + std::to_string(points) + ": expected 1 to " + std::to_string(surfsup::MAX_POINTS_PER_LIGHT) + "\n";
-    const bool knownSampling = sampling.empty() || sampling == "random" || sampling == "lattice" || sampling == "stratified";
-    if (!knownSampling) errors += "page: error: sampling '" + sampling + "': expected random, lattice or stratified\n";
+    if (points < 0 || points > surfsup::MAX_POINTS_PER_LIGHT)
+      errors += "page: error: points " + std::to_string(points) + ": expected 1 to " +
+                std::to_string(surfsup::MAX_POINTS_PER_LIGHT) + "\n";
+    const bool knownSampling = sampling.empty() || sampling == "random" || sampling == "lattice" ||
+                               sampling == "stratified";
+    if (!knownSampling)
+      errors +=
+          "page: error: sampling '" + sampling + "': expected random, lattice or stratified\n";
     for (surfsup::Light& light : m_table.lights) {
       if (light.kind != surfsup::LightKind::Distributed) continue;
       if (points > 0) light.points = points;
@@ -541,19 +566,24 @@ class Page {
     for (std::size_t l = 0; l < count && l < m_table.lights.size(); ++l) {
       surfsup::Light& light = m_table.lights[l];
       const val e = lights[l];
-      const std::string where = "page: error: light " + std::to_string(l) + " '" + light.name + "': ";
+      const std::string where =
+          "page: error: light " + std::to_string(l) + " '" + light.name + "': ";
       const int points = e["points"].isNumber() ? e["points"].as<int>() : 0;
       const std::string sampling = e["sampling"].isString() ? e["sampling"].as<std::string>() : "";
       const std::string seed = e["seed"].isString() ? e["seed"].as<std::string>() : "";
-      if (points < 0 || points > surfsup::MAX_POINTS_PER_LIGHT) errors += where + "points " + std::to_string(points) + ": expected 1 to 65536\n";
+      if (points < 0 || points > surfsup::MAX_POINTS_PER_LIGHT)
+        errors += where + "points " + std::to_string(points) + ": expected 1 to 65536\n";
       std::uint64_t seedValue = 0;
       bool seedOk = true;
       if (!seed.empty()) {
         seedOk = seed.find_first_not_of("0123456789") == std::string::npos && seed.size() <= 19;
-        if (seedOk) seedValue = std::stoull(seed);
-        else errors += where + "seed '" + seed + "': expected a whole number of at most 19 digits\n";
+        if (seedOk)
+          seedValue = std::stoull(seed);
+        else
+          errors += where + "seed '" + seed + "': expected a whole number of at most 19 digits\n";
       }
-      if (!sampling.empty() && sampling != "random" && sampling != "lattice" && sampling != "stratified") {
+      if (!sampling.empty() && sampling != "random" && sampling != "lattice" &&
+          sampling != "stratified") {
         errors += where + "sampling '" + sampling + "': expected random, lattice or stratified\n";
       }
       if (light.kind != surfsup::LightKind::Distributed) continue;
@@ -574,12 +604,12 @@ class Page {
   std::size_t m_prologueEnd = 0;
   std::vector<RecordedBox> m_boxes;
   tempus::VaxFrameModel m_model;  // the frame's set-up and the prologue's words, before box 0
-  std::vector<surfsup::Light> m_fileLights;  // the lights as read, before the edits
-  std::string m_fileFusion;                  // the fusion rule as read
+  std::vector<surfsup::Light> m_fileLights;     // the lights as read, before the edits
+  std::string m_fileFusion;                     // the fusion rule as read
   std::unique_ptr<tempus::IndexCoder> m_coder;  // the frame's view, when one is asked for
   std::optional<tempus::ViewSpec> m_view;
   std::vector<tempus::DeviceSegment> m_wireframe;  // the --volumes wireframe, when one is asked for
-  bool m_ok = false;                         // the last load succeeded
+  bool m_ok = false;                               // the last load succeeded
   std::unique_ptr<grinnell::device::Device> m_device;
   std::uint64_t m_events = 0;
   std::vector<std::uint8_t> m_rgba;

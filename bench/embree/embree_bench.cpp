@@ -27,12 +27,15 @@ using tempus::Scene;
 // Figure 15's scene with n point sources, under the union fusion or the paper's Max rule.
 Scene fig15With(int n, bool unite) {
   const std::string dir = std::string(TEMPUS_SOURCE_DIR) + "/scenes/";
-  std::string text = "include \"figures/parallelepiped.surf\"\n"
-                     "light lamp distributed lamp-half-side rotate x 180 translate 0 0 2 intensity hsv 0 0 4.5 points " +
-                     std::to_string(n) + " seed 15\n";
+  std::string text =
+      "include \"figures/parallelepiped.surf\"\n"
+      "light lamp distributed lamp-half-side rotate x 180 translate 0 0 2 intensity hsv 0 0 4.5 "
+      "points " +
+      std::to_string(n) + " seed 15\n";
   if (unite) text += "option fusion union\n";
   const surfsup::FileReader disk = surfsup::diskReader();
-  const surfsup::FileReader reader = [&](const std::string& path, std::string& error) -> std::optional<std::string> {
+  const surfsup::FileReader reader = [&](const std::string& path,
+                                         std::string& error) -> std::optional<std::string> {
     if (path == dir + "peer.surf") return text;
     return disk(path, error);
   };
@@ -51,7 +54,9 @@ const Scene& sceneOf(int which) {
 }
 
 // TEMPUS's whole frame (bench_frames.h), as `frame/*` and `unionFrame/*` time it.
-void tempusFrame(benchmark::State& state, const Scene& scene) { bench::renderFrames(state, scene, int(state.range(0))); }
+void tempusFrame(benchmark::State& state, const Scene& scene) {
+  bench::renderFrames(state, scene, int(state.range(0)));
+}
 
 // The ray tracer's frame, after the comparison.
 void embreeFrame(benchmark::State& state, const Scene& scene, int threads, bench::peer::Rays rays) {
@@ -72,8 +77,10 @@ void embreeFrame(benchmark::State& state, const Scene& scene, int threads, bench
   state.counters["mismatches"] = double(c.mismatches);
   if (c.mismatches != 0) {
     const auto& f = c.first.front();
-    state.SkipWithError(("counts differ at " + std::to_string(c.mismatches) + " cells away from the shadow faces, "
-                         "first (" + std::to_string(f.x) + ", " + std::to_string(f.y) + "): TEMPUS " +
+    state.SkipWithError(("counts differ at " + std::to_string(c.mismatches) +
+                         " cells away from the shadow faces, "
+                         "first (" +
+                         std::to_string(f.x) + ", " + std::to_string(f.y) + "): TEMPUS " +
                          std::to_string(f.tempus) + ", Embree " + std::to_string(f.peer))
                             .c_str());
     return;
@@ -83,8 +90,8 @@ void embreeFrame(benchmark::State& state, const Scene& scene, int threads, bench
     benchmark::DoNotOptimize(theirs.blocked.data());
   }
   state.counters["shadow_rays"] = double(peer.shadowRays());
-  state.counters["Mrays_per_s"] =
-      benchmark::Counter(double(peer.shadowRays()) * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["Mrays_per_s"] = benchmark::Counter(double(peer.shadowRays()) * 1e-6,
+                                                     benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // peer/SCENE_RENDERER/THREADS: SCENE fig15 is Figure 15, union1024 the same with 1,024 point
@@ -95,7 +102,8 @@ void peer(benchmark::State& state, int which, By by) {
   if (by == By::Tempus) {
     tempusFrame(state, scene);
   } else {
-    embreeFrame(state, scene, int(state.range(0)), by == By::EmbreePackets ? bench::peer::Rays::Packets : bench::peer::Rays::Single);
+    embreeFrame(state, scene, int(state.range(0)),
+                by == By::EmbreePackets ? bench::peer::Rays::Packets : bench::peer::Rays::Single);
   }
 }
 
@@ -108,9 +116,32 @@ void peerPointSources(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(peerPointSources)->ArgsProduct({{1, 4, 16, 64, 256, 1024}, {2}})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(peer, fig15_tempus, 0, By::Tempus)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(peer, fig15_embree, 0, By::EmbreePackets)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(peer, fig15_embree_single, 0, By::EmbreeSingle)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(peer, union1024_tempus, 1, By::Tempus)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(peer, union1024_embree, 1, By::EmbreePackets)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(peerPointSources)
+    ->ArgsProduct({{1, 4, 16, 64, 256, 1024}, {2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(peer, fig15_tempus, 0, By::Tempus)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(peer, fig15_embree, 0, By::EmbreePackets)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(peer, fig15_embree_single, 0, By::EmbreeSingle)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(peer, union1024_tempus, 1, By::Tempus)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(peer, union1024_embree, 1, By::EmbreePackets)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();

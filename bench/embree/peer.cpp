@@ -9,7 +9,7 @@
 #include <thread>
 #include <utility>
 
-#include <embree3/rtcore.h>  // Embree's one documented header; iwyu names its parts
+#include <embree3/rtcore.h>   // Embree's one documented header; iwyu names its parts
 #include <glm/geometric.hpp>  // glm::dot and glm::cross; iwyu names GLM's detail headers
 
 #include "support/shadow_planes.h"
@@ -50,13 +50,16 @@ bool convexFace(const surfsup::Polyhedron& mesh, std::size_t f, const Vec3& norm
 void check(const tempus::Scene& scene) {
   if (!scene.shadows) throw std::invalid_argument("the peer traces shadows; the scene has none");
   for (const tempus::SceneObject& o : scene.objects) {
-    if (o.transparent) throw std::invalid_argument("the peer traces opaque objects; '" + o.name + "' is transparent");
+    if (o.transparent)
+      throw std::invalid_argument("the peer traces opaque objects; '" + o.name +
+                                  "' is transparent");
     if (o.casts && o.lightIndex >= 0)
-      throw std::invalid_argument("the peer does not trace a light's casting shape ('" + o.name + "')");
+      throw std::invalid_argument("the peer does not trace a light's casting shape ('" + o.name +
+                                  "')");
     for (std::size_t f = 0; f < o.mesh.faceCount(); ++f) {
       if (!convexFace(o.mesh, f, o.planes[f].normal))
-        throw std::invalid_argument("the peer fans faces into triangles; face " + std::to_string(f) + " of '" +
-                                    o.name + "' is not convex");
+        throw std::invalid_argument("the peer fans faces into triangles; face " +
+                                    std::to_string(f) + " of '" + o.name + "' is not convex");
     }
   }
 }
@@ -88,7 +91,8 @@ void RecordsSink::deliver(const tempus::BoxPlace& place, const tempus::BufferBox
       m_out.P[p] = box.P[i];
       for (int l = 0; l < box.lights; ++l) {
         const std::size_t r = box.record(l, i);
-        m_out.blocked[std::size_t(l) * pixels + p] = box.object[i] >= 0 && (box.flags[r] & tempus::SF_EXISTS) ? box.darkness[r] : 0u;
+        m_out.blocked[std::size_t(l) * pixels + p] =
+            box.object[i] >= 0 && (box.flags[r] & tempus::SF_EXISTS) ? box.darkness[r] : 0u;
       }
     }
   }
@@ -112,15 +116,16 @@ struct EmbreeFrame::Impl {
       if (mask == 0u) continue;
       const std::vector<int>& faces = triangleFace[oi];
       RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                            3 * sizeof(float), o.mesh.vertices.size()));
+      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                            RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                            o.mesh.vertices.size()));
       for (std::size_t k = 0; k < o.mesh.vertices.size(); ++k) {
         v[3 * k] = float(o.mesh.vertices[k].x);
         v[3 * k + 1] = float(o.mesh.vertices[k].y);
         v[3 * k + 2] = float(o.mesh.vertices[k].z);
       }
-      auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                               3 * sizeof(unsigned), faces.size()));
+      auto* t = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+          g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), faces.size()));
       std::size_t k = 0;
       for (const surfsup::Face& f : o.mesh.faces) {
         for (std::size_t j = 1; j + 1 < f.vertices.size(); ++j) {
@@ -138,7 +143,8 @@ struct EmbreeFrame::Impl {
     const RTCError e = rtcGetDeviceError(device);
     if (e != RTC_ERROR_NONE) {
       rtcReleaseScene(rs);
-      throw std::runtime_error("Embree could not build the scene (error " + std::to_string(int(e)) + ")");
+      throw std::runtime_error("Embree could not build the scene (error " + std::to_string(int(e)) +
+                               ")");
     }
     return rs;
   }
@@ -248,7 +254,8 @@ struct EmbreeFrame::Impl {
   }
 };
 
-EmbreeFrame::EmbreeFrame(const tempus::Scene& scene, int threads, Rays rays) : m_impl(new Impl(scene)) {
+EmbreeFrame::EmbreeFrame(const tempus::Scene& scene, int threads, Rays rays)
+    : m_impl(new Impl(scene)) {
   m_impl->packets = rays == Rays::Packets;
   try {
     check(scene);
@@ -297,8 +304,9 @@ void EmbreeFrame::trace(FrameCounts& out, int threads) {
 
 Comparison compare(const tempus::Scene& scene, const FrameCounts& tempus, const FrameCounts& peer) {
   if (!countsOnce(scene))
-    throw std::invalid_argument("the darkness levels count point sources once each only under 'fusion union' "
-                                "or with one caster");
+    throw std::invalid_argument(
+        "the darkness levels count point sources once each only under 'fusion union' "
+        "or with one caster");
   if (tempus.width != peer.width || tempus.height != peer.height || tempus.lights != peer.lights)
     throw std::invalid_argument("the frames differ in size");
   namespace sup = tests::support;

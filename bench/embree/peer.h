@@ -33,10 +33,10 @@ inline constexpr double EXCLUSION_RELATIVE = 1e-6;
 // One frame's visible faces, points and counts, whoever made them.
 struct FrameCounts {
   int width = 0, height = 0, lights = 0;
-  std::vector<int> object;  // per pixel (row by row from the top): the object seen, -1 for none
-  std::vector<int> face;    // the face of it
-  std::vector<tempus::Vec3> P;              // the point seen at the pixel centre
-  std::vector<std::uint32_t> blocked;       // [light * pixels + pixel]: point sources blocked
+  std::vector<int> object;      // per pixel (row by row from the top): the object seen, -1 for none
+  std::vector<int> face;        // the face of it
+  std::vector<tempus::Vec3> P;  // the point seen at the pixel centre
+  std::vector<std::uint32_t> blocked;  // [light * pixels + pixel]: point sources blocked
   void resize(int w, int h, int l);
   std::size_t pixels() const { return std::size_t(width) * std::size_t(height); }
 };
@@ -82,12 +82,12 @@ class EmbreeFrame {
 };
 
 struct Comparison {
-  std::int64_t cells = 0;          // cells TEMPUS covers
+  std::int64_t cells = 0;            // cells TEMPUS covers
   std::int64_t seenDifferently = 0;  // the primary ray met another object or face, or nothing
-  std::int64_t compared = 0;       // cells seen alike, whose counts were compared
-  std::int64_t shadowed = 0;       // of them, with a count above 0 for some light
-  std::int64_t onShadowFace = 0;   // counts differ within the band of a shadow face: set aside
-  std::int64_t mismatches = 0;     // counts differ elsewhere: an error
+  std::int64_t compared = 0;         // cells seen alike, whose counts were compared
+  std::int64_t shadowed = 0;         // of them, with a count above 0 for some light
+  std::int64_t onShadowFace = 0;     // counts differ within the band of a shadow face: set aside
+  std::int64_t mismatches = 0;       // counts differ elsewhere: an error
   // The first few mismatches, for a message.
   struct Cell {
     int x = 0, y = 0, light = 0;

@@ -42,12 +42,17 @@ const std::vector<ExitRow>& exitTable() {
        "a failed .expect check, a strict-mode event, or nothing to do (no -o, --check, --events "
        "or --window)"},
       {EXIT_BAD_INPUT, {"gmr27 serve"}, "a bad --mode or --group, or an unknown --config"},
-      {EXIT_BAD_INPUT, {"surfsup format"}, "with --check: a file that is not in the canonical layout"},
+      {EXIT_BAD_INPUT,
+       {"surfsup format"},
+       "with --check: a file that is not in the canonical layout"},
       {EXIT_INTERRUPTED,
        {"tempus render", "tempus reproduce", "gmr27 replay"},
-       "stopped by Escape, closing the window or SIGINT before the picture was complete; nothing of "
+       "stopped by Escape, closing the window or SIGINT before the picture was complete; nothing "
+       "of "
        "it written (finished figures of reproduce are kept)"},
-      {EXIT_TERMINATED, {"tempus render", "tempus reproduce", "gmr27 replay"}, "stopped by SIGTERM, as 130"},
+      {EXIT_TERMINATED,
+       {"tempus render", "tempus reproduce", "gmr27 replay"},
+       "stopped by SIGTERM, as 130"},
   };
   return table;
 }
@@ -91,7 +96,8 @@ std::string markdownTable() {
       if (!who.empty()) who += ", ";
       who += c == "*" ? std::string("every program") : "`" + std::string(c) + "`";
     }
-    out += "| " + std::to_string(row.code) + " | " + who + " | " + std::string(row.meaning) + " |\n";
+    out +=
+        "| " + std::to_string(row.code) + " | " + who + " | " + std::string(row.meaning) + " |\n";
   }
   return out;
 }

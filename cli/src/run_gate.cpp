@@ -16,9 +16,11 @@ constexpr double SLICE = 0.05;
 
 }  // namespace
 
-RunGate::RunGate(std::string program, std::function<void(double)> serve, std::function<bool()> windowQuit,
-                 Progress* progress)
-    : m_program(std::move(program)), m_serve(std::move(serve)), m_windowQuit(std::move(windowQuit)),
+RunGate::RunGate(std::string program, std::function<void(double)> serve,
+                 std::function<bool()> windowQuit, Progress* progress)
+    : m_program(std::move(program)),
+      m_serve(std::move(serve)),
+      m_windowQuit(std::move(windowQuit)),
       m_progress(progress) {}
 
 void RunGate::begin(const std::string& name, int total) {
@@ -44,7 +46,8 @@ bool RunGate::stopRequested() const {
 int RunGate::stopExitCode() const { return cli::stopExitCode(stopSignal()); }
 
 std::string RunGate::stopLine() const {
-  return "stopped at box " + std::to_string(m_delivered) + " of " + std::to_string(m_total) + " of " + m_name;
+  return "stopped at box " + std::to_string(m_delivered) + " of " + std::to_string(m_total) +
+         " of " + m_name;
 }
 
 void RunGate::setPaused(bool paused) {
@@ -110,8 +113,8 @@ void RunGate::complete(bool windowOpen) {
 void RunGate::pauseKey() {
   if (!m_inPicture) return;
   setPaused(!m_paused);
-  status(std::string(m_paused ? "paused" : "resumed") + " at box " + std::to_string(m_delivered) + " of " +
-         std::to_string(m_total));
+  status(std::string(m_paused ? "paused" : "resumed") + " at box " + std::to_string(m_delivered) +
+         " of " + std::to_string(m_total));
 }
 
 bool RunGate::stepKey() {

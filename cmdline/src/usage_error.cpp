@@ -28,7 +28,8 @@ CLI::App* reached(CLI::App& app) {
 // "tempus" for the top level, "tempus render" for a subcommand.
 std::string commandName(const std::string& program, const CLI::App& app, const CLI::App& command) {
   std::string out;
-  for (const CLI::App* c = &command; c && c != &app; c = c->get_parent()) out = " " + c->get_name() + out;
+  for (const CLI::App* c = &command; c && c != &app; c = c->get_parent())
+    out = " " + c->get_name() + out;
   return program + out;
 }
 
@@ -77,11 +78,13 @@ std::string join(const std::vector<std::string>& words) {
 
 bool startsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 std::string lowerFirst(std::string s) {
-  if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z' && !(s.size() > 1 && s[1] >= 'A' && s[1] <= 'Z')) s[0] = char(s[0] - 'A' + 'a');
+  if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z' && !(s.size() > 1 && s[1] >= 'A' && s[1] <= 'Z'))
+    s[0] = char(s[0] - 'A' + 'a');
   return s;
 }
 
@@ -97,7 +100,8 @@ int editDistance(const std::string& a, const std::string& b) {
     for (std::size_t j = 1; j <= m; ++j) {
       const int cost = a[i - 1] == b[j - 1] ? 0 : 1;
       d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   }
   return d[n][m];
@@ -105,7 +109,8 @@ int editDistance(const std::string& a, const std::string& b) {
 
 std::string usageError(CLI::App& app, const CLI::ParseError& e, const std::string& program) {
   CLI::App* command = reached(app);
-  const std::string where = command == &app ? std::string() : " for '" + commandName(program, app, *command) + "'";
+  const std::string where =
+      command == &app ? std::string() : " for '" + commandName(program, app, *command) + "'";
   // What the parse could not place says most: an unknown option or subcommand is reported before
   // anything it made CLI11 miss ("FILE is required" after "--bogus").
   std::vector<std::string> left = command->remaining();
@@ -131,21 +136,24 @@ std::string usageError(CLI::App& app, const CLI::ParseError& e, const std::strin
     if (startsWith(what, "A subcommand is required") || startsWith(what, "Subcommand required")) {
       return "a subcommand is required" + where + ": one of " + join(subcommandNames(*command));
     }
-    if (endsWith(what, " is required")) return "missing " + what.substr(0, what.size() - 12) + where;
+    if (endsWith(what, " is required"))
+      return "missing " + what.substr(0, what.size() - 12) + where;
   }
   if (e.get_name() == "ConversionError" || e.get_name() == "ValidationError") {
     // "--threads: Value 0 not in range 1 to 512" and "Could not convert: --n = x".
     const std::size_t colon = what.find(": ");
     if (startsWith(what, "Could not convert: ")) return "invalid value: " + what.substr(19) + where;
     if (colon != std::string::npos && startsWith(what, "-")) {
-      return "invalid value for " + what.substr(0, colon) + ": " + lowerFirst(what.substr(colon + 2)) + where;
+      return "invalid value for " + what.substr(0, colon) + ": " +
+             lowerFirst(what.substr(colon + 2)) + where;
     }
     return "invalid value: " + lowerFirst(what) + where;
   }
   return lowerFirst(what) + where;
 }
 
-int handleParseError(CLI::App& app, const CLI::ParseError& e, const std::string& program, int badInputCode) {
+int handleParseError(CLI::App& app, const CLI::ParseError& e, const std::string& program,
+                     int badInputCode) {
   if (e.get_exit_code() == int(CLI::ExitCodes::Success)) return app.exit(e);  // --help, --help-all
   std::cerr << program << ": error: " << usageError(app, e, program) << "\n"
             << "Run '" << commandName(program, app, *reached(app)) << " --help' for usage.\n";

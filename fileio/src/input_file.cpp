@@ -36,7 +36,8 @@ std::string cannotRead(const std::string& path, const std::string& why) {
 }
 
 // Reads `fd` to its end, or to one byte past `maxBytes`.
-InputText readBounded(int fd, const std::string& name, std::size_t maxBytes, const std::string& what) {
+InputText readBounded(int fd, const std::string& name, std::size_t maxBytes,
+                      const std::string& what) {
   InputText result;
   char chunk[65536];
   for (;;) {
@@ -65,7 +66,8 @@ InputText readBounded(int fd, const std::string& name, std::size_t maxBytes, con
 namespace {
 
 // Opens a regular file without waiting on a FIFO; -1 with `result` set otherwise.
-int openRegular(const std::string& path, std::size_t maxBytes, const std::string& what, InputText& result) {
+int openRegular(const std::string& path, std::size_t maxBytes, const std::string& what,
+                InputText& result) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer; the type is checked before any read.
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (fd < 0) {
@@ -80,7 +82,8 @@ int openRegular(const std::string& path, std::size_t maxBytes, const std::string
     result.error = cannotRead(path, std::strerror(errno));
   } else if (!S_ISREG(st.st_mode)) {
     result.status = InputStatus::BadInput;
-    result.error = cannotRead(path, "it is " + describeFileType(unsigned(st.st_mode)) + ", not a file");
+    result.error =
+        cannotRead(path, "it is " + describeFileType(unsigned(st.st_mode)) + ", not a file");
   } else if (std::uintmax_t(st.st_size) > maxBytes) {
     result.status = InputStatus::BadInput;
     result.error = cannotRead(path, "it is larger than " + describeBytes(maxBytes) + ", " + what);

@@ -132,7 +132,8 @@ std::size_t OutputFile::readAt(void* data, std::size_t size, std::uint64_t offse
   if (m_fd < 0 || !flush()) return 0;
   std::size_t done = 0;
   while (done < size) {
-    const ssize_t n = ::pread(m_fd, static_cast<char*>(data) + done, size - done, off_t(offset + done));
+    const ssize_t n =
+        ::pread(m_fd, static_cast<char*>(data) + done, size - done, off_t(offset + done));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     done += std::size_t(n);
@@ -145,7 +146,8 @@ bool OutputFile::completeTemporary() {
   if (m_existed) {
     if (!succeeded(::fchmod(m_fd, m_mode), err)) return setErrno(err);
     // The group too where this user may set it; the owner is this user (create() checked).
-    if (!succeeded(::fchown(m_fd, static_cast<uid_t>(-1), m_group), err) && err != EPERM) return setErrno(err);
+    if (!succeeded(::fchown(m_fd, static_cast<uid_t>(-1), m_group), err) && err != EPERM)
+      return setErrno(err);
     err = 0;
   }
   const bool synced = succeeded(::fsync(m_fd), err);
@@ -179,8 +181,8 @@ bool OutputFile::copyInto(std::string& error) {
       err = reserved;
       ok = false;
     }
-    ok = ok && copyAll(m_fd, m_target, m_size, true, err) && succeeded(::ftruncate(m_target, off_t(m_size)), err) &&
-         succeeded(::fsync(m_target), err);
+    ok = ok && copyAll(m_fd, m_target, m_size, true, err) &&
+         succeeded(::ftruncate(m_target, off_t(m_size)), err) && succeeded(::fsync(m_target), err);
   } else {
     // A device or a FIFO has no storage to sync; every byte written to it is checked.
     ok = copyAll(m_fd, m_target, m_size, false, err);

@@ -44,7 +44,8 @@ bool retry(const void* data, std::size_t size, int& err, Once once) {
 }  // namespace
 
 bool writeAll(int fd, const void* data, std::size_t size, int& err) {
-  return retry(data, size, err, [fd](const char* p, std::size_t n, std::uint64_t) { return ::write(fd, p, n); });
+  return retry(data, size, err,
+               [fd](const char* p, std::size_t n, std::uint64_t) { return ::write(fd, p, n); });
 }
 
 bool pwriteAll(int fd, const void* data, std::size_t size, std::uint64_t offset, int& err) {

@@ -25,7 +25,8 @@ bool exists(const std::string& path) {
 }
 
 std::string sameAs(const NamedFile& output, const NamedFile& other) {
-  return output.role + " '" + output.path + "' is " + other.role + " '" + other.path + "' (the same file)";
+  return output.role + " '" + output.path + "' is " + other.role + " '" + other.path +
+         "' (the same file)";
 }
 
 }  // namespace

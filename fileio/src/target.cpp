@@ -16,8 +16,8 @@ namespace {
 constexpr int MAX_LINKS = 40;  // as the kernel's own limit on symlinks in one lookup
 
 std::string notOwned(const struct stat& st) {
-  return "the file belongs to another user (uid " + std::to_string(st.st_uid) + "; this program runs as uid " +
-         std::to_string(::geteuid()) + ")";
+  return "the file belongs to another user (uid " + std::to_string(st.st_uid) +
+         "; this program runs as uid " + std::to_string(::geteuid()) + ")";
 }
 
 // The end of a chain of symlinks that names no file yet: where the file is to be created.
@@ -92,7 +92,8 @@ bool inspectTarget(const std::string& path, Target& target, std::string& why) {
     return false;
   }
   if (!S_ISREG(st.st_mode)) return openTarget(path, Method::WriteThrough, target, why);
-  if (S_ISLNK(link.st_mode) || st.st_nlink > 1) return openTarget(path, Method::InPlace, target, why);
+  if (S_ISLNK(link.st_mode) || st.st_nlink > 1)
+    return openTarget(path, Method::InPlace, target, why);
   if (st.st_uid != ::geteuid()) {
     why = notOwned(st);
     return false;

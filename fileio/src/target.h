@@ -13,7 +13,7 @@ struct Target {
   std::string final;     // Replace: the name to rename over (a dangling symlink's end)
   bool existed = false;  // Replace: over an existing regular file, whose stat is `st`
   struct stat st {};
-  int fd = -1;           // InPlace and WriteThrough: the target, open for writing
+  int fd = -1;  // InPlace and WriteThrough: the target, open for writing
 };
 
 // Looks at `path` and decides; false with `why` (without the path) when it cannot be written:

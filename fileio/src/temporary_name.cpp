@@ -20,7 +20,8 @@ TokenSource g_source;
 
 std::string temporaryName(const std::string& target, std::uint64_t token) {
   const std::size_t slash = target.find_last_of('/');
-  const std::string folder = slash == std::string::npos ? std::string() : target.substr(0, slash + 1);
+  const std::string folder =
+      slash == std::string::npos ? std::string() : target.substr(0, slash + 1);
   std::string name = slash == std::string::npos ? target : target.substr(slash + 1);
   // "." + NAME + "." + digits + ".tmp" must fit in one file name.
   const std::size_t room = NAME_MAX_BYTES - 2 - TOKEN_DIGITS - (sizeof SUFFIX - 1);
@@ -34,7 +35,8 @@ bool isTemporaryName(const std::string& name) {
   const std::size_t tail = 1 + TOKEN_DIGITS + (sizeof SUFFIX - 1);
   if (name.size() < 2 + tail || name[0] != '.') return false;
   const std::size_t dot = name.size() - tail;
-  if (name[dot] != '.' || name.compare(name.size() - (sizeof SUFFIX - 1), std::string::npos, SUFFIX) != 0) {
+  if (name[dot] != '.' ||
+      name.compare(name.size() - (sizeof SUFFIX - 1), std::string::npos, SUFFIX) != 0) {
     return false;
   }
   for (std::size_t i = dot + 1; i < dot + 1 + TOKEN_DIGITS; ++i) {

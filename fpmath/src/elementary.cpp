@@ -21,7 +21,7 @@ constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double INF = std::numeric_limits<double>::infinity();
 
 // pi/2 in six parts: the first five of 26 bits, so k times each is exact for |k| < 2^27.
-constexpr double PIO2_PARTS[6] = {0x1.921fb58p+0,  -0x1.dde974p-27,  0x1.1a62630p-54,
+constexpr double PIO2_PARTS[6] = {0x1.921fb58p+0,  -0x1.dde974p-27,   0x1.1a62630p-54,
                                   0x1.8a2e038p-81, -0x1.f1976b8p-110, 0x1.27044533e63a0p-142};
 constexpr DD PI = {0x1.921fb54442d18p+1, 0x1.1a62633145c07p-53};
 constexpr DD PIO2 = {0x1.921fb54442d18p+0, 0x1.1a62633145c07p-54};
@@ -87,7 +87,7 @@ DD atanReduced(DD t) {
 // log x for finite x > 0.
 DD logPositive(double x) {
   int e = 0;
-  double m = std::frexp(x, &e);  // x = m 2^e, m in [0.5, 1)
+  double m = std::frexp(x, &e);    // x = m 2^e, m in [0.5, 1)
   if (m < 0x1.6a09e667f3bcdp-1) {  // below sqrt(1/2): m in [sqrt(1/2), sqrt(2))
     m *= 2.0;
     --e;
@@ -165,9 +165,12 @@ double atan2(double y, double x) {
   } else if (std::isinf(x) || std::isinf(y)) {
     // Both infinite: the diagonals; x alone: 0 or pi; y alone: pi/2.
     const double quarter = 0x1.921fb54442d18p-1;
-    if (std::isinf(x) && std::isinf(y)) a = left ? 3.0 * quarter : quarter;
-    else if (std::isinf(x)) a = left ? PI.hi : 0.0;
-    else a = PIO2.hi;
+    if (std::isinf(x) && std::isinf(y))
+      a = left ? 3.0 * quarter : quarter;
+    else if (std::isinf(x))
+      a = left ? PI.hi : 0.0;
+    else
+      a = PIO2.hi;
   } else {
     const double ax = std::fabs(x), ay = std::fabs(y);
     const bool steep = ay > ax;
@@ -207,9 +210,12 @@ double pow(double x, double y) {
   if (x < 0.0 && !integer) return NaN;
   const DD t = mul(logPositive(ax), y);
   double m = 0.0;
-  if (t.hi > 709.8) m = INF;
-  else if (t.hi < -745.2) m = 0.0;
-  else m = expOf(t);
+  if (t.hi > 709.8)
+    m = INF;
+  else if (t.hi < -745.2)
+    m = 0.0;
+  else
+    m = expOf(t);
   return negative ? -m : m;
 }
 

@@ -58,7 +58,8 @@ class Lister : public proto::WordSink {
     }
   }
   void mark(const proto::BoxMark& b) override {
-    m_out << "; box " << b.index << ": x " << b.x << " y " << b.y << " w " << b.w << " h " << b.h << "\n";
+    m_out << "; box " << b.index << ": x " << b.x << " y " << b.y << " w " << b.w << " h " << b.h
+          << "\n";
   }
   std::size_t read(std::span<proto::Word> out) override {
     m_out << ".read " << out.size() << "\n";
@@ -120,7 +121,8 @@ int listTrace(std::istream& in, const std::string& name, const DisasmOptions& o)
 
 // Raw words as they arrive, `head` first: nothing is held but one chunk. An odd number of bytes
 // is the error decodeRawWords gives, after the whole words.
-int listRawStream(std::string head, std::istream& in, const std::string& name, const DisasmOptions& o) {
+int listRawStream(std::string head, std::istream& in, const std::string& name,
+                  const DisasmOptions& o) {
   Lister lister(std::cout, o.offsets, dev::Config::standard());
   std::string pending = std::move(head);
   std::uint64_t total = 0;
@@ -179,8 +181,8 @@ int disasmCommand(const DisasmOptions& o) {
     while (in) {
       std::string more = readSome(in, PROBE_BYTES);
       if (bytes.size() + more.size() > MAX_INPUT_BYTES) {
-        printError("cannot read '" + name + "': it is larger than " + fileio::describeBytes(MAX_INPUT_BYTES) +
-                   ", the most gmr27 reads of one input");
+        printError("cannot read '" + name + "': it is larger than " +
+                   fileio::describeBytes(MAX_INPUT_BYTES) + ", the most gmr27 reads of one input");
         return EXIT_BAD_INPUT;
       }
       bytes += more;

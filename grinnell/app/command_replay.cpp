@@ -45,8 +45,13 @@ namespace {
 // begins. Each complete box moves the progress line on.
 class PacedDevice : public dev::DeviceSink {
  public:
-  PacedDevice(dev::Device& device, double pace, LiveWindow* window, cli::RunGate& gate, cli::Progress& progress)
-      : dev::DeviceSink(device), m_pace(pace), m_window(window), m_gate(gate), m_progress(progress) {}
+  PacedDevice(dev::Device& device, double pace, LiveWindow* window, cli::RunGate& gate,
+              cli::Progress& progress)
+      : dev::DeviceSink(device),
+        m_pace(pace),
+        m_window(window),
+        m_gate(gate),
+        m_progress(progress) {}
   using dev::DeviceSink::write;
   void write(std::span<const proto::Word> words) override {
     if (stopped()) return;
@@ -109,7 +114,8 @@ class MarkCounter : public proto::WordSink {
 };
 
 // The window's pixels into an output of their own, committed later with the video output.
-std::unique_ptr<fileio::OutputFile> takeScreenshot(LiveWindow& window, const std::string& path, std::string& error) {
+std::unique_ptr<fileio::OutputFile> takeScreenshot(LiveWindow& window, const std::string& path,
+                                                   std::string& error) {
   std::unique_ptr<fileio::OutputFile> shot = fileio::OutputFile::create(path, error);
   if (shot && !window.screenshot(*shot, error)) shot.reset();
   return shot;
@@ -140,7 +146,8 @@ int openTrace(const std::string& path, const std::string& name, TraceInput& t) {
   std::string magic = readSome(*t.input.stream, grinnell::trace::TRACE_MAGIC.size());
   if (!grinnell::trace::looksLikeTrace(magic)) {
     std::string bytes = std::move(magic);
-    while (*t.input.stream && bytes.size() <= MAX_INPUT_BYTES) bytes += readSome(*t.input.stream, 65536);
+    while (*t.input.stream && bytes.size() <= MAX_INPUT_BYTES)
+      bytes += readSome(*t.input.stream, 65536);
     printError(bytes.size() > MAX_INPUT_BYTES ? name + " is not a trace" : notATrace(bytes, name));
     return EXIT_BAD_INPUT;
   }
@@ -239,7 +246,8 @@ int finishWindow(const ReplayOptions& o, LiveWindow& window, cli::RunGate& gate,
   // The time the finished picture is held counts toward no progress time.
   const auto holdStart = std::chrono::steady_clock::now();
   window.hold(o.hold);
-  progress.exclude(std::chrono::duration<double>(std::chrono::steady_clock::now() - holdStart).count());
+  progress.exclude(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - holdStart).count());
   return EXIT_OK;
 }
 
@@ -270,7 +278,8 @@ int writeReplay(const ReplayOptions& o, const std::string& name, const std::stri
   std::vector<fileio::OutputFile*> others;
   if (end.shot) others.push_back(end.shot);
   std::string error;
-  if (!writeVideoWith(device, end.head.header.width, end.head.header.height, o.output, others, error)) {
+  if (!writeVideoWith(device, end.head.header.width, end.head.header.height, o.output, others,
+                      error)) {
     printError(error);
     return EXIT_RUNTIME;
   }
@@ -279,7 +288,8 @@ int writeReplay(const ReplayOptions& o, const std::string& name, const std::stri
                " words executed before the error");
   }
   if (status == EXIT_OK) {
-    const std::string count = " (" + std::to_string(end.boxes) + (end.boxes == 1 ? " box)" : " boxes)");
+    const std::string count =
+        " (" + std::to_string(end.boxes) + (end.boxes == 1 ? " box)" : " boxes)");
     progress.finish(o.output.empty() ? "replayed " + traceName + count + "; nothing written (no -o)"
                                      : "wrote " + o.output + count);
   }
@@ -289,7 +299,8 @@ int writeReplay(const ReplayOptions& o, const std::string& name, const std::stri
 }  // namespace
 
 int replayCommand(const ReplayOptions& o) {
-  if (refuseSameFile({{o.output, "-o"}, {o.screenshot, "--screenshot"}}, {{o.trace, "the trace"}})) {
+  if (refuseSameFile({{o.output, "-o"}, {o.screenshot, "--screenshot"}},
+                     {{o.trace, "the trace"}})) {
     return EXIT_BAD_INPUT;
   }
   const std::string name = o.trace == "-" ? "<stdin>" : o.trace;
@@ -324,7 +335,8 @@ int replayCommand(const ReplayOptions& o) {
     window->setBoxes(boxes);
     window->setRunKeys(gate);
   }
-  const std::string traceName = name == "<stdin>" ? name : std::filesystem::path(name).filename().string();
+  const std::string traceName =
+      name == "<stdin>" ? name : std::filesystem::path(name).filename().string();
   progress.begin(traceName, boxes, "box");
   gate.begin(traceName, boxes);
   PacedDevice sink(device, o.pace, window.get(), gate, progress);
@@ -341,9 +353,11 @@ int replayCommand(const ReplayOptions& o) {
     if (const int s = finishWindow(o, *window, gate, progress, shot); s != EXIT_OK) return s;
   }
   const bool noScreenshot = !window && !o.screenshot.empty();
-  if (noScreenshot) printError("--screenshot needs the window; '" + o.screenshot + "' is not written");
+  if (noScreenshot)
+    printError("--screenshot needs the window; '" + o.screenshot + "' is not written");
   events.summarise(name);
-  const int status = writeReplay(o, name, traceName, device, {head, body, sink.boxes(), shot.get()}, progress);
+  const int status =
+      writeReplay(o, name, traceName, device, {head, body, sink.boxes(), shot.get()}, progress);
   return status == EXIT_OK && noScreenshot ? EXIT_RUNTIME : status;
 }
 

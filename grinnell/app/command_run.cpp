@@ -62,8 +62,10 @@ bool sequenceConfig(const std::vector<Program>& programs, const RunOptions& o, d
       config = mine;
       spec = mine.spec();
     } else if (mine.spec() != spec) {
-      errors.push_back({p.script.file, {0, 0},
-                        "written for the " + mine.spec() + " configuration, but the device of this run is " + spec +
+      errors.push_back({p.script.file,
+                        {0, 0},
+                        "written for the " + mine.spec() +
+                            " configuration, but the device of this run is " + spec +
                             " (the programs of one run share one device)"});
       return false;
     }
@@ -71,7 +73,10 @@ bool sequenceConfig(const std::vector<Program>& programs, const RunOptions& o, d
   for (const std::string& s : o.sets) {
     const std::size_t eq = s.find('=');
     if (eq == std::string::npos || !config.set(s.substr(0, eq), s.substr(eq + 1), error)) {
-      errors.push_back({"", {0, 0}, eq == std::string::npos ? "--set takes name=value, not '" + s + "'" : error});
+      errors.push_back(
+          {"",
+           {0, 0},
+           eq == std::string::npos ? "--set takes name=value, not '" + s + "'" : error});
       return false;
     }
   }
@@ -79,14 +84,16 @@ bool sequenceConfig(const std::vector<Program>& programs, const RunOptions& o, d
 }
 
 // Runs one program; false (with its failures printed) when a check failed or strict mode halted.
-bool runProgram(const Program& p, bool strict, bool check, dev::Device& device, EventReport& events) {
+bool runProgram(const Program& p, bool strict, bool check, dev::Device& device,
+                EventReport& events) {
   device.setStrict(strict);
   events.setStrict(strict);
   const dev::ScriptRun run = dev::runScript(p.script, device, check);
   for (const dev::ScriptEvent& e : run.events) {
-    events.add(e.event, e.where.pos.line > 0 ? e.where.file + ":" + std::to_string(e.where.pos.line) + ":" +
-                                                   std::to_string(e.where.pos.column)
-                                             : p.name);
+    events.add(e.event, e.where.pos.line > 0
+                            ? e.where.file + ":" + std::to_string(e.where.pos.line) + ":" +
+                                  std::to_string(e.where.pos.column)
+                            : p.name);
   }
   if (!run.failures.empty()) {
     printDiagnostics(run.failures);
@@ -135,7 +142,8 @@ int runCommand(const RunOptions& o) {
   dev::Device device(config);
   EventReport events(mode, o.strict);
   for (std::size_t i = 0; i < programs.size(); ++i) {
-    if (!runProgram(programs[i], strict[i] || o.strict, o.check, device, events)) return EXIT_BAD_INPUT;
+    if (!runProgram(programs[i], strict[i] || o.strict, o.check, device, events))
+      return EXIT_BAD_INPUT;
   }
   events.summarise(programs.size() == 1 ? programs[0].name : "the run");
   if (!o.output.empty() && !writeVideo(device, width, height, o.output, error)) {

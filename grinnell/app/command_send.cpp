@@ -47,7 +47,8 @@ class SendSink : public proto::WordSink {
   std::size_t read(std::span<proto::Word> out) override {
     const std::size_t n = m_link.read(out);
     if (m_link.ok()) {
-      for (std::size_t i = 0; i < out.size(); ++i) std::cout << (i ? " " : "") << proto::octal(out[i]);
+      for (std::size_t i = 0; i < out.size(); ++i)
+        std::cout << (i ? " " : "") << proto::octal(out[i]);
       std::cout << "\n";
     }
     return n;
@@ -113,20 +114,25 @@ int sendCommand(const SendOptions& o) {
 
   grinnell::link::LinkOptions link;
   link.wait = !o.noWait;
-  link.onWaiting = [&](const std::string& text) { std::cerr << "gmr27 send: waiting: " << text << "\n"; };
-  std::unique_ptr<grinnell::link::LinkSink> sink = grinnell::link::LinkSink::connect(o.device, link, error);
+  link.onWaiting = [&](const std::string& text) {
+    std::cerr << "gmr27 send: waiting: " << text << "\n";
+  };
+  std::unique_ptr<grinnell::link::LinkSink> sink =
+      grinnell::link::LinkSink::connect(o.device, link, error);
   if (!sink) {
     printError(error);
     return grinnell::link::isLinkAddress(o.device) ? EXIT_RUNTIME : EXIT_BAD_INPUT;
   }
-  if (!config.empty() && config.substr(0, config.find(':')) != sink->deviceConfig().substr(0, sink->deviceConfig().find(':'))) {
-    std::cerr << name << ": warning: written for the " << config << " configuration; the server's device is "
-              << sink->deviceConfig() << "\n";
+  if (!config.empty() && config.substr(0, config.find(':')) !=
+                             sink->deviceConfig().substr(0, sink->deviceConfig().find(':'))) {
+    std::cerr << name << ": warning: written for the " << config
+              << " configuration; the server's device is " << sink->deviceConfig() << "\n";
   }
   SendSink paced(*sink, o.pace);
   int status = EXIT_OK;
   if (input.trace) {
-    const grinnell::trace::TraceReadResult body = grinnell::trace::readTraceBody(input.in, input.head, paced);
+    const grinnell::trace::TraceReadResult body =
+        grinnell::trace::readTraceBody(input.in, input.head, paced);
     if (!body.ok) {
       printError(name + ": " + body.error + "; the words before it were sent");
       status = EXIT_BAD_INPUT;

@@ -45,7 +45,8 @@ bool parseMode(const std::string& text, mode_t& mode, std::string& error) {
   errno = 0;
   const unsigned long v = text.empty() ? 0 : std::strtoul(text.c_str(), &end, 8);
   if (text.empty() || errno != 0 || *end != '\0' || (v & ~0666ul) != 0 || (v & 0600ul) != 0600ul) {
-    error = "--mode '" + text + "' is not a socket mode (octal, read and write bits only, at least 0600: "
+    error = "--mode '" + text +
+            "' is not a socket mode (octal, read and write bits only, at least 0600: "
             "0600, 0660 or 0666)";
     return false;
   }
@@ -82,7 +83,8 @@ bool checkOutput(const std::string& path, std::string& error) {
 }
 
 // The link server's settings from the command line; the caller sets what a box mark does.
-grinnell::link::ServerOptions serverOptions(const ServeOptions& o, mode_t socketMode, gid_t socketGroup) {
+grinnell::link::ServerOptions serverOptions(const ServeOptions& o, mode_t socketMode,
+                                            gid_t socketGroup) {
   grinnell::link::ServerOptions options;
   options.queue = !o.noQueue;
   options.helloTimeout = o.helloTimeout;
@@ -119,14 +121,15 @@ void serveUntilStopped(grinnell::link::DeviceServer& server, LiveWindow* window)
       }
     }
   }
-  server.drain();  // whatever clients sent before the stop is executed before the picture is written
+  server
+      .drain();  // whatever clients sent before the stop is executed before the picture is written
   g_server = nullptr;
   if (g_signal != 0) note(std::string("stopped by ") + (g_signal == SIGINT ? "SIGINT" : "SIGTERM"));
 }
 
 // The clients' picture into -o (when given): EXIT_OK, or EXIT_RUNTIME when it cannot be written.
-int writeClientsPicture(const dev::Device& device, const grinnell::link::DeviceServer& server, int width,
-                        int height, const std::string& output) {
+int writeClientsPicture(const dev::Device& device, const grinnell::link::DeviceServer& server,
+                        int width, int height, const std::string& output) {
   if (output.empty()) return EXIT_OK;
   std::string error;
   if (!writeVideo(device, width, height, output, error)) {
@@ -156,7 +159,8 @@ int serveCommand(const ServeOptions& o) {
   const EventsMode mode = o.events;
   mode_t socketMode = 0600;
   gid_t socketGroup = gid_t(-1);
-  if (!parseMode(o.mode, socketMode, error) || (!o.group.empty() && !parseGroup(o.group, socketGroup, error))) {
+  if (!parseMode(o.mode, socketMode, error) ||
+      (!o.group.empty() && !parseGroup(o.group, socketGroup, error))) {
     printError(error);
     return EXIT_BAD_INPUT;
   }
@@ -189,10 +193,12 @@ int serveCommand(const ServeOptions& o) {
   }
 
   catchStopSignals(server);
-  note("listening at " + o.socket + " (configuration " + config->spec() + "); SIGINT or SIGTERM stops it");
+  note("listening at " + o.socket + " (configuration " + config->spec() +
+       "); SIGINT or SIGTERM stops it");
   serveUntilStopped(server, window.get());
   events.summarise("the device");
-  return writeClientsPicture(device, server, width, height, o.output);  // the server's destructor removes the socket
+  return writeClientsPicture(device, server, width, height,
+                             o.output);  // the server's destructor removes the socket
 }
 
 }  // namespace gmr27

@@ -10,10 +10,10 @@ namespace gmr27 {
 struct RunOptions {
   std::vector<std::string> inputs{"-"};  // scripts or raw words, run in turn on one device
   bool raw = false;                      // every input is raw words
-  std::string output;            // empty: no image file
-  std::string config;            // empty: the first script's .config, else "default"
-  std::vector<std::string> sets; // "name=value"
-  std::string size;              // "WxH"; empty: the whole displayed frame
+  std::string output;                    // empty: no image file
+  std::string config;                    // empty: the first script's .config, else "default"
+  std::vector<std::string> sets;         // "name=value"
+  std::string size;                      // "WxH"; empty: the whole displayed frame
   bool strict = false;
   bool check = false;
   EventsMode events = EventsMode::Off;  // event_report.h
@@ -42,8 +42,8 @@ struct ReplayOptions {
   double pace = 0.0;  // seconds per box
   bool strict = false;
   EventsMode events = EventsMode::Off;  // event_report.h
-  bool window = false;     // show the video output live
-  int scale = 1;           // window pixels per device pixel
+  bool window = false;                  // show the video output live
+  int scale = 1;                        // window pixels per device pixel
   double hold = -1.0;      // after the trace: keep the window this long (negative: until Escape)
   std::string screenshot;  // after the trace: the window's pixels to this image file
   bool paused = false;     // with --window: start paused (Space resumes, N steps)
@@ -60,7 +60,7 @@ struct ServeOptions {
   int scale = 1;
   bool noQueue = false;  // a client arriving while another is served is told the device is busy
   EventsMode events = EventsMode::Off;  // event_report.h
-  bool quiet = false;    // no line per client
+  bool quiet = false;                   // no line per client
   // Deadlines in seconds and the cap on connections without HELLO (docs/live.md, "The server").
   double helloTimeout = 5.0;
   double idleTimeout = 60.0;

@@ -22,7 +22,8 @@ void EventReport::add(const dev::Event& e, const std::string& where) {
   // In strict mode the first error halts the device and is reported as the failure.
   if (m_strict && !note) return;
   if (m_mode == EventsMode::All || (m_strict && note)) {
-    std::cerr << m_prefix << where << ": " << (note ? "note" : "warning") << ": " << e.str() << "\n";
+    std::cerr << m_prefix << where << ": " << (note ? "note" : "warning") << ": " << e.str()
+              << "\n";
   }
 }
 
@@ -36,8 +37,8 @@ void EventReport::summarise(const std::string& name) const {
     const dev::EventKind kind = dev::EventKind(i);
     // Located at the first event, so an editor can jump to it.
     std::cerr << m_prefix << k.firstWhere << ": events: " << dev::eventName(kind) << " ("
-              << dev::severityName(dev::severityOf(kind)) << "): " << k.count << ", the first at word "
-              << k.firstOffset << "\n";
+              << dev::severityName(dev::severityOf(kind)) << "): " << k.count
+              << ", the first at word " << k.firstOffset << "\n";
   }
   if (!any) std::cerr << m_prefix << name << ": events: none\n";
 }

@@ -16,7 +16,8 @@
 namespace gmr27 {
 
 std::optional<std::string> readInput(const std::string& path, int& code) {
-  fileio::InputText input = fileio::readInputFile(path, MAX_INPUT_BYTES, "the most gmr27 reads of one input");
+  fileio::InputText input =
+      fileio::readInputFile(path, MAX_INPUT_BYTES, "the most gmr27 reads of one input");
   if (input.status == fileio::InputStatus::Ok) return std::move(input.text);
   printError(input.error);
   code = input.status == fileio::InputStatus::BadInput ? EXIT_BAD_INPUT : EXIT_RUNTIME;
@@ -57,11 +58,13 @@ imageio::Image videoImage(const grinnell::device::Device& device, int width, int
   // (docs/gmr27.md, "What the image files say"). The colour maps are whatever the words loaded.
   // UNVERIFIED: no source describes the monitor; sRGB, the standard written for CRTs, is assumed.
   image.metadata.colourSpace = "sRGB";
-  image.metadata.text = {{"Software", std::string("gmr27 ") + TEMPUS_VERSION},
-                         {"tempus:values", "the GMR-27's video output: the codes after the colour maps, as sent to the monitor"},
-                         {"tempus:colour-space", "sRGB: display codes (in OpenEXR divided by 255), not linear light"},
-                         {"tempus:device", "Grinnell GMR-27, configuration " + device.config().spec()},
-                         {"tempus:colour-map", "as the words loaded it"}};
+  image.metadata.text = {
+      {"Software", std::string("gmr27 ") + TEMPUS_VERSION},
+      {"tempus:values",
+       "the GMR-27's video output: the codes after the colour maps, as sent to the monitor"},
+      {"tempus:colour-space", "sRGB: display codes (in OpenEXR divided by 255), not linear light"},
+      {"tempus:device", "Grinnell GMR-27, configuration " + device.config().spec()},
+      {"tempus:colour-map", "as the words loaded it"}};
   return image;
 }
 
@@ -69,25 +72,28 @@ bool unnamed(const std::string& path) { return path.empty() || path == "-"; }
 
 }  // namespace
 
-bool writeVideo(const grinnell::device::Device& device, int width, int height, const std::string& path,
-                std::string& error) {
+bool writeVideo(const grinnell::device::Device& device, int width, int height,
+                const std::string& path, std::string& error) {
   return writeVideoWith(device, width, height, path, {}, error);
 }
 
-bool writeVideoWith(const grinnell::device::Device& device, int width, int height, const std::string& path,
-                    const std::vector<fileio::OutputFile*>& others, std::string& error) {
+bool writeVideoWith(const grinnell::device::Device& device, int width, int height,
+                    const std::string& path, const std::vector<fileio::OutputFile*>& others,
+                    std::string& error) {
   fileio::CommitGroup group;
   std::unique_ptr<fileio::OutputFile> video;
   if (!path.empty()) {
     video = fileio::OutputFile::create(path, error);
-    if (!video || !imageio::writeImage(*video, videoImage(device, width, height), error)) return false;
+    if (!video || !imageio::writeImage(*video, videoImage(device, width, height), error))
+      return false;
     group.add(*video);
   }
   for (fileio::OutputFile* o : others) group.add(*o);
   return group.commit(error);
 }
 
-bool refuseSameFile(const std::vector<fileio::NamedFile>& outputs, const std::vector<fileio::NamedFile>& inputs) {
+bool refuseSameFile(const std::vector<fileio::NamedFile>& outputs,
+                    const std::vector<fileio::NamedFile>& inputs) {
   std::vector<fileio::NamedFile> named;
   for (const fileio::NamedFile& f : outputs) {
     if (!unnamed(f.path)) named.push_back(f);
@@ -115,7 +121,8 @@ void feedScript(const grinnell::protocol::Script& script, grinnell::protocol::Wo
       sink.read(buffer);
     } else if (d.name == "box") {
       int v[5];
-      for (int k = 0; k < 5; ++k) v[k] = int(*grinnell::protocol::parseNumber(d.args[std::size_t(k)].text));
+      for (int k = 0; k < 5; ++k)
+        v[k] = int(*grinnell::protocol::parseNumber(d.args[std::size_t(k)].text));
       sink.mark({v[0], v[1], v[2], v[3], v[4]});
     }
   }

@@ -37,16 +37,18 @@ bool parseSize(const std::string& text, int& width, int& height, std::string& er
 // Writes the width x height window of the device's video output whose bottom-left is device
 // (0, 0) to `path` (format from the extension, through imageio, atomically). The window is
 // clamped to the displayed frame.
-bool writeVideo(const grinnell::device::Device& device, int width, int height, const std::string& path,
-                std::string& error);
+bool writeVideo(const grinnell::device::Device& device, int width, int height,
+                const std::string& path, std::string& error);
 // The same, committed together with `others` (their content already ended): all or none of them.
 // An empty `path` commits only the others.
-bool writeVideoWith(const grinnell::device::Device& device, int width, int height, const std::string& path,
-                    const std::vector<fileio::OutputFile*>& others, std::string& error);
+bool writeVideoWith(const grinnell::device::Device& device, int width, int height,
+                    const std::string& path, const std::vector<fileio::OutputFile*>& others,
+                    std::string& error);
 
 // True, with the error printed, when an output (an empty path or "-" is none) is one of the
 // inputs or another output (fileio/same_file.h): the command then writes nothing and exits 2.
-bool refuseSameFile(const std::vector<fileio::NamedFile>& outputs, const std::vector<fileio::NamedFile>& inputs);
+bool refuseSameFile(const std::vector<fileio::NamedFile>& outputs,
+                    const std::vector<fileio::NamedFile>& inputs);
 
 // Delivers a script's words to a sink with its box marks (.box) and host reads (.read) in their
 // places.

@@ -23,8 +23,8 @@ struct LiveWindow::Impl {
   std::string name;
 };
 
-std::unique_ptr<LiveWindow> LiveWindow::open(grinnell::device::Device& device, int scale, const std::string& name,
-                                             std::string& error) {
+std::unique_ptr<LiveWindow> LiveWindow::open(grinnell::device::Device& device, int scale,
+                                             const std::string& name, std::string& error) {
   grinnell::window::WindowOptions options;
   options.scale = scale;
   options.title = name;
@@ -36,7 +36,8 @@ std::unique_ptr<LiveWindow> LiveWindow::open(grinnell::device::Device& device, i
   impl->view->setSnapshotHandler([](const grinnell::device::VideoFrame& frame) {
     return imageio::writeSnapshot("gmr27", frame.width, frame.height, frame.rgb);
   });
-  std::cout << "The window shows the device; press H or ? for the keys, Escape to quit.\n" << std::flush;
+  std::cout << "The window shows the device; press H or ? for the keys, Escape to quit.\n"
+            << std::flush;
   return std::unique_ptr<LiveWindow>(new LiveWindow(std::move(impl)));
 }
 
@@ -45,7 +46,9 @@ void LiveWindow::show() { m_impl->view->show(); }
 void LiveWindow::setBoxes(int boxes) { m_impl->view->setName(m_impl->name, boxes); }
 void LiveWindow::boxArrived() { m_impl->view->boxShown(); }
 void LiveWindow::done() { m_impl->view->done(); }
-void LiveWindow::waitFor(double seconds, bool hostReading) { m_impl->view->waitFor(seconds, hostReading); }
+void LiveWindow::waitFor(double seconds, bool hostReading) {
+  m_impl->view->waitFor(seconds, hostReading);
+}
 bool LiveWindow::quit() const { return m_impl->view->quit(); }
 
 void LiveWindow::setRunKeys(cli::RunGate& gate) {
@@ -66,7 +69,8 @@ void LiveWindow::hold(double seconds) {
   while (!quit() && cli::stopSignal() == 0) {
     double step = 0.05;
     if (seconds >= 0.0) {
-      const double left = seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double left =
+          seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (left <= 0.0) break;
       step = std::min(step, left);
     }
@@ -88,8 +92,11 @@ bool LiveWindow::screenshot(fileio::OutputFile& out, std::string& error) {
 
 struct LiveWindow::Impl {};
 
-std::unique_ptr<LiveWindow> LiveWindow::open(grinnell::device::Device&, int, const std::string&, std::string& error) {
-  error = "this gmr27 was built without the window (TEMPUS_WINDOW=OFF); use -o FILE to write the picture";
+std::unique_ptr<LiveWindow> LiveWindow::open(grinnell::device::Device&, int, const std::string&,
+                                             std::string& error) {
+  error =
+      "this gmr27 was built without the window (TEMPUS_WINDOW=OFF); use -o FILE to write the "
+      "picture";
   return nullptr;
 }
 

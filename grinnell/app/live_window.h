@@ -16,17 +16,17 @@ class LiveWindow {
   // Nothing, with `error` saying why and what to do, when no window can be shown. The title
   // starts with `name` (then its state: "NAME - box K/M", "NAME - paused",
   // "NAME - done"); S writes gmr27-NNN.png.
-  static std::unique_ptr<LiveWindow> open(grinnell::device::Device& device, int scale, const std::string& name,
-                                          std::string& error);
+  static std::unique_ptr<LiveWindow> open(grinnell::device::Device& device, int scale,
+                                          const std::string& name, std::string& error);
   ~LiveWindow();
 
-  void service(bool hostReading);                 // events, keys, the picture when it changed
-  void show();                                    // the picture now
-  void setBoxes(int boxes);                       // the trace's boxes: the title's M
-  void boxArrived();                              // a box mark: the title counts it
-  void done();                                    // the title says the picture is finished
+  void service(bool hostReading);                  // events, keys, the picture when it changed
+  void show();                                     // the picture now
+  void setBoxes(int boxes);                        // the trace's boxes: the title's M
+  void boxArrived();                               // a box mark: the title counts it
+  void done();                                     // the title says the picture is finished
   void waitFor(double seconds, bool hostReading);  // pacing that keeps the window alive
-  bool quit() const;                              // Escape, or the window was closed
+  bool quit() const;                               // Escape, or the window was closed
   // Space, N and Shift+Right (while paused) go to the run's gate (cli/run_gate.h), and its pauses to
   // the title ("NAME - paused").
   void setRunKeys(cli::RunGate& gate);

@@ -29,7 +29,8 @@ bool isText(std::string_view bytes) {
     const unsigned char c = static_cast<unsigned char>(bytes[i]);
     const std::size_t n = utf8Length(c);
     if (n == 0 || i + n > bytes.size()) return false;
-    if (n == 1 && ((c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v') || c == 0x7F)) {
+    if (n == 1 && ((c < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v') ||
+                   c == 0x7F)) {
       return false;
     }
     for (std::size_t k = 1; k < n; ++k) {
@@ -57,8 +58,8 @@ InputKind classifyInput(std::string_view bytes, bool forceRaw) {
   return isText(bytes) ? InputKind::Script : InputKind::Raw;
 }
 
-bool decodeRawWords(std::string_view bytes, const std::string& name, std::vector<proto::Word>& words,
-                    std::string& error) {
+bool decodeRawWords(std::string_view bytes, const std::string& name,
+                    std::vector<proto::Word>& words, std::string& error) {
   words.resize(bytes.size() / 2);
   for (std::size_t i = 0; i < words.size(); ++i) {
     words[i] = proto::Word(static_cast<unsigned char>(bytes[2 * i]) |
@@ -71,8 +72,8 @@ bool decodeRawWords(std::string_view bytes, const std::string& name, std::vector
 
 std::string halfWordError(const std::string& name, std::uint64_t bytes) {
   return name + ": the last byte (byte " + std::to_string(bytes - 1) + ", word offset " +
-         std::to_string(bytes / 2) + ") is half a word: raw words take an even number of bytes, not " +
-         std::to_string(bytes);
+         std::to_string(bytes / 2) +
+         ") is half a word: raw words take an even number of bytes, not " + std::to_string(bytes);
 }
 
 bool mayBeginText(std::string_view head) {
@@ -117,7 +118,8 @@ int makeProgram(std::string_view bytes, const std::string& name, bool forceRaw, 
       printError(d.message);
     }
   }
-  std::cerr << out.name << ": note: read as a word script because it is text; --raw reads it as raw words\n";
+  std::cerr << out.name
+            << ": note: read as a word script because it is text; --raw reads it as raw words\n";
   return EXIT_BAD_INPUT;
 }
 
@@ -128,7 +130,8 @@ std::string notATrace(std::string_view bytes, const std::string& name) {
          (kind == InputKind::Raw ? "them" : "it") + " with gmr27 run " + name;
 }
 
-PrefixedBuf::PrefixedBuf(std::string head, std::istream& rest) : m_head(std::move(head)), m_rest(rest) {
+PrefixedBuf::PrefixedBuf(std::string head, std::istream& rest)
+    : m_head(std::move(head)), m_rest(rest) {
   setg(m_head.data(), m_head.data(), m_head.data() + m_head.size());
 }
 

@@ -27,8 +27,8 @@ InputKind classifyInput(std::string_view bytes, bool forceRaw);
 
 // Raw little-endian words. An odd length is an error at the last byte: `error` names its byte
 // offset and `words` holds the whole words before it.
-bool decodeRawWords(std::string_view bytes, const std::string& name, std::vector<grinnell::protocol::Word>& words,
-                    std::string& error);
+bool decodeRawWords(std::string_view bytes, const std::string& name,
+                    std::vector<grinnell::protocol::Word>& words, std::string& error);
 
 // The message for raw words of an odd number of bytes `bytes`.
 std::string halfWordError(const std::string& name, std::uint64_t bytes);

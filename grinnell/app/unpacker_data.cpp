@@ -46,8 +46,10 @@ bool UnpackerData::next(proto::Word w, std::string& comment) {
       if (m_unpacker.kind() == dev::ByteUnpacker::Kind::Alpha) comment += " " + character(bytes[k]);
       octal += (k ? " " : "") + proto::octal(bytes[k]);
     }
-    if (count == 1) octal += ", " + proto::octal(m_unpacker.lowFirst() ? hi : lo) + " dropped by ODDBYT";
-    comment += m_unpacker.kind() == dev::ByteUnpacker::Kind::Alpha ? " (" + octal + ")" : " " + octal;
+    if (count == 1)
+      octal += ", " + proto::octal(m_unpacker.lowFirst() ? hi : lo) + " dropped by ODDBYT";
+    comment +=
+        m_unpacker.kind() == dev::ByteUnpacker::Kind::Alpha ? " (" + octal + ")" : " " + octal;
     return true;
   }
   switch (proto::opcodeOf(w)) {

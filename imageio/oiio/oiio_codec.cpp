@@ -26,7 +26,8 @@ bool encodeImage(codec::Output& out, const Image& image, std::string& error) {
   if (!encoder) return false;
   ImageSpec spec(image.width, image.height, image.channels, TypeDesc::UINT8);
   detail::applyMetadata(spec, image.metadata, encoder->format_name());
-  const bool ok = encoder->open(out.path(), spec) && encoder->write_image(TypeDesc::UINT8, image.pixels.data());
+  const bool ok =
+      encoder->open(out.path(), spec) && encoder->write_image(TypeDesc::UINT8, image.pixels.data());
   return detail::finishEncoder(*encoder, ok, out, error);
 }
 
@@ -74,7 +75,7 @@ std::optional<Metadata> decodeMetadata(const std::string& path, std::string& err
 }
 
 bool encodeGif(codec::Output& out, const std::vector<Image>& frames, int delayCentiseconds,
-              std::string& error, const std::function<bool(int, int)>& frameDone) {
+               std::string& error, const std::function<bool(int, int)>& frameDone) {
   if (frames.empty()) {
     out.fail("no frames");
     error = out.error();
@@ -90,7 +91,8 @@ bool encodeGif(codec::Output& out, const std::vector<Image>& frames, int delayCe
     const int fps[2] = {100, delayCentiseconds > 0 ? delayCentiseconds : 1};
     spec.attribute("FramesPerSecond", TypeDesc::TypeRational, fps);
     spec.attribute("oiio:LoopCount", 0);
-    ok = encoder->open(out.path(), spec, i == 0 ? ImageOutput::Create : ImageOutput::AppendSubimage) &&
+    ok = encoder->open(out.path(), spec,
+                       i == 0 ? ImageOutput::Create : ImageOutput::AppendSubimage) &&
          encoder->write_image(TypeDesc::UINT8, f.pixels.data());
     if (ok && frameDone && !frameDone(int(i) + 1, int(frames.size()))) {
       encoder->close();
@@ -134,7 +136,8 @@ bool encodeExr(codec::Output& out, const ChannelImage& image, std::string& error
       buffer[i * std::size_t(n) + std::size_t(c)] = bits;
     }
   }
-  const bool ok = encoder->open(out.path(), spec) && encoder->write_image(TypeDesc::UNKNOWN, buffer.data());
+  const bool ok =
+      encoder->open(out.path(), spec) && encoder->write_image(TypeDesc::UNKNOWN, buffer.data());
   return detail::finishEncoder(*encoder, ok, out, error);
 }
 
@@ -171,7 +174,8 @@ std::optional<ChannelImage> decodeExr(const std::string& path, std::string& erro
     image.channels.push_back(std::move(ch));
   }
   for (const OIIO::ParamValue& p : spec.extra_attribs) {
-    if (p.type() == TypeDesc::STRING) image.metadata.text.emplace_back(p.name().string(), p.get_string());
+    if (p.type() == TypeDesc::STRING)
+      image.metadata.text.emplace_back(p.name().string(), p.get_string());
   }
   in->close();
   return image;
@@ -188,8 +192,8 @@ class OiioCodec final : public codec::Codec {
   std::optional<Metadata> readMetadata(const std::string& path, std::string& error) const override {
     return decodeMetadata(path, error);
   }
-  bool writeGif(codec::Output& out, const std::vector<Image>& frames, int delayCentiseconds, std::string& error,
-                const std::function<bool(int, int)>& frameDone) const override {
+  bool writeGif(codec::Output& out, const std::vector<Image>& frames, int delayCentiseconds,
+                std::string& error, const std::function<bool(int, int)>& frameDone) const override {
     return encodeGif(out, frames, delayCentiseconds, error, frameDone);
   }
   bool writeExr(codec::Output& out, const ChannelImage& image, std::string& error) const override {
@@ -207,7 +211,8 @@ class OiioCodec final : public codec::Codec {
 }  // namespace
 }  // namespace imageio
 
-extern "C" __attribute__((visibility("default"))) const imageio::codec::Codec* TEMPUS_IMAGEIO_ENTRY() {
+extern "C" __attribute__((visibility("default"))) const imageio::codec::Codec*
+TEMPUS_IMAGEIO_ENTRY() {
   static const imageio::OiioCodec codec;
   return &codec;
 }

@@ -33,7 +33,10 @@ class OiioStream : public ImageStream {
  public:
   OiioStream(codec::Output& file, std::unique_ptr<OutputProxy> proxy, const StreamSpec& spec,
              std::unique_ptr<ImageOutput> out, bool tiled)
-      : m_file(file), m_proxy(std::move(proxy)), m_spec(spec), m_out(std::move(out)),
+      : m_file(file),
+        m_proxy(std::move(proxy)),
+        m_spec(spec),
+        m_out(std::move(out)),
         m_tiled(tiled) {
     for (auto f : spec.formats) m_pixelBytes += sizeOf(f);
     m_bandHeight = spec.boxSize;
@@ -65,7 +68,8 @@ class OiioStream : public ImageStream {
         const std::size_t rowBytes = std::size_t(w) * m_pixelBytes;
         for (int r = 0; r < h; ++r) {
           std::memcpy(m_tile.data() + std::size_t(r) * std::size_t(t) * m_pixelBytes,
-                      static_cast<const unsigned char*>(data) + std::size_t(r) * rowBytes, rowBytes);
+                      static_cast<const unsigned char*>(data) + std::size_t(r) * rowBytes,
+                      rowBytes);
         }
         tile = m_tile.data();
       }
@@ -80,10 +84,13 @@ class OiioStream : public ImageStream {
     const int bandY = (y0 / m_bandHeight) * m_bandHeight;
     Band& band = m_bands[bandY];
     const int bandRows = std::min(m_bandHeight, m_spec.height - bandY);
-    if (band.pixels.empty()) band.pixels.assign(std::size_t(bandRows) * std::size_t(m_spec.width) * m_pixelBytes, 0);
+    if (band.pixels.empty())
+      band.pixels.assign(std::size_t(bandRows) * std::size_t(m_spec.width) * m_pixelBytes, 0);
     const std::size_t rowBytes = std::size_t(w) * m_pixelBytes;
     for (int r = 0; r < h; ++r) {
-      std::memcpy(band.pixels.data() + (std::size_t(y0 - bandY + r) * std::size_t(m_spec.width) + std::size_t(x0)) * m_pixelBytes,
+      std::memcpy(band.pixels.data() +
+                      (std::size_t(y0 - bandY + r) * std::size_t(m_spec.width) + std::size_t(x0)) *
+                          m_pixelBytes,
                   static_cast<const unsigned char*>(data) + std::size_t(r) * rowBytes, rowBytes);
     }
     band.filled += std::size_t(w) * std::size_t(h);
@@ -91,7 +98,8 @@ class OiioStream : public ImageStream {
       Band& next = m_bands.begin()->second;
       const int rows = std::min(m_bandHeight, m_spec.height - m_nextBand);
       if (next.filled < std::size_t(rows) * std::size_t(m_spec.width)) break;
-      if (!m_out->write_scanlines(m_nextBand, m_nextBand + rows, 0, TypeDesc::UNKNOWN, next.pixels.data())) {
+      if (!m_out->write_scanlines(m_nextBand, m_nextBand + rows, 0, TypeDesc::UNKNOWN,
+                                  next.pixels.data())) {
         return fail(m_out->geterror(), error);
       }
       m_bands.erase(m_bands.begin());
@@ -102,7 +110,8 @@ class OiioStream : public ImageStream {
 
   bool finish(std::string& error) override {
     if (!m_out) return fail("the file is closed", error);
-    const bool complete = m_received == std::size_t(m_spec.width) * std::size_t(m_spec.height) && m_bands.empty();
+    const bool complete =
+        m_received == std::size_t(m_spec.width) * std::size_t(m_spec.height) && m_bands.empty();
     if (!complete) m_file.fail("not every pixel arrived");
     const bool ok = detail::finishEncoder(*m_out, complete, m_file, error);
     m_out.reset();
@@ -137,7 +146,8 @@ class OiioStream : public ImageStream {
 
 namespace detail {
 
-std::unique_ptr<ImageStream> openStream(codec::Output& file, const StreamSpec& spec, std::string& error) {
+std::unique_ptr<ImageStream> openStream(codec::Output& file, const StreamSpec& spec,
+                                        std::string& error) {
   if (spec.channels.empty() || spec.channels.size() != spec.formats.size() || spec.width <= 0 ||
       spec.height <= 0 || spec.boxSize <= 0) {
     file.fail("bad image description");

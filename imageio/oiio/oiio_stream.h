@@ -9,6 +9,7 @@
 namespace imageio::detail {
 
 // Starts the image in `out`, in the format its path's extension names; `out` must outlive it.
-std::unique_ptr<ImageStream> openStream(codec::Output& out, const StreamSpec& spec, std::string& error);
+std::unique_ptr<ImageStream> openStream(codec::Output& out, const StreamSpec& spec,
+                                        std::string& error);
 
 }  // namespace imageio::detail

@@ -22,7 +22,8 @@ std::size_t OutputProxy::pread(void* data, std::size_t size, int64_t offset) {
   return m_out.readAt(data, size, std::uint64_t(offset));
 }
 
-std::unique_ptr<OIIO::ImageOutput> openEncoder(codec::Output& out, OutputProxy& proxy, std::string& error) {
+std::unique_ptr<OIIO::ImageOutput> openEncoder(codec::Output& out, OutputProxy& proxy,
+                                               std::string& error) {
   auto encoder = OIIO::ImageOutput::create(out.path());
   std::string why;
   if (!encoder) {
@@ -30,7 +31,8 @@ std::unique_ptr<OIIO::ImageOutput> openEncoder(codec::Output& out, OutputProxy& 
   } else if (!encoder->supports("ioproxy") || !encoder->set_ioproxy(&proxy)) {
     // A few rare formats (SGI, FITS, ICO, HEIF, ...) write only to a named file of their own.
     why = std::string("OpenImageIO's ") + encoder->format_name() +
-          " writer cannot write through the project's file writer; choose PNG, TIFF, OpenEXR, JPEG, PPM, BMP, "
+          " writer cannot write through the project's file writer; choose PNG, TIFF, OpenEXR, "
+          "JPEG, PPM, BMP, "
           "TGA, WebP or GIF";
     encoder.reset();
   }
@@ -52,9 +54,11 @@ void applyMetadata(OIIO::ImageSpec& spec, const Metadata& metadata, const std::s
   }
   // OpenImageIO 2.4 writes a TIFF it cannot read back ("missing required ImageLength") when the
   // spec names sRGB; a TIFF keeps the text only, which says the same in words.
-  if (!metadata.colourSpace.empty() && format != "tiff") spec.attribute("oiio:ColorSpace", metadata.colourSpace);
+  if (!metadata.colourSpace.empty() && format != "tiff")
+    spec.attribute("oiio:ColorSpace", metadata.colourSpace);
   for (const auto& [name, value] : metadata.text) spec.attribute(name, value);
-  for (const auto& [name, m] : metadata.matrices) spec.attribute(name, OIIO::TypeMatrix44, m.data());
+  for (const auto& [name, m] : metadata.matrices)
+    spec.attribute(name, OIIO::TypeMatrix44, m.data());
 }
 
 bool finishEncoder(OIIO::ImageOutput& encoder, bool ok, codec::Output& out, std::string& error) {

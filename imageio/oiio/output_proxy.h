@@ -33,7 +33,8 @@ class OutputProxy final : public OIIO::Filesystem::IOProxy {
 // The encoder for the format `out`'s name gives, writing through `proxy`; nothing, with `error`
 // set and `out` failed, for an unknown extension or a format OpenImageIO cannot write through a
 // proxy.
-std::unique_ptr<OIIO::ImageOutput> openEncoder(codec::Output& out, OutputProxy& proxy, std::string& error);
+std::unique_ptr<OIIO::ImageOutput> openEncoder(codec::Output& out, OutputProxy& proxy,
+                                               std::string& error);
 
 // Puts `metadata` into `spec` for the encoder of `format` (its format_name()), and clears what
 // would make two writes of the same image differ.

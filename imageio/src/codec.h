@@ -44,11 +44,14 @@ class Codec {
  public:
   virtual bool writeImage(Output& out, const Image& image, std::string& error) const = 0;
   virtual std::optional<Image> readImage(const std::string& path, std::string& error) const = 0;
-  virtual std::optional<Metadata> readMetadata(const std::string& path, std::string& error) const = 0;
+  virtual std::optional<Metadata> readMetadata(const std::string& path,
+                                               std::string& error) const = 0;
   virtual bool writeGif(Output& out, const std::vector<Image>& frames, int delayCentiseconds,
-                        std::string& error, const std::function<bool(int, int)>& frameDone) const = 0;
+                        std::string& error,
+                        const std::function<bool(int, int)>& frameDone) const = 0;
   virtual bool writeExr(Output& out, const ChannelImage& image, std::string& error) const = 0;
-  virtual std::optional<ChannelImage> readExr(const std::string& path, std::string& error) const = 0;
+  virtual std::optional<ChannelImage> readExr(const std::string& path,
+                                              std::string& error) const = 0;
   // `out` must outlive the stream.
   virtual std::unique_ptr<ImageStream> openStream(Output& out, const StreamSpec& spec,
                                                   std::string& error) const = 0;

@@ -21,14 +21,17 @@ Loaded load() {
   void* module = dlopen(TEMPUS_IMAGEIO_MODULE, RTLD_NOW | RTLD_LOCAL);
   if (!module) {
     const char* why = dlerror();
-    loaded.why = std::string("the image module cannot be loaded: ") + (why ? why : TEMPUS_IMAGEIO_MODULE) +
-                 " (a program finds it in " TEMPUS_IMAGEIO_MODULE_DIR "/ of its prefix or build tree)";
+    loaded.why =
+        std::string("the image module cannot be loaded: ") + (why ? why : TEMPUS_IMAGEIO_MODULE) +
+        " (a program finds it in " TEMPUS_IMAGEIO_MODULE_DIR "/ of its prefix or build tree)";
     return loaded;
   }
   using Entry = const codec::Codec* (*)();
   const auto entry = reinterpret_cast<Entry>(dlsym(module, TEMPUS_IMAGEIO_ENTRY_NAME));
   if (!entry) {
-    loaded.why = "the image module " TEMPUS_IMAGEIO_MODULE " is of another version than this program (it has no " TEMPUS_IMAGEIO_ENTRY_NAME ")";
+    loaded.why =
+        "the image module " TEMPUS_IMAGEIO_MODULE
+        " is of another version than this program (it has no " TEMPUS_IMAGEIO_ENTRY_NAME ")";
     return loaded;
   }
   loaded.codec = entry();

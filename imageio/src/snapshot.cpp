@@ -18,9 +18,11 @@ std::string nextSnapshotPath(const std::string& stem) {
   return "";
 }
 
-std::string writeSnapshot(const std::string& stem, int width, int height, const std::vector<std::uint8_t>& rgb) {
+std::string writeSnapshot(const std::string& stem, int width, int height,
+                          const std::vector<std::uint8_t>& rgb) {
   const std::string path = nextSnapshotPath(stem);
-  if (path.empty()) return "snapshot: error: " + stem + "-001.png to " + stem + "-999.png all exist";
+  if (path.empty())
+    return "snapshot: error: " + stem + "-001.png to " + stem + "-999.png all exist";
   Image image;
   image.width = width;
   image.height = height;
@@ -28,7 +30,8 @@ std::string writeSnapshot(const std::string& stem, int width, int height, const 
   image.pixels = rgb;
   std::string error;
   if (!writeImage(path, image, error)) return "snapshot: error: " + error;
-  return "snapshot: wrote " + path + " (" + std::to_string(width) + " x " + std::to_string(height) + ")";
+  return "snapshot: wrote " + path + " (" + std::to_string(width) + " x " + std::to_string(height) +
+         ")";
 }
 
 }  // namespace imageio

@@ -42,7 +42,6 @@ namespace {
 using cli::EXIT_BAD_INPUT;
 using cli::EXIT_ENVIRONMENT;
 
-
 struct Status {
   bool environment = false;
   bool badInput = false;
@@ -56,7 +55,8 @@ int check(const std::vector<std::string>& files) {
     surfsup::Diagnostics diagnostics;
     // A file that cannot be read has no symbol table to show: its error is all there is.
     std::error_code ec;
-    const bool readable = std::filesystem::is_regular_file(file, ec) && std::ifstream(file, std::ios::binary).good();
+    const bool readable =
+        std::filesystem::is_regular_file(file, ec) && std::ifstream(file, std::ios::binary).good();
     const bool ok = surfsup::load(file, table, diagnostics);
     if (!readable) {
       std::cerr << diagnostics.str();
@@ -108,8 +108,8 @@ bool printDiff(const std::string& path, const std::string& formatted, std::strin
     dup2(pipeEnds[0], STDIN_FILENO);
     close(pipeEnds[0]);
     close(pipeEnds[1]);
-    execlp("diff", "diff", "-u", "--label", oldLabel.c_str(), "--label", newLabel.c_str(), "--", path.c_str(), "-",
-           static_cast<char*>(nullptr));
+    execlp("diff", "diff", "-u", "--label", oldLabel.c_str(), "--label", newLabel.c_str(), "--",
+           path.c_str(), "-", static_cast<char*>(nullptr));
     _exit(127);
   }
   close(pipeEnds[0]);
@@ -125,11 +125,11 @@ bool printDiff(const std::string& path, const std::string& formatted, std::strin
   }
   close(pipeEnds[1]);
   int status = 0;
-  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (waitpid(child, &status, 0) < 0 && errno == EINTR) {}
   if (!WIFEXITED(status) || WEXITSTATUS(status) > 1) {
-    error = WIFEXITED(status) && WEXITSTATUS(status) == 127 ? "cannot run diff: diff(1) is not installed"
-                                                             : "diff(1) failed";
+    error = WIFEXITED(status) && WEXITSTATUS(status) == 127
+                ? "cannot run diff: diff(1) is not installed"
+                : "diff(1) failed";
     return false;
   }
   return true;
@@ -140,7 +140,8 @@ enum class FormatMode { Print, InPlace, Check, Diff };
 int format(const std::vector<std::string>& files, FormatMode mode) {
   Status status;
   for (const std::string& file : files) {
-    fileio::InputText input = fileio::readInputFile(file, surfsup::MAX_FILE_BYTES, "the limit of a scene file");
+    fileio::InputText input =
+        fileio::readInputFile(file, surfsup::MAX_FILE_BYTES, "the limit of a scene file");
     if (input.status != fileio::InputStatus::Ok) {
       std::cerr << file << ": error: " << input.error << "\n";
       (input.status == fileio::InputStatus::BadInput ? status.badInput : status.environment) = true;
@@ -148,8 +149,7 @@ int format(const std::vector<std::string>& files, FormatMode mode) {
     }
     const std::string original = std::move(input.text);
     surfsup::Diagnostics diagnostics;
-    const std::optional<std::string> formatted =
-        surfsup::formatText(file, original, diagnostics);
+    const std::optional<std::string> formatted = surfsup::formatText(file, original, diagnostics);
     // The whole scene must read without error too: a file with errors is never formatted.
     if (formatted) {
       surfsup::SymbolTable table;
@@ -203,23 +203,26 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> checkFiles;
   CLI::App* checkCommand =
-      app.add_subcommand("check", "Read each file with its includes; print the symbol table "
-                                  "(objects, statistics, validation) and every diagnostic");
+      app.add_subcommand("check",
+                         "Read each file with its includes; print the symbol table "
+                         "(objects, statistics, validation) and every diagnostic");
   checkCommand->add_option("FILE", checkFiles, "data files to check")->required();
   checkCommand->footer(cli::footerFor("surfsup check"));
 
   std::vector<std::string> formatFiles;
   bool inPlace = false, checkOnly = false, diff = false;
   CLI::App* formatCommand = app.add_subcommand(
-      "format", "Print each file in the canonical layout on standard output (comments, includes "
-                "and statement order kept); a file with errors is not formatted");
+      "format",
+      "Print each file in the canonical layout on standard output (comments, includes "
+      "and statement order kept); a file with errors is not formatted");
   formatCommand->add_option("FILE", formatFiles, "data files to format")->required();
-  CLI::Option* inPlaceFlag =
-      formatCommand->add_flag("-i,--in-place", inPlace, "Rewrite each file that would change, in place");
+  CLI::Option* inPlaceFlag = formatCommand->add_flag(
+      "-i,--in-place", inPlace, "Rewrite each file that would change, in place");
   CLI::Option* checkFlag = formatCommand->add_flag(
       "--check", checkOnly, "Write nothing; report each file that would change (exit 2 if any)");
   CLI::Option* diffFlag = formatCommand->add_flag(
-      "--diff", diff, "Write nothing; print a unified diff (made by diff(1)) of each file that would change");
+      "--diff", diff,
+      "Write nothing; print a unified diff (made by diff(1)) of each file that would change");
   inPlaceFlag->excludes(checkFlag)->excludes(diffFlag);
   checkFlag->excludes(diffFlag);
   formatCommand->footer(cli::footerFor("surfsup format"));

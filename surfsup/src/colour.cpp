@@ -5,9 +5,7 @@
 
 namespace surfsup {
 
-Rgb Colour::rgb() const {
-  return form == Form::HSV ? hsvToRgb(given.x, given.y, given.z) : given;
-}
+Rgb Colour::rgb() const { return form == Form::HSV ? hsvToRgb(given.x, given.y, given.z) : given; }
 
 Rgb hsvToRgb(double hueDegrees, double saturation, double value) {
   // The hexcone model: six sectors of 60 degrees.

@@ -10,7 +10,9 @@ std::string SourceLocation::str() const {
 }
 
 std::string Diagnostic::str() const {
-  const char* kind = severity == Severity::Error ? "error" : severity == Severity::Warning ? "warning" : "note";
+  const char* kind = severity == Severity::Error     ? "error"
+                     : severity == Severity::Warning ? "warning"
+                                                     : "note";
   return where.str() + ": " + kind + ": " + message;
 }
 

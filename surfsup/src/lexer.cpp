@@ -136,9 +136,8 @@ class LineLexer {
       ++m_pos;
     }
     ++m_pos;
-    m_line.tokens.push_back({Token::Kind::String,
-                             std::string(m_text.substr(start, m_pos - start)), value,
-                             int(start) + 1});
+    m_line.tokens.push_back({Token::Kind::String, std::string(m_text.substr(start, m_pos - start)),
+                             value, int(start) + 1});
     if (m_pos < m_text.size() && !isSpace(m_text[m_pos]) && m_text[m_pos] != '#') {
       error(m_pos, "expected a space after the closing '\"' of a string");
     }

@@ -42,7 +42,9 @@ std::vector<ObjToken> splitObjLine(std::string_view line) {
     while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
     if (i >= line.size() || line[i] == '#') break;
     const std::size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' && line[i] != '#') ++i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' &&
+           line[i] != '#')
+      ++i;
     tokens.push_back({line.substr(start, i - start), start + 1});
   }
   return tokens;
@@ -61,7 +63,8 @@ bool checkObjNumbers(std::string_view text, std::string& error) {
   std::vector<std::string_view> lines;
   while (lineStart <= text.size()) {
     const std::size_t end = text.find('\n', lineStart);
-    lines.push_back(text.substr(lineStart, end == std::string_view::npos ? std::string_view::npos : end - lineStart));
+    lines.push_back(text.substr(
+        lineStart, end == std::string_view::npos ? std::string_view::npos : end - lineStart));
     if (end == std::string_view::npos) break;
     lineStart = end + 1;
   }
@@ -74,9 +77,10 @@ bool checkObjNumbers(std::string_view text, std::string& error) {
       for (std::size_t k = 1; k < t.size(); ++k) {
         const ParsedReal r = parseReal(t[k].text);
         if (r.error == NumberError::None) continue;
-        error = at(n + 1, t[k].column) + "'" + std::string(t[k].text) + "' is not " +
-                (r.error == NumberError::Malformed && !isNonFiniteWord(t[k].text) ? "a number"
-                                                                                   : "a finite number");
+        error =
+            at(n + 1, t[k].column) + "'" + std::string(t[k].text) + "' is not " +
+            (r.error == NumberError::Malformed && !isNonFiniteWord(t[k].text) ? "a number"
+                                                                              : "a finite number");
         return false;
       }
     } else if (key == "f" || key == "l" || key == "p") {
@@ -89,12 +93,14 @@ bool checkObjNumbers(std::string_view text, std::string& error) {
           if (index.empty() && part > 0) continue;  // "1//2": no texture coordinate
           const ParsedInteger i = parseInteger(index);
           if (i.error == NumberError::Malformed) {
-            error = at(n + 1, t[k].column) + "index '" + std::string(index) + "' is not a whole number";
+            error =
+                at(n + 1, t[k].column) + "index '" + std::string(index) + "' is not a whole number";
             return false;
           }
           if (i.error != NumberError::None || i.value > INT_MAX || i.value < -INT_MAX) {
-            error = at(n + 1, t[k].column) + "index '" + std::string(index) + "' is out of range (at most " +
-                    std::to_string(INT_MAX) + " " + kinds[part] + ")";
+            error = at(n + 1, t[k].column) + "index '" + std::string(index) +
+                    "' is out of range (at most " + std::to_string(INT_MAX) + " " + kinds[part] +
+                    ")";
             return false;
           }
         }
@@ -113,8 +119,8 @@ struct Corner {
 // Every face of every shape, checked against the file's vertex and normal counts; `allNormals`
 // when every corner has a normal. False (with `error`) at the first face that is cut short or
 // names a vertex or normal the file does not have.
-bool collectFaces(const tinyobj::ObjReader& reader, std::vector<std::vector<Corner>>& faces, bool& allNormals,
-                  std::string& error) {
+bool collectFaces(const tinyobj::ObjReader& reader, std::vector<std::vector<Corner>>& faces,
+                  bool& allNormals, std::string& error) {
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   const long long vertexCount = (long long)(attrib.vertices.size() / 3);
   const long long normalCount = (long long)(attrib.normals.size() / 3);
@@ -154,8 +160,9 @@ bool collectFaces(const tinyobj::ObjReader& reader, std::vector<std::vector<Corn
 // The polyhedron of the faces, keeping only the vertices and normals they use, in the file's
 // order (the normals only when every corner has one). Nothing (with `error`) when a normal used
 // has no direction.
-std::optional<Polyhedron> keepUsed(const tinyobj::attrib_t& attrib, const std::vector<std::vector<Corner>>& faces,
-                                   bool allNormals, std::string& error) {
+std::optional<Polyhedron> keepUsed(const tinyobj::attrib_t& attrib,
+                                   const std::vector<std::vector<Corner>>& faces, bool allNormals,
+                                   std::string& error) {
   Polyhedron p;
   std::map<int, int> vertexMap;
   std::map<int, int> normalMap;
@@ -223,8 +230,9 @@ namespace surfsup {
 // A build configured without tinyobjloader (TEMPUS_OBJ_IMPORT=OFF, as the browser page is): an
 // OBJ object is an error that says why, never a silent empty shape.
 std::optional<Polyhedron> importObj(const std::string& /*text*/, std::string& error) {
-  error = "OBJ import is not in this build (configured with TEMPUS_OBJ_IMPORT=OFF, as the "
-          "browser page is); the programs import OBJ files";
+  error =
+      "OBJ import is not in this build (configured with TEMPUS_OBJ_IMPORT=OFF, as the "
+      "browser page is); the programs import OBJ files";
   return std::nullopt;
 }
 

@@ -70,7 +70,8 @@ std::vector<OptionSpec> makeSpecs() {
   const double huge = std::numeric_limits<double>::max();
   // The first value of each choice is its default: the paper's behaviour, or its reading.
   return {
-      onOff("shadows", "on", "Render shadows (the paper: \"shadow rendering can be toggled on and off\")."),
+      onOff("shadows", "on",
+            "Render shadows (the paper: \"shadow rendering can be toggled on and off\")."),
       real("c", 0.0, true, huge, "1",
            "The constant c of the shading formula's attenuation 1/(c + d); must be > 0."),
       choice("fusion", {"max", "union"},

@@ -166,9 +166,8 @@ std::vector<Edge> Polyhedron::edges() const {
       all.push_back({std::min(a, b), std::max(a, b), int(f), a < b});
     }
   }
-  std::stable_sort(all.begin(), all.end(), [](const Use& x, const Use& y) {
-    return x.a != y.a ? x.a < y.a : x.b < y.b;
-  });
+  std::stable_sort(all.begin(), all.end(),
+                   [](const Use& x, const Use& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
   std::vector<Edge> out;
   for (const Use& u : all) {
     if (out.empty() || out.back().a != u.a || out.back().b != u.b) out.push_back({u.a, u.b, {}});

@@ -29,8 +29,8 @@ Polyhedron box(double sx, double sy, double sz) {
   Polyhedron p;
   // Vertex i has x = +sx/2 when bit 0 is set, y = +sy/2 for bit 1, z = +sz/2 for bit 2.
   for (int i = 0; i < 8; ++i) {
-    p.vertices.push_back({(i & 1 ? 0.5 : -0.5) * sx, (i & 2 ? 0.5 : -0.5) * sy,
-                          (i & 4 ? 0.5 : -0.5) * sz});
+    p.vertices.push_back(
+        {(i & 1 ? 0.5 : -0.5) * sx, (i & 2 ? 0.5 : -0.5) * sy, (i & 4 ? 0.5 : -0.5) * sz});
   }
   p.faces = {face({0, 2, 3, 1}), face({4, 5, 7, 6}),   // -z, +z
              face({0, 1, 5, 4}), face({2, 6, 7, 3}),   // -y, +y

@@ -75,7 +75,8 @@ class Printer {
     }
     m_out << " paper caster " << (v.paperCaster() ? "yes" : "no") << "\n";
     for (std::size_t i = 0; i < v.messages.size(); ++i) {
-      const bool openEdge = i < v.issues.size() && (v.issues[i].check == Check::Closed || v.issues[i].check == Check::Outward);
+      const bool openEdge = i < v.issues.size() && (v.issues[i].check == Check::Closed ||
+                                                    v.issues[i].check == Check::Outward);
       if (!v.closed && openEdge) continue;
       m_out << indent << "  " << v.messages[i] << "\n";
     }
@@ -97,16 +98,15 @@ class Printer {
   }
 
   static std::string material(const Material& m) {
-    return "colour " + colour(m.colour) + ", ka " + formatReal(m.ka) + ", kd " +
-           formatReal(m.kd) + ", specular " + formatReal(m.specular) + ", glossiness " +
-           formatReal(m.glossiness) + ", transmittance " + formatReal(m.transmittance);
+    return "colour " + colour(m.colour) + ", ka " + formatReal(m.ka) + ", kd " + formatReal(m.kd) +
+           ", specular " + formatReal(m.specular) + ", glossiness " + formatReal(m.glossiness) +
+           ", transmittance " + formatReal(m.transmittance);
   }
 
   void instances(const SymbolTable& t) {
     m_out << "instances (" << t.instances.size() << "):\n";
     for (const Instance& i : t.instances) {
-      m_out << "  instance '" << i.name << "': object '" << i.object << "'" << at(i.where)
-            << "\n";
+      m_out << "  instance '" << i.name << "': object '" << i.object << "'" << at(i.where) << "\n";
       m_out << "    transform: " << transform(i.transform) << "\n";
       m_out << "    material: "
             << (i.material.name.empty() ? "default" : "'" + i.material.name + "'") << ", "
@@ -125,9 +125,7 @@ class Printer {
       const Light& l = t.lights[n];
       m_out << "  light " << n << " '" << l.name << "': ";
       switch (l.kind) {
-        case LightKind::Point:
-          m_out << "point at " << formatVec(l.position);
-          break;
+        case LightKind::Point: m_out << "point at " << formatVec(l.position); break;
         case LightKind::Infinite:
           m_out << "infinite, rays travel along " << formatVec(l.direction);
           break;
@@ -139,7 +137,8 @@ class Printer {
       m_out << "    intensity " << colour(l.intensity) << "\n";
       if (l.kind != LightKind::Distributed) continue;
       m_out << "    transform: " << transform(l.transform) << "\n";
-      m_out << "    " << l.points << " point sources, sampling " << SAMPLING_NAMES[std::size_t(l.sampling)];
+      m_out << "    " << l.points << " point sources, sampling "
+            << SAMPLING_NAMES[std::size_t(l.sampling)];
       if (l.sampling != Sampling::Lattice) m_out << ", seed " << l.seed;
       m_out << "; drawn: " << (l.drawn ? "yes" : "no")
             << "; casts shadows: " << (l.castsShadows ? "yes" : "no") << "\n";

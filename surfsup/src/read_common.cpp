@@ -89,8 +89,7 @@ bool requireRenderable(const Validation& v, const SourceLocation& where,
   int reported = 0;
   for (const ValidationIssue& issue : v.issues) {
     const bool fatal = issue.check == Check::Finite || issue.check == Check::NonDegenerate ||
-                       issue.check == Check::Planar ||
-                       (issue.check == Check::Outward && v.closed);
+                       issue.check == Check::Planar || (issue.check == Check::Outward && v.closed);
     if (!fatal) continue;
     const bool atFace = issue.face >= 0 && std::size_t(issue.face) < faceWhere.size();
     d.error(atFace ? faceWhere[std::size_t(issue.face)] : where, issue.message);

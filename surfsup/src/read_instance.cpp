@@ -14,8 +14,8 @@ namespace {
 
 // The parameter table: the transforms, then the material (`materialFailed` when it names one that
 // failed, reported where it is defined), whether it casts shadows and whether it is drawn.
-std::vector<StatementArgs::Param> instanceParams(ReadContext& ctx, StatementArgs& args, Instance& inst,
-                                                 bool& materialFailed) {
+std::vector<StatementArgs::Param> instanceParams(ReadContext& ctx, StatementArgs& args,
+                                                 Instance& inst, bool& materialFailed) {
   std::vector<StatementArgs::Param> params = transformParams(args, inst.transform);
   params.push_back({"material",
                     [&] {
@@ -63,8 +63,8 @@ void readInstance(ReadContext& ctx, const std::string& file, const Line& line, D
   const Token& nameToken = *args.last();
   const auto existing = ctx.instanceWhere.find(*name);
   if (existing != ctx.instanceWhere.end()) {
-    args.error(nameToken, "duplicate instance name '" + *name + "' " +
-                              firstDefined(existing->second));
+    args.error(nameToken,
+               "duplicate instance name '" + *name + "' " + firstDefined(existing->second));
   }
   const auto objectName = args.name("the object of instance '" + *name + "'");
   if (!objectName) return;

@@ -78,8 +78,8 @@ bool readShapeName(ReadContext& ctx, StatementArgs& args, Light& light, LightSha
   shape.object = ctx.table.findObject(*name);
   const bool objectFailed = ctx.failedObjects.count(*name) != 0;
   if (shape.object == nullptr && !objectFailed) {
-    args.error(*shape.token, "undefined object '" + *name +
-                                 "' (an object must be defined before it is used)");
+    args.error(*shape.token,
+               "undefined object '" + *name + "' (an object must be defined before it is used)");
   }
   return true;
 }
@@ -148,8 +148,10 @@ std::vector<StatementArgs::Param> lightParams(StatementArgs& args, Light& light)
                         // FIDELITY: an addition; the paper names random and lattice points.
                         light.sampling = Sampling::Stratified;
                       } else {
-                        args.error(*t, "expected random, lattice or stratified for 'sampling', "
-                                       "found '" + *w + "'");
+                        args.error(*t,
+                                   "expected random, lattice or stratified for 'sampling', "
+                                   "found '" +
+                                       *w + "'");
                         return false;
                       }
                       return true;
@@ -186,7 +188,8 @@ std::vector<StatementArgs::Param> lightParams(StatementArgs& args, Light& light)
 
 // What the parameters given must hold together: each kind's required ones, and no seed for a
 // lattice.
-void checkGiven(StatementArgs& args, const Light& light, const std::map<std::string, const Token*>& given) {
+void checkGiven(StatementArgs& args, const Light& light,
+                const std::map<std::string, const Token*>& given) {
   const auto require = [&](const char* key) {
     if (given.count(key) == 0) {
       args.error(light.where, std::string("light '") + light.name + "' needs '" + key + "' (a " +
@@ -199,8 +202,9 @@ void checkGiven(StatementArgs& args, const Light& light, const std::map<std::str
   if (light.kind == LightKind::Distributed) require("points");
   const auto seed = given.find("seed");
   if (seed != given.end() && light.sampling == Sampling::Lattice) {
-    args.error(*seed->second, "parameter 'seed' is unused with 'sampling lattice' (a lattice "
-                              "has no randomness)");
+    args.error(*seed->second,
+               "parameter 'seed' is unused with 'sampling lattice' (a lattice "
+               "has no randomness)");
   }
 }
 

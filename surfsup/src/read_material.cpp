@@ -20,10 +20,10 @@ void readMaterial(ReadContext& ctx, const std::string& file, const Line& line, D
   const bool duplicate =
       existing != ctx.table.materials.end() || failed != ctx.failedMaterials.end();
   if (duplicate) {
-    args.error(nameToken, "duplicate material name '" + *name + "' " +
-                              firstDefined(existing != ctx.table.materials.end()
-                                               ? existing->second.where
-                                               : failed->second));
+    args.error(nameToken,
+               "duplicate material name '" + *name + "' " +
+                   firstDefined(existing != ctx.table.materials.end() ? existing->second.where
+                                                                      : failed->second));
   }
   Material m;
   m.name = *name;

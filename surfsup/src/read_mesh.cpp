@@ -69,16 +69,18 @@ bool readFace(StatementArgs& a, MeshLines& m, std::vector<SourceLocation>& faceW
     const auto i = a.integer("a vertex of 'face'");
     if (!i) break;
     if (*i < 0 || *i >= (long long)m.p.vertices.size()) {
-      a.error(*a.last(), "vertex " + a.last()->text + " is not defined (vertices are "
-                         "numbered from 0; " + std::to_string(m.p.vertices.size()) +
-                         " are written before this face)");
+      a.error(*a.last(), "vertex " + a.last()->text +
+                             " is not defined (vertices are "
+                             "numbered from 0; " +
+                             std::to_string(m.p.vertices.size()) +
+                             " are written before this face)");
       continue;
     }
     f.vertices.push_back(int(*i));
   }
   if (!a.failed() && f.vertices.size() < 3) {
-    a.error(a.start(), "a face needs at least 3 vertices, found " +
-                           std::to_string(f.vertices.size()));
+    a.error(a.start(),
+            "a face needs at least 3 vertices, found " + std::to_string(f.vertices.size()));
   }
   if (a.failed()) return false;
   m.p.faces.push_back(std::move(f));
@@ -93,10 +95,10 @@ bool applyNormals(MeshLines& m, Diagnostics& d) {
   const bool first = m.vertexLines.front().hasNormal;
   for (std::size_t i = 1; i < m.vertexLines.size(); ++i) {
     if (m.vertexLines[i].hasNormal != first) {
-      d.error(m.vertexLines[i].where,
-              "vertex " + std::to_string(i) + (first ? " has no normal, but vertex 0 has one"
-                                                     : " has a normal, but vertex 0 has none") +
-                  ": give every vertex a normal or none");
+      d.error(m.vertexLines[i].where, "vertex " + std::to_string(i) +
+                                          (first ? " has no normal, but vertex 0 has one"
+                                                 : " has a normal, but vertex 0 has none") +
+                                          ": give every vertex a normal or none");
       return false;
     }
   }
@@ -114,14 +116,15 @@ void warnUnusedVertices(const MeshLines& m, Diagnostics& d) {
     for (int i : f.vertices) used[std::size_t(i)] = true;
   }
   for (std::size_t i = 0; i < used.size(); ++i) {
-    if (!used[i]) d.warning(m.vertexLines[i].where, "vertex " + std::to_string(i) + " is not used by any face");
+    if (!used[i])
+      d.warning(m.vertexLines[i].where, "vertex " + std::to_string(i) + " is not used by any face");
   }
 }
 
 }  // namespace
 
-std::optional<Polyhedron> readMesh(const std::string& file, const Statement& s,
-                                   StatementArgs& args, std::vector<SourceLocation>& faceWhere) {
+std::optional<Polyhedron> readMesh(const std::string& file, const Statement& s, StatementArgs& args,
+                                   std::vector<SourceLocation>& faceWhere) {
   args.expectEnd("'mesh' (the vertices and faces follow on their own lines, up to 'end')");
   // Each line's diagnostics go where the object line's go.
   Diagnostics& d = args.diagnostics();

@@ -14,7 +14,8 @@ namespace surfsup {
 
 namespace {
 
-const char* const SHAPES = "box, rectangle, polygon, ngon, prism, cylinder, pyramid, sphere, obj, mesh";
+const char* const SHAPES =
+    "box, rectangle, polygon, ngon, prism, cylinder, pyramid, sphere, obj, mesh";
 
 std::optional<double> positive(StatementArgs& args, const std::string& what) {
   const auto v = args.real(what);
@@ -22,8 +23,7 @@ std::optional<double> positive(StatementArgs& args, const std::string& what) {
   return v;
 }
 
-std::optional<int> count(StatementArgs& args, const std::string& what, long long lo,
-                         long long hi) {
+std::optional<int> count(StatementArgs& args, const std::string& what, long long lo, long long hi) {
   const auto v = args.integer(what);
   if (!v) return std::nullopt;
   if (*v < lo || *v > hi) {
@@ -151,8 +151,8 @@ std::optional<Polyhedron> readShape(ReadContext& ctx, const std::string& file, c
   if (shape == "sphere") return readSphere(args);
   if (shape == "obj") return importFile(ctx, file, args);
   if (shape == "mesh") return readMesh(file, s, args, faceWhere);
-  args.error(shapeToken, "unknown shape '" + shape + "' for object '" + name +
-                             "'; expected one of: " + SHAPES);
+  args.error(shapeToken,
+             "unknown shape '" + shape + "' for object '" + name + "'; expected one of: " + SHAPES);
   return std::nullopt;
 }
 
@@ -167,10 +167,10 @@ void readObject(ReadContext& ctx, const std::string& file, const Statement& s, D
   const auto failed = ctx.failedObjects.find(*name);
   const bool duplicate = existing != ctx.table.objects.end() || failed != ctx.failedObjects.end();
   if (duplicate) {
-    args.error(nameToken, "duplicate object name '" + *name + "' " +
-                              firstDefined(existing != ctx.table.objects.end()
-                                               ? existing->second.where
-                                               : failed->second));
+    args.error(nameToken,
+               "duplicate object name '" + *name + "' " +
+                   firstDefined(existing != ctx.table.objects.end() ? existing->second.where
+                                                                    : failed->second));
   }
   const Token* shapeToken = args.peek();
   const auto shape = args.word("the shape of object '" + *name + "'");
@@ -178,9 +178,11 @@ void readObject(ReadContext& ctx, const std::string& file, const Statement& s, D
   std::optional<Polyhedron> p =
       shape ? readShape(ctx, file, s, args, *shape, *shapeToken, *name, faceWhere) : std::nullopt;
   if (p && !args.failed() && p->faces.size() > std::size_t(MAX_OBJECT_FACES)) {
-    args.error(*shapeToken, "object '" + *name + "' has " + std::to_string(p->faces.size()) +
-                                " faces, more than the " + std::to_string(MAX_OBJECT_FACES) +
-                                " an object may have: its shadow volume's cost grows with the square of its faces");
+    args.error(
+        *shapeToken,
+        "object '" + *name + "' has " + std::to_string(p->faces.size()) + " faces, more than the " +
+            std::to_string(MAX_OBJECT_FACES) +
+            " an object may have: its shadow volume's cost grows with the square of its faces");
     p.reset();
   }
   if (duplicate) return;

@@ -25,8 +25,8 @@ std::optional<int> side(StatementArgs& args, const std::string& what, int most =
   const auto v = args.integer(what);
   if (!v) return std::nullopt;
   if (*v < 1 || *v > most) {
-    args.error(*args.last(), what + " must be from 1 to " + std::to_string(most) +
-                                 ", found " + args.last()->text);
+    args.error(*args.last(), what + " must be from 1 to " + std::to_string(most) + ", found " +
+                                 args.last()->text);
     return std::nullopt;
   }
   return int(*v);
@@ -57,8 +57,10 @@ void readCamera(ReadContext& ctx, const std::string& file, const Line& line, Dia
              const auto v = args.real("'fov'");
              if (!v) return false;
              if (!(*v > 0.0 && *v < 180.0)) {
-               args.error(*args.last(), "'fov' (the vertical full angle in degrees) must be "
-                                        "between 0 and 180, found " + args.last()->text);
+               args.error(*args.last(),
+                          "'fov' (the vertical full angle in degrees) must be "
+                          "between 0 and 180, found " +
+                              args.last()->text);
                return false;
              }
              cam.fovDegrees = *v;
@@ -86,8 +88,9 @@ void readCamera(ReadContext& ctx, const std::string& file, const Line& line, Dia
   }
   const glm::dvec3 side = glm::cross(view, cam.up);
   if (!(glm::length(side) > 1e-12 * glm::length(view) * glm::length(cam.up))) {
-    args.error(*given.at("up"), "the camera's 'up' must not be zero or parallel to the view "
-                                "direction (look - eye)");
+    args.error(*given.at("up"),
+               "the camera's 'up' must not be zero or parallel to the view "
+               "direction (look - eye)");
     return;
   }
   ctx.table.camera = cam;
@@ -156,8 +159,8 @@ void readOption(ReadContext& ctx, const std::string& file, const Line& line, Dia
   }
   const std::optional<std::string> problem = checkOptionValue(*spec, value->text);
   if (problem) {
-    args.error(*value, "invalid value '" + value->text + "' for option '" + *name + "': " +
-                           *problem);
+    args.error(*value,
+               "invalid value '" + value->text + "' for option '" + *name + "': " + *problem);
     return;
   }
   StatementArgs rest(file, line, d, 3);

@@ -33,8 +33,8 @@ FileReader diskReader() {
     }
     struct stat st {};
     if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-      error = S_ISDIR(st.st_mode)    ? "it is a directory"
-              : S_ISFIFO(st.st_mode) ? "it is a FIFO, not a file"
+      error = S_ISDIR(st.st_mode)                          ? "it is a directory"
+              : S_ISFIFO(st.st_mode)                       ? "it is a FIFO, not a file"
               : S_ISCHR(st.st_mode) || S_ISBLK(st.st_mode) ? "it is a device, not a file"
                                                            : "it is not a regular file";
       ::close(fd);
@@ -119,8 +119,7 @@ void readInclude(ReadContext& ctx, const std::string& file, const Line& line, Di
   readFile(ctx, resolvePath(file, *path), &where, &d);
 }
 
-void readStatement(ReadContext& ctx, const std::string& file, const Statement& s,
-                   Diagnostics& d) {
+void readStatement(ReadContext& ctx, const std::string& file, const Statement& s, Diagnostics& d) {
   const Line& line = *s.line;
   const std::string& k = keyword(line);
   const SourceLocation where{file, line.number, line.tokens.front().column};
@@ -172,8 +171,9 @@ bool mayInclude(ReadContext& ctx, const std::string& path, const std::string& ke
   // Every read counts, a file included twice twice: a chain of files that each include the next
   // one twice would otherwise read 2^depth files.
   if (ctx.filesRead >= MAX_FILES_READ) {
-    includeErrors->error(*includedAt, "more than " + std::to_string(MAX_FILES_READ) +
-                                          " files read for one scene (a file included twice counts twice)");
+    includeErrors->error(*includedAt,
+                         "more than " + std::to_string(MAX_FILES_READ) +
+                             " files read for one scene (a file included twice counts twice)");
     return false;
   }
   return true;
@@ -182,15 +182,13 @@ bool mayInclude(ReadContext& ctx, const std::string& path, const std::string& ke
 // The file's text through the context's reader, or nothing after an error naming the file (at
 // the including statement when there is one).
 std::optional<std::string> readText(ReadContext& ctx, const std::string& path,
-                                    const SourceLocation* includedAt,
-                                    Diagnostics* includeErrors) {
+                                    const SourceLocation* includedAt, Diagnostics* includeErrors) {
   ++ctx.filesRead;
   std::string readError;
   std::optional<std::string> text = ctx.reader(path, readError);
   if (!text) {
     if (includedAt != nullptr) {
-      includeErrors->error(*includedAt,
-                           "cannot read included file '" + path + "': " + readError);
+      includeErrors->error(*includedAt, "cannot read included file '" + path + "': " + readError);
     } else {
       ctx.out.error({path, 0, 0}, "cannot read file: " + readError);
     }

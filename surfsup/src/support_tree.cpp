@@ -78,7 +78,9 @@ void SupportTree::search(int node, const glm::dvec3& n, double& best, int& bestI
   const int first = sl >= sr ? nd.left : nd.right;
   const int second = sl >= sr ? nd.right : nd.left;
   // A box whose bound equals the best may hold a tie with a smaller index.
-  const auto worth = [&](double bound) { return bound > best || (bound == best && bestIndex >= 0); };
+  const auto worth = [&](double bound) {
+    return bound > best || (bound == best && bestIndex >= 0);
+  };
   if (worth(std::max(sl, sr))) search(first, n, best, bestIndex);
   if (worth(std::min(sl, sr))) search(second, n, best, bestIndex);
 }

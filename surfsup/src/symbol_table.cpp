@@ -22,8 +22,8 @@ const Instance* SymbolTable::findInstance(const std::string& name) const {
 }
 
 const Light* SymbolTable::findLight(const std::string& name) const {
-  const auto it = std::find_if(lights.begin(), lights.end(),
-                               [&](const Light& l) { return l.name == name; });
+  const auto it =
+      std::find_if(lights.begin(), lights.end(), [&](const Light& l) { return l.name == name; });
   return it == lights.end() ? nullptr : &*it;
 }
 
@@ -50,16 +50,19 @@ long long SymbolTable::optionInteger(const std::string& name) const {
   return parseInteger(option(name)).value;
 }
 
-std::size_t SymbolTable::choiceIndex(const std::string& name, std::span<const std::string_view> names) const {
+std::size_t SymbolTable::choiceIndex(const std::string& name,
+                                     std::span<const std::string_view> names) const {
   const OptionSpec* spec = surfsup::findOption(name);
   if (spec == nullptr || spec->type != OptionSpec::Type::Choice) {
     throw std::invalid_argument("'" + name + "' is not a choice option");
   }
-  const bool same = std::equal(names.begin(), names.end(), spec->choices.begin(), spec->choices.end());
+  const bool same =
+      std::equal(names.begin(), names.end(), spec->choices.begin(), spec->choices.end());
   if (!same) {
     std::string given;
     for (std::string_view n : names) given += (given.empty() ? "" : ", ") + std::string(n);
-    throw std::invalid_argument("the names " + given + " are not the choices of option '" + name + "'");
+    throw std::invalid_argument("the names " + given + " are not the choices of option '" + name +
+                                "'");
   }
   const std::string value = option(name);
   return std::size_t(std::find(names.begin(), names.end(), value) - names.begin());
@@ -93,8 +96,8 @@ class Comparer {
     }
   }
   void validation(const std::string& path, const Validation& a, const Validation& b) {
-    field(path + ".validation", std::vector<bool>{a.finite, a.nonDegenerate, a.planar, a.closed,
-                                                  a.outward, a.convex},
+    field(path + ".validation",
+          std::vector<bool>{a.finite, a.nonDegenerate, a.planar, a.closed, a.outward, a.convex},
           std::vector<bool>{b.finite, b.nonDegenerate, b.planar, b.closed, b.outward, b.convex});
     field(path + ".validation.messages", a.messages, b.messages);
   }
@@ -191,13 +194,13 @@ bool equivalent(const SymbolTable& a, const SymbolTable& b, std::string* why) {
   Comparer c(why);
   c.field("files", a.files, b.files);
   if (a.objects.size() != b.objects.size()) c.differ("objects");
-  for (auto ia = a.objects.begin(), ib = b.objects.begin();
-       c.same() && ia != a.objects.end(); ++ia, ++ib) {
+  for (auto ia = a.objects.begin(), ib = b.objects.begin(); c.same() && ia != a.objects.end();
+       ++ia, ++ib) {
     c.object("object '" + ia->first + "'", ia->second, ib->second);
   }
   if (a.materials.size() != b.materials.size()) c.differ("materials");
-  for (auto ia = a.materials.begin(), ib = b.materials.begin();
-       c.same() && ia != a.materials.end(); ++ia, ++ib) {
+  for (auto ia = a.materials.begin(), ib = b.materials.begin(); c.same() && ia != a.materials.end();
+       ++ia, ++ib) {
     c.material("material '" + ia->first + "'", ia->second, ib->second);
   }
   if (a.instances.size() != b.instances.size()) c.differ("instances");

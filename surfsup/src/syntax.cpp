@@ -46,9 +46,9 @@ std::vector<Statement> statements(const LexedFile& file, Diagnostics& diagnostic
       } else {
         const Line& at = j < lines.size() ? lines[j] : line;
         const int column = j < lines.size() ? at.tokens[0].column : line.tokens[0].column;
-        diagnostics.error({file.name, at.number, column},
-                          "expected 'end' to close the mesh block opened at line " +
-                              std::to_string(line.number));
+        diagnostics.error(
+            {file.name, at.number, column},
+            "expected 'end' to close the mesh block opened at line " + std::to_string(line.number));
         i = j - 1;  // the line that ended the block is read as a statement of its own
       }
     }

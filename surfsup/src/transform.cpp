@@ -39,14 +39,10 @@ glm::dmat4 composeTransform(const std::vector<TransformStep>& steps) {
   for (const TransformStep& s : steps) {
     glm::dmat4 step(1.0);
     switch (s.kind) {
-      case TransformStep::Kind::Translate:
-        step = glm::translate(glm::dmat4(1.0), s.v);
-        break;
-      case TransformStep::Kind::Scale:
-        step = glm::scale(glm::dmat4(1.0), s.v);
-        break;
+      case TransformStep::Kind::Translate: step = glm::translate(glm::dmat4(1.0), s.v); break;
+      case TransformStep::Kind::Scale: step = glm::scale(glm::dmat4(1.0), s.v); break;
       case TransformStep::Kind::Rotate: {
-        const glm::dvec3 axis = s.axis == 'x' ? glm::dvec3(1, 0, 0)
+        const glm::dvec3 axis = s.axis == 'x'   ? glm::dvec3(1, 0, 0)
                                 : s.axis == 'y' ? glm::dvec3(0, 1, 0)
                                                 : glm::dvec3(0, 0, 1);
         step = rotation(glm::radians(s.degrees), axis);  // a unit axis: glm's normalize is exact

@@ -220,8 +220,7 @@ class Checker {
       for (std::size_t i = 0; i < k; ++i) {
         if (std::count(face.vertices.begin(), face.vertices.end(), face.vertices[i]) > 1) {
           report({Check::NonDegenerate, f, face.vertices[i], -1, -1,
-                  where + " uses vertex " + std::to_string(face.vertices[i]) +
-                      " more than once"});
+                  where + " uses vertex " + std::to_string(face.vertices[i]) + " more than once"});
           break;
         }
       }
@@ -239,8 +238,8 @@ class Checker {
       const int b = face.vertices[(i + 1) % k];
       if (glm::length(m_p.vertices[std::size_t(b)] - m_p.vertices[std::size_t(a)]) <= m_edge) {
         report({Check::NonDegenerate, f, -1, std::min(a, b), std::max(a, b),
-                "face " + std::to_string(f) + " has an edge of zero length, " +
-                    std::to_string(a) + "-" + std::to_string(b)});
+                "face " + std::to_string(f) + " has an edge of zero length, " + std::to_string(a) +
+                    "-" + std::to_string(b)});
         return false;
       }
     }
@@ -293,7 +292,8 @@ class Checker {
       // The signed distance of `next` from the line of the edge that arrives at `here`.
       if (cross / glm::length(e1) < -m_distance) {
         report({Check::Convex, f, face.vertices[i], -1, -1,
-                "face " + std::to_string(f) + " is not a convex polygon: it turns the other way at vertex " +
+                "face " + std::to_string(f) +
+                    " is not a convex polygon: it turns the other way at vertex " +
                     std::to_string(face.vertices[i])});
         return;
       }
@@ -312,10 +312,9 @@ class Checker {
       std::vector<int> faces;
       for (const EdgeUse& u : e.uses) faces.push_back(u.face);
       if (e.uses.size() != 2) {
-        const std::string used = e.uses.size() == 1
-                                     ? "1 face (face " + joinInts(faces) + ")"
-                                     : std::to_string(e.uses.size()) + " faces (faces " +
-                                           joinInts(faces) + ")";
+        const std::string used = e.uses.size() == 1 ? "1 face (face " + joinInts(faces) + ")"
+                                                    : std::to_string(e.uses.size()) +
+                                                          " faces (faces " + joinInts(faces) + ")";
         report({Check::Closed, faces.front(), -1, e.a, e.b,
                 name + " is used by " + used + ": the surface is not closed"});
       } else if (e.uses[0].forward == e.uses[1].forward) {

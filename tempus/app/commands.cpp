@@ -20,7 +20,8 @@ bool applyEdits(const SceneEdits& edits, surfsup::SymbolTable& table) {
   for (const std::string& edit : edits.options) {
     const std::size_t eq = edit.find('=');
     if (eq == std::string::npos || eq == 0) {
-      std::cerr << "tempus: error: --option '" << edit << "': expected NAME=VALUE, e.g. fusion=union\n";
+      std::cerr << "tempus: error: --option '" << edit
+                << "': expected NAME=VALUE, e.g. fusion=union\n";
       return false;
     }
     const std::string name = edit.substr(0, eq);
@@ -50,7 +51,8 @@ bool applyEdits(const SceneEdits& edits, surfsup::SymbolTable& table) {
     }
   }
   if (edits.points && (*edits.points < 1 || *edits.points > MAX_POINTS_PER_LIGHT)) {
-    std::cerr << "tempus: error: --points " << *edits.points << ": expected 1 to " << MAX_POINTS_PER_LIGHT << "\n";
+    std::cerr << "tempus: error: --points " << *edits.points << ": expected 1 to "
+              << MAX_POINTS_PER_LIGHT << "\n";
     return false;
   }
   for (surfsup::Light& light : table.lights) {
@@ -110,7 +112,8 @@ bool parseSize(const std::string& text, SceneOverrides& overrides) {
   const std::optional<long long> w = sizeSide(all.substr(0, x));
   const std::optional<long long> h = sizeSide(all.substr(x + 1));
   if (!w || !h || *w < 1 || *h < 1 || *w > MAX_RENDER_SIDE || *h > MAX_RENDER_SIDE) {
-    std::cerr << "tempus: error: --size " << text << ": each side must be from 1 to " << MAX_RENDER_SIDE << "\n";
+    std::cerr << "tempus: error: --size " << text << ": each side must be from 1 to "
+              << MAX_RENDER_SIDE << "\n";
     return false;
   }
   overrides.width = int(*w);

@@ -37,7 +37,8 @@ imageio::Image shrink(const imageio::Image& image, int width, int height) {
         }
       }
       std::uint8_t* q = out.row(y) + std::size_t(x) * std::size_t(c);
-      for (int k = 0; k < c; ++k) q[k] = std::uint8_t(std::lround(area > 0.0 ? sum[std::size_t(k)] / area : 0.0));
+      for (int k = 0; k < c; ++k)
+        q[k] = std::uint8_t(std::lround(area > 0.0 ? sum[std::size_t(k)] / area : 0.0));
     }
   }
   return out;
@@ -45,7 +46,8 @@ imageio::Image shrink(const imageio::Image& image, int width, int height) {
 
 std::string figureLabel(const std::string& stem) {
   if (stem.size() > 3 && stem.compare(0, 3, "fig") == 0 &&
-      std::all_of(stem.begin() + 3, stem.end(), [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); })) {
+      std::all_of(stem.begin() + 3, stem.end(),
+                  [](char ch) { return std::isdigit(static_cast<unsigned char>(ch)); })) {
     return "FIG " + std::to_string(std::stoi(stem.substr(3)));
   }
   std::string label = stem;
@@ -90,7 +92,7 @@ imageio::Image composeContactSheet(const std::vector<SheetEntry>& entries,
     // The label, centred under the thumbnail, cut to the cell's width.
     std::string label = entries[k].label.substr(0, std::size_t(std::max(0, (cellW - 2) / 7)));
     const int lx = cx + (cellW - 7 * int(label.size())) / 2;
-    const int labelTop = ty + th + 2;  // image row of the cell's top
+    const int labelTop = ty + th + 2;                  // image row of the cell's top
     const int line = SHEET_SIDE - 1 - (labelTop + 8);  // device line of the cell's bottom row
     words.write(textWords(label, lx, line, 07));
   }

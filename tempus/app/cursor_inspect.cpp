@@ -15,7 +15,8 @@ namespace spd = grinnell::protocol::spd;
 using grinnell::protocol::Word;
 
 std::optional<CursorPick> readCursorPick(grinnell::protocol::WordSink& words,
-                                         const grinnell::device::Device& device, int width, int height) {
+                                         const grinnell::device::Device& device, int width,
+                                         int height) {
   // FIDELITY: the host looks at the interrupt flag first instead of blocking in the read.
   if (!device.interruptPending()) return std::nullopt;
   std::array<Word, 2> answer{};
@@ -40,7 +41,8 @@ void printPick(std::ostream& out, const CursorPick& pick, const Scene& scene,
                const FrameGeometry& geometry, bool trace) {
   if (!pick.inside) {
     out << "cursor at device element " << pick.x << ", line " << scene.height - 1 - pick.y
-        << ": outside the " << scene.width << "x" << scene.height << " image\n" << std::flush;
+        << ": outside the " << scene.width << "x" << scene.height << " image\n"
+        << std::flush;
     return;
   }
   PrintingTrace steps(out, scene);

@@ -30,7 +30,8 @@ struct CursorPick {
 // When ENTER has been pressed: reads the interrupt word and cursor 1's position through `words`
 // (whose first sink answers the reads) and returns the pixel; nothing when no ENTER is pending.
 std::optional<CursorPick> readCursorPick(grinnell::protocol::WordSink& words,
-                                         const grinnell::device::Device& device, int width, int height);
+                                         const grinnell::device::Device& device, int width,
+                                         int height);
 
 // Prints the record of the picked cell (and, with `trace`, every step of the shadow algorithm
 // for it), as tempus inspect does; a pick off the image says so.

@@ -47,7 +47,9 @@ bool DeviceRoute::open(const std::string& device, bool window, grinnell::device:
                        DeviceLayout layout, std::string& error, int& exitCode) {
   if (grinnell::link::isLinkAddress(device)) {
     grinnell::link::LinkOptions options;
-    options.onWaiting = [](const std::string& text) { std::cerr << "tempus: waiting: " << text << "\n"; };
+    options.onWaiting = [](const std::string& text) {
+      std::cerr << "tempus: waiting: " << text << "\n";
+    };
     m_parts->link = grinnell::link::LinkSink::connect(device, options, error);
     if (!m_parts->link) {
       exitCode = EXIT_ENVIRONMENT;
@@ -57,7 +59,8 @@ bool DeviceRoute::open(const std::string& device, bool window, grinnell::device:
     const std::string remote = m_parts->link->deviceConfig();
     if (remote.substr(0, remote.find(':')) != deviceLayoutName(layout)) {
       error = "the server's device is '" + remote + "', the words are for '" +
-              std::string(deviceLayoutName(layout)) + "' (use --config " + remote.substr(0, remote.find(':')) + ")";
+              std::string(deviceLayoutName(layout)) + "' (use --config " +
+              remote.substr(0, remote.find(':')) + ")";
       exitCode = EXIT_BAD_INPUT;
       return false;
     }
@@ -89,7 +92,8 @@ void DeviceRoute::nameWindow(const std::string& name, int boxes, int width, int 
 #ifdef GRINNELL_HAVE_WINDOW
   if (!m_parts->view) return;
   m_parts->view->setName(name, boxes);
-  if (width > 0 && height > 0) m_parts->view->setPictureCentre({unsigned(width / 2), unsigned(height / 2)});
+  if (width > 0 && height > 0)
+    m_parts->view->setPictureCentre({unsigned(width / 2), unsigned(height / 2)});
   m_parts->view->setSnapshotHandler([name](const grinnell::device::VideoFrame& frame) {
     return imageio::writeSnapshot(name, frame.width, frame.height, frame.rgb);
   });
@@ -132,7 +136,8 @@ void DeviceRoute::hold(double seconds) {
   if (!m_parts->view) return;
   const auto start = std::chrono::steady_clock::now();
   while (!m_parts->view->quit() && cli::stopSignal() == 0) {
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (seconds >= 0.0 && elapsed >= seconds) break;
     m_parts->view->waitFor(seconds >= 0.0 ? std::min(0.05, seconds - elapsed) : 0.05, false);
   }
@@ -175,7 +180,8 @@ void DeviceRoute::serve(double seconds) {
 }
 
 cli::RunGate DeviceRoute::runGate(cli::Progress& progress) {
-  return cli::RunGate("tempus", [this](double s) { serve(s); }, [this] { return windowQuit(); }, &progress);
+  return cli::RunGate(
+      "tempus", [this](double s) { serve(s); }, [this] { return windowQuit(); }, &progress);
 }
 
 void DeviceRoute::setRunKeys(cli::RunGate& gate) {

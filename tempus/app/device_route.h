@@ -31,8 +31,8 @@ class DeviceRoute {
   // Connects to the server (waiting while it serves another client) and checks that its device
   // has the layout the words are for; opens the window (without a display: a warning, no
   // window). False with `error` and the exit code when the link cannot be made.
-  bool open(const std::string& device, bool window, grinnell::device::Device& local, DeviceLayout layout,
-            std::string& error, int& exitCode);
+  bool open(const std::string& device, bool window, grinnell::device::Device& local,
+            DeviceLayout layout, std::string& error, int& exitCode);
   // The sinks in the tee's order: the link first (it answers reads), the local device, the
   // trace, the window.
   std::vector<grinnell::protocol::WordSink*> sinks(grinnell::protocol::WordSink& local,

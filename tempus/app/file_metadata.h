@@ -17,11 +17,12 @@ std::string programVersion();
 // A picture of the video output: display codes, described as sRGB, with the program, the scene's
 // file name, the device configuration and the colour map (or "none: the image bypassed the
 // device" for a frame too large for it).
-imageio::Metadata videoMetadata(const std::string& scenePath, bool throughDevice, DeviceLayout layout,
-                                ColourMapKind colourMap);
+imageio::Metadata videoMetadata(const std::string& scenePath, bool throughDevice,
+                                DeviceLayout layout, ColourMapKind colourMap);
 
 // The records: no colour space, the program, the scene's file name, the camera as pbrt writes it
 // (worldToCamera and worldToNDC) and each light's kind, n and sampling.
-imageio::Metadata recordsMetadata(const std::string& scenePath, const Scene& scene, const surfsup::SymbolTable& table);
+imageio::Metadata recordsMetadata(const std::string& scenePath, const Scene& scene,
+                                  const surfsup::SymbolTable& table);
 
 }  // namespace tempus::app

@@ -40,14 +40,16 @@ void addEditOptions(CLI::App& cmd, tempus::app::SceneEdits& edits) {
                  "fusion=union, volumes=counting (repeatable; docs/surfsup-format.md)");
   cmd.add_option("--sampling", edits.sampling, "Point sets of every distributed light")
       ->transform(cli::choice(surfsup::SAMPLING_NAMES));
-  cmd.add_option("--points", edits.points, "The number n of point sources of every distributed light")
+  cmd.add_option("--points", edits.points,
+                 "The number n of point sources of every distributed light")
       ->transform(cli::decimal<int>());
 }
 
 // The device path's options of tempus render (docs/box-writer.md, docs/live.md).
 void addDeviceOptions(CLI::App& renderCmd, tempus::app::RenderArgs& render) {
-  renderCmd.add_option("--config", render.config,
-                       "Device configuration: default (Utah, 3 x 8 bits) or maryland (4:4:4, 480 lines)")
+  renderCmd
+      .add_option("--config", render.config,
+                  "Device configuration: default (Utah, 3 x 8 bits) or maryland (4:4:4, 480 lines)")
       ->transform(cli::choice(tempus::DEVICE_LAYOUT_NAMES));
   renderCmd.add_option("--lut", render.lut, "Colour maps the host loads (default identity)")
       ->transform(cli::choice(tempus::COLOUR_MAP_NAMES));
@@ -55,16 +57,22 @@ void addDeviceOptions(CLI::App& renderCmd, tempus::app::RenderArgs& render) {
                        "Record every word and box mark to a trace file (gmr27 replay, disasm)");
   renderCmd.add_flag("--unpacker", render.unpacker,
                      "Send the boxes through the byte unpacker (default configuration only)");
-  renderCmd.add_option("--device", render.device,
-                       "Where the device is: local (in this process) or unix:PATH (a gmr27 serve "
-                       "socket; readback goes over the link, the file still comes from these words)");
-  renderCmd.add_flag("--window", render.window,
-                     "Show the boxes arriving in a window (keys: H; Space pauses, N steps, Escape stops)");
-  renderCmd.add_flag("--paused", render.paused, "With --window: start paused, before the first box");
-  renderCmd.add_option("--scale", render.scale, "Window pixels per device pixel, 1 to 4 (the window can be resized)")
+  renderCmd.add_option(
+      "--device", render.device,
+      "Where the device is: local (in this process) or unix:PATH (a gmr27 serve "
+      "socket; readback goes over the link, the file still comes from these words)");
+  renderCmd.add_flag(
+      "--window", render.window,
+      "Show the boxes arriving in a window (keys: H; Space pauses, N steps, Escape stops)");
+  renderCmd.add_flag("--paused", render.paused,
+                     "With --window: start paused, before the first box");
+  renderCmd
+      .add_option("--scale", render.scale,
+                  "Window pixels per device pixel, 1 to 4 (the window can be resized)")
       ->check(CLI::Range(1, 4));
-  renderCmd.add_option("--hold", render.hold,
-                       "After the render, keep the window SECONDS (default: until Escape or closed)")
+  renderCmd
+      .add_option("--hold", render.hold,
+                  "After the render, keep the window SECONDS (default: until Escape or closed)")
       ->check(cli::finite(0.0, 3600.0));
 }
 
@@ -74,18 +82,22 @@ CLI::App* addRenderCommand(CLI::App& app, tempus::app::RenderArgs& render) {
       "Render a scene through the emulated GMR-27 and write its video output to an image file "
       "(an image larger than 512x512 bypasses the device)");
   renderCmd->add_option("scene", render.scene, "The .surf scene file")->required();
-  renderCmd->add_option("-o,--output", render.output,
-                        "The image file (the format follows the extension); without it <scene>.png, "
-                        "or with --window nothing");
+  renderCmd->add_option(
+      "-o,--output", render.output,
+      "The image file (the format follows the extension); without it <scene>.png, "
+      "or with --window nothing");
   renderCmd->add_option("--records", render.records,
                         "Also write the frame's cell records as a multichannel OpenEXR file");
   renderCmd->add_option("--size", render.size, "Image size WxH, overriding the scene's");
-  renderCmd->add_option("--box", render.box, "Buffer box size N (N x N boxes), overriding the scene's")
+  renderCmd
+      ->add_option("--box", render.box, "Buffer box size N (N x N boxes), overriding the scene's")
       ->transform(cli::decimal<int>());
   renderCmd->add_option("--threads", render.threads, "Threads computing boxes (0: one per core)")
-      ->transform(cli::decimal<int>())->check(CLI::Range(0, 256));
+      ->transform(cli::decimal<int>())
+      ->check(CLI::Range(0, 256));
   renderCmd->add_flag("--no-shadows", render.noShadows, "Render without shadows");
-  renderCmd->add_option("--seed", render.seed, "Replace every distributed light's seed (0 to 2^64-1)")
+  renderCmd
+      ->add_option("--seed", render.seed, "Replace every distributed light's seed (0 to 2^64-1)")
       ->transform(cli::decimal<std::uint64_t>());
   renderCmd->add_option("--order", render.order, "Box order (default rows)")
       ->transform(cli::choice(tempus::BOX_ORDER_NAMES));
@@ -100,7 +112,8 @@ CLI::App* addRenderCommand(CLI::App& app, tempus::app::RenderArgs& render) {
 CLI::App* addPointsCommand(CLI::App& app, tempus::app::PointsArgs& points) {
   CLI::App* pointsCmd = app.add_subcommand("points", "Print every light's point-source set");
   pointsCmd->add_option("scene", points.scene, "The .surf scene file")->required();
-  pointsCmd->add_option("--seed", points.seed, "Replace every distributed light's seed (0 to 2^64-1)")
+  pointsCmd
+      ->add_option("--seed", points.seed, "Replace every distributed light's seed (0 to 2^64-1)")
       ->transform(cli::decimal<std::uint64_t>());
   addEditOptions(*pointsCmd, points.edits);
   const std::string format =
@@ -116,13 +129,18 @@ CLI::App* addInspectCommand(CLI::App& app, tempus::app::InspectArgs& inspect) {
   CLI::App* inspectCmd =
       app.add_subcommand("inspect", "Print the cell record at pixel (X, Y), Y from the top");
   inspectCmd->add_option("scene", inspect.scene, "The .surf scene file")->required();
-  inspectCmd->add_option("x", inspect.x, "Pixel column")->required()->transform(cli::decimal<int>());
-  inspectCmd->add_option("y", inspect.y, "Pixel row, from the top")->required()->transform(cli::decimal<int>());
+  inspectCmd->add_option("x", inspect.x, "Pixel column")
+      ->required()
+      ->transform(cli::decimal<int>());
+  inspectCmd->add_option("y", inspect.y, "Pixel row, from the top")
+      ->required()
+      ->transform(cli::decimal<int>());
   inspectCmd->add_flag("--trace", inspect.trace,
                        "Print every step of the shadow algorithm for the cell");
   inspectCmd->add_option("--size", inspect.size, "Image size WxH, overriding the scene's");
   inspectCmd->add_flag("--no-shadows", inspect.noShadows, "Inspect without shadows");
-  inspectCmd->add_option("--seed", inspect.seed, "Replace every distributed light's seed (0 to 2^64-1)")
+  inspectCmd
+      ->add_option("--seed", inspect.seed, "Replace every distributed light's seed (0 to 2^64-1)")
       ->transform(cli::decimal<std::uint64_t>());
   addEditOptions(*inspectCmd, inspect.edits);
   inspectCmd->footer(cli::footerFor("tempus inspect"));
@@ -133,9 +151,10 @@ CLI::App* addInspectCommand(CLI::App& app, tempus::app::InspectArgs& inspect) {
 
 int main(int argc, char** argv) {
   fileio::checkStandardOutputAtExit("tempus: error: ");
-  CLI::App app{"tempus: the TEMPUS renderer of Shapiro and Badler (1984), with umbra and penumbra "
-               "shadows from distributed light sources.\n"
-               "Each subcommand's --help lists its exit codes."};
+  CLI::App app{
+      "tempus: the TEMPUS renderer of Shapiro and Badler (1984), with umbra and penumbra "
+      "shadows from distributed light sources.\n"
+      "Each subcommand's --help lists its exit codes."};
   app.set_version_flag("--version", tempus_version::line("tempus"));
   app.require_subcommand(1);
   tempus::app::RenderArgs render;

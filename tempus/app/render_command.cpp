@@ -72,9 +72,10 @@ void printLegend(std::ostream& out, const std::string& view, const IndexCoder& c
   out << "legend of --view " << view << ":\n";
   char line[64];
   for (const LegendEntry& e : legend) {
-    const PaletteColour c = e.index < coder.palette().size() ? coder.palette()[e.index] : PaletteColour{};
-    std::snprintf(line, sizeof line, "  index %4u  colour %3u %3u %3u  ", e.index, unsigned(c.r), unsigned(c.g),
-                  unsigned(c.b));
+    const PaletteColour c =
+        e.index < coder.palette().size() ? coder.palette()[e.index] : PaletteColour{};
+    std::snprintf(line, sizeof line, "  index %4u  colour %3u %3u %3u  ", e.index, unsigned(c.r),
+                  unsigned(c.g), unsigned(c.b));
     out << line << e.label << "\n";
   }
   out << std::flush;
@@ -89,8 +90,9 @@ class RenderRun {
 
   // The run, phase by phase; the exit code, with the failure's line printed once.
   int run() {
-    const bool done = planArguments() && readScene() && fitDevice() && makeOutputs() && openRoute() &&
-                      assembleSinks() && startGate() && renderBoxes() && sayLegendAndNotes() && commit();
+    const bool done = planArguments() && readScene() && fitDevice() && makeOutputs() &&
+                      openRoute() && assembleSinks() && startGate() && renderBoxes() &&
+                      sayLegendAndNotes() && commit();
     if (done) afterCommit();
     if (!m_line.empty()) std::cerr << "tempus: " << m_line << "\n";
     return m_code;
@@ -165,7 +167,8 @@ class RenderRun {
 
 // The options checked before the scene is read.
 bool RenderRun::planArguments() {
-  if (!parseSize(m_args.size, m_overrides) || !parseBox(m_args.box, m_overrides)) return fail(EXIT_BAD_INPUT, "");
+  if (!parseSize(m_args.size, m_overrides) || !parseBox(m_args.box, m_overrides))
+    return fail(EXIT_BAD_INPUT, "");
   if (m_args.noShadows) m_overrides.shadows = false;
   m_overrides.seed = m_args.seed;
   if (!planDevice()) return false;
@@ -186,8 +189,9 @@ bool RenderRun::planDevice() {
   m_writer.layout = m_args.config;
   m_writer.colourMap = m_args.lut;
   if (m_args.unpacker) m_writer.encoding = BoxEncoding::ByteUnpacker;
-  m_nonDefaultDevice = m_writer.layout != DeviceLayout::Default || m_writer.colourMap != ColourMapKind::Identity ||
-                       m_args.unpacker || !m_args.trace.empty() || m_args.device != "local" || m_args.window;
+  m_nonDefaultDevice = m_writer.layout != DeviceLayout::Default ||
+                       m_writer.colourMap != ColourMapKind::Identity || m_args.unpacker ||
+                       !m_args.trace.empty() || m_args.device != "local" || m_args.window;
   return true;
 }
 
@@ -206,15 +210,18 @@ bool RenderRun::readScene() {
 bool RenderRun::fitDevice() {
   const Scene& scene = *m_scene;
   m_throughDevice = scene.width <= DEVICE_SIDE && scene.height <= DEVICE_SIDE;
-  const std::string larger = "a " + std::to_string(scene.width) + "x" + std::to_string(scene.height) +
+  const std::string larger = "a " + std::to_string(scene.width) + "x" +
+                             std::to_string(scene.height) +
                              " image is larger than the device's 512 x 512 memory";
   if (m_throughDevice) {
     const auto refusal = boxWriterRefusal(scene.width, scene.height, m_writer);
     return refusal ? fail(EXIT_BAD_INPUT, *refusal) : true;
   }
   if (m_nonDefaultDevice) {
-    return fail(EXIT_BAD_INPUT,
-                larger + ", so --config, --lut, --unpacker, --trace, --device and --window cannot apply to it");
+    return fail(
+        EXIT_BAD_INPUT,
+        larger +
+            ", so --config, --lut, --unpacker, --trace, --device and --window cannot apply to it");
   }
   if (m_writer.zoom.factor != 1) {
     return fail(EXIT_BAD_INPUT, larger + ", so the scene's zoom (option zoom) cannot apply to it");
@@ -227,13 +234,17 @@ bool RenderRun::fitDevice() {
 // fails at once; all are committed together after it (render_outputs.h).
 bool RenderRun::makeOutputs() {
   // Without -o: <scene>.png, except with --window, where the user only asked to look.
-  m_output = !m_args.output.empty() ? m_args.output : m_args.window ? "" : defaultOutput(m_args.scene);
-  if (refuseSameFiles(m_args, m_output, m_table, m_scene->boxCount())) return fail(EXIT_BAD_INPUT, "");
+  m_output = !m_args.output.empty() ? m_args.output
+             : m_args.window        ? ""
+                                    : defaultOutput(m_args.scene);
+  if (refuseSameFiles(m_args, m_output, m_table, m_scene->boxCount()))
+    return fail(EXIT_BAD_INPUT, "");
   // The geometry before the writer: a teaching view's coder (teaching.h) needs it.
   m_geometry.emplace(prepareFrame(*m_scene, m_teaching.frameOptions()));
   m_session.emplace(m_teaching, *m_scene, *m_geometry);
   std::string error;
-  if (int code = EXIT_OK; !m_session->bind(m_throughDevice, m_writer, error, code)) return fail(code, error);
+  if (int code = EXIT_OK; !m_session->bind(m_throughDevice, m_writer, error, code))
+    return fail(code, error);
   if (!m_outputs.create(m_args, m_output, error)) return fail(EXIT_ENVIRONMENT, error);
   m_outputs.keepsFramesOf(*m_session);
   if (m_outputs.trace()) {
@@ -256,7 +267,8 @@ bool RenderRun::openRoute() {
   m_route.setWindowScale(m_args.scale);
   std::string error;
   int code = EXIT_OK;
-  if (m_throughDevice && !m_route.open(m_args.device, m_args.window, *m_device, m_writer.layout, error, code)) {
+  if (m_throughDevice &&
+      !m_route.open(m_args.device, m_args.window, *m_device, m_writer.layout, error, code)) {
     return fail(code, error);
   }
   m_route.nameWindow(m_name, m_scene->boxCount(), m_scene->width, m_scene->height);
@@ -268,7 +280,8 @@ bool RenderRun::openRoute() {
 // The boxes' sinks: the box writer, or for a frame too large for the device the image streamed to
 // its file box by box (memory stays bounded by the boxes in flight); the records likewise.
 bool RenderRun::assembleSinks() {
-  m_pictureMetadata = videoMetadata(m_args.scene, m_throughDevice, m_writer.layout, m_writer.colourMap);
+  m_pictureMetadata =
+      videoMetadata(m_args.scene, m_throughDevice, m_writer.layout, m_writer.colourMap);
   m_recordsMetadata = recordsMetadata(m_args.scene, *m_scene, m_table);
   std::string error;
   if (m_throughDevice) {
@@ -310,7 +323,8 @@ bool RenderRun::startGate() {
 // The session around the picture's sink: the pace before each box, the overlay after it.
 void RenderRun::attachTeaching() {
   cli::RunGate& gate = *m_gate;
-  m_session->attach(*m_sinks.front(), *m_words, *m_device, [&gate](double s) { return gate.pace(s); });
+  m_session->attach(*m_sinks.front(), *m_words, *m_device,
+                    [&gate](double s) { return gate.pace(s); });
   m_session->onGifFrame([this](int done, int total) {
     if (done == 1) m_progress->begin(m_name + " GIF", total, "frame");
     m_progress->update(done);
@@ -362,8 +376,8 @@ bool RenderRun::commit() {
   if (m_throughDevice && !m_route.finish(error)) return fail(EXIT_ENVIRONMENT, error);
   if (m_events > 0) {
     // The writer's words are meant to cause none; say so if they did, but the picture stands.
-    std::cerr << "tempus: warning: the device reported " << m_events << " event(s); the first: " << m_firstEvent
-              << "\n";
+    std::cerr << "tempus: warning: the device reported " << m_events
+              << " event(s); the first: " << m_firstEvent << "\n";
   }
   if (commitFiles(error)) return true;
   if (m_gate->stopRequested()) return stopped(" while its files were being made");
@@ -375,7 +389,8 @@ bool RenderRun::commit() {
 // bypassed it and its picture and records were streamed. False with `error`.
 bool RenderRun::commitFiles(std::string& error) {
   // The teaching files first: a frame that failed during the render is the first error to report.
-  if (m_teaching.active() && !m_session->finish(m_outputs.frameList(), m_outputs.gif(), error)) return false;
+  if (m_teaching.active() && !m_session->finish(m_outputs.frameList(), m_outputs.gif(), error))
+    return false;
   if (m_outputs.hasImage() && m_throughDevice) {
     imageio::Image picture = videoWindow(*m_device, m_scene->width, m_scene->height);
     picture.metadata = m_pictureMetadata;
@@ -398,10 +413,12 @@ bool RenderRun::commitFiles(std::string& error) {
 // --inspect or the hold.
 void RenderRun::afterCommit() {
   const std::string boxes = std::to_string(m_scene->boxCount()) + " boxes";
-  m_progress->finish(m_outputs.any() ? "wrote " + m_outputs.names() + " (" + boxes + ")"
-                                     : "rendered " + m_name + " (" + boxes + "); nothing written (no -o)");
+  m_progress->finish(m_outputs.any()
+                         ? "wrote " + m_outputs.names() + " (" + boxes + ")"
+                         : "rendered " + m_name + " (" + boxes + "); nothing written (no -o)");
   if (m_route.windowOpen()) m_gate->complete(true);
-  if (m_teaching.pace.kind == Pace::Kind::Vax) std::cerr << "tempus: " << m_session->modelSummary() << "\n";
+  if (m_teaching.pace.kind == Pace::Kind::Vax)
+    std::cerr << "tempus: " << m_session->modelSummary() << "\n";
   if (!m_legend.empty() && m_throughDevice && !m_args.teaching.legend && m_route.windowOpen()) {
     grinnell::device::DeviceSink legendSink(*m_device);
     WordTee legendWordsTee(m_route.sinks(legendSink, nullptr));

@@ -33,7 +33,8 @@ bool open(const std::string& path, std::unique_ptr<fileio::OutputFile>& out, std
 
 }  // namespace
 
-bool refuseSameFiles(const std::vector<fileio::NamedFile>& outputs, const surfsup::SymbolTable& table) {
+bool refuseSameFiles(const std::vector<fileio::NamedFile>& outputs,
+                     const surfsup::SymbolTable& table) {
   std::vector<fileio::NamedFile> named;
   for (const fileio::NamedFile& f : outputs) {
     if (!f.path.empty()) named.push_back(f);
@@ -42,11 +43,14 @@ bool refuseSameFiles(const std::vector<fileio::NamedFile>& outputs, const surfsu
   return same && refuse(*same);
 }
 
-bool refuseSameFiles(const RenderArgs& args, const std::string& image, const surfsup::SymbolTable& table,
-                     int boxCount) {
+bool refuseSameFiles(const RenderArgs& args, const std::string& image,
+                     const surfsup::SymbolTable& table, int boxCount) {
   const std::string& frames = args.teaching.frames;
-  if (refuseSameFiles({{image, "-o"}, {args.records, "--records"}, {args.trace, "--trace"},
-                       {args.teaching.gif, "--gif"}, {frameListPath(frames), "--frames"}},
+  if (refuseSameFiles({{image, "-o"},
+                       {args.records, "--records"},
+                       {args.trace, "--trace"},
+                       {args.teaching.gif, "--gif"},
+                       {frameListPath(frames), "--frames"}},
                       table)) {
     return true;
   }
@@ -60,21 +64,24 @@ bool refuseSameFiles(const RenderArgs& args, const std::string& image, const sur
 RenderOutputs::~RenderOutputs() {
   const int kept = m_session ? m_session->framesWritten() : 0;
   if (m_committed || kept == 0) return;
-  std::cerr << "tempus: note: the " << kept << (kept == 1 ? " frame" : " frames") << " written before the failure "
-            << (kept == 1 ? "is" : "are") << " kept in '" << m_session->framesFolder()
+  std::cerr << "tempus: note: the " << kept << (kept == 1 ? " frame" : " frames")
+            << " written before the failure " << (kept == 1 ? "is" : "are") << " kept in '"
+            << m_session->framesFolder()
             << "' (each a complete file); no other output was written\n";
 }
 
 bool RenderOutputs::create(const RenderArgs& args, const std::string& image, std::string& error) {
-  return open(image, m_image, error) && open(args.records, m_records, error) && open(args.trace, m_trace, error) &&
-         open(args.teaching.gif, m_gif, error) && open(frameListPath(args.teaching.frames), m_frameList, error);
+  return open(image, m_image, error) && open(args.records, m_records, error) &&
+         open(args.trace, m_trace, error) && open(args.teaching.gif, m_gif, error) &&
+         open(frameListPath(args.teaching.frames), m_frameList, error);
 }
 
 bool RenderOutputs::any() const { return !names().empty(); }
 
 std::string RenderOutputs::names() const {
   std::string out;
-  for (const fileio::OutputFile* o : {m_image.get(), m_records.get(), m_trace.get(), m_gif.get(), m_frameList.get()}) {
+  for (const fileio::OutputFile* o :
+       {m_image.get(), m_records.get(), m_trace.get(), m_gif.get(), m_frameList.get()}) {
     if (!o) continue;
     if (!out.empty()) out += ", ";
     out += o->path();
@@ -84,7 +91,8 @@ std::string RenderOutputs::names() const {
 
 bool RenderOutputs::commit(std::string& error) {
   fileio::CommitGroup group;
-  for (fileio::OutputFile* o : {m_image.get(), m_records.get(), m_trace.get(), m_gif.get(), m_frameList.get()}) {
+  for (fileio::OutputFile* o :
+       {m_image.get(), m_records.get(), m_trace.get(), m_gif.get(), m_frameList.get()}) {
     if (o) group.add(*o);
   }
   m_committed = group.commit(error);

@@ -22,10 +22,11 @@ namespace tempus::app {
 
 // True, with "tempus: error: ..." printed, when an output is one of the scene's files or another
 // output. Empty paths are no outputs.
-bool refuseSameFiles(const std::vector<fileio::NamedFile>& outputs, const surfsup::SymbolTable& table);
+bool refuseSameFiles(const std::vector<fileio::NamedFile>& outputs,
+                     const surfsup::SymbolTable& table);
 // The same for every output of `tempus render` (the image, records, trace, GIF and frames).
-bool refuseSameFiles(const RenderArgs& args, const std::string& image, const surfsup::SymbolTable& table,
-                     int boxCount);
+bool refuseSameFiles(const RenderArgs& args, const std::string& image,
+                     const surfsup::SymbolTable& table, int boxCount);
 
 class RenderOutputs {
  public:

@@ -87,7 +87,8 @@ struct FigureSetup {
   std::optional<TeachingSession> session;
 };
 
-int setUpFigure(const fs::path& scenePath, const fs::path& output, const ReproduceArgs& args, FigureSetup& f) {
+int setUpFigure(const fs::path& scenePath, const fs::path& output, const ReproduceArgs& args,
+                FigureSetup& f) {
   f.scene = loadScene(scenePath.string(), SceneOverrides{}, &f.table);
   if (!f.scene) return EXIT_BAD_INPUT;
   if (refuseSameFiles({{output.string(), "the figure"}}, f.table)) return EXIT_BAD_INPUT;
@@ -113,8 +114,9 @@ int setUpFigure(const fs::path& scenePath, const fs::path& output, const Reprodu
 // One figure through the shared device: 0, FIGURE_STOPPED, or the exit code of its failure
 // (reported).
 int renderFigure(const fs::path& scenePath, const fs::path& outDir, const ReproduceArgs& args,
-                 grinnell::device::Device& device, DeviceRoute& route, Figure& figure, BoxPool& pool,
-                 cli::RunGate& gate, cli::Progress& progress, const std::string& counting) {
+                 grinnell::device::Device& device, DeviceRoute& route, Figure& figure,
+                 BoxPool& pool, cli::RunGate& gate, cli::Progress& progress,
+                 const std::string& counting) {
   const fs::path output = outDir / (scenePath.stem().string() + ".png");
   FigureSetup f;
   if (const int code = setUpFigure(scenePath, output, args, f); code != EXIT_OK) return code;
@@ -125,7 +127,8 @@ int renderFigure(const fs::path& scenePath, const fs::path& outDir, const Reprod
   f.session->attach(writer, words, device, [&gate](double s) { return gate.pace(s); });
   RenderOptions options;
   options.pool = &pool;  // every figure reuses the boxes of the one before
-  options.threads = args.threads > 0 ? args.threads : std::max(1, int(std::thread::hardware_concurrency()));
+  options.threads =
+      args.threads > 0 ? args.threads : std::max(1, int(std::thread::hardware_concurrency()));
   options.order = args.order;
   options.exactRecords = f.plan.exactRecords();
   options.proceed = [&gate](int delivered, int) { return gate.beforeBox(delivered); };
@@ -141,7 +144,8 @@ int renderFigure(const fs::path& scenePath, const fs::path& outDir, const Reprod
   route.windowDone();
   std::string error;
   if (!writer.ok()) {
-    std::cerr << "tempus: error: " << scenePath.string() << ": the box writer stopped: " << writer.error() << "\n";
+    std::cerr << "tempus: error: " << scenePath.string()
+              << ": the box writer stopped: " << writer.error() << "\n";
     return EXIT_BAD_INPUT;
   }
   figure.image = videoWindow(device, scene.width, scene.height);
@@ -183,8 +187,8 @@ int checkReproduce(const ReproduceArgs& args, std::vector<fs::path>& scenes) {
   std::error_code ec;
   fs::create_directories(args.out, ec);
   if (ec || !fs::is_directory(args.out)) {
-    std::cerr << "tempus: error: cannot make the output folder '" << args.out << "': "
-              << (ec ? ec.message() : "not a folder") << "\n";
+    std::cerr << "tempus: error: cannot make the output folder '" << args.out
+              << "': " << (ec ? ec.message() : "not a folder") << "\n";
     return EXIT_ENVIRONMENT;
   }
   return EXIT_OK;
@@ -195,7 +199,8 @@ int checkReproduce(const ReproduceArgs& args, std::vector<fs::path>& scenes) {
 class Reproduction {
  public:
   explicit Reproduction(const ReproduceArgs& args)
-      : m_args(args), m_device(deviceConfig(DeviceLayout::Default)),
+      : m_args(args),
+        m_device(deviceConfig(DeviceLayout::Default)),
         m_progress("tempus", cli::Progress::modeFor(args.quiet)) {
     m_device.setEventHandler([this](const grinnell::device::Event& e) {
       if (m_events++ == 0) m_firstEvent = e.str();
@@ -245,8 +250,9 @@ int Reproduction::openWindow() {
     return code;
   }
   if (m_route.windowOpen()) {
-    std::printf("showing each figure in the window as its boxes arrive (H lists the keys, Space pauses, N "
-                "steps, Escape stops)\n");
+    std::printf(
+        "showing each figure in the window as its boxes arrive (H lists the keys, Space pauses, N "
+        "steps, Escape stops)\n");
   } else if (m_args.paused) {
     std::cerr << "tempus: error: --paused needs the window (a display, and no --no-window)\n";
     return EXIT_BAD_INPUT;
@@ -260,9 +266,10 @@ int Reproduction::renderFigures(const std::vector<fs::path>& scenes) {
   BoxPool pool;
   for (std::size_t k = 0; k < scenes.size(); ++k) {
     Figure figure;
-    const std::string counting = "figure " + std::to_string(k + 1) + " of " + std::to_string(scenes.size());
-    const int result =
-        renderFigure(scenes[k], m_args.out, m_args, m_device, m_route, figure, pool, gate, m_progress, counting);
+    const std::string counting =
+        "figure " + std::to_string(k + 1) + " of " + std::to_string(scenes.size());
+    const int result = renderFigure(scenes[k], m_args.out, m_args, m_device, m_route, figure, pool,
+                                    gate, m_progress, counting);
     if (result == FIGURE_STOPPED) return stopped(gate.stopLine() + "; it is not written");
     if (result != EXIT_OK) {
       worst = std::max(worst, result);
@@ -292,14 +299,14 @@ int Reproduction::writeSheet() {
     noteKeptFigures(m_sheet.size(), m_args.out);
     return EXIT_ENVIRONMENT;
   }
-  std::printf("wrote %s  %dx%d, %zu figures\n", sheetPath.string().c_str(), contact.width, contact.height,
-              m_sheet.size());
+  std::printf("wrote %s  %dx%d, %zu figures\n", sheetPath.string().c_str(), contact.width,
+              contact.height, m_sheet.size());
   std::fflush(stdout);
-  m_progress.finish("wrote " + std::to_string(m_sheet.size()) + " figures and the contact sheet in '" +
-                    m_args.out + "'");
+  m_progress.finish("wrote " + std::to_string(m_sheet.size()) +
+                    " figures and the contact sheet in '" + m_args.out + "'");
   if (m_events > 0) {
-    std::cerr << "tempus: warning: the device reported " << m_events << " event(s); the first: " << m_firstEvent
-              << "\n";
+    std::cerr << "tempus: warning: the device reported " << m_events
+              << " event(s); the first: " << m_firstEvent << "\n";
   }
   if (!m_route.finish(error)) {
     std::cerr << "tempus: error: " << error << "\n";

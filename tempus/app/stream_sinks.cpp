@@ -5,8 +5,8 @@
 
 namespace tempus::app {
 
-bool StreamImageSink::open(fileio::OutputFile& out, const Scene& scene, const imageio::Metadata& metadata,
-                           std::string& error) {
+bool StreamImageSink::open(fileio::OutputFile& out, const Scene& scene,
+                           const imageio::Metadata& metadata, std::string& error) {
   imageio::StreamSpec spec;
   spec.width = scene.width;
   spec.height = scene.height;
@@ -43,8 +43,8 @@ bool StreamImageSink::finish(std::string& error) {
   return m_stream->finish(error);
 }
 
-bool StreamRecordsSink::open(fileio::OutputFile& out, const Scene& scene, const imageio::Metadata& metadata,
-                           std::string& error) {
+bool StreamRecordsSink::open(fileio::OutputFile& out, const Scene& scene,
+                             const imageio::Metadata& metadata, std::string& error) {
   m_scene = &scene;
   imageio::StreamSpec spec;
   spec.width = scene.width;
@@ -53,7 +53,8 @@ bool StreamRecordsSink::open(fileio::OutputFile& out, const Scene& scene, const 
   spec.metadata = metadata;
   for (const auto& [name, isUint] : recordChannels(scene)) {
     spec.channels.push_back(name);
-    spec.formats.push_back(isUint ? imageio::StreamSpec::Format::Uint32 : imageio::StreamSpec::Format::Float);
+    spec.formats.push_back(isUint ? imageio::StreamSpec::Format::Uint32
+                                  : imageio::StreamSpec::Format::Float);
   }
   m_channels = spec.channels.size();
   m_stream = imageio::ImageStream::open(out, spec, error);

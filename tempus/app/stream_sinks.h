@@ -17,7 +17,8 @@ namespace tempus::app {
 class StreamImageSink : public BoxSink {
  public:
   // Starts the scene's image in `out` (which must outlive the sink); false with `error` set.
-  bool open(fileio::OutputFile& out, const Scene& scene, const imageio::Metadata& metadata, std::string& error);
+  bool open(fileio::OutputFile& out, const Scene& scene, const imageio::Metadata& metadata,
+            std::string& error);
   void deliver(const BoxPlace& place, const BufferBox& box) override;
   // Ends the image and the output's content (the caller commits it); false on any failure.
   bool finish(std::string& error);
@@ -30,7 +31,8 @@ class StreamImageSink : public BoxSink {
 
 class StreamRecordsSink : public BoxSink {
  public:
-  bool open(fileio::OutputFile& out, const Scene& scene, const imageio::Metadata& metadata, std::string& error);
+  bool open(fileio::OutputFile& out, const Scene& scene, const imageio::Metadata& metadata,
+            std::string& error);
   void deliver(const BoxPlace& place, const BufferBox& box) override;
   bool finish(std::string& error);
 

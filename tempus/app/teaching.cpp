@@ -28,7 +28,8 @@ bool sleepFor(double seconds) {
 }  // namespace
 
 std::string framePath(const std::string& dir, int index, int total) {
-  const std::size_t digits = std::max<std::size_t>(4, std::to_string(std::max(0, total - 1)).size());
+  const std::size_t digits =
+      std::max<std::size_t>(4, std::to_string(std::max(0, total - 1)).size());
   std::string number = std::to_string(index);
   number.insert(0, digits - std::min(digits, number.size()), '0');
   return (std::filesystem::path(dir) / ("frame-" + number + ".png")).string();
@@ -39,8 +40,8 @@ std::string frameListPath(const std::string& dir) {
 }
 
 bool TeachingPlan::active() const {
-  return pace.kind != Pace::Kind::None || args.outlines || !args.frames.empty() || !args.gif.empty() ||
-         view.has_value() || !volumes.empty() || model;
+  return pace.kind != Pace::Kind::None || args.outlines || !args.frames.empty() ||
+         !args.gif.empty() || view.has_value() || !volumes.empty() || model;
 }
 
 FrameOptions TeachingPlan::frameOptions() const {
@@ -63,13 +64,16 @@ bool planTeaching(const TeachingArgs& args, TeachingPlan& plan, std::string& err
   return true;
 }
 
-TeachingSession::TeachingSession(const TeachingPlan& plan, const Scene& scene, const FrameGeometry& geometry)
+TeachingSession::TeachingSession(const TeachingPlan& plan, const Scene& scene,
+                                 const FrameGeometry& geometry)
     : m_plan(plan), m_scene(scene), m_geometry(geometry), m_wait(sleepFor) {}
 
-bool TeachingSession::bind(bool throughDevice, BoxWriterOptions& writer, std::string& error, int& exitCode) {
+bool TeachingSession::bind(bool throughDevice, BoxWriterOptions& writer, std::string& error,
+                           int& exitCode) {
   exitCode = 2;
   const TeachingArgs& a = m_plan.args;
-  const bool drawing = a.outlines || !a.frames.empty() || !a.gif.empty() || m_plan.view || !m_plan.volumes.empty();
+  const bool drawing =
+      a.outlines || !a.frames.empty() || !a.gif.empty() || m_plan.view || !m_plan.volumes.empty();
   if (drawing && !throughDevice) {
     error = "--outlines, --frames, --gif, --view and --volumes need the device, and a " +
             std::to_string(m_scene.width) + "x" + std::to_string(m_scene.height) +
@@ -90,14 +94,16 @@ bool TeachingSession::bind(bool throughDevice, BoxWriterOptions& writer, std::st
     if (!wireframe) return false;
     m_wireframe = std::move(*wireframe);
     if (m_wireframe.empty()) {
-      std::cerr << "tempus: note: --volumes " << a.volumes << ": no edge of the volume is in view\n";
+      std::cerr << "tempus: note: --volumes " << a.volumes
+                << ": no edge of the volume is in view\n";
     }
   }
   if (!a.frames.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(a.frames, ec);
     if (ec || !std::filesystem::is_directory(a.frames)) {
-      error = "cannot make the frames directory '" + a.frames + "': " + (ec ? ec.message() : "not a directory");
+      error = "cannot make the frames directory '" + a.frames +
+              "': " + (ec ? ec.message() : "not a directory");
       exitCode = 1;
       return false;
     }
@@ -107,7 +113,8 @@ bool TeachingSession::bind(bool throughDevice, BoxWriterOptions& writer, std::st
 }
 
 void TeachingSession::attach(BoxSink& writer, grinnell::protocol::WordSink& words,
-                             const grinnell::device::Device& device, std::function<bool(double)> wait) {
+                             const grinnell::device::Device& device,
+                             std::function<bool(double)> wait) {
   m_inner = &writer;
   m_words = &words;
   m_device = &device;
@@ -118,7 +125,8 @@ void TeachingSession::beginFrame(const Scene& scene, const std::vector<BoxPlace>
   m_total = int(order.size());
   m_delivered = 0;
   m_model = VaxFrameModel{};
-  if (m_plan.model || m_plan.pace.kind == Pace::Kind::Vax) m_model.begin(m_scene, m_geometry, m_writer);
+  if (m_plan.model || m_plan.pace.kind == Pace::Kind::Vax)
+    m_model.begin(m_scene, m_geometry, m_writer);
   m_inner->beginFrame(scene, order);
 }
 
@@ -135,7 +143,8 @@ void TeachingSession::deliver(const BoxPlace& place, const BufferBox& box) {
     const double seconds = m_model.add(stats, m_delivered == 0);
     if (m_plan.pace.kind == Pace::Kind::Vax) wait = seconds * m_plan.pace.scale;
   }
-  if (wait > 0.0 && !m_wait(wait)) return;  // the run was stopped during the wait: the box does not go
+  if (wait > 0.0 && !m_wait(wait))
+    return;  // the run was stopped during the wait: the box does not go
   m_inner->deliver(place, box);
   if (!outline.empty()) m_words->write(outline);
   ++m_delivered;
@@ -153,7 +162,8 @@ void TeachingSession::record() {
   if (!m_plan.args.frames.empty() && m_error.empty()) {
     // Each frame is committed as it is made; after a failure no later frame is written.
     std::string error;
-    if (imageio::writeImage(framePath(m_plan.args.frames, m_delivered - 1, m_total), frame, error)) {
+    if (imageio::writeImage(framePath(m_plan.args.frames, m_delivered - 1, m_total), frame,
+                            error)) {
       ++m_framesWritten;
     } else {
       m_error = error;
@@ -169,7 +179,8 @@ void TeachingSession::endFrame() {
   m_inner->endFrame();
 }
 
-bool TeachingSession::finish(fileio::OutputFile* frameList, fileio::OutputFile* gif, std::string& error) {
+bool TeachingSession::finish(fileio::OutputFile* frameList, fileio::OutputFile* gif,
+                             std::string& error) {
   if (!m_error.empty()) {
     error = m_error;
     return false;
@@ -193,6 +204,8 @@ bool TeachingSession::finish(fileio::OutputFile* frameList, fileio::OutputFile* 
   return true;
 }
 
-std::string TeachingSession::modelSummary() const { return vaxModelSummary(m_model.frame(), m_delivered); }
+std::string TeachingSession::modelSummary() const {
+  return vaxModelSummary(m_model.frame(), m_delivered);
+}
 
 }  // namespace tempus::app

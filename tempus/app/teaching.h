@@ -31,7 +31,7 @@
 namespace tempus::app {
 
 struct TeachingArgs {
-  std::string pace;     // "", SECONDS, vax or vax:SCALE (pace.h)
+  std::string pace;  // "", SECONDS, vax or vax:SCALE (pace.h)
   bool outlines = false;
   std::string frames;   // a directory for one image per box
   std::string gif;      // an animated GIF of the arrival

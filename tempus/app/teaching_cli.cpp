@@ -9,9 +9,10 @@ namespace tempus::app {
 
 void addTeachingOptions(CLI::App& render, RenderArgs& args) {
   TeachingArgs& t = args.teaching;
-  render.add_option("--pace", t.pace,
-                    "Wait before each box reaches the device: SECONDS per box, or vax (the time a "
-                    "VAX-11/780 took, from the cost model of docs/vax-pace.md; vax:SCALE scales it)");
+  render.add_option(
+      "--pace", t.pace,
+      "Wait before each box reaches the device: SECONDS per box, or vax (the time a "
+      "VAX-11/780 took, from the cost model of docs/vax-pace.md; vax:SCALE scales it)");
   render.add_flag("--outlines", t.outlines,
                   "Draw each box's outline and number on the overlay plane after the box (EGW "
                   "vectors, WAC characters)");
@@ -28,9 +29,10 @@ void addTeachingOptions(CLI::App& render, RenderArgs& args) {
   render.add_option("--volumes", t.volumes,
                     "Draw the shadow volumes of OBJECT[:LIGHT[:POINT]] as a wireframe on the "
                     "overlay (default: every light, every point source)");
-  render.add_flag("--inspect", args.inspect,
-                  "With --window: after the render, click a pixel and press Return (the device's ENTER): "
-                  "its cell record, as tempus inspect prints it");
+  render.add_flag(
+      "--inspect", args.inspect,
+      "With --window: after the render, click a pixel and press Return (the device's ENTER): "
+      "its cell record, as tempus inspect prints it");
 }
 
 CLI::App* addReproduceCommand(CLI::App& app, ReproduceArgs& args) {
@@ -46,14 +48,20 @@ CLI::App* addReproduceCommand(CLI::App& app, ReproduceArgs& args) {
   cmd->add_flag("--no-window", args.noWindow, "Never open a window, even with a display");
   cmd->add_option("--pace", args.pace,
                   "Seconds per box, or vax / vax:SCALE (docs/vax-pace.md); default 0");
-  cmd->add_flag("--outlines", args.outlines, "Box outlines and numbers on the overlay (also in the files)");
-  cmd->add_option("--order", args.order, "Box order (default rows)")->transform(cli::choice(BOX_ORDER_NAMES));
+  cmd->add_flag("--outlines", args.outlines,
+                "Box outlines and numbers on the overlay (also in the files)");
+  cmd->add_option("--order", args.order, "Box order (default rows)")
+      ->transform(cli::choice(BOX_ORDER_NAMES));
   cmd->add_option("--threads", args.threads, "Threads computing boxes (0: one per core)")
-      ->transform(cli::decimal<int>())->check(CLI::Range(0, 256));
-  cmd->add_flag("--paused", args.paused, "Start paused in the window, before the first box (Space resumes, N steps)");
+      ->transform(cli::decimal<int>())
+      ->check(CLI::Range(0, 256));
+  cmd->add_flag("--paused", args.paused,
+                "Start paused in the window, before the first box (Space resumes, N steps)");
   cmd->add_flag("--quiet", args.quiet, "No progress and no final line");
-  cmd->add_option("--scale", args.scale, "Window pixels per device pixel, 1 to 4 (the window can be resized)")
-      ->transform(cli::decimal<int>())->check(CLI::Range(1, 4));
+  cmd->add_option("--scale", args.scale,
+                  "Window pixels per device pixel, 1 to 4 (the window can be resized)")
+      ->transform(cli::decimal<int>())
+      ->check(CLI::Range(1, 4));
   cmd->add_option("--hold", args.hold, "Seconds each finished figure stays in the window")
       ->capture_default_str()
       ->check(cli::finite(0.0, 3600.0));

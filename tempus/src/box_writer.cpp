@@ -69,7 +69,8 @@ unsigned level4(ColourMapKind kind, double gamma, unsigned n) {
   switch (kind) {
     case ColourMapKind::Identity: return n;
     case ColourMapKind::Invert: return 15u - n;
-    case ColourMapKind::Gamma: return unsigned(encode8(fpmath::pow(double(n) / 15.0, 1.0 / gamma))) >> 4;
+    case ColourMapKind::Gamma:
+      return unsigned(encode8(fpmath::pow(double(n) / 15.0, 1.0 / gamma))) >> 4;
   }
   return n;
 }
@@ -90,7 +91,8 @@ bool zoomed(const BoxWriterOptions& o) { return o.zoom.factor != 1; }
 // component of the palette (component 0 red, 1 green, 2 blue), so the one index in all three
 // channels shows the palette colour; in the Maryland one the single table holds each colour as
 // 4:4:4, the top four bits of each component. Entries past the palette are black.
-std::vector<unsigned> paletteEntries(const IndexCoder& coder, DeviceLayout layout, unsigned component) {
+std::vector<unsigned> paletteEntries(const IndexCoder& coder, DeviceLayout layout,
+                                     unsigned component) {
   const std::vector<PaletteColour>& palette = coder.palette();
   std::vector<unsigned> entries(mapSize(layout), 0u);
   for (std::size_t i = 0; i < palette.size() && i < entries.size(); ++i) {
@@ -150,7 +152,8 @@ std::optional<std::string> boxWriterRefusal(int width, int height, const BoxWrit
   }
   if (o.layout == DeviceLayout::Maryland && height > MARYLAND_LINES) {
     return "the Maryland configuration shows only 480 lines; a " + size + " image is " +
-           std::to_string(height) + " lines tall (use --size with a height of at most 480, or "
+           std::to_string(height) +
+           " lines tall (use --size with a height of at most 480, or "
            "the default configuration)";
   }
   if (o.layout == DeviceLayout::Maryland && o.encoding == BoxEncoding::ByteUnpacker) {
@@ -213,7 +216,7 @@ std::size_t BoxWriter::prologueWords(const BoxWriterOptions& o) {
   const std::size_t loads = o.indexCoder && o.layout == DeviceLayout::Default ? 3 : 1;
   const std::size_t maps = 2 + loads * (1 + mapSize(o.layout));
   const std::size_t video = o.layout == DeviceLayout::Default ? 6 : 4;  // video, cursors, zoom
-  return maps + video + 2 + 8;                                    // SPD 0, SLU; the erase
+  return maps + video + 2 + 8;                                          // SPD 0, SLU; the erase
 }
 
 std::size_t BoxWriter::epilogueWords(const BoxWriterOptions& o) {
@@ -307,13 +310,14 @@ void BoxWriter::writePrologue() {
     const unsigned maps[3] = {lut::RED, lut::GREEN, lut::BLUE};
     for (unsigned c = 0; c < 3; ++c) {
       emit(enc::LPA(maps[c]));
-      for (unsigned v : paletteEntries(*m_options.indexCoder, m_options.layout, c)) emit(enc::LPD(v));
+      for (unsigned v : paletteEntries(*m_options.indexCoder, m_options.layout, c))
+        emit(enc::LPD(v));
     }
   } else {
     emit(enc::LPA(standard ? lut::ALL : 0u));
-    const std::vector<unsigned> entries = m_options.indexCoder
-                                              ? paletteEntries(*m_options.indexCoder, m_options.layout, 0)
-                                              : colourMapEntries(m_options);
+    const std::vector<unsigned> entries =
+        m_options.indexCoder ? paletteEntries(*m_options.indexCoder, m_options.layout, 0)
+                             : colourMapEntries(m_options);
     for (unsigned v : entries) emit(enc::LPD(v));
   }
   // The video path: colour (not grey) mode, the independent cursors hidden, the zoom card (the
@@ -389,8 +393,8 @@ void BoxWriter::writeBox(const BoxPlace& place, const BufferBox& box) {
   if (!ok()) return;
   const PixelRect& r = place.rect;
   if (r.empty() || r.x0 < 0 || r.y0 < 0 || r.x1 > m_width || r.y1 > m_height) {
-    m_error = "box " + std::to_string(place.index) + " lies outside the " + std::to_string(m_width) +
-              "x" + std::to_string(m_height) + " image";
+    m_error = "box " + std::to_string(place.index) + " lies outside the " +
+              std::to_string(m_width) + "x" + std::to_string(m_height) + " image";
     return;
   }
   const PixelRect& have = box.rect;

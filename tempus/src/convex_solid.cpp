@@ -30,7 +30,8 @@ ConvexSolid ConvexSolid::box(const Vec3& lo, const Vec3& hi, int tag) {
 namespace {
 
 // Each vertex's distance from the plane, 0 within `epsilon` of it.
-std::vector<double> signedDistances(const std::vector<Vec3>& vertices, const Plane& plane, double epsilon) {
+std::vector<double> signedDistances(const std::vector<Vec3>& vertices, const Plane& plane,
+                                    double epsilon) {
   std::vector<double> s(vertices.size(), 0.0);
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     double d = plane.distance(vertices[i]);
@@ -91,7 +92,8 @@ void ConvexSolid::clip(const Plane& plane, int tag, double epsilon) {
     return it->second;
   };
   std::vector<Face> kept;
-  std::map<int, int> capNext;  // cap edges, each from the end of a face's on-plane edge to its start
+  std::map<int, int>
+      capNext;  // cap edges, each from the end of a face's on-plane edge to its start
   for (const Face& f : m_faces) {
     Face out{{}, f.plane, f.tag};
     const std::size_t k = f.v.size();

@@ -73,5 +73,4 @@ std::vector<std::vector<int>> convexPieces(const surfsup::Polyhedron& mesh, std:
   return tris;
 }
 
-
 }  // namespace tempus

@@ -84,7 +84,8 @@ std::vector<TilePolygon> tileObject(const Scene& scene, int objectIndex, PixelRe
 // The convex hull of the projected vertices (Andrew's monotone chain), as inward lines scaled to
 // pixels.
 std::vector<glm::dvec3> outlineOf(std::vector<glm::dvec2> pts) {
-  std::sort(pts.begin(), pts.end(), [](auto a, auto b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(pts.begin(), pts.end(),
+            [](auto a, auto b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
   if (pts.size() < 3) return {};
   const auto cross = [](glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) {
@@ -95,7 +96,8 @@ std::vector<glm::dvec3> outlineOf(std::vector<glm::dvec2> pts) {
     const std::size_t start = hull.size();
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const glm::dvec2 p = pass == 0 ? pts[i] : pts[pts.size() - 1 - i];
-      while (hull.size() >= start + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0) hull.pop_back();
+      while (hull.size() >= start + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0)
+        hull.pop_back();
       hull.push_back(p);
     }
     hull.pop_back();
@@ -198,7 +200,8 @@ VolumeOnScreen casterVolume(const Scene& scene, const SceneObject& o, const Poin
 }
 
 // Point source k of light `l` leaves the caster's faces not in vs.lit dark: counted and flagged.
-void noteDarkFaces(CasterFaces& cf, const SceneObject& o, const SceneLight& l, const VolumeOnScreen& vs, int k) {
+void noteDarkFaces(CasterFaces& cf, const SceneObject& o, const SceneLight& l,
+                   const VolumeOnScreen& vs, int k) {
   if (cf.darkCount.empty()) {
     cf.words = (l.n() + 31) / 32;
     cf.darkCount.assign(o.planes.size(), 0u);
@@ -234,7 +237,8 @@ void buildVolumes(const Scene& scene, const FrameOptions& options, FrameGeometry
         const bool own = o.lightIndex == int(li);
         VolumeOnScreen vs = own ? VolumeOnScreen{} : casterVolume(scene, o, ps, bounds, vol);
         // Front faces first: the shadow pass notes blocked cells while rendering the back faces.
-        std::stable_partition(vs.faces.begin(), vs.faces.end(), [](const VolumeFace& f) { return f.front; });
+        std::stable_partition(vs.faces.begin(), vs.faces.end(),
+                              [](const VolumeFace& f) { return f.front; });
         vs.object = c;
         vs.light = int(li);
         vs.point = k;

@@ -18,7 +18,8 @@ void ImageSink::deliver(const BoxPlace& place, const BufferBox& box) {
   for (int y = place.rect.y0; y < place.rect.y1; ++y) {
     for (int x = place.rect.x0; x < place.rect.x1; ++x) {
       const Vec3& I = box.intensity[box.index(x, y)];
-      std::uint8_t* px = m_rgb.data() + (std::size_t(y) * std::size_t(m_width) + std::size_t(x)) * 3;
+      std::uint8_t* px =
+          m_rgb.data() + (std::size_t(y) * std::size_t(m_width) + std::size_t(x)) * 3;
       px[0] = encode8(I.r);
       px[1] = encode8(I.g);
       px[2] = encode8(I.b);
@@ -45,7 +46,8 @@ std::vector<std::pair<std::string, bool>> recordChannels(const Scene& scene) {
   if (scene.fusion == Fusion::Union) {
     for (std::size_t l = 0; l < scene.lights.size(); ++l) {
       const int words = (scene.lights[l].n() + 31) / 32;
-      for (int k = 0; k < words; ++k) out.push_back({"light" + std::to_string(l) + ".set" + std::to_string(k), true});
+      for (int k = 0; k < words; ++k)
+        out.push_back({"light" + std::to_string(l) + ".set" + std::to_string(k), true});
     }
   }
   return out;

@@ -88,8 +88,8 @@ void printCellRecord(std::ostream& out, const Scene& scene, const BufferBox& box
   out << "  (point source and object levels are those left by the last point source and the last"
          " object processed)\n";
   const Vec3& I = box.intensity[i];
-  out << "  intensity: " << fmt3(I) << " -> codes " << int(encode8(I.r)) << " "
-      << int(encode8(I.g)) << " " << int(encode8(I.b)) << "\n";
+  out << "  intensity: " << fmt3(I) << " -> codes " << int(encode8(I.r)) << " " << int(encode8(I.g))
+      << " " << int(encode8(I.b)) << "\n";
 }
 
 void PrintingTrace::beginObject(int caster) {

@@ -16,7 +16,9 @@ namespace {
 
 // Light passes through it: open, not casting, and not told `casts off`. A light's own shape is
 // left out: it never blocks its own point sources, and an open one can never cast.
-bool watched(const SceneObject& o) { return !o.closed && !o.casts && !o.castsGiven && o.lightIndex < 0; }
+bool watched(const SceneObject& o) {
+  return !o.closed && !o.casts && !o.castsGiven && o.lightIndex < 0;
+}
 
 }  // namespace
 
@@ -77,7 +79,8 @@ bool OpenSurfaceWatch::crosses(const Piece& piece, std::size_t source, const Vec
     if (!(sP > m_tolerance ? side < -m_tolerance : side > m_tolerance)) return false;
     X = P + (sP / (sP - side)) * (s.position - P);
   }
-  if (glm::dot(X - piece.centre, X - piece.centre) > piece.radius2) return false;  // beyond its corners
+  if (glm::dot(X - piece.centre, X - piece.centre) > piece.radius2)
+    return false;  // beyond its corners
   if (!(glm::length(X - P) > pixel)) return false;
   // Inside the piece, farther than the tolerance from every edge (the piece winds about its
   // normal).
@@ -85,12 +88,14 @@ bool OpenSurfaceWatch::crosses(const Piece& piece, std::size_t source, const Vec
   for (std::size_t i = 0; i < k; ++i) {
     const Vec3& a = piece.vertices[i];
     const Vec3 edge = piece.vertices[(i + 1) % k] - a;
-    if (!(glm::dot(glm::cross(edge, X - a), piece.normal) > m_tolerance * glm::length(edge))) return false;
+    if (!(glm::dot(glm::cross(edge, X - a), piece.normal) > m_tolerance * glm::length(edge)))
+      return false;
   }
   return true;
 }
 
-bool OpenSurfaceWatch::lightPassesThrough(const Surface& surface, const Vec3& P, const Vec3& N) const {
+bool OpenSurfaceWatch::lightPassesThrough(const Surface& surface, const Vec3& P,
+                                          const Vec3& N) const {
   // The width of the cell's pixel at P: its view depth over the focal length in pixels.
   const Camera& camera = m_scene->camera;
   const double pixel = glm::dot(P - camera.eye(), camera.forward()) / camera.focal();
@@ -117,7 +122,9 @@ void OpenSurfaceWatch::watchCell(const Vec3& P, const Vec3& N, int object) {
 
 void OpenSurfaceWatch::deliver(const BoxPlace&, const BufferBox& box) {
   if (m_surfaces.empty()) return;
-  const auto first = [](int from) { return from + (SAMPLE_STRIDE - from % SAMPLE_STRIDE) % SAMPLE_STRIDE; };
+  const auto first = [](int from) {
+    return from + (SAMPLE_STRIDE - from % SAMPLE_STRIDE) % SAMPLE_STRIDE;
+  };
   for (int y = first(box.rect.y0); y < box.rect.y1; y += SAMPLE_STRIDE) {
     for (int x = first(box.rect.x0); x < box.rect.x1; x += SAMPLE_STRIDE) {
       const std::size_t i = box.index(x, y);
@@ -140,11 +147,12 @@ void OpenSurfaceWatch::report(surfsup::Diagnostics& out) const {
     const SceneObject& o = m_scene->objects[std::size_t(s.object)];
     // Pasted back faces make one flat part per convex piece; the paper's volumes take only one.
     const bool counting = s.pieces.size() > 1 && m_scene->volumes == VolumeMode::Paper;
-    out.note(o.where, "light passes through the open surface '" + o.name +
-                          "', which casts no shadow unless asked: to make it cast, give its instance "
-                          "'casts on' with 'option open-casters paste'" +
-                          (counting ? std::string(" and 'option volumes counting'") : std::string()) +
-                          ", or make it a closed solid (a thin box)");
+    out.note(o.where,
+             "light passes through the open surface '" + o.name +
+                 "', which casts no shadow unless asked: to make it cast, give its instance "
+                 "'casts on' with 'option open-casters paste'" +
+                 (counting ? std::string(" and 'option volumes counting'") : std::string()) +
+                 ", or make it a closed solid (a thin box)");
   }
 }
 

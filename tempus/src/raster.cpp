@@ -45,7 +45,8 @@ bool makeScreenPolygon(const std::vector<glm::dvec2>& v, const DepthPlane& depth
     maxY = std::max(maxY, a.y);
   }
   if (out.edges.size() < 3) return false;
-  out.moderate = std::max({std::abs(minX), std::abs(maxX), std::abs(minY), std::abs(maxY)}) < SPAN_ESTIMATE_RANGE;
+  out.moderate = std::max({std::abs(minX), std::abs(maxX), std::abs(minY), std::abs(maxY)}) <
+                 SPAN_ESTIMATE_RANGE;
   // Centres X + 0.5 in [minX, maxX]; clamp to a range that stays in int.
   const auto lower = [](double m) { return int(std::clamp(std::ceil(m - 0.5), -1e9, 1e9)); };
   const auto upper = [](double m) { return int(std::clamp(std::floor(m - 0.5), -1e9, 1e9)) + 1; };

@@ -37,8 +37,7 @@ std::vector<BoxPlace> boxOrder(const Scene& scene, BoxOrder order) {
   std::vector<BoxPlace> out;
   const auto at = [&](int bx, int by) { return rowMajor[std::size_t(by * across + bx)]; };
   switch (order) {
-    case BoxOrder::RowMajor:
-      return rowMajor;
+    case BoxOrder::RowMajor: return rowMajor;
     case BoxOrder::BottomUp:
       for (int by = down - 1; by >= 0; --by)
         for (int bx = 0; bx < across; ++bx) out.push_back(at(bx, by));
@@ -69,11 +68,11 @@ std::vector<BoxPlace> boxOrder(const Scene& scene, BoxOrder order) {
 void renderBox(const Scene& scene, const FrameGeometry& geometry, const PixelRect& rect,
                BufferBox& box, ShadowTrace* trace) {
   box.allocate(rect, int(scene.lights.size()));
-  tilePolygons(box, geometry.opaque);            // a. tiling into the modified depth buffer
-  resolveCells(box, scene);                      //    P and N per visible cell
-  shadowBox(box, scene, geometry, trace);        // b. shadows: the paper's steps (1) to (6)
-  shadeBox(box, scene);                          // c. preliminary intensities
-  compositeTransparent(box, scene, geometry);    // d. transparent objects, farthest first
+  tilePolygons(box, geometry.opaque);          // a. tiling into the modified depth buffer
+  resolveCells(box, scene);                    //    P and N per visible cell
+  shadowBox(box, scene, geometry, trace);      // b. shadows: the paper's steps (1) to (6)
+  shadeBox(box, scene);                        // c. preliminary intensities
+  compositeTransparent(box, scene, geometry);  // d. transparent objects, farthest first
 }
 
 std::unique_ptr<BufferBox> BoxPool::take() {
@@ -101,10 +100,18 @@ namespace {
 // the order they arrive (renderFrame says how the threads share the work).
 class FrameSchedule {
  public:
-  FrameSchedule(const Scene& scene, const FrameGeometry& geometry, BoxSink& sink, const RenderOptions& options,
-                const std::vector<BoxPlace>& order, BoxPool& pool, int threads)
-      : m_scene(scene), m_geometry(geometry), m_sink(sink), m_options(options), m_order(order), m_pool(pool),
-        m_total(int(order.size())), m_window(4 * threads), m_slots(std::size_t(m_window)),
+  FrameSchedule(const Scene& scene, const FrameGeometry& geometry, BoxSink& sink,
+                const RenderOptions& options, const std::vector<BoxPlace>& order, BoxPool& pool,
+                int threads)
+      : m_scene(scene),
+        m_geometry(geometry),
+        m_sink(sink),
+        m_options(options),
+        m_order(order),
+        m_pool(pool),
+        m_total(int(order.size())),
+        m_window(4 * threads),
+        m_slots(std::size_t(m_window)),
         m_ready(std::size_t(m_window), -1) {}
 
   // A helper thread: renders the next box while there is room, until the frame is done or stopped.

@@ -53,8 +53,8 @@ double windingNumber(const surfsup::Polyhedron& p, const Vec3& x) {
       const Vec3 c = p.vertices[std::size_t(f.vertices[i + 1])] - x;
       const double la = glm::length(a), lb = glm::length(b), lc = glm::length(c);
       const double num = glm::dot(a, glm::cross(b, c));
-      const double den = la * lb * lc + glm::dot(a, b) * lc + glm::dot(a, c) * lb +
-                         glm::dot(b, c) * la;
+      const double den =
+          la * lb * lc + glm::dot(a, b) * lc + glm::dot(a, c) * lb + glm::dot(b, c) * la;
       total += 2.0 * fpmath::atan2(num, den);
     }
   }
@@ -134,9 +134,9 @@ void readSizes(const surfsup::SymbolTable& table, const SceneOverrides& override
   const SourceLocation imageAt = table.imageWhere.known() ? table.imageWhere : fileStart;
   if (scene.width < 1 || scene.height < 1 || scene.width > MAX_RENDER_SIDE ||
       scene.height > MAX_RENDER_SIDE) {
-    diagnostics.error(imageAt, "image size " + std::to_string(scene.width) + "x" +
-                                   std::to_string(scene.height) + " is out of range: each side must be 1 to " +
-                                   std::to_string(MAX_RENDER_SIDE));
+    diagnostics.error(
+        imageAt, "image size " + std::to_string(scene.width) + "x" + std::to_string(scene.height) +
+                     " is out of range: each side must be 1 to " + std::to_string(MAX_RENDER_SIDE));
   }
   scene.boxSize = overrides.boxSize.value_or(table.boxSize);
   const SourceLocation boxAt = table.boxWhere.known() ? table.boxWhere : fileStart;
@@ -149,7 +149,8 @@ void readSizes(const surfsup::SymbolTable& table, const SceneOverrides& override
 }
 
 // Where an option was written, or the start of the main file for a default.
-SourceLocation optionAt(const surfsup::SymbolTable& table, const std::string& name, const SourceLocation& fileStart) {
+SourceLocation optionAt(const surfsup::SymbolTable& table, const std::string& name,
+                        const SourceLocation& fileStart) {
   const auto* o = table.findOption(name);
   return o ? o->where : fileStart;
 }
@@ -161,37 +162,44 @@ void readOptions(const surfsup::SymbolTable& table, const SceneOverrides& overri
   scene.ambient = table.ambient.rgb();
   scene.shadows = overrides.shadows.value_or(table.optionBool("shadows"));
   scene.c = table.optionReal("c");
-  if (!(scene.c > 0.0)) diagnostics.error(optionAt(table, "c", fileStart), "option c must be greater than 0");
+  if (!(scene.c > 0.0))
+    diagnostics.error(optionAt(table, "c", fileStart), "option c must be greater than 0");
   scene.fusion = table.choice<Fusion>("fusion", FUSION_NAMES);
   scene.volumes = table.choice<VolumeMode>("volumes", VOLUME_NAMES);
-  scene.shadePerPoint = table.choice<LightShading>("light-shading", LIGHT_SHADING_NAMES) == LightShading::Points;
+  scene.shadePerPoint =
+      table.choice<LightShading>("light-shading", LIGHT_SHADING_NAMES) == LightShading::Points;
   scene.attenuateTransparent =
       table.choice<TransparentShadows>("transparent-shadows", TRANSPARENT_SHADOWS_NAMES) ==
       TransparentShadows::Attenuate;
-  scene.smoothTerminator = table.choice<Terminator>("terminator", TERMINATOR_NAMES) == Terminator::Smooth;
+  scene.smoothTerminator =
+      table.choice<Terminator>("terminator", TERMINATOR_NAMES) == Terminator::Smooth;
   if (scene.smoothTerminator && scene.volumes == VolumeMode::Counting) {
-    diagnostics.error(optionAt(table, "terminator", fileStart),
-                      "option terminator smooth decides a caster's own cells by their normals, which "
-                      "'option volumes counting' decides by counting: give only one of them");
+    diagnostics.error(
+        optionAt(table, "terminator", fileStart),
+        "option terminator smooth decides a caster's own cells by their normals, which "
+        "'option volumes counting' decides by counting: give only one of them");
   }
   for (const char* name : {"light-shading", "transparent-shadows"}) {
-    const bool asked = std::string(name) == "light-shading" ? scene.shadePerPoint : scene.attenuateTransparent;
+    const bool asked =
+        std::string(name) == "light-shading" ? scene.shadePerPoint : scene.attenuateTransparent;
     if (asked && scene.fusion != Fusion::Union) {
-      diagnostics.error(optionAt(table, name, fileStart),
-                        std::string("option ") + name + " " + table.option(name) +
-                            " needs the set of blocked point sources of every cell: add 'option fusion union'");
+      diagnostics.error(
+          optionAt(table, name, fileStart),
+          std::string("option ") + name + " " + table.option(name) +
+              " needs the set of blocked point sources of every cell: add 'option fusion union'");
     }
   }
 }
 
 // The scene object of one instance, or nothing when it cannot be rendered; `pasteOpen`: whether
 // an open caster is closed by pasting back faces (`option open-casters paste`).
-std::optional<SceneObject> objectOf(const surfsup::Instance& inst, const Scene& scene, bool pasteOpen,
-                                    Diagnostics& diagnostics) {
+std::optional<SceneObject> objectOf(const surfsup::Instance& inst, const Scene& scene,
+                                    bool pasteOpen, Diagnostics& diagnostics) {
   if (!inst.validation.renderable()) {
-    diagnostics.error(inst.where, "object '" + inst.name + "' cannot be rendered: " +
-                                      (inst.validation.messages.empty() ? std::string("invalid surface")
-                                                                        : inst.validation.messages[0]));
+    diagnostics.error(inst.where,
+                      "object '" + inst.name + "' cannot be rendered: " +
+                          (inst.validation.messages.empty() ? std::string("invalid surface")
+                                                            : inst.validation.messages[0]));
     return std::nullopt;
   }
   SceneObject o;
@@ -215,8 +223,9 @@ std::optional<SceneObject> objectOf(const surfsup::Instance& inst, const Scene& 
       // offered as `option open-casters paste`.
       pasteBackFaces(o);
     } else {
-      diagnostics.error(inst.where, "object '" + inst.name +
-                                        "' is not closed: the paper's shadow volumes need convex closed casters");
+      diagnostics.error(
+          inst.where, "object '" + inst.name +
+                          "' is not closed: the paper's shadow volumes need convex closed casters");
       diagnostics.note(inst.where, "'option open-casters paste' closes it by pasting back faces");
     }
   }
@@ -225,13 +234,16 @@ std::optional<SceneObject> objectOf(const surfsup::Instance& inst, const Scene& 
 
 // The objects of the instances, each a caster the paper's volumes can take.
 void readObjects(const surfsup::SymbolTable& table, Scene& scene, Diagnostics& diagnostics) {
-  const bool pasteOpen = table.choice<OpenCasters>("open-casters", OPEN_CASTERS_NAMES) == OpenCasters::Paste;
+  const bool pasteOpen =
+      table.choice<OpenCasters>("open-casters", OPEN_CASTERS_NAMES) == OpenCasters::Paste;
   for (const surfsup::Instance& inst : table.instances) {
     std::optional<SceneObject> o = objectOf(inst, scene, pasteOpen, diagnostics);
     if (!o) continue;
-    if (o->casts && scene.shadows && o->closed && !o->convex && scene.volumes == VolumeMode::Paper) {
-      diagnostics.error(inst.where, "object '" + inst.name +
-                                        "' is not convex: the paper's shadow volumes need convex closed casters");
+    if (o->casts && scene.shadows && o->closed && !o->convex &&
+        scene.volumes == VolumeMode::Paper) {
+      diagnostics.error(
+          inst.where, "object '" + inst.name +
+                          "' is not convex: the paper's shadow volumes need convex closed casters");
       diagnostics.note(inst.where, "'option volumes counting' renders shadows of any closed mesh");
     }
     scene.objects.push_back(std::move(*o));
@@ -261,7 +273,8 @@ bool readDistributed(const surfsup::Light& l, const SceneOverrides& overrides, S
                      Diagnostics& diagnostics) {
   if (l.points < 1 || l.points > MAX_POINTS_PER_LIGHT) {
     diagnostics.error(l.where, "light '" + l.name + "' has " + std::to_string(l.points) +
-                                   " point sources: expected 1 to " + std::to_string(MAX_POINTS_PER_LIGHT));
+                                   " point sources: expected 1 to " +
+                                   std::to_string(MAX_POINTS_PER_LIGHT));
     return false;
   }
   std::string error;
@@ -301,7 +314,8 @@ std::optional<SceneLight> lightOf(const surfsup::Light& l, const SceneOverrides&
     case LightKind::Infinite: {
       const double len = glm::length(l.direction);
       if (!(len > 0.0)) {
-        diagnostics.error(l.where, "light '" + l.name + "' has no direction: expected a non-zero vector");
+        diagnostics.error(l.where,
+                          "light '" + l.name + "' has no direction: expected a non-zero vector");
         return std::nullopt;
       }
       s.direction = l.direction / len;
@@ -339,10 +353,11 @@ void readCamera(const surfsup::SymbolTable& table, const SourceLocation& fileSta
     return;
   }
   // The default near plane: a small fraction of the scene's size.
-  const double nearPlane = cam.nearPlane != 0.0 ? cam.nearPlane : 1e-3 * std::max(scene.bounds.diagonal(), 1e-6);
+  const double nearPlane =
+      cam.nearPlane != 0.0 ? cam.nearPlane : 1e-3 * std::max(scene.bounds.diagonal(), 1e-6);
   std::string error;
-  auto camera = Camera::make(cam.eye, cam.lookAt, cam.up, cam.fovDegrees, nearPlane, scene.width, scene.height,
-                             error);
+  auto camera = Camera::make(cam.eye, cam.lookAt, cam.up, cam.fovDegrees, nearPlane, scene.width,
+                             scene.height, error);
   if (!camera) {
     diagnostics.error(camAt, "degenerate camera: " + error);
   } else {
@@ -350,7 +365,8 @@ void readCamera(const surfsup::SymbolTable& table, const SourceLocation& fileSta
   }
   for (const SceneObject& o : scene.objects) {
     if (o.closed && o.drawn && !o.transparent && insideOrOn(o, cam.eye)) {
-      diagnostics.error(camAt, "the eye " + vecStr(cam.eye) + " is inside the closed opaque object '" + o.name +
+      diagnostics.error(camAt, "the eye " + vecStr(cam.eye) +
+                                   " is inside the closed opaque object '" + o.name +
                                    "': nothing could be seen");
     }
   }
@@ -366,8 +382,9 @@ void checkPointSources(const Scene& scene, Diagnostics& diagnostics) {
       if (!o.casts || !o.closed || o.lightIndex == int(li)) continue;
       for (std::size_t k = 0; k < l.points.size(); ++k) {
         if (insideOrOn(o, l.points[k])) {
-          diagnostics.error(l.where, "light '" + l.name + "': point source " + std::to_string(k) + " " +
-                                         vecStr(l.points[k]) + " is inside or on caster '" + o.name + "'");
+          diagnostics.error(l.where, "light '" + l.name + "': point source " + std::to_string(k) +
+                                         " " + vecStr(l.points[k]) + " is inside or on caster '" +
+                                         o.name + "'");
           break;
         }
       }

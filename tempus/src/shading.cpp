@@ -33,19 +33,20 @@ Vec3 reflected(const SceneMaterial& m, const Vec3& L, const Vec3& N, const Vec3&
 // is the same expression the formula evaluates per cell, evaluated once, so no bit changes.
 // FIDELITY: the paper's ambient term is Ia ka; the object colour C multiplies it too.
 struct ShadingConstants {
-  std::vector<Vec3> ambient;  // per object
-  std::vector<Vec3> perPoint; // per light: I / n, the intensity of one of its point sources
+  std::vector<Vec3> ambient;   // per object
+  std::vector<Vec3> perPoint;  // per light: I / n, the intensity of one of its point sources
   explicit ShadingConstants(const Scene& scene) {
     ambient.reserve(scene.objects.size());
-    for (const SceneObject& o : scene.objects) ambient.push_back(scene.ambient * o.material.ka * o.material.colour);
+    for (const SceneObject& o : scene.objects)
+      ambient.push_back(scene.ambient * o.material.ka * o.material.colour);
     perPoint.reserve(scene.lights.size());
     for (const SceneLight& l : scene.lights) perPoint.push_back(l.intensity / double(l.n()));
   }
 };
 
 // The intensity at world point P with unit normal N on object `objectIndex`, reach[i] for light i.
-Vec3 shadePoint(const ShadingConstants& k, const Scene& scene, std::size_t objectIndex, const Vec3& P,
-                const Vec3& N, const LightReach* reach) {
+Vec3 shadePoint(const ShadingConstants& k, const Scene& scene, std::size_t objectIndex,
+                const Vec3& P, const Vec3& N, const LightReach* reach) {
   const SceneObject& object = scene.objects[objectIndex];
   if (object.lightIndex >= 0) return object.emission;
   const SceneMaterial& m = object.material;
@@ -55,7 +56,8 @@ Vec3 shadePoint(const ShadingConstants& k, const Scene& scene, std::size_t objec
   for (std::size_t li = 0; li < scene.lights.size(); ++li) {
     const SceneLight& light = scene.lights[li];
     const int n = light.n();
-    if (scene.shadePerPoint && light.kind == surfsup::LightKind::Distributed && reach[li].perPoint) {
+    if (scene.shadePerPoint && light.kind == surfsup::LightKind::Distributed &&
+        reach[li].perPoint) {
       // FIDELITY: `light-shading points` (beyond 1984) sums each illuminating point source with its
       // own direction and distance; by default a distributed light is shaded from its centroid.
       for (int p = 0; p < n; ++p) {
@@ -87,7 +89,8 @@ Vec3 shadePoint(const ShadingConstants& k, const Scene& scene, std::size_t objec
 
 // What reaches the cell from light l of n point sources: n - dl of them, or with transparent
 // casters the sum of their transmissions (kept per point source).
-inline void reachOf(const BufferBox& box, std::size_t l, int n, std::size_t cell, LightReach& reach) {
+inline void reachOf(const BufferBox& box, std::size_t l, int n, std::size_t cell,
+                    LightReach& reach) {
   const std::size_t r = box.record(int(l), cell);
   const double dl = (box.flags[r] & SF_EXISTS) ? double(box.darkness[r]) : 0.0;
   reach.perPoint = nullptr;
@@ -102,9 +105,11 @@ inline void reachOf(const BufferBox& box, std::size_t l, int n, std::size_t cell
 
 }  // namespace
 
-void cellReach(const BufferBox& box, const Scene& scene, std::size_t cell, std::vector<LightReach>& out) {
+void cellReach(const BufferBox& box, const Scene& scene, std::size_t cell,
+               std::vector<LightReach>& out) {
   out.resize(scene.lights.size());
-  for (std::size_t l = 0; l < scene.lights.size(); ++l) reachOf(box, l, scene.lights[l].n(), cell, out[l]);
+  for (std::size_t l = 0; l < scene.lights.size(); ++l)
+    reachOf(box, l, scene.lights[l].n(), cell, out[l]);
 }
 
 namespace {
@@ -119,20 +124,22 @@ struct LaneObject {
 // The lights as the four-lane path reads them.
 struct LaneLight {
   bool atInfinity = false;
-  Vec3 toward{0.0};   // -direction, toward a source at infinity
+  Vec3 toward{0.0};  // -direction, toward a source at infinity
   Vec3 position{0.0};
-  Vec3 perPoint{0.0}; // I / n
+  Vec3 perPoint{0.0};  // I / n
   double n = 0.0;
-  double c = 0.0;     // scene.c + 0, the divisor of a source at infinity
+  double c = 0.0;  // scene.c + 0, the divisor of a source at infinity
 };
 
 // The four cells' ambient terms Ia ka C, where their intensity starts, and their diffuse factors
 // kd C; one object's values splat when the four cells show the same object.
-void laneMaterials(const ShadingConstants& k, const std::vector<LaneObject>& objects, const bool* take,
-                   const int* objectOf, lanes::Vec3x4& I, lanes::Vec3x4& kdC) {
+void laneMaterials(const ShadingConstants& k, const std::vector<LaneObject>& objects,
+                   const bool* take, const int* objectOf, lanes::Vec3x4& I, lanes::Vec3x4& kdC) {
   using namespace lanes;
-  const std::size_t o0 = take[0] ? std::size_t(objectOf[0]) : 0, o1 = take[1] ? std::size_t(objectOf[1]) : 0,
-                    o2 = take[2] ? std::size_t(objectOf[2]) : 0, o3 = take[3] ? std::size_t(objectOf[3]) : 0;
+  const std::size_t o0 = take[0] ? std::size_t(objectOf[0]) : 0,
+                    o1 = take[1] ? std::size_t(objectOf[1]) : 0,
+                    o2 = take[2] ? std::size_t(objectOf[2]) : 0,
+                    o3 = take[3] ? std::size_t(objectOf[3]) : 0;
   if (o0 == o1 && o1 == o2 && o2 == o3) {
     const Vec3& a = k.ambient[o0];
     const Vec3& d = objects[o0].kdC;
@@ -140,17 +147,21 @@ void laneMaterials(const ShadingConstants& k, const std::vector<LaneObject>& obj
     kdC = {splat(d.x), splat(d.y), splat(d.z)};
   } else {
     const Vec3 &a0 = k.ambient[o0], &a1 = k.ambient[o1], &a2 = k.ambient[o2], &a3 = k.ambient[o3];
-    const Vec3 &d0 = objects[o0].kdC, &d1 = objects[o1].kdC, &d2 = objects[o2].kdC, &d3 = objects[o3].kdC;
-    I = {F64x4{a0.x, a1.x, a2.x, a3.x}, F64x4{a0.y, a1.y, a2.y, a3.y}, F64x4{a0.z, a1.z, a2.z, a3.z}};
-    kdC = {F64x4{d0.x, d1.x, d2.x, d3.x}, F64x4{d0.y, d1.y, d2.y, d3.y}, F64x4{d0.z, d1.z, d2.z, d3.z}};
+    const Vec3 &d0 = objects[o0].kdC, &d1 = objects[o1].kdC, &d2 = objects[o2].kdC,
+               &d3 = objects[o3].kdC;
+    I = {F64x4{a0.x, a1.x, a2.x, a3.x}, F64x4{a0.y, a1.y, a2.y, a3.y},
+         F64x4{a0.z, a1.z, a2.z, a3.z}};
+    kdC = {F64x4{d0.x, d1.x, d2.x, d3.x}, F64x4{d0.y, d1.y, d2.y, d3.y},
+           F64x4{d0.z, d1.z, d2.z, d3.z}};
   }
 }
 
 // One light's term added to the four lanes of I, at points P with normals N and diffuse factors
 // kdC; `f` and `dk` are the four cells' flags and darkness for this light, `c` the scene's
 // distance constant.
-void addLaneLight(lanes::Vec3x4& I, const lanes::Vec3x4& P, const lanes::Vec3x4& N, const lanes::Vec3x4& kdC,
-                  const LaneLight& light, double c, const std::uint8_t* f, const std::uint32_t* dk) {
+void addLaneLight(lanes::Vec3x4& I, const lanes::Vec3x4& P, const lanes::Vec3x4& N,
+                  const lanes::Vec3x4& kdC, const LaneLight& light, double c, const std::uint8_t* f,
+                  const std::uint32_t* dk) {
   using namespace lanes;
   const F64x4 zero = splat(0.0);
   Vec3x4 L;
@@ -164,14 +175,15 @@ void addLaneLight(lanes::Vec3x4& I, const lanes::Vec3x4& P, const lanes::Vec3x4&
     const Vec3x4 toLight{splat(light.position.x) - P.x, splat(light.position.y) - P.y,
                          splat(light.position.z) - P.z};
     const F64x4 d = lanes::sqrt(dot(toLight, toLight));  // glm::length
-    valid = (I64x4)(d > zero);                            // else the light adds nothing
+    valid = (I64x4)(d > zero);                           // else the light adds nothing
     L = {toLight.x / d, toLight.y / d, toLight.z / d};
     divisor = splat(c) + d;
   }
   // dl; the reach n - dl; and I_att = (I / n)(n - (n - reach)) as shadePoint and
   // attenuatedIntensity form it.
   const F64x4 dl{(f[0] & SF_EXISTS) ? double(dk[0]) : 0.0, (f[1] & SF_EXISTS) ? double(dk[1]) : 0.0,
-                 (f[2] & SF_EXISTS) ? double(dk[2]) : 0.0, (f[3] & SF_EXISTS) ? double(dk[3]) : 0.0};
+                 (f[2] & SF_EXISTS) ? double(dk[2]) : 0.0,
+                 (f[3] & SF_EXISTS) ? double(dk[3]) : 0.0};
   const F64x4 n = splat(light.n);
   const F64x4 lit = n - dl;
   const F64x4 factor = n - (n - lit);
@@ -192,15 +204,17 @@ void addLaneLight(lanes::Vec3x4& I, const lanes::Vec3x4& P, const lanes::Vec3x4&
 // Four neighbouring cells of the box, cells i to i + 3, shaded as shadePoint shades each: the
 // same operations in the same order on each lane (lanes.h), so the same bits. `take[k]` says
 // whether cell i + k is shaded here (`objectOf[k]` its object); the others are left to the caller.
-void shadeFour(BufferBox& box, const Scene& scene, const ShadingConstants& k, const std::vector<LaneObject>& objects,
-               const std::vector<LaneLight>& lights, std::size_t i, const bool* take, const int* objectOf) {
+void shadeFour(BufferBox& box, const Scene& scene, const ShadingConstants& k,
+               const std::vector<LaneObject>& objects, const std::vector<LaneLight>& lights,
+               std::size_t i, const bool* take, const int* objectOf) {
   using namespace lanes;
   // A lane not taken computes on an empty cell's values; its results are not stored.
   const Vec3* p = box.P.data() + i;
   const Vec3* nrm = box.N.data() + i;
   const Vec3x4 P{F64x4{p[0].x, p[1].x, p[2].x, p[3].x}, F64x4{p[0].y, p[1].y, p[2].y, p[3].y},
                  F64x4{p[0].z, p[1].z, p[2].z, p[3].z}};
-  const Vec3x4 N{F64x4{nrm[0].x, nrm[1].x, nrm[2].x, nrm[3].x}, F64x4{nrm[0].y, nrm[1].y, nrm[2].y, nrm[3].y},
+  const Vec3x4 N{F64x4{nrm[0].x, nrm[1].x, nrm[2].x, nrm[3].x},
+                 F64x4{nrm[0].y, nrm[1].y, nrm[2].y, nrm[3].y},
                  F64x4{nrm[0].z, nrm[1].z, nrm[2].z, nrm[3].z}};
   Vec3x4 I, kdC;
   laneMaterials(k, objects, take, objectOf, I, kdC);
@@ -223,7 +237,8 @@ Vec3 shadeCell(const BufferBox& box, const Scene& scene, std::size_t cell) {
   const ShadingConstants k(scene);
   std::vector<LightReach> reach;
   cellReach(box, scene, cell, reach);
-  return shadePoint(k, scene, std::size_t(box.object[cell]), box.P[cell], box.N[cell], reach.data());
+  return shadePoint(k, scene, std::size_t(box.object[cell]), box.P[cell], box.N[cell],
+                    reach.data());
 }
 
 void shadeBox(BufferBox& box, const Scene& scene) {
@@ -240,7 +255,8 @@ void shadeBox(BufferBox& box, const Scene& scene) {
       return;
     }
     for (std::size_t l = 0; l < lightCount; ++l) reachOf(box, l, counts[l], i, reach[l]);
-    box.intensity[i] = shadePoint(k, scene, std::size_t(box.object[i]), box.P[i], box.N[i], reach.data());
+    box.intensity[i] =
+        shadePoint(k, scene, std::size_t(box.object[i]), box.P[i], box.N[i], reach.data());
   };
   // The four-lane path takes a light's reach as n - dl: not with transmissions kept per point
   // source, which the reach sums and per-point shading reads.

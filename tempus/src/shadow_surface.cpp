@@ -41,11 +41,13 @@ std::vector<Vec4> clipPlanes(const Camera& camera) {
 
 // Homogeneous view-space vertices: 0..V-1 the object's, V..2V-1 their extrusions to infinity
 // (the direction from p through the vertex; for a source at infinity, the rays' direction).
-std::vector<Vec4> homogeneousVertices(const SceneObject& object, const PointSource& source, const Camera& camera) {
+std::vector<Vec4> homogeneousVertices(const SceneObject& object, const PointSource& source,
+                                      const Camera& camera) {
   const std::size_t V = object.mesh.vertices.size();
   std::vector<Vec4> hv(2 * V);
   const auto toViewDir = [&](const Vec3& d) {
-    return Vec4{glm::dot(d, camera.right()), glm::dot(d, camera.up()), glm::dot(d, camera.forward()), 0.0};
+    return Vec4{glm::dot(d, camera.right()), glm::dot(d, camera.up()),
+                glm::dot(d, camera.forward()), 0.0};
   };
   for (std::size_t i = 0; i < V; ++i) {
     const Vec3& p = object.mesh.vertices[i];
@@ -67,7 +69,7 @@ void addCaps(const SceneObject& object, const PointSource& source, const std::ve
         h.v = piece;
         h.plane = object.planes[f];
         h.kind = FACE_NEAR_CAP;
-      } else {  // the far cap: the dark face at infinity
+      } else {                         // the far cap: the dark face at infinity
         if (source.atInfinity) break;  // every extruded vertex is the same point at infinity
         for (int i : piece) h.v.push_back(V + i);
         h.atInfinity = true;
@@ -110,7 +112,8 @@ struct KeyedPoint {
 
 // Clips the face against every plane; each cut point is computed from its edge's lower-numbered
 // end so faces sharing the edge get the same bits. New points get fresh keys.
-std::vector<KeyedPoint> clipFace(const HPolygon& h, const std::vector<Vec4>& hv, const std::vector<Vec4>& planes) {
+std::vector<KeyedPoint> clipFace(const HPolygon& h, const std::vector<Vec4>& hv,
+                                 const std::vector<Vec4>& planes) {
   std::vector<KeyedPoint> poly;
   for (int i : h.v) poly.push_back({hv[std::size_t(i)], static_cast<unsigned long long>(i)});
   for (std::size_t k = 0; k < planes.size() && poly.size() >= 3; ++k) {
@@ -127,8 +130,8 @@ std::vector<KeyedPoint> clipFace(const HPolygon& h, const std::vector<Vec4>& hv,
         const KeyedPoint& hi = aFirst ? b : a;
         const double dl = aFirst ? da : db, dh = aFirst ? db : da;
         const double t = dl / (dl - dh);
-        const unsigned long long key =
-            (lo.key * 0x9E3779B97F4A7C15ull) ^ (hi.key + 0x632BE59BD9B4E019ull + (std::uint64_t(k) << 56));
+        const unsigned long long key = (lo.key * 0x9E3779B97F4A7C15ull) ^
+                                       (hi.key + 0x632BE59BD9B4E019ull + (std::uint64_t(k) << 56));
         next.push_back({lo.x + t * (hi.x - lo.x), key | (1ull << 63)});
       }
     }
@@ -139,7 +142,8 @@ std::vector<KeyedPoint> clipFace(const HPolygon& h, const std::vector<Vec4>& hv,
 
 // The clipped face projected to the screen, its facing from the screen winding; false when it
 // has no area or no depth plane.
-bool screenFace(const HPolygon& h, const std::vector<KeyedPoint>& poly, const Camera& camera, VolumeFace& vf) {
+bool screenFace(const HPolygon& h, const std::vector<KeyedPoint>& poly, const Camera& camera,
+                VolumeFace& vf) {
   const double F = camera.focal(), cx = 0.5 * camera.width(), cy = 0.5 * camera.height();
   std::vector<glm::dvec2> screen;
   for (const KeyedPoint& p : poly) {

@@ -22,8 +22,9 @@ inline void createSf(BufferBox& box, std::size_t rec) { box.flags[rec] |= SF_EXI
 // FIDELITY: with `transparent-shadows attenuate` (beyond 1984) a transparent caster passes its
 // transmittance of the point source's light instead of blocking it.
 inline float passOf(const Scene& scene, int caster) {
-  return scene.attenuateTransparent ? float(scene.objects[std::size_t(caster)].material.transmittance)
-                                    : 0.0f;
+  return scene.attenuateTransparent
+             ? float(scene.objects[std::size_t(caster)].material.transmittance)
+             : 0.0f;
 }
 
 // The union fusion's mark of point source `point` of `light` through `caster` (empty under max).
@@ -35,7 +36,8 @@ BlockedMark markOf(BufferBox& box, const Scene& scene, int light, int point, int
 
 // Whether `terminator smooth` decides the caster's own cells on `face` by their interpolated
 // normal: a face with vertex normals, of a caster that is not the light's own shape.
-bool byInterpolatedNormal(const Scene& scene, const SceneObject& object, int light, std::size_t face) {
+bool byInterpolatedNormal(const Scene& scene, const SceneObject& object, int light,
+                          std::size_t face) {
   return scene.smoothTerminator && object.lightIndex != light && !flatFace(object.mesh.faces[face]);
 }
 
@@ -86,7 +88,8 @@ void countShadowFace(BufferBox& box, const VolumeFace& face) {
 
 // The face's spans within `area`, through the tile mask when there is one.
 template <typename Spans>
-void rasterizeFace(const VolumeFace& face, const PixelRect& area, const TileMask* tiles, const Spans& spans) {
+void rasterizeFace(const VolumeFace& face, const PixelRect& area, const TileMask* tiles,
+                   const Spans& spans) {
   if (tiles) {
     rasterizeTileSpans(face.poly, area, *tiles, spans);
   } else {
@@ -129,8 +132,9 @@ void renderShadowFace(BufferBox& box, int light, const VolumeFace& face, int cas
       // Z_sf < Z_pixel: the front face is nearer than the cell.
       const std::uint32_t nearer = std::uint32_t(object >= 0) & std::uint32_t(object != caster) &
                                    std::uint32_t(wFace > wCell + tol);
-      flags[i] = std::uint8_t(flags[i] | nearer * SF_EXISTS);              // create Sf_i if there is none
-      sfEpoch[i] = sfEpoch[i] ^ ((sfEpoch[i] ^ epoch) & (0u - nearer));  // point source level of Sf_i = 1
+      flags[i] = std::uint8_t(flags[i] | nearer * SF_EXISTS);  // create Sf_i if there is none
+      sfEpoch[i] =
+          sfEpoch[i] ^ ((sfEpoch[i] ^ epoch) & (0u - nearer));  // point source level of Sf_i = 1
     }
   };
   std::vector<std::uint32_t>& blockedCells = box.blockedCells;
@@ -140,13 +144,13 @@ void renderShadowFace(BufferBox& box, int light, const VolumeFace& face, int cas
     for (int x = xs; x <= xe; ++x) {
       const std::size_t i = row + std::size_t(x - x0);
       const int object = objects[i];
-      if (object < 0 || object == caster) continue;  // no surface here; the caster decides its own
+      if (object < 0 || object == caster) continue;   // no surface here; the caster decides its own
       const double wFace = a * (x + 0.5) + rowDepth;  // from the face's plane
       const double wCell = depths[i];
       const double tol = SHADOW_DEPTH_TOLERANCE * wCell;
       if (wFace < wCell - tol) {  // Z_sb > Z_pixel: the back face is farther than the cell
-        flags[i] |= SB_EXISTS;  // create Sb_i if there is none
-        sbEpoch[i] = epoch;     // point source level of Sb_i = 1
+        flags[i] |= SB_EXISTS;    // create Sb_i if there is none
+        sbEpoch[i] = epoch;       // point source level of Sb_i = 1
         // The front faces came first, so both levels are now known for this cell; each centre is
         // covered by exactly one back face of a closed convex volume.
         if (sfEpoch[i] == epoch) blockedCells.push_back(std::uint32_t(i));
@@ -226,9 +230,11 @@ void updateObjectLevels(BufferBox& box, const Scene& scene, int light, const Pix
 }
 
 void updateCasterCells(BufferBox& box, const Scene& scene, const FrameGeometry& geometry,
-                       std::size_t casterIndex, int light, const std::vector<std::uint32_t>& cells) {
+                       std::size_t casterIndex, int light,
+                       const std::vector<std::uint32_t>& cells) {
   // The caster's own cell is in shadow from exactly the point sources its face is turned from.
-  const CasterFaces& cf = geometry.casterFaces[casterIndex * scene.lights.size() + std::size_t(light)];
+  const CasterFaces& cf =
+      geometry.casterFaces[casterIndex * scene.lights.size() + std::size_t(light)];
   const bool unite = scene.fusion == Fusion::Union;
   const int caster = geometry.casters[casterIndex];
   const float pass = passOf(scene, caster);
@@ -274,7 +280,8 @@ bool smoothCellLit(const Vec3& P, const Vec3& N, const SceneLight& light, int po
 }
 
 void smoothTerminatorCells(BufferBox& box, const Scene& scene, const FrameGeometry& geometry,
-                           std::size_t casterIndex, int light, const std::vector<std::uint32_t>& cells) {
+                           std::size_t casterIndex, int light,
+                           const std::vector<std::uint32_t>& cells) {
   // FIDELITY: `terminator smooth` (beyond 1984) decides a caster's own cell on a face with vertex
   // normals by the normal its shading uses, so no cell the shading would light from a point
   // source is left in shadow from it by its face's orientation. Flat faces, and a light's own
@@ -283,7 +290,8 @@ void smoothTerminatorCells(BufferBox& box, const Scene& scene, const FrameGeomet
   const SceneObject& object = scene.objects[std::size_t(caster)];
   std::vector<std::uint32_t> byFace, byNormal;
   for (std::uint32_t i : cells) {
-    (byInterpolatedNormal(scene, object, light, std::size_t(box.face[i])) ? byNormal : byFace).push_back(i);
+    (byInterpolatedNormal(scene, object, light, std::size_t(box.face[i])) ? byNormal : byFace)
+        .push_back(i);
   }
   updateCasterCells(box, scene, geometry, casterIndex, light, byFace);
   const SceneLight& l = scene.lights[std::size_t(light)];
@@ -314,7 +322,8 @@ void updateDarknessLevels(BufferBox& box, const Scene& scene) {
       for (std::size_t i = 0; i < cells; ++i) {
         if (!(flags[i] & SF_EXISTS)) continue;  // If Sf <> NIL
         std::uint32_t count = 0;
-        for (std::size_t k = 0; k < words; ++k) count += std::uint32_t(std::popcount(planes[k * cells + i]));
+        for (std::size_t k = 0; k < words; ++k)
+          count += std::uint32_t(std::popcount(planes[k * cells + i]));
         darkness[i] = count;
       }
       continue;
@@ -341,7 +350,8 @@ void allocateUnion(BufferBox& box, const Scene& scene) {
 bool ownCellDark(const BufferBox& box, const Scene& scene, int caster, std::size_t cell, int light,
                  int point, const VolumeOnScreen& vol) {
   const std::size_t face = std::size_t(box.face[cell]);
-  if (!byInterpolatedNormal(scene, scene.objects[std::size_t(caster)], light, face)) return !vol.lit[face];
+  if (!byInterpolatedNormal(scene, scene.objects[std::size_t(caster)], light, face))
+    return !vol.lit[face];
   return !smoothCellLit(box.P[cell], box.N[cell], scene.lights[std::size_t(light)], point);
 }
 
@@ -377,10 +387,12 @@ std::vector<std::vector<std::uint32_t>> ownCells(const BufferBox& box, const Sce
   std::vector<std::vector<std::uint32_t>> own(geometry.casters.size());
   if (strategy == Strategy::Counting) return own;
   std::vector<int> position(scene.objects.size(), -1);
-  for (std::size_t c = 0; c < geometry.casters.size(); ++c) position[std::size_t(geometry.casters[c])] = int(c);
+  for (std::size_t c = 0; c < geometry.casters.size(); ++c)
+    position[std::size_t(geometry.casters[c])] = int(c);
   for (std::size_t i = 0; i < box.cells(); ++i) {
     const int o = box.object[i];
-    if (o >= 0 && position[std::size_t(o)] >= 0) own[std::size_t(position[std::size_t(o)])].push_back(std::uint32_t(i));
+    if (o >= 0 && position[std::size_t(o)] >= 0)
+      own[std::size_t(position[std::size_t(o)])].push_back(std::uint32_t(i));
   }
   return own;
 }
@@ -390,8 +402,8 @@ std::vector<std::vector<std::uint32_t>> ownCells(const BufferBox& box, const Sce
 class StepObserver {
  public:
   StepObserver(const BufferBox& box, ShadowTrace* trace)
-      : m_trace(trace && trace->x >= box.rect.x0 && trace->x < box.rect.x1 && trace->y >= box.rect.y0 &&
-                        trace->y < box.rect.y1
+      : m_trace(trace && trace->x >= box.rect.x0 && trace->x < box.rect.x1 &&
+                        trace->y >= box.rect.y0 && trace->y < box.rect.y1
                     ? trace
                     : nullptr),
         m_cell(m_trace ? box.index(trace->x, trace->y) : 0) {}
@@ -420,11 +432,10 @@ class StepObserver {
     if (!m_trace) return;
     const bool counting = scene.volumes == VolumeMode::Counting;
     const bool mine = !counting && box.object[m_cell] == s.caster;
-    const bool blocked =
-        mine ? ownCellDark(box, scene, s.caster, m_cell, s.light, s.point, s.vol)
-             : counting ? box.faceCount[m_cell] > 0
-                        : std::find(box.blockedCells.begin(), box.blockedCells.end(),
-                                    std::uint32_t(m_cell)) != box.blockedCells.end();
+    const bool blocked = mine ? ownCellDark(box, scene, s.caster, m_cell, s.light, s.point, s.vol)
+                         : counting ? box.faceCount[m_cell] > 0
+                                    : std::find(box.blockedCells.begin(), box.blockedCells.end(),
+                                                std::uint32_t(m_cell)) != box.blockedCells.end();
     m_trace->pointSourceDone(s.light, s.point, blocked);
   }
   // After step (6) for the object: the cell's object and darkness levels, light by light.
@@ -477,8 +488,7 @@ bool chooseTiles(Pass& p, const VolumeStep& s) {
         case TileClass::Inside:
           blockRect(p.box, p.scene, s.light, s.caster, s.point, tr);  // (4)+(5), the tile
           break;
-        case TileClass::Outside:
-          break;
+        case TileClass::Outside: break;
         case TileClass::Boundary:
           t.chosen[k] = 1;
           any = true;
@@ -534,31 +544,33 @@ void shadowBox(BufferBox& box, const Scene& scene, const FrameGeometry& geometry
   if (scene.fusion == Fusion::Union) allocateUnion(box, scene);
   if (strategy == Strategy::Counting) box.faceCount.assign(box.cells(), 0);
   Pass p{box, scene, geometry, strategy, ownCells(box, scene, geometry, strategy), {}, {}};
-  for (std::size_t c = 0; c < geometry.casters.size(); ++c) {           // for each object
+  for (std::size_t c = 0; c < geometry.casters.size(); ++c) {  // for each object
     const int caster = geometry.casters[c];
     observer.beginObject(caster);
     if (strategy == Strategy::Tiles) p.tiles = tileStats(box, p.own[c].empty() ? -1 : caster);
-    resetObjectLevels(box);                                               // (1)
-    for (int light = 0; light < box.lights; ++light) {                   // for each light source
+    resetObjectLevels(box);                             // (1)
+    for (int light = 0; light < box.lights; ++light) {  // for each light source
       observer.beginLight(box, light);
       for (int ps = 0; ps < scene.lights[std::size_t(light)].n(); ++ps) {  // for each point source
         const VolumeOnScreen& vol = geometry.volumes[geometry.volumeIndex(c, light, ps)];  // (3)
         const VolumeStep s{caster, light, ps, vol, vol.bounds.intersect(box.rect)};
-        resetPointSourceLevels(box, light, s.area);                       // (2)
+        resetPointSourceLevels(box, light, s.area);  // (2)
         if (!s.area.empty()) {  // a volume that cannot reach the box changes nothing in it
-          if (strategy == Strategy::Tiles) renderByTiles(p, s);           // (4)
-          else renderEveryFace(p, s, observer);                           // (4)
-          updateObjectLevels(box, scene, light, s.area, caster, ps);      // (5)
+          if (strategy == Strategy::Tiles)
+            renderByTiles(p, s);  // (4)
+          else
+            renderEveryFace(p, s, observer);                          // (4)
+          updateObjectLevels(box, scene, light, s.area, caster, ps);  // (5)
         }
         observer.pointSourceDone(box, scene, s);
       }
-      updateOwnCells(p, c, light);                                        // (5), own cells
+      updateOwnCells(p, c, light);  // (5), own cells
     }
     // Under the union fusion step (6) counts the bits, which only grow from object to object: its
     // levels after the last object are the same whether or not it ran after the others, so it
     // runs only then, and after each object when a cell's steps are traced.
     if (scene.fusion != Fusion::Union || observer.active() || c + 1 == geometry.casters.size()) {
-      updateDarknessLevels(box, scene);                                   // (6)
+      updateDarknessLevels(box, scene);  // (6)
     }
     observer.objectDone(box, caster);
   }

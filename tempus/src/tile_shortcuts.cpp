@@ -79,7 +79,8 @@ TileStats tileStats(const BufferBox& box, int exclude) {
     for (int x = box.rect.x0; x < box.rect.x1; ++x) {
       const std::size_t i = box.index(x, y);
       if (box.object[i] < 0 || box.object[i] == exclude) continue;
-      const std::size_t k = std::size_t(((y - box.rect.y0) >> TILE_SHIFT) * t.across + ((x - box.rect.x0) >> TILE_SHIFT));
+      const std::size_t k = std::size_t(((y - box.rect.y0) >> TILE_SHIFT) * t.across +
+                                        ((x - box.rect.x0) >> TILE_SHIFT));
       DCHECK_LT(k, t.wMin.size());
       t.wMin[k] = std::min(t.wMin[k], box.w[i]);
       t.wMax[k] = std::max(t.wMax[k], box.w[i]);

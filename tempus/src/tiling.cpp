@@ -20,9 +20,9 @@ void tilePolygons(BufferBox& box, const std::vector<TilePolygon>& polygons,
       const std::size_t row = std::size_t(y - box.rect.y0) * width;
       for (int x = xs; x <= xe; ++x) {
         const std::size_t i = row + std::size_t(x - box.rect.x0);
-        const double w = plane.a * (x + 0.5) + rowDepth;  // from the polygon's plane
+        const double w = plane.a * (x + 0.5) + rowDepth;    // from the polygon's plane
         if (inFrontOf && !(w > inFrontOf->w[i])) continue;  // hidden by the opaque scene
-        if (w > box.w[i]) {                                  // the depth test
+        if (w > box.w[i]) {                                 // the depth test
           box.w[i] = w;
           box.object[i] = tp.object;
           box.face[i] = tp.face;
@@ -76,7 +76,8 @@ namespace {
 
 // The cell's normal from its world point P: its face's, or interpolated, and turned to the eye on
 // a two-sided object.
-inline void resolveCell(BufferBox& box, const Scene& scene, const Vec3& eye, std::size_t i, const Vec3& P) {
+inline void resolveCell(BufferBox& box, const Scene& scene, const Vec3& eye, std::size_t i,
+                        const Vec3& P) {
   const SceneObject& o = scene.objects[std::size_t(box.object[i])];
   const std::size_t f = std::size_t(box.face[i]);
   // surfaceNormal's own first case, taken here without the call for the common flat face.
@@ -118,14 +119,16 @@ void resolveCells(BufferBox& box, const Scene& scene) {
     // P = eye + (column + row) / w, four cells at once: the same operations in the same order
     // on each lane as on one cell below (tempus/lanes.h), so the same bits.
     for (; k + WIDTH <= width; k += WIDTH) {
-      if ((objects[k] & objects[k + 1] & objects[k + 2] & objects[k + 3]) < 0) continue;  // all uncovered
+      if ((objects[k] & objects[k + 1] & objects[k + 2] & objects[k + 3]) < 0)
+        continue;  // all uncovered
       const F64x4 wv{w[k], w[k + 1], w[k + 2], w[k + 3]};
       const F64x4 px = ex + (F64x4{cx[k], cx[k + 1], cx[k + 2], cx[k + 3]} + splat(rowPart.x)) / wv;
       const F64x4 py = ey + (F64x4{cy[k], cy[k + 1], cy[k + 2], cy[k + 3]} + splat(rowPart.y)) / wv;
       const F64x4 pz = ez + (F64x4{cz[k], cz[k + 1], cz[k + 2], cz[k + 3]} + splat(rowPart.z)) / wv;
       for (int lane = 0; lane < WIDTH; ++lane) {
         if (objects[k + std::size_t(lane)] < 0) continue;
-        resolveCell(box, scene, eye, row + k + std::size_t(lane), Vec3(px[lane], py[lane], pz[lane]));
+        resolveCell(box, scene, eye, row + k + std::size_t(lane),
+                    Vec3(px[lane], py[lane], pz[lane]));
       }
     }
     for (; k < width; ++k) {

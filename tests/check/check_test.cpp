@@ -41,8 +41,8 @@ TEST(CheckDeathTest, IntegersCompareByValueWhateverTheirSignedness) {
   // -1 < 3 although -1 as a std::size_t is 2^64 - 1.
   CHECK_LT(-1, std::size_t(3));
   CHECK_NE(-1, std::numeric_limits<std::size_t>::max());
-  EXPECT_DEATH(CHECK_GE(-1, std::size_t(0)), at() +
-                   "CHECK_GE failed: -1 >= std::size_t\\(0\\) \\(-1 vs\\. 0\\)\n$");
+  EXPECT_DEATH(CHECK_GE(-1, std::size_t(0)),
+               at() + "CHECK_GE failed: -1 >= std::size_t\\(0\\) \\(-1 vs\\. 0\\)\n$");
 }
 
 TEST(CheckDeathTest, NamesTheFileAndLine) {
@@ -53,41 +53,40 @@ TEST(CheckDeathTest, NamesTheFileAndLine) {
 
 TEST(CheckDeathTest, ConditionPrintsTheExpression) {
   const int words = 5;
-  EXPECT_DEATH(CHECK(words % 2 == 0), at() +
-                   "CHECK failed: words % 2 == 0\n$");
+  EXPECT_DEATH(CHECK(words % 2 == 0), at() + "CHECK failed: words % 2 == 0\n$");
 }
 
 TEST(CheckDeathTest, ComparisonsPrintBothValues) {
   const std::size_t written = 5, counted = 7;
-  EXPECT_DEATH(CHECK_EQ(written, counted), at() +
-                   "CHECK_EQ failed: written == counted \\(5 vs\\. 7\\)\n$");
-  EXPECT_DEATH(CHECK_NE(written, 5u), at() +
-                   "CHECK_NE failed: written != 5u \\(5 vs\\. 5\\)\n$");
-  EXPECT_DEATH(CHECK_LT(counted, written), at() +
-                   "CHECK_LT failed: counted < written \\(7 vs\\. 5\\)\n$");
-  EXPECT_DEATH(CHECK_LE(counted, written), at() +
-                   "CHECK_LE failed: counted <= written \\(7 vs\\. 5\\)\n$");
-  EXPECT_DEATH(CHECK_GT(written, counted), at() +
-                   "CHECK_GT failed: written > counted \\(5 vs\\. 7\\)\n$");
-  EXPECT_DEATH(CHECK_GE(written, counted), at() +
-                   "CHECK_GE failed: written >= counted \\(5 vs\\. 7\\)\n$");
+  EXPECT_DEATH(CHECK_EQ(written, counted),
+               at() + "CHECK_EQ failed: written == counted \\(5 vs\\. 7\\)\n$");
+  EXPECT_DEATH(CHECK_NE(written, 5u), at() + "CHECK_NE failed: written != 5u \\(5 vs\\. 5\\)\n$");
+  EXPECT_DEATH(CHECK_LT(counted, written),
+               at() + "CHECK_LT failed: counted < written \\(7 vs\\. 5\\)\n$");
+  EXPECT_DEATH(CHECK_LE(counted, written),
+               at() + "CHECK_LE failed: counted <= written \\(7 vs\\. 5\\)\n$");
+  EXPECT_DEATH(CHECK_GT(written, counted),
+               at() + "CHECK_GT failed: written > counted \\(5 vs\\. 7\\)\n$");
+  EXPECT_DEATH(CHECK_GE(written, counted),
+               at() + "CHECK_GE failed: written >= counted \\(5 vs\\. 7\\)\n$");
 }
 
 TEST(CheckDeathTest, ValuesOfEveryKind) {
   const double half = 0.5;
   const std::int8_t small = -3;
   const std::uint8_t byte = 200;
-  EXPECT_DEATH(CHECK_LT(half, 0.25), at() +
-                   "CHECK_LT failed: half < 0.25 \\(0.5 vs\\. 0.25\\)\n$");
-  EXPECT_DEATH(CHECK_EQ(small, byte), at() +
-                   "CHECK_EQ failed: small == byte \\(-3 vs\\. 200\\)\n$");
-  EXPECT_DEATH(CHECK_EQ(Colour::Red, Colour::Green), at() +
-                   "CHECK_EQ failed: Colour::Red == Colour::Green \\(2 vs\\. 7\\)\n$");
-  EXPECT_DEATH(CHECK_EQ(half > 0.0, false), at() +
-                   "CHECK_EQ failed: half > 0.0 == false \\(true vs\\. false\\)\n$");
+  EXPECT_DEATH(CHECK_LT(half, 0.25), at() + "CHECK_LT failed: half < 0.25 \\(0.5 vs\\. 0.25\\)\n$");
+  EXPECT_DEATH(CHECK_EQ(small, byte),
+               at() + "CHECK_EQ failed: small == byte \\(-3 vs\\. 200\\)\n$");
+  EXPECT_DEATH(CHECK_EQ(Colour::Red, Colour::Green),
+               at() + "CHECK_EQ failed: Colour::Red == Colour::Green \\(2 vs\\. 7\\)\n$");
+  EXPECT_DEATH(CHECK_EQ(half > 0.0, false),
+               at() + "CHECK_EQ failed: half > 0.0 == false \\(true vs\\. false\\)\n$");
   const int cells[2] = {0, 0};
-  EXPECT_DEATH(CHECK_EQ(&cells[0], &cells[1]), at() +
-                   "CHECK_EQ failed: &cells\\[0\\] == &cells\\[1\\] \\(0x[0-9a-f]+ vs\\. 0x[0-9a-f]+\\)\n$");
+  EXPECT_DEATH(
+      CHECK_EQ(&cells[0], &cells[1]),
+      at() +
+          "CHECK_EQ failed: &cells\\[0\\] == &cells\\[1\\] \\(0x[0-9a-f]+ vs\\. 0x[0-9a-f]+\\)\n$");
 }
 
 TEST(Check, DcheckFollowsTheBuild) {

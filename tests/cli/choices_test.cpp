@@ -33,7 +33,8 @@ std::string parse(const std::vector<std::string>& words, Mode& mode) {
 
 TEST(Choices, SpelledListsTheNamedWordsInOrder) {
   EXPECT_EQ(cli::spelled(MODE_NAMES), "summary or all");
-  EXPECT_EQ(cli::spelled(tempus::BOX_ORDER_NAMES), "rows, bottom-up, serpentine, columns or centre-out");
+  EXPECT_EQ(cli::spelled(tempus::BOX_ORDER_NAMES),
+            "rows, bottom-up, serpentine, columns or centre-out");
   EXPECT_EQ(cli::spelled(std::array<std::string_view, 1>{"one"}), "one");
 }
 

@@ -68,9 +68,11 @@ TEST(ExitCodes, TheReadmeShowsTheTable) {
 TEST(ExitCodes, EveryHelpEndsWithItsRows) {
   for (std::string_view c : cli::allCommands()) {
     const std::string command(c);
-    const std::string sub = command.find(' ') == std::string::npos ? "" : command.substr(command.find(' ') + 1);
+    const std::string sub =
+        command.find(' ') == std::string::npos ? "" : command.substr(command.find(' ') + 1);
     int status = -1;
-    const std::string help = run("'" + programOf(command) + "' " + sub + " --help 2>/dev/null", status);
+    const std::string help =
+        run("'" + programOf(command) + "' " + sub + " --help 2>/dev/null", status);
     EXPECT_EQ(status, 0) << command << " --help";
     std::string want = cli::footerFor(command);
     while (!want.empty() && want.back() == '\n') want.pop_back();
@@ -86,7 +88,8 @@ TEST(ExitCodes, EachCommandHasSuccessBadInputAndEnvironment) {
   for (std::string_view c : cli::allCommands()) {
     std::set<int> codes;
     for (const cli::ExitRow* row : cli::rowsFor(c)) codes.insert(row->code);
-    EXPECT_TRUE(codes.count(cli::EXIT_OK) && codes.count(cli::EXIT_ENVIRONMENT) && codes.count(cli::EXIT_BAD_INPUT))
+    EXPECT_TRUE(codes.count(cli::EXIT_OK) && codes.count(cli::EXIT_ENVIRONMENT) &&
+                codes.count(cli::EXIT_BAD_INPUT))
         << c;
   }
   // Every command a row names is one of the programs' subcommands.

@@ -25,7 +25,8 @@ std::string printed(cli::Progress::Mode mode) {
 
 TEST(Progress, LiveShowsElapsedAndRemainingThenTheFinalLine) {
   const std::string out = printed(cli::Progress::Mode::Live);
-  EXPECT_NE(out.find("tempus: fig07: box 4/4, 0:00 elapsed, about 0:00 left"), std::string::npos) << out;
+  EXPECT_NE(out.find("tempus: fig07: box 4/4, 0:00 elapsed, about 0:00 left"), std::string::npos)
+      << out;
   EXPECT_NE(out.find("tempus: wrote fig07.png in "), std::string::npos) << out;
   EXPECT_EQ(out.back(), '\n');
 }

@@ -19,14 +19,17 @@ struct FakeWindow {
 
 TEST(RunGate, PausedTheGateHoldsUntilAStepThenLetsExactlyOneBoxThrough) {
   FakeWindow w;
-  cli::RunGate gate("tempus", [&](double) {
-    ++w.waits;
-    if (w.onWait) {
-      auto f = w.onWait;
-      w.onWait = nullptr;
-      f();
-    }
-  }, [&] { return w.quit; });
+  cli::RunGate gate(
+      "tempus",
+      [&](double) {
+        ++w.waits;
+        if (w.onWait) {
+          auto f = w.onWait;
+          w.onWait = nullptr;
+          f();
+        }
+      },
+      [&] { return w.quit; });
   gate.startPaused();
   testing::internal::CaptureStderr();
   gate.begin("fig07", 5);
@@ -63,10 +66,13 @@ TEST(RunGate, PausedTheGateHoldsUntilAStepThenLetsExactlyOneBoxThrough) {
 
 TEST(RunGate, TheWindowClosedStopsThePausedGateAndThePace) {
   FakeWindow w;
-  cli::RunGate gate("gmr27", [&](double) {
-    ++w.waits;
-    if (w.waits == 3) w.quit = true;
-  }, [&] { return w.quit; });
+  cli::RunGate gate(
+      "gmr27",
+      [&](double) {
+        ++w.waits;
+        if (w.waits == 3) w.quit = true;
+      },
+      [&] { return w.quit; });
   gate.begin("room.gmr", 6);
   ASSERT_TRUE(gate.beforeBox(0));
   gate.afterBox(1);
@@ -80,15 +86,16 @@ TEST(RunGate, TheWindowClosedStopsThePausedGateAndThePace) {
 }  // namespace
 
 TEST(RunGate, TellsEachPauseAndResumeOnceAndTheEndOfAPausedPicture) {
-  cli::RunGate gate("tempus", [](double) {}, [] { return false; });
+  cli::RunGate gate(
+      "tempus", [](double) {}, [] { return false; });
   std::string told;
   gate.onPauseChange([&](bool paused) { told += paused ? "P" : "R"; });
   testing::internal::CaptureStderr();
   gate.startPaused();
   gate.startPaused();  // already paused: nothing to tell
   gate.begin("fig07", 3);
-  gate.pauseKey();     // resumed
-  gate.pauseKey();     // paused again
+  gate.pauseKey();       // resumed
+  gate.pauseKey();       // paused again
   gate.complete(false);  // the picture is complete: no longer paused
   gate.complete(false);
   static_cast<void>(testing::internal::GetCapturedStderr());
@@ -104,21 +111,24 @@ TEST(RunGate, PausedTimeCountsTowardNoPace) {
   int calls = 0;
   double waitedAfterResume = 0.0;
   bool resumed = false;
-  cli::RunGate gate("tempus", [&](double s) {
-    ++calls;
-    if (calls == 1) {
-      g->pauseKey();  // Space during the first wait of the pace
-      return;
-    }
-    if (g->paused()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(300));
-      g->pauseKey();  // Space again: resumed
-      resumed = true;
-      return;
-    }
-    if (resumed) waitedAfterResume += s;
-    std::this_thread::sleep_for(std::chrono::duration<double>(s));
-  }, [] { return false; });
+  cli::RunGate gate(
+      "tempus",
+      [&](double s) {
+        ++calls;
+        if (calls == 1) {
+          g->pauseKey();  // Space during the first wait of the pace
+          return;
+        }
+        if (g->paused()) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(300));
+          g->pauseKey();  // Space again: resumed
+          resumed = true;
+          return;
+        }
+        if (resumed) waitedAfterResume += s;
+        std::this_thread::sleep_for(std::chrono::duration<double>(s));
+      },
+      [] { return false; });
   g = &gate;
   testing::internal::CaptureStderr();
   gate.begin("fig07", 2);

@@ -33,20 +33,22 @@ std::string slurp(const fs::path& p) {
 
 // The repository's text files that docs, comments and scripts live in.
 std::vector<fs::path> textFiles() {
-  static const std::set<std::string> EXTENSIONS = {".h", ".cpp", ".cmake", ".md", ".gws", ".seq",
-                                                   ".sh", ".surf", ".txt", ".json", ".yml"};
+  static const std::set<std::string> EXTENSIONS = {
+      ".h", ".cpp", ".cmake", ".md", ".gws", ".seq", ".sh", ".surf", ".txt", ".json", ".yml"};
   std::vector<fs::path> files;
-  for (const char* top : {"tempus", "surfsup", "grinnell", "tools", "tests", "docs", "scripts", "bench",
-                          "imageio", "cmake", "scenes"}) {
+  for (const char* top : {"tempus", "surfsup", "grinnell", "tools", "tests", "docs", "scripts",
+                          "bench", "imageio", "cmake", "scenes"}) {
     if (!fs::exists(ROOT / top)) continue;
     for (const fs::directory_entry& e : fs::recursive_directory_iterator(ROOT / top)) {
       if (!e.is_regular_file()) continue;
       const std::string ext = e.path().extension().string();
       const bool script = e.path().parent_path() == ROOT / "scripts";
-      if (EXTENSIONS.count(ext) || script || e.path().filename() == "CMakeLists.txt") files.push_back(e.path());
+      if (EXTENSIONS.count(ext) || script || e.path().filename() == "CMakeLists.txt")
+        files.push_back(e.path());
     }
   }
-  for (const char* f : {"README.md", "CMakeLists.txt", "CMakePresets.json"}) files.push_back(ROOT / f);
+  for (const char* f : {"README.md", "CMakeLists.txt", "CMakePresets.json"})
+    files.push_back(ROOT / f);
   // This file holds the checkers' planted examples.
   std::erase(files, ROOT / "tests/docs/citations_test.cpp");
   return files;
@@ -78,7 +80,8 @@ struct Citation {
 // Every citation in `text`: a document path, then `, "A"`, `, "B"`, ` and "C"`, ...
 std::vector<Citation> citations(const std::string& text) {
   std::vector<Citation> out;
-  static const std::regex CITE(R"(((docs/)?(reference/)?[A-Za-z0-9_-]+\.md),((?:\s*(?:,|and|or)?\s*"[^"]+")+))");
+  static const std::regex CITE(
+      R"(((docs/)?(reference/)?[A-Za-z0-9_-]+\.md),((?:\s*(?:,|and|or)?\s*"[^"]+")+))");
   static const std::regex QUOTED(R"x("([^"]+)")x");
   const std::string flat = joined(text);
   for (std::sregex_iterator it(flat.begin(), flat.end(), CITE), end; it != end; ++it) {
@@ -86,7 +89,8 @@ std::vector<Citation> citations(const std::string& text) {
     if (doc == "gmr27-sources.md" || doc == "reference/gmr27-sources.md") doc = SOURCES_DOC;
     if (doc.rfind("docs/", 0) != 0) continue;  // only paths that say where the document is
     const std::string list = (*it)[4];
-    for (std::sregex_iterator q(list.begin(), list.end(), QUOTED); q != std::sregex_iterator(); ++q) {
+    for (std::sregex_iterator q(list.begin(), list.end(), QUOTED); q != std::sregex_iterator();
+         ++q) {
       out.push_back({doc, (*q)[1]});
     }
   }
@@ -94,7 +98,8 @@ std::vector<Citation> citations(const std::string& text) {
 }
 
 // The citations of `text` whose document or heading does not exist.
-std::vector<std::string> unresolved(const std::string& text, const std::map<std::string, std::set<std::string>>& docs) {
+std::vector<std::string> unresolved(const std::string& text,
+                                    const std::map<std::string, std::set<std::string>>& docs) {
   std::vector<std::string> bad;
   for (const Citation& c : citations(text)) {
     const auto d = docs.find(c.document);
@@ -110,7 +115,8 @@ std::vector<std::string> unresolved(const std::string& text, const std::map<std:
 std::map<std::string, std::set<std::string>> documentHeadings() {
   std::map<std::string, std::set<std::string>> docs;
   for (const fs::directory_entry& e : fs::recursive_directory_iterator(ROOT / "docs")) {
-    if (e.path().extension() == ".md") docs[fs::relative(e.path(), ROOT).generic_string()] = headings(slurp(e.path()));
+    if (e.path().extension() == ".md")
+      docs[fs::relative(e.path(), ROOT).generic_string()] = headings(slurp(e.path()));
   }
   return docs;
 }
@@ -119,29 +125,39 @@ std::map<std::string, std::set<std::string>> documentHeadings() {
 std::vector<std::string> absolutePaths(const std::string& text) {
   // A path that starts with one of the repository's own folders is a fragment appended to the
   // source root (TEMPUS_SOURCE_DIR "/tests/..."), not a machine's path.
-  static const std::set<std::string> ALLOWED = {"tmp", "dev", "usr", "proc", "etc", "bin", "tests", "docs",
-                                                "scenes", "grinnell", "tempus", "surfsup", "tools"};
-  static const std::regex PATH(R"((^|[\s`'"(<=,:\[])/([A-Za-z_][A-Za-z0-9._-]*)(/[A-Za-z0-9._-]+)*)");
+  static const std::set<std::string> ALLOWED = {"tmp",    "dev",     "usr",  "proc",   "etc",
+                                                "bin",    "tests",   "docs", "scenes", "grinnell",
+                                                "tempus", "surfsup", "tools"};
+  static const std::regex PATH(
+      R"((^|[\s`'"(<=,:\[])/([A-Za-z_][A-Za-z0-9._-]*)(/[A-Za-z0-9._-]+)*)");
   std::vector<std::string> bad;
   for (std::sregex_iterator it(text.begin(), text.end(), PATH), end; it != end; ++it) {
     const std::string first = (*it)[2];
-    if (!ALLOWED.count(first) && (*it)[3].matched) bad.push_back((*it).str(0).substr((*it)[1].length()));
+    if (!ALLOWED.count(first) && (*it)[3].matched)
+      bad.push_back((*it).str(0).substr((*it)[1].length()));
   }
   return bad;
 }
 
 TEST(Citations, TheCheckersCatchWhatTheyShould) {
-  const std::map<std::string, std::set<std::string>> docs = {{SOURCES_DOC, {"Byte unpacker", "Readback"}},
-                                                               {"docs/renderer.md", {"Shading"}}};
-  EXPECT_TRUE(unresolved("// Sources: docs/reference/gmr27-sources.md, \"Byte unpacker\" and\n// \"Readback\".", docs).empty());
+  const std::map<std::string, std::set<std::string>> docs = {
+      {SOURCES_DOC, {"Byte unpacker", "Readback"}}, {"docs/renderer.md", {"Shading"}}};
+  EXPECT_TRUE(
+      unresolved(
+          "// Sources: docs/reference/gmr27-sources.md, \"Byte unpacker\" and\n// \"Readback\".",
+          docs)
+          .empty());
   EXPECT_TRUE(unresolved("; see gmr27-sources.md, \"Readback\"", docs).empty());
   EXPECT_EQ(unresolved("(gmr27-sources.md, \"Byte unpacker\", \"Zoom\")", docs),
             std::vector<std::string>{std::string(SOURCES_DOC) + ", \"Zoom\""});
   EXPECT_EQ(unresolved("docs/renderer.md, \"Shading\" and \"Colour\"", docs),
             std::vector<std::string>{"docs/renderer.md, \"Colour\""});
-  EXPECT_EQ(unresolved("docs/nowhere.md, \"X\"", docs), std::vector<std::string>{"docs/nowhere.md (no such document)"});
-  EXPECT_TRUE(absolutePaths("gmr27 serve --socket /tmp/gmr27.sock; /dev/null; a / b; I/O; https://example.org/x")
-                  .empty());
+  EXPECT_EQ(unresolved("docs/nowhere.md, \"X\"", docs),
+            std::vector<std::string>{"docs/nowhere.md (no such document)"});
+  EXPECT_TRUE(
+      absolutePaths(
+          "gmr27 serve --socket /tmp/gmr27.sock; /dev/null; a / b; I/O; https://example.org/x")
+          .empty());
   EXPECT_EQ(absolutePaths("read `/home/someone/notes.md` and /work/shared/x"),
             (std::vector<std::string>{"/home/someone/notes.md", "/work/shared/x"}));
 }
@@ -169,16 +185,20 @@ TEST(Citations, EveryDeviceFileNamesItsSources) {
       const std::size_t at = text.find("// Sources:");
       ASSERT_NE(at, std::string::npos) << e.path().filename() << " has Models: but no Sources:";
       const std::size_t end = text.find("\n// Not emulated:", at);
-      const std::string sources = text.substr(at, end == std::string::npos ? std::string::npos : end - at);
+      const std::string sources =
+          text.substr(at, end == std::string::npos ? std::string::npos : end - at);
       std::size_t named = 0;
-      for (const Citation& c : citations(sources)) named += c.document == SOURCES_DOC && entries.count(c.heading);
-      EXPECT_GT(named, 0u) << e.path().filename() << ": its Sources: names no entry of " << SOURCES_DOC;
+      for (const Citation& c : citations(sources))
+        named += c.document == SOURCES_DOC && entries.count(c.heading);
+      EXPECT_GT(named, 0u) << e.path().filename() << ": its Sources: names no entry of "
+                           << SOURCES_DOC;
     }
   }
 }
 
 TEST(Citations, NoNotesOutsideTheRepositoryAreCited) {
-  static const std::regex OUTSIDE(R"(fact sheet|design\.md|gmr27-facts|style\.md)", std::regex::icase);
+  static const std::regex OUTSIDE(R"(fact sheet|design\.md|gmr27-facts|style\.md)",
+                                  std::regex::icase);
   for (const fs::path& f : textFiles()) {
     const std::string text = slurp(f);
     std::smatch m;

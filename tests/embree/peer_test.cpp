@@ -23,7 +23,8 @@ using bench::peer::FrameCounts;
 tempus::Scene sceneFrom(const std::string& text, int side = 0) {
   const std::string dir = std::string(TEMPUS_SOURCE_DIR) + "/scenes/";
   const surfsup::FileReader disk = surfsup::diskReader();
-  const surfsup::FileReader reader = [&](const std::string& path, std::string& error) -> std::optional<std::string> {
+  const surfsup::FileReader reader = [&](const std::string& path,
+                                         std::string& error) -> std::optional<std::string> {
     if (path == dir + "peer_test.surf") return text;
     return disk(path, error);
   };
@@ -38,9 +39,11 @@ tempus::Scene sceneFrom(const std::string& text, int side = 0) {
 }
 
 std::string fig15With(int n, bool unite) {
-  std::string s = "include \"figures/parallelepiped.surf\"\n"
-                  "light lamp distributed lamp-half-side rotate x 180 translate 0 0 2 intensity hsv 0 0 4.5 points " +
-                  std::to_string(n) + " seed 15\n";
+  std::string s =
+      "include \"figures/parallelepiped.surf\"\n"
+      "light lamp distributed lamp-half-side rotate x 180 translate 0 0 2 intensity hsv 0 0 4.5 "
+      "points " +
+      std::to_string(n) + " seed 15\n";
   if (unite) s += "option fusion union\n";
   return s;
 }
@@ -55,11 +58,13 @@ std::string severalCasters(const std::string& fusion) {
          "instance b tall material grey translate 0.9 -0.3 1.25 rotate z 30\n"
          "instance c cube material grey scale 1.5 0.7 0.4 translate 0.2 1.9 0.2\n"
          "instance d tall material grey translate -0.4 -1.8 1.25\n"
-         "light lamp distributed panel rotate x 180 translate 0.5 0.5 6 intensity hsv 0 0 6 points 24 seed 3\n"
+         "light lamp distributed panel rotate x 180 translate 0.5 0.5 6 intensity hsv 0 0 6 points "
+         "24 seed 3\n"
          "light spot point position 4 -3 7 intensity hsv 0 0 2\n"
          "light sun infinite direction 0.4 0.3 -1 intensity hsv 0 0 0.6\n"
          "camera eye 1 -11 9 look 0 0 0 up 0 0 1 fov 45\nambient hsv 0 0 0.4\noption c 2\n"
-         "option fusion " + fusion + "\n";
+         "option fusion " +
+         fusion + "\n";
 }
 
 FrameCounts renderWithTempus(const tempus::Scene& scene) {
@@ -71,7 +76,8 @@ FrameCounts renderWithTempus(const tempus::Scene& scene) {
   return out;
 }
 
-FrameCounts trace(const tempus::Scene& scene, int threads, bench::peer::Rays rays = bench::peer::Rays::Packets) {
+FrameCounts trace(const tempus::Scene& scene, int threads,
+                  bench::peer::Rays rays = bench::peer::Rays::Packets) {
   FrameCounts out;
   bench::peer::EmbreeFrame peer(scene, threads, rays);
   peer.trace(out, threads);
@@ -79,13 +85,14 @@ FrameCounts trace(const tempus::Scene& scene, int threads, bench::peer::Rays ray
 }
 
 std::string describe(const Comparison& c) {
-  std::string s = std::to_string(c.cells) + " cells, " + std::to_string(c.seenDifferently) + " seen differently, " +
-                  std::to_string(c.compared) + " compared, " + std::to_string(c.shadowed) + " in shadow, " +
-                  std::to_string(c.onShadowFace) + " differing on a shadow face, " + std::to_string(c.mismatches) +
-                  " mismatches";
+  std::string s = std::to_string(c.cells) + " cells, " + std::to_string(c.seenDifferently) +
+                  " seen differently, " + std::to_string(c.compared) + " compared, " +
+                  std::to_string(c.shadowed) + " in shadow, " + std::to_string(c.onShadowFace) +
+                  " differing on a shadow face, " + std::to_string(c.mismatches) + " mismatches";
   for (const auto& f : c.first)
-    s += "\n  (" + std::to_string(f.x) + ", " + std::to_string(f.y) + ") light " + std::to_string(f.light) +
-         ": TEMPUS " + std::to_string(f.tempus) + ", Embree " + std::to_string(f.peer);
+    s += "\n  (" + std::to_string(f.x) + ", " + std::to_string(f.y) + ") light " +
+         std::to_string(f.light) + ": TEMPUS " + std::to_string(f.tempus) + ", Embree " +
+         std::to_string(f.peer);
   return s;
 }
 
@@ -149,7 +156,9 @@ TEST(EmbreePeer, TheComparisonCatchesAChangedCount) {
   std::size_t umbra = ours.pixels();
   for (std::size_t p = 0; p < ours.pixels() && umbra == ours.pixels(); ++p) {
     const bool floor = ours.object[p] == 0;
-    if (floor && ours.blocked[p] == 30 && p % 128 > 2 && ours.blocked[p - 2] == 30 && ours.blocked[p + 2] == 30) umbra = p;
+    if (floor && ours.blocked[p] == 30 && p % 128 > 2 && ours.blocked[p - 2] == 30 &&
+        ours.blocked[p + 2] == 30)
+      umbra = p;
   }
   ASSERT_LT(umbra, ours.pixels());
   ours.blocked[umbra] = 29;

@@ -69,7 +69,8 @@ TEST_F(CommitGroupTest, LastRenameFailingTakesBackTheOthers) {
   fs::create_directories(m_dir / "c.exr" / "inside");
   std::string error;
   EXPECT_FALSE(commitAll(outputs, error));
-  EXPECT_NE(error.find("cannot write '" + path("c.exr") + "': Is a directory"), std::string::npos) << error;
+  EXPECT_NE(error.find("cannot write '" + path("c.exr") + "': Is a directory"), std::string::npos)
+      << error;
   EXPECT_EQ(get(path("a.png")), "old a");
   EXPECT_FALSE(fs::exists(path("b.gmr")));
   EXPECT_TRUE(fs::is_directory(path("c.exr")));

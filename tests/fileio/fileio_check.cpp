@@ -70,8 +70,7 @@ int usage(const std::string& why) {
 
 int waitFor(pid_t child) {
   int status = 0;
-  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
-  }
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {}
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
@@ -84,26 +83,30 @@ int run(char** argv) {
 int fsize(const std::string& bytes, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   const rlimit limit{rlim_t(std::stoull(bytes)), rlim_t(std::stoull(bytes))};
-  if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) return usage(std::string("setrlimit: ") + std::strerror(errno));
+  if (::setrlimit(RLIMIT_FSIZE, &limit) != 0)
+    return usage(std::string("setrlimit: ") + std::strerror(errno));
   become(argv);
 }
 
 int standardOutput(const std::string& path, char** argv) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0666);
-  if (fd < 0 || ::dup2(fd, 1) < 0) return usage("cannot open '" + path + "': " + std::strerror(errno));
+  if (fd < 0 || ::dup2(fd, 1) < 0)
+    return usage("cannot open '" + path + "': " + std::strerror(errno));
   become(argv);
 }
 
 int plant(std::string link, const std::string& target, char** argv) {
   const std::size_t at = link.find("{pid}");
   if (at != std::string::npos) link.replace(at, 5, std::to_string(::getpid()));
-  if (::symlink(target.c_str(), link.c_str()) != 0) return usage("cannot plant '" + link + "': " + std::strerror(errno));
+  if (::symlink(target.c_str(), link.c_str()) != 0)
+    return usage("cannot plant '" + link + "': " + std::strerror(errno));
   become(argv);
 }
 
 int device(const std::string& path, int major, int minor) {
   if (::mknod(path.c_str(), S_IFCHR | 0666, makedev(major, minor)) != 0) {
-    return skip("cannot make a character device here (mknod: " + std::string(std::strerror(errno)) + ")");
+    return skip("cannot make a character device here (mknod: " + std::string(std::strerror(errno)) +
+                ")");
   }
   // A file system mounted nodev refuses to open it.
   const int fd = ::open(path.c_str(), O_WRONLY);
@@ -117,13 +120,15 @@ int device(const std::string& path, int major, int minor) {
 }
 
 int fifo(const std::string& path, const std::string& copy, char** argv) {
-  if (::mkfifo(path.c_str(), 0666) != 0) return skip("cannot make a FIFO here (" + std::string(std::strerror(errno)) + ")");
+  if (::mkfifo(path.c_str(), 0666) != 0)
+    return skip("cannot make a FIFO here (" + std::string(std::strerror(errno)) + ")");
   // The reading end first (it does not wait for a writer), then a writing end of this process's
   // own, held until the program has exited: so the reader sees the end of the data only after
   // the program is done, however it opened and closed the FIFO.
   const int in = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   const int hold = in >= 0 ? ::open(path.c_str(), O_WRONLY | O_CLOEXEC) : -1;
-  if (hold < 0 || ::fcntl(in, F_SETFL, 0) != 0) return usage("cannot open the FIFO: " + std::string(std::strerror(errno)));
+  if (hold < 0 || ::fcntl(in, F_SETFL, 0) != 0)
+    return usage("cannot open the FIFO: " + std::string(std::strerror(errno)));
   std::thread reader([&] {
     std::ofstream out(copy, std::ios::binary);
     char chunk[65536];
@@ -150,7 +155,8 @@ void fill(const std::string& dir, unsigned long long free) {
 }
 
 int tmpfs(const std::string& bytes, const std::string& free, char** argv) {
-  if (::unshare(CLONE_NEWNS) != 0) return skip("cannot make a mount namespace (" + std::string(std::strerror(errno)) + ")");
+  if (::unshare(CLONE_NEWNS) != 0)
+    return skip("cannot make a mount namespace (" + std::string(std::strerror(errno)) + ")");
   if (::mount("none", "/", nullptr, MS_REC | MS_PRIVATE, nullptr) != 0) {
     return skip("cannot make the mounts private (" + std::string(std::strerror(errno)) + ")");
   }
@@ -178,8 +184,11 @@ int kind(const std::string& path, const std::string& want) {
   struct stat st {};
   std::string got = "absent";
   if (::lstat(path.c_str(), &st) == 0) {
-    got = S_ISREG(st.st_mode) ? "regular" : S_ISLNK(st.st_mode) ? "symlink" : S_ISCHR(st.st_mode) ? "char"
-          : S_ISFIFO(st.st_mode) ? "fifo" : "other";
+    got = S_ISREG(st.st_mode)    ? "regular"
+          : S_ISLNK(st.st_mode)  ? "symlink"
+          : S_ISCHR(st.st_mode)  ? "char"
+          : S_ISFIFO(st.st_mode) ? "fifo"
+                                 : "other";
   }
   if (got == want) return 0;
   std::cerr << "fileio_check: '" << path << "' is " << got << ", expected " << want << "\n";
@@ -188,16 +197,19 @@ int kind(const std::string& path, const std::string& want) {
 
 int statCheck(const std::string& path, const std::string& what, unsigned long long want) {
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) return usage("cannot stat '" + path + "': " + std::strerror(errno));
+  if (::stat(path.c_str(), &st) != 0)
+    return usage("cannot stat '" + path + "': " + std::strerror(errno));
   const unsigned long long got = what == "links" ? st.st_nlink : st.st_uid;
   if (got == want) return 0;
-  std::cerr << "fileio_check: '" << path << "' has " << what << " " << got << ", expected " << want << "\n";
+  std::cerr << "fileio_check: '" << path << "' has " << what << " " << got << ", expected " << want
+            << "\n";
   return 1;
 }
 
 int giveAway(const std::string& path) {
   if (::geteuid() != 0) return skip("not running as root, so no file can be given to another user");
-  if (::chown(path.c_str(), 65534, 65534) != 0) return usage("chown: " + std::string(std::strerror(errno)));
+  if (::chown(path.c_str(), 65534, 65534) != 0)
+    return usage("chown: " + std::string(std::strerror(errno)));
   return 0;
 }
 
@@ -227,7 +239,8 @@ int main(int argc, char** argv) {
     if (cmd == "tmpfs" && n >= 4) return tmpfs(a[1], a[2], argv + 4);
     if (cmd == "give-away" && n == 2) return giveAway(a[1]);
     if (cmd == "kind" && n == 3) return kind(a[1], a[2]);
-    if ((cmd == "links" || cmd == "owner") && n == 3) return statCheck(a[1], cmd, std::stoull(a[2]));
+    if ((cmd == "links" || cmd == "owner") && n == 3)
+      return statCheck(a[1], cmd, std::stoull(a[2]));
     if (cmd == "leftovers" && n == 2) return leftovers(a[1]);
   } catch (const std::exception& e) {
     return usage(e.what());

@@ -37,7 +37,8 @@ class FileioTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    m_dir = fs::path(TEMPUS_BINARY_DIR) / "tests" / "fileio" / "unit" / (std::string(info->test_suite_name()) + "." + info->name());
+    m_dir = fs::path(TEMPUS_BINARY_DIR) / "tests" / "fileio" / "unit" /
+            (std::string(info->test_suite_name()) + "." + info->name());
     fs::remove_all(m_dir);
     fs::create_directories(m_dir);
   }
@@ -55,7 +56,8 @@ class FileioTest : public ::testing::Test {
   }
   // A character device of the test's own (1, 3 is null, 1, 7 is full): the system's /dev is never
   // touched. Empty, with the reason in `why`, where this machine cannot make or open one.
-  std::string device(const std::string& name, unsigned major, unsigned minor, std::string& why) const {
+  std::string device(const std::string& name, unsigned major, unsigned minor,
+                     std::string& why) const {
     const std::string p = path(name);
     if (::mknod(p.c_str(), S_IFCHR | 0666, makedev(major, minor)) != 0) {
       why = std::string("cannot make a character device here: ") + std::strerror(errno);

@@ -25,7 +25,8 @@ TEST_F(InputFileTest, LargerThanTheBoundIsBadInputNamingTheBound) {
   put(path("a.txt"), "12345678");
   const InputText in = readInputFile(path("a.txt"), 7, "the test's bound");
   EXPECT_EQ(in.status, InputStatus::BadInput);
-  EXPECT_EQ(in.error, "cannot read '" + path("a.txt") + "': it is larger than 7 bytes, the test's bound");
+  EXPECT_EQ(in.error,
+            "cannot read '" + path("a.txt") + "': it is larger than 7 bytes, the test's bound");
   EXPECT_TRUE(in.text.empty());
   EXPECT_EQ(describeBytes(256u * 1024u * 1024u), "268435456 bytes (256 MiB)");
 }
@@ -41,7 +42,8 @@ TEST_F(InputFileTest, DirectoryIsBadInput) {
 
 // A FIFO nobody writes: refused at once, never waited on.
 TEST_F(InputFileTest, FifoIsRefusedWithoutWaitingForAWriter) {
-  if (::mkfifo(path("p").c_str(), 0666) != 0) GTEST_SKIP() << "cannot make a FIFO here: " << std::strerror(errno);
+  if (::mkfifo(path("p").c_str(), 0666) != 0)
+    GTEST_SKIP() << "cannot make a FIFO here: " << std::strerror(errno);
   const InputText in = readInputFile(path("p"), 100, "");
   EXPECT_EQ(in.status, InputStatus::BadInput);
   EXPECT_EQ(in.error, "cannot read '" + path("p") + "': it is a FIFO, not a file");

@@ -134,7 +134,8 @@ TEST_F(OutputFileTest, DirectoryIsRefused) {
   fs::create_directories(m_dir / "d");
   std::string error;
   EXPECT_FALSE(OutputFile::create(path("d"), error));
-  EXPECT_NE(error.find("cannot write '" + path("d") + "': it is a directory"), std::string::npos) << error;
+  EXPECT_NE(error.find("cannot write '" + path("d") + "': it is a directory"), std::string::npos)
+      << error;
   EXPECT_FALSE(OutputFile::create(path("no/such/folder/a.png"), error));
   EXPECT_NE(error.find("No such file or directory"), std::string::npos) << error;
 }
@@ -198,7 +199,8 @@ TEST_F(OutputFileTest, PlantedSymlinksAtStagingNamesAreNeverFollowed) {
 }
 
 TEST_F(OutputFileTest, FileOfAnotherUserIsRefused) {
-  if (::geteuid() != 0) GTEST_SKIP() << "not running as root, so no file can be given to another user";
+  if (::geteuid() != 0)
+    GTEST_SKIP() << "not running as root, so no file can be given to another user";
   put(path("theirs.txt"), "theirs");
   ASSERT_EQ(::chown(path("theirs.txt").c_str(), 65534, 65534), 0);
   put(path("linked.txt"), "theirs too");
@@ -215,7 +217,8 @@ TEST_F(OutputFileTest, FileOfAnotherUserIsRefused) {
 }
 
 TEST_F(OutputFileTest, ReadOnlyFileIsRefused) {
-  if (::geteuid() == 0) GTEST_SKIP() << "running as root, where a file's mode does not stop writing";
+  if (::geteuid() == 0)
+    GTEST_SKIP() << "running as root, where a file's mode does not stop writing";
   put(path("ro.txt"), "kept");
   ::chmod(path("ro.txt").c_str(), 0444);
   std::string error;
@@ -286,7 +289,8 @@ TEST_F(OutputFileTest, FullDeviceFailsAndStaysADevice) {
 
 TEST_F(OutputFileTest, FifoIsWrittenThroughInOrder) {
   const std::string fifo = path("pipe");
-  if (::mkfifo(fifo.c_str(), 0666) != 0) GTEST_SKIP() << "cannot make a FIFO here: " << std::strerror(errno);
+  if (::mkfifo(fifo.c_str(), 0666) != 0)
+    GTEST_SKIP() << "cannot make a FIFO here: " << std::strerror(errno);
   std::string received;
   std::thread reader([&] { received = get(fifo); });
   std::string error;

@@ -16,7 +16,8 @@ using StandardOutputTest = FileioTest;
 
 // Runs a child whose standard output is `target` and standard error a file; its exit code and
 // standard error.
-std::pair<int, std::string> runChild(const std::string& target, const std::string& errors, bool write) {
+std::pair<int, std::string> runChild(const std::string& target, const std::string& errors,
+                                     bool write) {
   std::fflush(stdout);
   const pid_t child = ::fork();
   if (child == 0) {

@@ -37,9 +37,24 @@ double angle(Arguments& a) {
 }
 
 TEST(Fpmath, SinCosTanAreCorrectlyRounded) {
-  EXPECT_EQ(misrounded(1, [](Arguments& a) { const double x = angle(a); return fpmath::sin(x) != double(sinq(x)); }), 0);
-  EXPECT_EQ(misrounded(2, [](Arguments& a) { const double x = angle(a); return fpmath::cos(x) != double(cosq(x)); }), 0);
-  EXPECT_EQ(misrounded(3, [](Arguments& a) { const double x = angle(a); return fpmath::tan(x) != double(tanq(x)); }), 0);
+  EXPECT_EQ(misrounded(1,
+                       [](Arguments& a) {
+                         const double x = angle(a);
+                         return fpmath::sin(x) != double(sinq(x));
+                       }),
+            0);
+  EXPECT_EQ(misrounded(2,
+                       [](Arguments& a) {
+                         const double x = angle(a);
+                         return fpmath::cos(x) != double(cosq(x));
+                       }),
+            0);
+  EXPECT_EQ(misrounded(3,
+                       [](Arguments& a) {
+                         const double x = angle(a);
+                         return fpmath::tan(x) != double(tanq(x));
+                       }),
+            0);
 }
 
 TEST(Fpmath, SinCosOfDegreesTheScenesWrite) {
@@ -55,27 +70,38 @@ TEST(Fpmath, SinCosOfDegreesTheScenesWrite) {
 }
 
 TEST(Fpmath, Atan2IsCorrectlyRounded) {
-  EXPECT_EQ(misrounded(4, [](Arguments& a) {
-              const double y = (a.uniform() * 2.0 - 1.0) * std::ldexp(1.0, int(a.uniform() * 80.0) - 40);
-              const double x = a.uniform() * 2.0 - 1.0;
-              return fpmath::atan2(y, x) != double(atan2q(y, x));
-            }), 0);
+  EXPECT_EQ(misrounded(4,
+                       [](Arguments& a) {
+                         const double y = (a.uniform() * 2.0 - 1.0) *
+                                          std::ldexp(1.0, int(a.uniform() * 80.0) - 40);
+                         const double x = a.uniform() * 2.0 - 1.0;
+                         return fpmath::atan2(y, x) != double(atan2q(y, x));
+                       }),
+            0);
 }
 
 TEST(Fpmath, LogAndPowAreCorrectlyRounded) {
-  EXPECT_EQ(misrounded(5, [](Arguments& a) {
-              const double x = std::ldexp(0.5 + a.uniform(), int(a.uniform() * 2000.0) - 1000);
-              return fpmath::log(x) != double(logq(x));
-            }), 0);
+  EXPECT_EQ(misrounded(5,
+                       [](Arguments& a) {
+                         const double x =
+                             std::ldexp(0.5 + a.uniform(), int(a.uniform() * 2000.0) - 1000);
+                         return fpmath::log(x) != double(logq(x));
+                       }),
+            0);
   // The shading's (R . E)^g and the gamma maps' (i / 255)^(1 / gamma).
-  EXPECT_EQ(misrounded(6, [](Arguments& a) {
-              const double x = a.uniform(), y = 1.0 + a.uniform() * 199.0;
-              return fpmath::pow(x, y) != double(powq(x, y));
-            }), 0);
-  EXPECT_EQ(misrounded(7, [](Arguments& a) {
-              const double x = 0.01 + a.uniform() * 100.0, y = (a.uniform() - 0.5) * 20.0;
-              return fpmath::pow(x, y) != double(powq(x, y));
-            }), 0);
+  EXPECT_EQ(misrounded(6,
+                       [](Arguments& a) {
+                         const double x = a.uniform(), y = 1.0 + a.uniform() * 199.0;
+                         return fpmath::pow(x, y) != double(powq(x, y));
+                       }),
+            0);
+  EXPECT_EQ(misrounded(7,
+                       [](Arguments& a) {
+                         const double x = 0.01 + a.uniform() * 100.0,
+                                      y = (a.uniform() - 0.5) * 20.0;
+                         return fpmath::pow(x, y) != double(powq(x, y));
+                       }),
+            0);
 }
 
 TEST(Fpmath, SpecialCasesAreCs) {

@@ -36,7 +36,8 @@ void checkInvariants(const Device& d) {
     require(*std::max_element(plane.begin(), plane.end()) < limit);
   }
   require(d.zoomPan().x() < 512 && d.zoomPan().y() < 512);
-  for (int i = 0; i < 4; ++i) require(d.cursors().cursor(i).x < 512 && d.cursors().cursor(i).y < 512);
+  for (int i = 0; i < 4; ++i)
+    require(d.cursors().cursor(i).x < 512 && d.cursors().cursor(i).y < 512);
 }
 
 }  // namespace

@@ -33,7 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::optional<perfplot::JsonValue> doc = perfplot::parseJson(text, error);
   if (!doc) {
     require(error.line >= 1 && error.line <= lines && error.column >= 1 && !error.message.empty());
-    require(perfplot::formatError("f.json", error).rfind("f.json:" + std::to_string(error.line) + ":", 0) == 0);
+    require(perfplot::formatError("f.json", error)
+                .rfind("f.json:" + std::to_string(error.line) + ":", 0) == 0);
     return 0;
   }
   std::vector<perfplot::BenchmarkRun> runs;

@@ -44,7 +44,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t i = 0; i < script.words.size(); ++i) {
     grinnell::protocol::Word back = 0;
     std::string error;
-    require(grinnell::protocol::assembleLine(grinnell::protocol::disassemble(script.words[i]), back, error));
+    require(grinnell::protocol::assembleLine(grinnell::protocol::disassemble(script.words[i]), back,
+                                             error));
     require(back == script.words[i]);
     require(script.wordPos[i].line >= 1 && std::size_t(script.wordPos[i].line) <= lines);
   }

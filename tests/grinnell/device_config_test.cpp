@@ -22,8 +22,8 @@ TEST(Config, DefaultIsTheUtahUnit) {
   EXPECT_EQ(c.channels[3].role, ChannelRole::Overlay);
   EXPECT_EQ(c.channels[0].bits, 8);
   EXPECT_EQ(c.displayedLines, 512);
-  EXPECT_EQ(c.peripheralBit(Peripheral::ZoomPan), 7);       // SPD 0200
-  EXPECT_EQ(c.peripheralBit(Peripheral::ColourMaps), 5);    // SPD 040
+  EXPECT_EQ(c.peripheralBit(Peripheral::ZoomPan), 7);     // SPD 0200
+  EXPECT_EQ(c.peripheralBit(Peripheral::ColourMaps), 5);  // SPD 040
   EXPECT_EQ(c.peripheralBit(Peripheral::MemoryReadback), 8);
   EXPECT_EQ(c.peripheralBit(Peripheral::ByteUnpacker), 9);
   EXPECT_EQ(c.imageDataMask(), 0377u);

@@ -17,12 +17,12 @@ TEST(Events, EachKindIsCounted) {
     EventKind kind;
   };
   const std::vector<Case> cases = {
-      {{021777}, EventKind::ReservedBits},                              // WGD with bits 9-8
-      {{045123}, EventKind::ReservedBits},                              // LEA with bit 9
+      {{021777}, EventKind::ReservedBits},  // WGD with bits 9-8
+      {{045123}, EventKind::ReservedBits},  // LEA with bit 9
       {{enc::LDC(1), enc::WID(01000)}, EventKind::WidDataRange},
       {{enc::WAC(001)}, EventKind::CharacterOutsideSet},
       {{enc::LPA(0)}, EventKind::NoPeripheral},
-      {{enc::SPD(01000 | 0100)}, EventKind::AbsentPeripheral},          // bit 6: no card
+      {{enc::SPD(01000 | 0100)}, EventKind::AbsentPeripheral},  // bit 6: no card
       {{enc::SPD(spd::VCNTRL), enc::LPR(3, 0)}, EventKind::PeripheralRegister},
       {{enc::SPD(spd::MEMORY), enc::LPR(0, 0)}, EventKind::PeripheralRegister},
       {{enc::SPD(spd::CURSOR), enc::LPA(9)}, EventKind::PeripheralAddress},
@@ -73,7 +73,8 @@ TEST(Strict, HaltsAtTheFirstEventAndIgnoresTheRest) {
 TEST(Strict, HaltsInsideAWidRun) {
   Device d;
   d.setStrict(true);
-  run(d, {enc::LDC(1), enc::LUM(lum::EBA), enc::LEB(1), enc::WID(1), enc::WID(2), enc::WID(0400), enc::WID(4)});
+  run(d, {enc::LDC(1), enc::LUM(lum::EBA), enc::LEB(1), enc::WID(1), enc::WID(2), enc::WID(0400),
+          enc::WID(4)});
   ASSERT_TRUE(d.halted());
   EXPECT_EQ(d.haltEvent()->wordOffset, 5u);
   EXPECT_EQ(px(d, 0, 1, 0), 2u);
@@ -113,10 +114,12 @@ TEST(Events, MessagesNameTheirKindAndValues) {
   // A character code in octal, like the set's range; LPD data too wide for an 8-bit map entry.
   run(d, {enc::WAC(0161), enc::SPD(spd::LOOKUP), enc::LPA(02005), enc::LPD(01777)});
   ASSERT_EQ(seen.size(), 2u);
-  EXPECT_EQ(seen[0].str(), "word 0 (022161 WAC 0161): character code 0161 is outside the 64-character set "
-                           "040-0137 [character-outside-set]");
-  EXPECT_EQ(seen[1].describe(), "LPD data 01777 is wider than the 8-bit colour-map entries: entry 5 of the "
-                                "green map keeps 0377 [peripheral-data]");
+  EXPECT_EQ(seen[0].str(),
+            "word 0 (022161 WAC 0161): character code 0161 is outside the 64-character set "
+            "040-0137 [character-outside-set]");
+  EXPECT_EQ(seen[1].describe(),
+            "LPD data 01777 is wider than the 8-bit colour-map entries: entry 5 of the "
+            "green map keeps 0377 [peripheral-data]");
   EXPECT_EQ(d.colourMaps().entry(1, 5), 0377u);
 }
 

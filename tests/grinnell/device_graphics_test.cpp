@@ -66,10 +66,12 @@ TEST(Rectangle, ZeroWriteAndReverse) {
   run(d, {enc::LWM(lwm::Z), enc::EGW()});
   EXPECT_EQ(px(d, 0, 0, 0), 017u);
   // R (LIGHT) without Z: selected bits 0, the rest kept (gclear's clear).
-  run(d, {enc::LSM(07777), enc::LWM(0), enc::WID(0377), enc::LSM(017), enc::LWM(lwm::R), enc::EGW()});
+  run(d,
+      {enc::LSM(07777), enc::LWM(0), enc::WID(0377), enc::LSM(017), enc::LWM(lwm::R), enc::EGW()});
   EXPECT_EQ(px(d, 0, 0, 0), 0360u);
   // R with Z: selected 0, unselected zero written: 0. With reverse-zero=ones: unselected 1.
-  run(d, {enc::LSM(07777), enc::LWM(0), enc::WID(0377), enc::LSM(017), enc::LWM(lwm::R | lwm::Z), enc::EGW()});
+  run(d, {enc::LSM(07777), enc::LWM(0), enc::WID(0377), enc::LSM(017), enc::LWM(lwm::R | lwm::Z),
+          enc::EGW()});
   EXPECT_EQ(px(d, 0, 0, 0), 0u);
   Config c = Config::standard();
   c.reverseZeroWritesOnes = true;
@@ -115,9 +117,11 @@ TEST(Vector, PgplotDeltaModulo512) {
 
 TEST(Vector, DiagonalAndPolyline) {
   Device d = drawing(lwm::Z | lwm::V);
-  run(d, {enc::LUM(lum::EBA | lum::LBA), enc::LEA(100), enc::LLA(100), enc::LEB(3), enc::LLB(3, true),
-          enc::LEB(0777 & unsigned(-3)), enc::LLB(3, true)});
-  EXPECT_EQ(lit(d), (Points{{100, 100}, {101, 101}, {102, 102}, {103, 103}, {102, 104}, {101, 105}, {100, 106}}));
+  run(d, {enc::LUM(lum::EBA | lum::LBA), enc::LEA(100), enc::LLA(100), enc::LEB(3),
+          enc::LLB(3, true), enc::LEB(0777 & unsigned(-3)), enc::LLB(3, true)});
+  EXPECT_EQ(
+      lit(d),
+      (Points{{100, 100}, {101, 101}, {102, 102}, {103, 103}, {102, 104}, {101, 105}, {100, 106}}));
   EXPECT_EQ(d.registers().Ea, 100u);
   EXPECT_EQ(d.registers().La, 106u);
 }
@@ -159,7 +163,8 @@ Points glyphAt(unsigned code, unsigned x, unsigned y) {
   Points p;
   for (int row = 0; row < 9; ++row) {
     for (int col = 0; col < 7; ++col) {
-      if (grinnell::device::glyphPixel(cell, col, row)) p.insert({x + unsigned(col), y + unsigned(row)});
+      if (grinnell::device::glyphPixel(cell, col, row))
+        p.insert({x + unsigned(col), y + unsigned(row)});
     }
   }
   return p;
@@ -230,7 +235,8 @@ TEST(Font, SixtyFourGlyphsEachDistinctAndInside) {
 
 TEST(Erase, ErsClearsEnabledChannelsOnly) {
   Device d;
-  run(d, {enc::LDC(3), enc::WID(0377), enc::LEA(511), enc::LLA(511), enc::WID(1), enc::LDC(1), enc::ERS()});
+  run(d, {enc::LDC(3), enc::WID(0377), enc::LEA(511), enc::LLA(511), enc::WID(1), enc::LDC(1),
+          enc::ERS()});
   EXPECT_EQ(count(d, 0, 0), 512 * 512);
   EXPECT_EQ(px(d, 1, 0, 0), 0377u);
   EXPECT_EQ(px(d, 1, 511, 511), 1u);
@@ -242,7 +248,8 @@ TEST(Erase, ErsClearsEnabledChannelsOnly) {
 TEST(Erase, ErlWithLightLightsTheLine) {
   // it1.c's separator rules: LWM|LIGHT, ERL at chosen lines.
   Device d;
-  run(d, {enc::LDC(1), enc::LSM(0377), enc::LWM(lwm::LIGHT), enc::LLA(55), enc::ERL(), enc::LLA(418), enc::ERL()});
+  run(d, {enc::LDC(1), enc::LSM(0377), enc::LWM(lwm::LIGHT), enc::LLA(55), enc::ERL(),
+          enc::LLA(418), enc::ERL()});
   EXPECT_EQ(count(d, 0, 0377), 1024);
   EXPECT_EQ(px(d, 0, 0, 55), 0377u);
   EXPECT_EQ(px(d, 0, 511, 418), 0377u);

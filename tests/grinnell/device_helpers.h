@@ -23,7 +23,9 @@ inline void run(Device& d, std::initializer_list<Word> words) {
 }
 inline void run(Device& d, const std::vector<Word>& words) { d.execute(words); }
 
-inline unsigned px(const Device& d, int ch, unsigned x, unsigned y) { return d.memory().pixel(ch, x, y); }
+inline unsigned px(const Device& d, int ch, unsigned x, unsigned y) {
+  return d.memory().pixel(ch, x, y);
+}
 
 // Number of pixels of channel ch that hold v.
 inline long count(const Device& d, int ch, unsigned v) {

@@ -86,7 +86,8 @@ TEST(Cursors, UlispSequenceAndReadback) {
 
 TEST(Cursors, RelativeMovesAndTrackball) {
   Device d;
-  run(d, {enc::SPD(spd::CURSOR), enc::LPA(2), enc::LPD(04000 | 510), enc::LPD(5), enc::LPA(2), enc::LPD(3)});
+  run(d, {enc::SPD(spd::CURSOR), enc::LPA(2), enc::LPD(04000 | 510), enc::LPD(5), enc::LPA(2),
+          enc::LPD(3)});
   EXPECT_EQ(d.cursors().cursor(1).x, 1u);  // 510 + 3 wraps
   EXPECT_EQ(d.cursors().cursor(1).y, 5u);
   d.trackball(-2, 10);
@@ -100,7 +101,8 @@ TEST(Cursors, RelativeMovesAndTrackball) {
 TEST(ZoomPan, RegisterAndPoint) {
   Device d;
   // PGPLOT GR273 initial values: LPR 0, LPA 0, LPD 0xFF, LPD 0xFF; then enable the cursor.
-  run(d, {enc::SPD(spd::ZOOM), enc::LPR(0, 0), enc::LPA(0), enc::LPD(0xFF), enc::LPD(0xFF), 0xC020});
+  run(d,
+      {enc::SPD(spd::ZOOM), enc::LPR(0, 0), enc::LPA(0), enc::LPD(0xFF), enc::LPD(0xFF), 0xC020});
   EXPECT_EQ(d.zoomPan().x(), 255u);
   EXPECT_EQ(d.zoomPan().y(), 255u);
   EXPECT_TRUE(d.zoomPan().cursorOn());
@@ -134,12 +136,14 @@ TEST(MemoryReadback, StepsByLumAndMasksByLsm) {
 
 TEST(MemoryReadback, SeveralChannelsAreOred) {
   Device d;
-  run(d, {enc::LDC(1), enc::WID(0101), enc::LDC(2), enc::WID(0030), enc::LDC(3), enc::SPD(spd::MEMORY), enc::RPD()});
+  run(d, {enc::LDC(1), enc::WID(0101), enc::LDC(2), enc::WID(0030), enc::LDC(3),
+          enc::SPD(spd::MEMORY), enc::RPD()});
   EXPECT_EQ(readWords(d, 1), (std::vector<Word>{0131}));
   Config c = Config::standard();
   c.readbackOr = false;
   Device l(c);
-  run(l, {enc::LDC(1), enc::WID(0101), enc::LDC(2), enc::WID(0030), enc::LDC(3), enc::SPD(spd::MEMORY), enc::RPD()});
+  run(l, {enc::LDC(1), enc::WID(0101), enc::LDC(2), enc::WID(0030), enc::LDC(3),
+          enc::SPD(spd::MEMORY), enc::RPD()});
   EXPECT_EQ(readWords(l, 1), (std::vector<Word>{0101}));
 }
 
@@ -179,8 +183,8 @@ TEST(Interrupts, EnterWordOrStall) {
 TEST(ByteUnpacker, ImagePairsInBothOrders) {
   // Utah: SPD 0121000, LEA, LEB 1, LLA, LUM A_AB, LPR|(1<<9)|n (low byte first), n words.
   Device d;
-  run(d, {enc::LDC(1), enc::SPD(spd::UNPACK), enc::LEA(10), enc::LEB(1), enc::LLA(20), enc::LUM(lum::EBA),
-          enc::LPR(1, 2), 0x0201, 0x0403});
+  run(d, {enc::LDC(1), enc::SPD(spd::UNPACK), enc::LEA(10), enc::LEB(1), enc::LLA(20),
+          enc::LUM(lum::EBA), enc::LPR(1, 2), 0x0201, 0x0403});
   EXPECT_EQ(px(d, 0, 10, 20), 1u);
   EXPECT_EQ(px(d, 0, 11, 20), 2u);
   EXPECT_EQ(px(d, 0, 12, 20), 3u);
@@ -195,8 +199,8 @@ TEST(ByteUnpacker, ImagePairsInBothOrders) {
 
 TEST(ByteUnpacker, OddByteDropsTheLastByte) {
   Device d;
-  run(d, {enc::LDC(1), enc::SPD(spd::UNPACK), enc::LUM(lum::EBA), enc::LEB(1), enc::LPR(1, 0400 | 2), 0x0201,
-          0x0403, enc::WID(9)});
+  run(d, {enc::LDC(1), enc::SPD(spd::UNPACK), enc::LUM(lum::EBA), enc::LEB(1),
+          enc::LPR(1, 0400 | 2), 0x0201, 0x0403, enc::WID(9)});
   EXPECT_EQ(px(d, 0, 0, 0), 1u);
   EXPECT_EQ(px(d, 0, 1, 0), 2u);
   EXPECT_EQ(px(d, 0, 2, 0), 3u);
@@ -206,8 +210,8 @@ TEST(ByteUnpacker, OddByteDropsTheLastByte) {
 TEST(ByteUnpacker, DataWordsAreNotCommands) {
   // While the count runs, words are bytes whatever their opcode bits: NON (0xF000) is 0x00, 0xF0.
   Device d;
-  run(d, {enc::LDC(1), enc::SPD(spd::UNPACK), enc::LUM(lum::EBA), enc::LEB(1), enc::LPR(1, 1), enc::NON(),
-          enc::NON()});
+  run(d, {enc::LDC(1), enc::SPD(spd::UNPACK), enc::LUM(lum::EBA), enc::LEB(1), enc::LPR(1, 1),
+          enc::NON(), enc::NON()});
   EXPECT_EQ(px(d, 0, 0, 0), 0u);
   EXPECT_EQ(px(d, 0, 1, 0), 0360u);
   EXPECT_EQ(d.counters().executedOf(grinnell::protocol::Opcode::NON), 1u);
@@ -216,14 +220,17 @@ TEST(ByteUnpacker, DataWordsAreNotCommands) {
 
 TEST(ByteUnpacker, AlphanumericAndGraphicBytes) {
   Device a, b;
-  run(a, {enc::LDC(1), enc::LSM(0377), enc::LWM(lwm::Z), enc::LUM(lum::EBA), enc::LEB(7), enc::SPD(spd::UNPACK),
-          enc::LPR(6, 1), Word('T' << 8 | 'L')});  // ABYTES&~SWTBYT (reg 6): high byte first
-  run(b, {enc::LDC(1), enc::LSM(0377), enc::LWM(lwm::Z), enc::LUM(lum::EBA), enc::LEB(7), enc::WAC('T'), enc::WAC('L')});
-  EXPECT_TRUE(std::equal(a.memory().plane(0).begin(), a.memory().plane(0).end(), b.memory().plane(0).begin()));
+  run(a, {enc::LDC(1), enc::LSM(0377), enc::LWM(lwm::Z), enc::LUM(lum::EBA), enc::LEB(7),
+          enc::SPD(spd::UNPACK), enc::LPR(6, 1),
+          Word('T' << 8 | 'L')});  // ABYTES&~SWTBYT (reg 6): high byte first
+  run(b, {enc::LDC(1), enc::LSM(0377), enc::LWM(lwm::Z), enc::LUM(lum::EBA), enc::LEB(7),
+          enc::WAC('T'), enc::WAC('L')});
+  EXPECT_TRUE(std::equal(a.memory().plane(0).begin(), a.memory().plane(0).end(),
+                         b.memory().plane(0).begin()));
   EXPECT_EQ(a.registers().Ea, 14u);
   Device g;
-  run(g, {enc::LDC(1), enc::LSM(0377), enc::LWM(lwm::Z), enc::LUM(lum::EBA), enc::LEB(8), enc::SPD(spd::UNPACK),
-          enc::LPR(5, 1), 0x0180});  // GBYTES, low first: 0x80 then 0x01
+  run(g, {enc::LDC(1), enc::LSM(0377), enc::LWM(lwm::Z), enc::LUM(lum::EBA), enc::LEB(8),
+          enc::SPD(spd::UNPACK), enc::LPR(5, 1), 0x0180});  // GBYTES, low first: 0x80 then 0x01
   EXPECT_EQ(px(g, 0, 0, 0), 0377u);
   EXPECT_EQ(px(g, 0, 15, 0), 0377u);
   EXPECT_EQ(count(g, 0, 0377), 2);
@@ -276,7 +283,8 @@ TEST(SelfTest, TestOneDrawsIt1sScreen) {
   EXPECT_EQ(r.LUM, 0u);
   EXPECT_EQ(r.SPD, unsigned(spd::ITESTS));  // the host's selection is kept
   EXPECT_EQ(d.counters().totalEvents(), 0u);
-  EXPECT_EQ(d.counters().executedOf(grinnell::protocol::Opcode::WAC), 0u);  // internal words uncounted
+  EXPECT_EQ(d.counters().executedOf(grinnell::protocol::Opcode::WAC),
+            0u);  // internal words uncounted
 }
 
 // Test 4 is it4.c's screen (sys/it4.c lines 7-164): bar k (x 16 + 30k to 45 + 30k, lines 66-388)
@@ -300,7 +308,7 @@ TEST(SelfTest, TestFourDrawsIt4sBarsAndBands) {
   EXPECT_EQ(px(d, 0, 100, 111), 0u);
   EXPECT_EQ(px(d, 0, 12, 200), 0377u);  // the verticals at 12 and 499 (lines 133-139)
   EXPECT_EQ(px(d, 0, 499, 300), 0377u);
-  EXPECT_EQ(px(d, 2, 240, 80), 0u);     // the bars go to channels 0 and 1 only (LDC 3)
+  EXPECT_EQ(px(d, 2, 240, 80), 0u);  // the bars go to channels 0 and 1 only (LDC 3)
   const auto& r = d.registers();
   EXPECT_EQ(r.LSM, 0u);
   EXPECT_EQ(r.LDC, 0u);

@@ -23,7 +23,8 @@ TEST(Registers, PowerOnState) {
 
 TEST(Registers, LoadsAreNineBits) {
   Device d;
-  run(d, {enc::LEA(0), enc::LEB(0777), enc::LEC(0123), enc::LLA(0777), enc::LLB(1), enc::LLC(0456)});
+  run(d,
+      {enc::LEA(0), enc::LEB(0777), enc::LEC(0123), enc::LLA(0777), enc::LLB(1), enc::LLC(0456)});
   const auto& r = d.registers();
   EXPECT_EQ(r.Ea, 0u);
   EXPECT_EQ(r.Eb, 0777u);
@@ -51,7 +52,8 @@ TEST(Registers, It1CarriageReturnAndLineFeed) {
   EXPECT_EQ(d.registers().La, 438u);
   EXPECT_EQ(d.registers().Ea, 88u);
   // it1.c: LEC|(ALL9 & -280), SLU|LC|ECA moves Ea from 424 to 144; La := Lc.
-  run(d, {enc::LEA(424), enc::LEC(0777 & unsigned(-280)), enc::LLC(77), enc::SLU(lum::LC | lum::ECA)});
+  run(d,
+      {enc::LEA(424), enc::LEC(0777 & unsigned(-280)), enc::LLC(77), enc::SLU(lum::LC | lum::ECA)});
   EXPECT_EQ(d.registers().Ea, 144u);
   EXPECT_EQ(d.registers().La, 77u);
 }
@@ -73,7 +75,8 @@ TEST(Registers, EveryUpdateModeField) {
   };
   for (const Case& c : cases) {
     Device d;
-    run(d, {enc::LEA(500), enc::LEB(20), enc::LEC(7), enc::LLA(3), enc::LLB(510), enc::LLC(9), enc::SLU(c.bits)});
+    run(d, {enc::LEA(500), enc::LEB(20), enc::LEC(7), enc::LLA(3), enc::LLB(510), enc::LLC(9),
+            enc::SLU(c.bits)});
     EXPECT_EQ(d.registers().Ea, c.ea) << c.bits;
     EXPECT_EQ(d.registers().La, c.la) << c.bits;
   }
@@ -91,7 +94,8 @@ TEST(Registers, ScrollHomeDownUpWrap) {
 
 TEST(Registers, LumAppliesAfterEachWidNotAfterLoads) {
   Device d;
-  run(d, {enc::LDC(1), enc::LUM(lum::EBA | lum::LBA), enc::LEB(2), enc::LLB(3), enc::LEA(10), enc::LLA(20)});
+  run(d, {enc::LDC(1), enc::LUM(lum::EBA | lum::LBA), enc::LEB(2), enc::LLB(3), enc::LEA(10),
+          enc::LLA(20)});
   EXPECT_EQ(d.registers().Ea, 10u);
   run(d, {enc::WID(1), enc::WID(2)});
   EXPECT_EQ(d.registers().Ea, 14u);
@@ -103,7 +107,8 @@ TEST(Registers, LumAppliesAfterEachWidNotAfterLoads) {
 TEST(Registers, WBitLoadsThenWrites) {
   // PGPLOT's line: LEA x0, LEB dx, LLA y0, LLB|W dy draws with EGW after loading Lb.
   Device d;
-  run(d, {enc::LDC(1), enc::LSM(5), enc::LWM(lwm::Z), enc::LEA(10), enc::LEB(2), enc::LLA(30), enc::LLB(1, true)});
+  run(d, {enc::LDC(1), enc::LSM(5), enc::LWM(lwm::Z), enc::LEA(10), enc::LEB(2), enc::LLA(30),
+          enc::LLB(1, true)});
   EXPECT_EQ(d.registers().Lb, 1u);
   EXPECT_EQ(count(d, 0, 5), 6);  // the box 10..12 x 30..31
   EXPECT_EQ(px(d, 0, 12, 31), 5u);

@@ -16,8 +16,8 @@ using namespace grinnell_test;
 // LUM 026002, LEB 1, LLB 1, LEC x0, LEA x0, LLA y0, then per row w WID words and SLU 034011.
 void boxWords(std::vector<Word>& w, unsigned channelBit, unsigned x0, unsigned y0, unsigned width,
               unsigned height, unsigned (*value)(unsigned x, unsigned y)) {
-  w.insert(w.end(), {enc::LDC(channelBit), enc::LSM(07777), 024040, 026002, enc::LEB(1), enc::LLB(1),
-                     enc::LEC(x0), enc::LEA(x0), enc::LLA(y0)});
+  w.insert(w.end(), {enc::LDC(channelBit), enc::LSM(07777), 024040, 026002, enc::LEB(1),
+                     enc::LLB(1), enc::LEC(x0), enc::LEA(x0), enc::LLA(y0)});
   for (unsigned r = 0; r < height; ++r) {
     for (unsigned c = 0; c < width; ++c) w.push_back(enc::WID(value(x0 + c, y0 + r)));
     w.push_back(034011);
@@ -83,9 +83,9 @@ TEST(Section43, It1FrameChainRoundThe480LineScreen) {
   // LLB -1, LEB|W|1. Left edge x 0, lines 0-479; top lines 478-479; right edge x 511, lines 1-478
   // (478 + 35 = 513 -> 1: no wrap); bottom lines 0-1 (511 + 1 -> 0).
   Device d(Config::maryland());
-  run(d, {enc::LDC(3), enc::LSM(07777), enc::LWM(0), enc::LUM(lum::LBA | lum::EBA), enc::LEA(0), enc::LLA(0),
-          enc::LEB(0), enc::LLB(479, true), enc::LLB(0777), enc::LEB(511, true), enc::LEB(0), enc::LLB(35, true),
-          enc::LLB(0777), enc::LEB(1, true)});
+  run(d, {enc::LDC(3), enc::LSM(07777), enc::LWM(0), enc::LUM(lum::LBA | lum::EBA), enc::LEA(0),
+          enc::LLA(0), enc::LEB(0), enc::LLB(479, true), enc::LLB(0777), enc::LEB(511, true),
+          enc::LEB(0), enc::LLB(35, true), enc::LLB(0777), enc::LEB(1, true)});
   std::set<std::pair<unsigned, unsigned>> want;
   for (unsigned y = 0; y <= 479; ++y) want.insert({0, y});
   for (unsigned x = 0; x <= 511; ++x) want.insert({x, 478}), want.insert({x, 479});

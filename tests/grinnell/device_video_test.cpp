@@ -17,7 +17,8 @@ std::array<int, 3> at(const VideoFrame& f, int col, int row) {
 
 TEST(Video, DefaultShowsThreeChannelsThroughIdentityMaps) {
   Device d;
-  run(d, {enc::LEA(3), enc::LLA(0), enc::LDC(1), enc::WID(10), enc::LDC(2), enc::WID(20), enc::LDC(4), enc::WID(30)});
+  run(d, {enc::LEA(3), enc::LLA(0), enc::LDC(1), enc::WID(10), enc::LDC(2), enc::WID(20),
+          enc::LDC(4), enc::WID(30)});
   const VideoFrame f = d.video();
   EXPECT_EQ(f.width, 512);
   EXPECT_EQ(f.height, 512);
@@ -27,13 +28,14 @@ TEST(Video, DefaultShowsThreeChannelsThroughIdentityMaps) {
 
 TEST(Video, MapsBypassGreyAndOverlay) {
   Device d;
-  run(d, {enc::LDC(7), enc::WID(5), enc::SPD(spd::LOOKUP), enc::LPA(0 | 5), enc::LPD(200), enc::LPA(02000 | 5),
-          enc::LPD(100), enc::LPA(04000 | 5), enc::LPD(50)});
+  run(d, {enc::LDC(7), enc::WID(5), enc::SPD(spd::LOOKUP), enc::LPA(0 | 5), enc::LPD(200),
+          enc::LPA(02000 | 5), enc::LPD(100), enc::LPA(04000 | 5), enc::LPD(50)});
   EXPECT_EQ(at(d.video(), 0, 511), (std::array<int, 3>{200, 100, 50}));
   run(d, {enc::LPR(0, 1)});
   EXPECT_EQ(at(d.video(), 0, 511), (std::array<int, 3>{5, 5, 5}));
   run(d, {enc::LPR(0, 0), enc::SPD(spd::VCNTRL), enc::LPR(0, 1)});
-  EXPECT_EQ(at(d.video(), 0, 511), (std::array<int, 3>{200, 200, 200}));  // grey: the red channel's map
+  EXPECT_EQ(at(d.video(), 0, 511),
+            (std::array<int, 3>{200, 200, 200}));  // grey: the red channel's map
   run(d, {enc::LDC(010), enc::WID(1)});
   EXPECT_EQ(at(d.video(), 0, 511), (std::array<int, 3>{255, 255, 255}));
 }
@@ -75,8 +77,8 @@ TEST(Video, ScrollMovesTheWindow) {
 
 TEST(Video, ZoomTwoAroundTheCentre) {
   Device d;
-  run(d, {enc::LDC(1), enc::LEA(100), enc::LLA(200), enc::WID(7), enc::SPD(spd::ZOOM), enc::LPA(0), enc::LPD(100),
-          enc::LPD(200), enc::LPR(0, 010 | 1)});
+  run(d, {enc::LDC(1), enc::LEA(100), enc::LLA(200), enc::WID(7), enc::SPD(spd::ZOOM), enc::LPA(0),
+          enc::LPD(100), enc::LPD(200), enc::LPR(0, 010 | 1)});
   const VideoFrame f = d.video();
   // Screen column 256 + k shows 100 + floor(k / 2); displayed line 256 + k shows 200 + floor(k / 2).
   for (int c : {256, 257}) {
@@ -100,8 +102,8 @@ TEST(Video, ZoomWithoutWrapShowsBlackOffTheMemory) {
 
 TEST(Video, CursorsAreDrawnOverThePicture) {
   Device d;
-  run(d, {enc::SPD(spd::CURSOR), enc::LPA(0), enc::LPD(04000 | 50), enc::LPD(04000 | 60), enc::LPR(0, 1),
-          enc::LPR(4, 1)});
+  run(d, {enc::SPD(spd::CURSOR), enc::LPA(0), enc::LPD(04000 | 50), enc::LPD(04000 | 60),
+          enc::LPR(0, 1), enc::LPR(4, 1)});
   const VideoFrame f = d.video();
   EXPECT_EQ(at(f, 50, 511 - 60), (std::array<int, 3>{255, 255, 255}));
   EXPECT_EQ(at(f, 55, 511 - 60)[0], 255);

@@ -84,7 +84,8 @@ TEST(Wid, RightToLeftAndColumns) {
   EXPECT_EQ(px(d, 0, 0, 0), 2u);
   EXPECT_EQ(px(d, 0, 511, 0), 3u);
   // gwcol: LUM|LBA with Lb 1 writes a column.
-  run(d, {enc::LUM(lum::LBA), enc::LLB(1), enc::LEA(100), enc::LLA(510), enc::WID(4), enc::WID(5), enc::WID(6)});
+  run(d, {enc::LUM(lum::LBA), enc::LLB(1), enc::LEA(100), enc::LLA(510), enc::WID(4), enc::WID(5),
+          enc::WID(6)});
   EXPECT_EQ(px(d, 0, 100, 510), 4u);
   EXPECT_EQ(px(d, 0, 100, 511), 5u);
   EXPECT_EQ(px(d, 0, 100, 0), 6u);
@@ -93,7 +94,8 @@ TEST(Wid, RightToLeftAndColumns) {
 TEST(Wid, RandomAccessPairs) {
   // ms.c: LUM|ECA with Ec 1, then LLA|y, WID|pixel pairs.
   Device d;
-  run(d, {enc::LDC(3), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::ECA), enc::LEA(0), enc::LEC(1)});
+  run(d, {enc::LDC(3), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::ECA), enc::LEA(0),
+          enc::LEC(1)});
   run(d, {enc::LLA(5), enc::WID(0101), enc::LLA(300), enc::WID(0202)});
   EXPECT_EQ(px(d, 0, 0, 5), 0101u);
   EXPECT_EQ(px(d, 1, 1, 300), 0202u);
@@ -114,7 +116,8 @@ TEST(Wid, DoubleSizeWritesBlocks) {
 
 TEST(Wid, OverlayIsSetByAnySelectedBit) {
   Device d;  // the default overlay is LDC bit 3
-  run(d, {enc::LDC(010), enc::LEA(1), enc::WID(04000), enc::LEA(2), enc::WID(0), enc::LEA(3), enc::WID(1)});
+  run(d, {enc::LDC(010), enc::LEA(1), enc::WID(04000), enc::LEA(2), enc::WID(0), enc::LEA(3),
+          enc::WID(1)});
   EXPECT_EQ(px(d, 3, 1, 0), 1u);
   EXPECT_EQ(px(d, 3, 2, 0), 0u);
   EXPECT_EQ(px(d, 3, 3, 0), 1u);
@@ -144,7 +147,8 @@ TEST(Wid, RunPathEqualsWordByWord) {
     words.push_back(enc::LEA(rng() & 0777));
     words.push_back(enc::LLA(rng() & 0777));
     const int n = int(rng() % 1500);
-    for (int k = 0; k < n; ++k) words.push_back(enc::WID(rng() % 5 == 0 ? rng() & 07777 : rng() & 0377));
+    for (int k = 0; k < n; ++k)
+      words.push_back(enc::WID(rng() % 5 == 0 ? rng() & 07777 : rng() & 0377));
     Device fast, slow;
     fast.execute(words);
     for (Word w : words) slow.execute(w);
@@ -164,8 +168,8 @@ TEST(Wid, RunPathEqualsWordByWord) {
 TEST(Wid, UlispFullScreenRow) {
   // ULISP make: per row 512 data words then SLU 034011 (La += Lb, Ea := Ec).
   Device d;
-  run(d, {enc::LUM(lum::EBA), enc::LWM(lwm::Z | lwm::VCURSOR), enc::LEA(0), enc::LLA(0), enc::LEB(1),
-          enc::LLB(1), enc::LEC(0), enc::LLC(1), enc::LDC(7), enc::LSM(07777)});
+  run(d, {enc::LUM(lum::EBA), enc::LWM(lwm::Z | lwm::VCURSOR), enc::LEA(0), enc::LLA(0),
+          enc::LEB(1), enc::LLB(1), enc::LEC(0), enc::LLC(1), enc::LDC(7), enc::LSM(07777)});
   std::vector<Word> rows;
   for (int y = 0; y < 3; ++y) {
     for (int x = 0; x < 512; ++x) rows.push_back(enc::WID(unsigned(x + y) & 0377));

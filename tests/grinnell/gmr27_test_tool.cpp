@@ -39,15 +39,25 @@ namespace {
 // The link's framing (docs/live.md, "The link protocol"), written out here on purpose: this
 // client knows only the documented bytes.
 void putHeader(std::vector<unsigned char>& out, int type, std::size_t length) {
-  const unsigned char h[12] = {'G', '2', '7', 'L', 1, static_cast<unsigned char>(type), 0, 0,
-                               static_cast<unsigned char>(length & 0xff), static_cast<unsigned char>((length >> 8) & 0xff),
-                               static_cast<unsigned char>((length >> 16) & 0xff), static_cast<unsigned char>(length >> 24)};
+  const unsigned char h[12] = {'G',
+                               '2',
+                               '7',
+                               'L',
+                               1,
+                               static_cast<unsigned char>(type),
+                               0,
+                               0,
+                               static_cast<unsigned char>(length & 0xff),
+                               static_cast<unsigned char>((length >> 8) & 0xff),
+                               static_cast<unsigned char>((length >> 16) & 0xff),
+                               static_cast<unsigned char>(length >> 24)};
   out.insert(out.end(), h, h + 12);
 }
 
 int holdSend(const std::string& socketPath, const std::string& rawPath) {
   std::ifstream in(rawPath, std::ios::binary);
-  const std::vector<unsigned char> words((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<unsigned char> words((std::istreambuf_iterator<char>(in)),
+                                         std::istreambuf_iterator<char>());
   if (!in.is_open() || in.bad() || words.size() % 2 != 0) {
     std::cerr << "cannot read " << rawPath << " as raw words\n";
     return 1;
@@ -58,7 +68,8 @@ int holdSend(const std::string& socketPath, const std::string& rawPath) {
   for (std::size_t at = 0; at < words.size(); at += 2 * 65536) {
     const std::size_t n = std::min<std::size_t>(words.size() - at, 2 * 65536);
     putHeader(bytes, 4, n);  // WORDS
-    bytes.insert(bytes.end(), words.begin() + std::ptrdiff_t(at), words.begin() + std::ptrdiff_t(at + n));
+    bytes.insert(bytes.end(), words.begin() + std::ptrdiff_t(at),
+                 words.begin() + std::ptrdiff_t(at + n));
   }
   const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
   sockaddr_un sa{};
@@ -78,8 +89,7 @@ int holdSend(const std::string& socketPath, const std::string& rawPath) {
   }
   std::cout << "sent" << std::endl;
   char sink[4096];
-  while (::recv(fd, sink, sizeof sink, 0) > 0) {
-  }
+  while (::recv(fd, sink, sizeof sink, 0) > 0) {}
   ::close(fd);
   return 0;
 }
@@ -134,8 +144,8 @@ int check(const std::string& imagePath, const std::string& specPath) {
     }
   }
   if (image->width != width || image->height != height || image->channels < 3) {
-    std::cerr << imagePath << " is " << image->width << "x" << image->height << " with " << image->channels
-              << " channels; expected " << width << "x" << height << " RGB\n";
+    std::cerr << imagePath << " is " << image->width << "x" << image->height << " with "
+              << image->channels << " channels; expected " << width << "x" << height << " RGB\n";
     return 1;
   }
   long wrong = 0;
@@ -145,8 +155,9 @@ int check(const std::string& imagePath, const std::string& specPath) {
       const int* q = want.data() + 3 * (std::size_t(y) * std::size_t(width) + std::size_t(x));
       if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2]) {
         if (wrong < 5) {
-          std::cerr << "pixel (" << x << ", " << y << ") is (" << int(p[0]) << ", " << int(p[1]) << ", "
-                    << int(p[2]) << "), expected (" << q[0] << ", " << q[1] << ", " << q[2] << ")\n";
+          std::cerr << "pixel (" << x << ", " << y << ") is (" << int(p[0]) << ", " << int(p[1])
+                    << ", " << int(p[2]) << "), expected (" << q[0] << ", " << q[1] << ", " << q[2]
+                    << ")\n";
         }
         ++wrong;
       }
@@ -159,7 +170,8 @@ int check(const std::string& imagePath, const std::string& specPath) {
 int inset(const std::string& shotPath, const std::string& picturePath, int scale) {
   std::string error;
   const std::optional<imageio::Image> shot = imageio::readImage(shotPath, error);
-  const std::optional<imageio::Image> pic = shot ? imageio::readImage(picturePath, error) : std::nullopt;
+  const std::optional<imageio::Image> pic =
+      shot ? imageio::readImage(picturePath, error) : std::nullopt;
   if (!shot || !pic) {
     std::cerr << error << "\n";
     return 1;
@@ -167,7 +179,8 @@ int inset(const std::string& shotPath, const std::string& picturePath, int scale
   if (scale < 1 || shot->channels != 3 || pic->channels != 3 || pic->width * scale > shot->width ||
       pic->height * scale > shot->height) {
     std::cerr << picturePath << " (" << pic->width << "x" << pic->height << ") at scale " << scale
-              << " does not fit in " << shotPath << " (" << shot->width << "x" << shot->height << ")\n";
+              << " does not fit in " << shotPath << " (" << shot->width << "x" << shot->height
+              << ")\n";
     return 1;
   }
   const int top = shot->height - pic->height * scale;  // the picture's top row in the shot
@@ -178,9 +191,10 @@ int inset(const std::string& shotPath, const std::string& picturePath, int scale
       const std::uint8_t* q = pic->row(y / scale) + 3 * std::size_t(x / scale);
       if (p[0] != q[0] || p[1] != q[1] || p[2] != q[2]) {
         if (wrong < 5) {
-          std::cerr << "shot pixel (" << x << ", " << top + y << ") is (" << int(p[0]) << ", " << int(p[1])
-                    << ", " << int(p[2]) << "), the picture's (" << x / scale << ", " << y / scale << ") is ("
-                    << int(q[0]) << ", " << int(q[1]) << ", " << int(q[2]) << ")\n";
+          std::cerr << "shot pixel (" << x << ", " << top + y << ") is (" << int(p[0]) << ", "
+                    << int(p[1]) << ", " << int(p[2]) << "), the picture's (" << x / scale << ", "
+                    << y / scale << ") is (" << int(q[0]) << ", " << int(q[1]) << ", " << int(q[2])
+                    << ")\n";
         }
         ++wrong;
       }
@@ -195,7 +209,8 @@ int inset(const std::string& shotPath, const std::string& picturePath, int scale
 // number `cut` (counted from 0): the first `cut` boxes complete and nothing of the next.
 class CutSink : public grinnell::device::DeviceSink {
  public:
-  CutSink(grinnell::device::Device& d, std::uint64_t cut, bool atMark) : DeviceSink(d), m_left(cut), m_atMark(atMark) {}
+  CutSink(grinnell::device::Device& d, std::uint64_t cut, bool atMark)
+      : DeviceSink(d), m_left(cut), m_atMark(atMark) {}
   using DeviceSink::write;
   void write(std::span<const grinnell::protocol::Word> words) override {
     if (m_atMark) {
@@ -222,7 +237,8 @@ class CutSink : public grinnell::device::DeviceSink {
   bool m_reached = false;
 };
 
-int videoCut(const std::string& tracePath, std::uint64_t cut, const std::string& outPath, bool atMark) {
+int videoCut(const std::string& tracePath, std::uint64_t cut, const std::string& outPath,
+             bool atMark) {
   std::ifstream in(tracePath, std::ios::binary);
   const grinnell::trace::TraceReadResult head = grinnell::trace::readTraceHeader(in);
   if (!head.headerOk) {
@@ -230,7 +246,8 @@ int videoCut(const std::string& tracePath, std::uint64_t cut, const std::string&
     return 1;
   }
   std::string error;
-  const std::optional<grinnell::device::Config> config = grinnell::device::Config::parse(head.header.config, error);
+  const std::optional<grinnell::device::Config> config =
+      grinnell::device::Config::parse(head.header.config, error);
   if (!config) {
     std::cerr << error << "\n";
     return 1;
@@ -239,7 +256,8 @@ int videoCut(const std::string& tracePath, std::uint64_t cut, const std::string&
   CutSink sink(device, cut, atMark);
   const grinnell::trace::TraceReadResult body = grinnell::trace::readTraceBody(in, head, sink);
   if (!body.ok || sink.left() > 0) {
-    const std::string what = atMark ? "no box mark " + std::to_string(cut) : "fewer words than " + std::to_string(cut);
+    const std::string what =
+        atMark ? "no box mark " + std::to_string(cut) : "fewer words than " + std::to_string(cut);
     std::cerr << tracePath << ": " << (body.ok ? what : body.error) << "\n";
     return 1;
   }

@@ -145,7 +145,7 @@ std::vector<MessageType> drain(int fd) {
 // A picture: line `y`, elements 0..n-1 of channel 0 get (7 i + 1) mod 256.
 std::vector<Word> lineWords(unsigned y, unsigned n) {
   std::vector<Word> w = {enc::LDC(1), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA),
-                         enc::LEB(1), enc::LEA(0), enc::LLA(y)};
+                         enc::LEB(1), enc::LEA(0),     enc::LLA(y)};
   for (unsigned i = 0; i < n; ++i) w.push_back(enc::WID((7 * i + 1) & 0377u));
   return w;
 }
@@ -280,7 +280,8 @@ TEST_F(LinkTest, TwoClientsInTurnTheSecondSeesTheFirstsPicture) {
   EXPECT_EQ(m_device.counters().readbackWords, 120u);
   ASSERT_EQ(m_marks.size(), 1u);
   EXPECT_EQ(m_marks[0], (BoxMark{3, 0, 0, 64, 64}));
-  EXPECT_NE(logText().find("client 1: done; 107 words, 1 box mark, 0 readback words"), std::string::npos)
+  EXPECT_NE(logText().find("client 1: done; 107 words, 1 box mark, 0 readback words"),
+            std::string::npos)
       << logText();
 }
 
@@ -290,8 +291,8 @@ TEST_F(LinkTest, ReadbackOfARegionWrittenByTheFirstClient) {
     std::unique_ptr<LinkSink> a = connect();
     ASSERT_TRUE(a);
     // A filled rectangle in green, elements 20-29 of lines 40-44, value 0123 (LSM is the colour).
-    a->write(std::vector<Word>{enc::LDC(2), enc::LWM(lwm::Z), enc::LSM(0123), enc::LEA(20), enc::LLA(40),
-                               enc::LEB(9), enc::LLB(4, true)});
+    a->write(std::vector<Word>{enc::LDC(2), enc::LWM(lwm::Z), enc::LSM(0123), enc::LEA(20),
+                               enc::LLA(40), enc::LEB(9), enc::LLB(4, true)});
   }
   std::unique_ptr<LinkSink> b = connect();
   ASSERT_TRUE(b);
@@ -396,18 +397,19 @@ TEST_F(LinkTest, AClientKilledMidStreamLosesNothingItSent) {
   ASSERT_TRUE(logged("client 2: done"));
   stopServing();
   EXPECT_EQ(m_device.counters().words, 500u + 8u);
-  EXPECT_NE(logText().find("client 1: the connection closed inside a WORDS message at byte 16: 500 of "
-                           "its 1000 words arrived and were executed; 500 words"),
-            std::string::npos)
+  EXPECT_NE(
+      logText().find("client 1: the connection closed inside a WORDS message at byte 16: 500 of "
+                     "its 1000 words arrived and were executed; 500 words"),
+      std::string::npos)
       << logText();
 }
 
 struct Garbage {
   const char* name;
   std::vector<std::uint8_t> bytes;
-  const char* logged;       // what the server says about it
-  std::uint64_t words;      // words of it the device executed
-  bool errorReply;          // the server answers ERROR before closing
+  const char* logged;   // what the server says about it
+  std::uint64_t words;  // words of it the device executed
+  bool errorReply;      // the server answers ERROR before closing
 };
 
 std::vector<Garbage> garbage() {
@@ -446,7 +448,8 @@ std::vector<Garbage> garbage() {
   auto half = cat(h, twoWords);
   half.resize(half.size() + 5);
   std::copy(h.begin(), h.begin() + 5, half.end() - 5);
-  g.push_back({"truncated_header", half, "the connection closed inside a message header at byte 32", 2, false});
+  g.push_back({"truncated_header", half, "the connection closed inside a message header at byte 32",
+               2, false});
   g.push_back({"closed_before_hello", {'G', '2'}, "closed before saying HELLO", 0, false});
   return g;
 }
@@ -499,8 +502,10 @@ TEST_F(LinkTest, AHostSeesTheServerGo) {
 TEST_F(LinkTest, ErrorsForAMissingSocketARefusedOneAndBadAddresses) {
   std::string error;
   EXPECT_FALSE(LinkSink::connect("unix:" + m_dir + "/none.sock", {}, error));
-  EXPECT_EQ(error, "no device server at '" + m_dir + "/none.sock': the socket does not exist (start one "
-                   "with: gmr27 serve --socket " + m_dir + "/none.sock)");
+  EXPECT_EQ(error, "no device server at '" + m_dir +
+                       "/none.sock': the socket does not exist (start one "
+                       "with: gmr27 serve --socket " +
+                       m_dir + "/none.sock)");
   // A socket file nobody listens on (a server that was killed).
   const std::string stale = m_dir + "/stale.sock";
   const int fd = ::socket(AF_UNIX, SOCK_STREAM, 0);
@@ -510,7 +515,8 @@ TEST_F(LinkTest, ErrorsForAMissingSocketARefusedOneAndBadAddresses) {
   ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa), 0);
   ::close(fd);
   EXPECT_FALSE(LinkSink::connect("unix:" + stale, {}, error));
-  EXPECT_NE(error.find("no device server listens at '" + stale + "': connection refused"), std::string::npos)
+  EXPECT_NE(error.find("no device server listens at '" + stale + "': connection refused"),
+            std::string::npos)
       << error;
   EXPECT_FALSE(LinkSink::connect("tcp:localhost", {}, error));
   EXPECT_EQ(error, "'tcp:localhost' is not a device address (expected unix:PATH)");
@@ -615,11 +621,13 @@ TEST_F(LinkDeadlineTest, PastTheCapConnectionsAreRefusedAndTheHolderServed) {
     EXPECT_EQ(drain(late), std::vector<MessageType>{MessageType::Busy});  // at once, then closed
     ::close(late);
   }
-  ASSERT_TRUE(logged("client 7: refused at once: the server has 3 connections that have not said HELLO"));
+  ASSERT_TRUE(
+      logged("client 7: refused at once: the server has 3 connections that have not said HELLO"));
   // A host is told why.
   LinkOptions wait;
   EXPECT_FALSE(LinkSink::connect(m_address, wait, error));
-  EXPECT_EQ(error, "device busy: the server at '" + m_path + "' has 3 connections that have not said HELLO");
+  EXPECT_EQ(error, "device busy: the server at '" + m_path +
+                       "' has 3 connections that have not said HELLO");
   // The holder was served all along.
   holder->write(lineWords(3, 20));
   const std::vector<Word> got = readLine(*holder, 0, 3, 20);
@@ -652,8 +660,9 @@ TEST_F(LinkTest, AtTheDescriptorLimitConnectionsAreRefusedAndTheHolderServed) {
     sockaddr_un sa{};
     sa.sun_family = AF_UNIX;
     std::snprintf(sa.sun_path, sizeof sa.sun_path, "%s", m_path.c_str());
-    replies.push_back(::connect(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa) == 0 ? drain(fd)
-                                                                                      : std::vector<MessageType>{});
+    replies.push_back(::connect(fd, reinterpret_cast<sockaddr*>(&sa), sizeof sa) == 0
+                          ? drain(fd)
+                          : std::vector<MessageType>{});
   }
   // The holder is served while the server has no descriptor to spare.
   holder->write(lineWords(4, 20));
@@ -663,7 +672,8 @@ TEST_F(LinkTest, AtTheDescriptorLimitConnectionsAreRefusedAndTheHolderServed) {
   for (int fd : later) ::close(fd);
   for (const auto& r : replies) EXPECT_EQ(r, std::vector<MessageType>{MessageType::Busy});
   for (unsigned i = 0; i < 20; ++i) EXPECT_EQ(got[i], Word((7 * i + 1) & 0377u));
-  EXPECT_TRUE(logged("refused at once: the server has no file descriptor left for another connection"))
+  EXPECT_TRUE(
+      logged("refused at once: the server has no file descriptor left for another connection"))
       << logText();
   std::string error;
   ASSERT_TRUE(holder->finish(error)) << error;
@@ -685,7 +695,8 @@ TEST_F(LinkDeadlineTest, AnIdleHolderLosesTheDeviceToTheNextClient) {
   ASSERT_TRUE(b);
   // READY reaches the client before the server logs the line, so wait for the line itself.
   ASSERT_TRUE(logged("client 2: served")) << logText();
-  const int dropped = logIndex("client 1: sent nothing for 0.2 s; the device goes to the next client; 17 words");
+  const int dropped =
+      logIndex("client 1: sent nothing for 0.2 s; the device goes to the next client; 17 words");
   const int served = logIndex("client 2: served");
   ASSERT_GE(dropped, 0) << logText();
   EXPECT_LT(dropped, served) << logText();
@@ -742,7 +753,8 @@ TEST_F(LinkDeadlineTest, AClientThatTakesItsRepliesSlowlyIsDroppedByTheWholeRepl
   other.join();
   ASSERT_TRUE(next);
   ASSERT_TRUE(logged("client 2: served")) << logText();
-  const int dropped = logIndex("client 1: did not take its 65536 readback words (not taken within 0.2 s)");
+  const int dropped =
+      logIndex("client 1: did not take its 65536 readback words (not taken within 0.2 s)");
   ASSERT_GE(dropped, 0) << logText();
   EXPECT_LT(dropped, logIndex("client 2: served")) << logText();
 }
@@ -769,9 +781,12 @@ TEST_F(LinkTest, WhenStoppedEveryWordAlreadySentIsExecuted) {
   stopServing();  // as gmr27 serve does on SIGTERM: the loop ends, then the server drains
   m_server->drain();
   EXPECT_EQ(m_device.counters().words, 3u * 50u * 100u) << logText();
-  const int aDone = logIndex("client 1: the server stops; everything it sent was executed; 5000 words");
-  const int bDone = logIndex("client 2: the server stops; everything it sent was executed; 5000 words");
-  const int cDone = logIndex("client 3: the server stops; everything it sent was executed; 5000 words");
+  const int aDone =
+      logIndex("client 1: the server stops; everything it sent was executed; 5000 words");
+  const int bDone =
+      logIndex("client 2: the server stops; everything it sent was executed; 5000 words");
+  const int cDone =
+      logIndex("client 3: the server stops; everything it sent was executed; 5000 words");
   ASSERT_GE(aDone, 0) << logText();
   EXPECT_LT(aDone, bDone) << logText();
   EXPECT_LT(bDone, cDone) << logText();
@@ -817,8 +832,9 @@ TEST_F(LinkTest, ASocketOfAnotherUsersIsNotReplaced) {
   DeviceServer server(other, {});
   std::string error;
   EXPECT_FALSE(server.listen(stale, error));
-  EXPECT_EQ(error, "'" + stale + "' is a socket of another user's (uid 65534; this server runs as uid 0); "
-                   "choose another --socket path");
+  EXPECT_EQ(error, "'" + stale +
+                       "' is a socket of another user's (uid 65534; this server runs as uid 0); "
+                       "choose another --socket path");
   EXPECT_TRUE(std::filesystem::exists(stale));
 }
 

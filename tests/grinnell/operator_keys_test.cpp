@@ -41,7 +41,8 @@ TEST(OperatorKeys, ZoomStepsThroughTheZoomPanCard) {
   EXPECT_TRUE(press(d, OperatorAction::ZoomIn).empty());  // x8 is the largest
   EXPECT_EQ(press(d, OperatorAction::ZoomOut), (Words{0120200, 0140012, 0120000}));
   EXPECT_EQ(press(d, OperatorAction::ZoomOut), (Words{0120200, 0140011, 0120000}));
-  EXPECT_EQ(press(d, OperatorAction::ZoomOut), (Words{0120200, 0140000, 0120000}));  // below x2: off
+  EXPECT_EQ(press(d, OperatorAction::ZoomOut),
+            (Words{0120200, 0140000, 0120000}));  // below x2: off
   EXPECT_FALSE(d.zoomPan().enabled());
   EXPECT_TRUE(press(d, OperatorAction::ZoomOut).empty());
   // The cross-hair and wrap bits are kept by the zoom keys.
@@ -62,7 +63,8 @@ TEST(OperatorKeys, PanMovesThePointAndRestoresTheCardsAddress) {
   EXPECT_EQ(d.zoomPan().x(), 32u);
   EXPECT_EQ(d.zoomPan().address(), 1u);
   EXPECT_EQ(d.registers().SPD, spd::UNPACK);
-  EXPECT_EQ(press(d, OperatorAction::PanDown), (Words{0120200, 0130000, 0150040, 0150740, 0130001, 0121000}));
+  EXPECT_EQ(press(d, OperatorAction::PanDown),
+            (Words{0120200, 0130000, 0150040, 0150740, 0130001, 0121000}));
   EXPECT_EQ(d.zoomPan().y(), 512u - 32u);
   // At x4 a step is 32 / 4 = 8 memory pixels; Shift: 256 / 4 = 64.
   run(d, {enc::SPD(spd::ZOOM), enc::LPR(0, 012), enc::SPD(0)});
@@ -70,7 +72,8 @@ TEST(OperatorKeys, PanMovesThePointAndRestoresTheCardsAddress) {
   EXPECT_EQ(d.zoomPan().x(), 24u);
   press(d, OperatorAction::PanUp, true);
   EXPECT_EQ(d.zoomPan().y(), (480u + 64u) & 0777u);
-  EXPECT_EQ(press(d, OperatorAction::PanHome), (Words{0120200, 0130000, 0150400, 0150400, 0130001, 0120000}));
+  EXPECT_EQ(press(d, OperatorAction::PanHome),
+            (Words{0120200, 0130000, 0150400, 0150400, 0130001, 0120000}));
   EXPECT_EQ(d.counters().totalEvents(), 0u);
 }
 
@@ -78,8 +81,10 @@ TEST(OperatorKeys, CursorOneMovesThroughTheCursorCard) {
   Device d;
   EXPECT_EQ(press(d, OperatorAction::CursorShow), (Words{0120004, 0140002, 0120000}));
   EXPECT_TRUE(d.cursors().cursor(1).visible);
-  EXPECT_EQ(press(d, OperatorAction::CursorRight), (Words{0120004, 0130002, 0150001, 0150000, 0130000, 0120000}));
-  EXPECT_EQ(press(d, OperatorAction::CursorUp, true), (Words{0120004, 0130002, 0150000, 0150020, 0130000, 0120000}));
+  EXPECT_EQ(press(d, OperatorAction::CursorRight),
+            (Words{0120004, 0130002, 0150001, 0150000, 0130000, 0120000}));
+  EXPECT_EQ(press(d, OperatorAction::CursorUp, true),
+            (Words{0120004, 0130002, 0150000, 0150020, 0130000, 0120000}));
   EXPECT_EQ(d.cursors().cursor(1).x, 1u);
   EXPECT_EQ(d.cursors().cursor(1).y, 16u);
   // Left from 0 is the 9-bit -1: the cursor wraps to 511.
@@ -158,8 +163,8 @@ TEST(OperatorKeys, FirstZoomCentresOnCursorOne) {
     Config config = Config::standard();
     config.panCentre = centre;
     Device d(config);
-    run(d, {enc::SPD(spd::CURSOR), enc::LPA(2), enc::LPD(04000 | 200), enc::LPD(04000 | 300), enc::LPR(0, 2),
-            enc::SPD(0)});
+    run(d, {enc::SPD(spd::CURSOR), enc::LPA(2), enc::LPD(04000 | 200), enc::LPD(04000 | 300),
+            enc::LPR(0, 2), enc::SPD(0)});
     const auto w = operatorWords(OperatorKey{OperatorAction::ZoomIn, false}, d);
     EXPECT_NE(w.what.find("on cursor 1 (200, 300)"), std::string::npos) << w.what;
     d.execute(w.words);
@@ -187,7 +192,8 @@ TEST(OperatorKeys, FirstZoomCentresOnCursorOne) {
 // through a zoom, a pan and a scroll the pixel is the one the video output draws there.
 TEST(OperatorKeys, ClickMovesCursorOneAbsolutely) {
   Device d;
-  run(d, {enc::SPD(spd::CURSOR), enc::LPR(4, 2), enc::LPA(5), enc::SPD(spd::UNPACK)});  // cursor 1 white
+  run(d, {enc::SPD(spd::CURSOR), enc::LPR(4, 2), enc::LPA(5),
+          enc::SPD(spd::UNPACK)});  // cursor 1 white
   const auto w = operatorWords(grinnell::window::clickAt(10, 500), d);
   EXPECT_EQ(w.words, (Words{0120004, 0130002, 0154012, 0154013, 0130005, 0140002, 0121000}));
   EXPECT_EQ(w.what, "cursor 1 at (10, 11)");
@@ -200,9 +206,11 @@ TEST(OperatorKeys, ClickMovesCursorOneAbsolutely) {
   // Shown already: no visible word.
   EXPECT_EQ(operatorWords(grinnell::window::clickAt(0, 511), d).words.size(), 6u);
   // Zoom x4 on the pan point (200, 100): screen column 256 + 4k shows element 200 + k.
-  run(d, {enc::SPD(spd::ZOOM), enc::LPA(0), enc::LPD(200), enc::LPD(100), enc::LPR(0, 012), enc::SPD(0)});
+  run(d, {enc::SPD(spd::ZOOM), enc::LPA(0), enc::LPD(200), enc::LPD(100), enc::LPR(0, 012),
+          enc::SPD(0)});
   for (const int k : {-3, 0, 5}) {
-    d.execute(operatorWords(grinnell::window::clickAt(256 + 4 * k + 3, 511 - (256 + 4 * k)), d).words);
+    d.execute(
+        operatorWords(grinnell::window::clickAt(256 + 4 * k + 3, 511 - (256 + 4 * k)), d).words);
     EXPECT_EQ(d.cursors().cursor(1).x, unsigned(200 + k));
     EXPECT_EQ(d.cursors().cursor(1).y, unsigned(100 + k));
     // The video output draws cursor 1's white cross at that pixel's middle.

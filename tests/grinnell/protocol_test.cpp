@@ -34,8 +34,16 @@ Opcode expectedOpcode(unsigned w) {
   switch (top) {
     case 0: return Opcode::WID;
     case 1: return Opcode::LSM;
-    case 2: return b1110 == 0 ? Opcode::WGD : b1110 == 1 ? Opcode::WAC : b1110 == 2 ? Opcode::LWM : Opcode::LUM;
-    case 3: return b1110 == 0 ? Opcode::ERS : b1110 == 1 ? Opcode::ERL : b1110 == 2 ? Opcode::SLU : Opcode::EGW;
+    case 2:
+      return b1110 == 0   ? Opcode::WGD
+             : b1110 == 1 ? Opcode::WAC
+             : b1110 == 2 ? Opcode::LWM
+                          : Opcode::LUM;
+    case 3:
+      return b1110 == 0   ? Opcode::ERS
+             : b1110 == 1 ? Opcode::ERL
+             : b1110 == 2 ? Opcode::SLU
+                          : Opcode::EGW;
     case 4: return b11 ? Opcode::LEA : Opcode::LER;
     case 5: return b11 ? Opcode::LEC : Opcode::LEB;
     case 6: return b11 ? Opcode::LLA : Opcode::LLR;
@@ -272,11 +280,12 @@ TEST(Assembler, ErrorsSayWhereAndWhat) {
     ASSERT_FALSE(errors.empty()) << b.text;
     EXPECT_EQ(errors[0].pos.line, b.line) << b.text;
     EXPECT_EQ(errors[0].pos.column, b.column) << b.text;
-    EXPECT_NE(errors[0].message.find(b.message), std::string::npos) << b.text << " -> " << errors[0].message;
-    EXPECT_EQ(errors[0].str().rfind("bad.gws:" + std::to_string(b.line) + ":" + std::to_string(b.column) +
-                                        ": error: ",
-                                    0),
-              0u);
+    EXPECT_NE(errors[0].message.find(b.message), std::string::npos)
+        << b.text << " -> " << errors[0].message;
+    EXPECT_EQ(
+        errors[0].str().rfind(
+            "bad.gws:" + std::to_string(b.line) + ":" + std::to_string(b.column) + ": error: ", 0),
+        0u);
     EXPECT_TRUE(s.words.empty());
   }
 }
@@ -325,7 +334,8 @@ TEST(Assembler, ExpansionIsBounded) {
   std::vector<ScriptDiagnostic> errors;
   AssembleOptions small;
   small.maxWords = 1000;
-  EXPECT_FALSE(assemble(".repeat 1000000\n.repeat 1000000\nWID 1\n.end\n.end\n", "big.gws", s, errors, small));
+  EXPECT_FALSE(assemble(".repeat 1000000\n.repeat 1000000\nWID 1\n.end\n.end\n", "big.gws", s,
+                        errors, small));
   ASSERT_FALSE(errors.empty());
   EXPECT_NE(errors[0].message.find("more than 1000 words"), std::string::npos);
 }

@@ -90,7 +90,8 @@ TEST(Trace, EveryTruncationIsReportedWithWhatCameBefore) {
     EXPECT_EQ(res.errorWordOffset, r.words.size());
     if (res.headerOk) {
       EXPECT_EQ(res.error.rfind("truncated trace: ", 0), 0u) << cut << ": " << res.error;
-      EXPECT_NE(res.error.find("word offset " + std::to_string(r.words.size())), std::string::npos) << res.error;
+      EXPECT_NE(res.error.find("word offset " + std::to_string(r.words.size())), std::string::npos)
+          << res.error;
     }
   }
 }
@@ -103,7 +104,8 @@ TEST(Trace, TruncatedAfterABlockKeepsTheBlock) {
   EXPECT_FALSE(res.ok);
   EXPECT_EQ(r.words.size(), 12u);
   EXPECT_EQ(res.errorWordOffset, 12u);
-  EXPECT_NE(res.error.find("truncated trace: the file ends without its end record"), std::string::npos);
+  EXPECT_NE(res.error.find("truncated trace: the file ends without its end record"),
+            std::string::npos);
 }
 
 TEST(Trace, CorruptBlockIsNotDelivered) {
@@ -121,22 +123,26 @@ TEST(Trace, CorruptBlockIsNotDelivered) {
   EXPECT_EQ(r.words.size(), 1u);
   EXPECT_EQ(res.errorWordOffset, 1u);
   EXPECT_EQ(res.errorByteOffset, headerSize + firstBlock + mark);
-  EXPECT_NE(res.error.find("corrupt trace: the checksum of a word block does not match"), std::string::npos);
+  EXPECT_NE(res.error.find("corrupt trace: the checksum of a word block does not match"),
+            std::string::npos);
   EXPECT_NE(res.error.find("word offset 1"), std::string::npos);
 }
 
 TEST(Trace, HeaderErrors) {
   Recorder r;
-  EXPECT_NE(readTrace("hello there, not a trace", r).error.find("not a GMR-27 trace"), std::string::npos);
+  EXPECT_NE(readTrace("hello there, not a trace", r).error.find("not a GMR-27 trace"),
+            std::string::npos);
   std::string bytes = sampleTrace(1);
   std::string badVersion = bytes;
   badVersion[8] = 2;
-  EXPECT_NE(readTrace(badVersion, r).error.find("trace format version 2 is not supported"), std::string::npos);
+  EXPECT_NE(readTrace(badVersion, r).error.find("trace format version 2 is not supported"),
+            std::string::npos);
   std::string badCrc = bytes;
   badCrc[12] = char(badCrc[12] ^ 1);  // height
   const TraceReadResult res = readTrace(badCrc, r);
   EXPECT_FALSE(res.headerOk);
-  EXPECT_NE(res.error.find("corrupt trace: the header's checksum does not match"), std::string::npos);
+  EXPECT_NE(res.error.find("corrupt trace: the header's checksum does not match"),
+            std::string::npos);
   EXPECT_TRUE(r.words.empty());
 }
 
@@ -146,7 +152,8 @@ TEST(Trace, UnknownRecordAndTrailingBytes) {
   const std::size_t headerSize = 8 + 8 + std::string("maryland:wgd-order=lsb-first").size() + 4;
   std::string unknown = bytes;
   unknown[headerSize] = 'Q';
-  EXPECT_NE(readTrace(unknown, r).error.find("corrupt trace: unknown record type 0x51"), std::string::npos);
+  EXPECT_NE(readTrace(unknown, r).error.find("corrupt trace: unknown record type 0x51"),
+            std::string::npos);
   Recorder t;
   const TraceReadResult res = readTrace(bytes + "x", t);
   EXPECT_FALSE(res.ok);
@@ -160,8 +167,9 @@ TEST(Trace, Crc32KnownValue) {
 }
 
 TEST(Trace, FileWriterIsAtomic) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("gmr27_trace_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("gmr27_trace_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "t.gmr").string();
   std::string error;

@@ -33,8 +33,9 @@ using grinnell::window::WindowOptions;
 void boxWords(WordBuffer& out, int index, unsigned x0, unsigned y0) {
   out.mark({index, int(x0), int(512 - 64 - y0), 64, 64});
   for (unsigned ch = 0; ch < 3; ++ch) {
-    out.write(std::vector<Word>{enc::LDC(1u << ch), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA),
-                                enc::LEB(1), enc::LLB(1), enc::LEC(x0), enc::LEA(x0), enc::LLA(y0)});
+    out.write(std::vector<Word>{enc::LDC(1u << ch), enc::LSM(07777), enc::LWM(lwm::Z),
+                                enc::LUM(lum::EBA), enc::LEB(1), enc::LLB(1), enc::LEC(x0),
+                                enc::LEA(x0), enc::LLA(y0)});
     for (unsigned y = 0; y < 64; ++y) {
       for (unsigned x = 0; x < 64; ++x) {
         out.write(enc::WID((x * (ch + 1) + y * 3 + unsigned(index) * 41 + ch * 70) & 0377u));
@@ -88,9 +89,9 @@ std::string firstDifference(const VideoFrame& a, const VideoFrame& b) {
   for (std::size_t i = 0; i < a.rgb.size(); ++i) {
     if (a.rgb[i] != b.rgb[i]) {
       const std::size_t p = i / 3;
-      return "pixel (" + std::to_string(p % std::size_t(a.width)) + ", " + std::to_string(p / std::size_t(a.width)) +
-             ") channel " + std::to_string(i % 3) + ": " + std::to_string(a.rgb[i]) + " against " +
-             std::to_string(b.rgb[i]);
+      return "pixel (" + std::to_string(p % std::size_t(a.width)) + ", " +
+             std::to_string(p / std::size_t(a.width)) + ") channel " + std::to_string(i % 3) +
+             ": " + std::to_string(a.rgb[i]) + " against " + std::to_string(b.rgb[i]);
     }
   }
   return "";
@@ -187,18 +188,21 @@ TEST_F(WindowTest, APacedReplayAfterBoxKShowsTheVideoOutputAfterBoxK) {
   // executed exactly the words of boxes 0..k.
   for (std::size_t k = 0; k < 6; ++k) {
     Device ref;
-    const std::size_t end = k + 1 < boxes.marks.size() ? boxes.marks[k + 1].wordOffset : boxes.words.size();
+    const std::size_t end =
+        k + 1 < boxes.marks.size() ? boxes.marks[k + 1].wordOffset : boxes.words.size();
     ref.execute(std::span<const Word>(boxes.words.data(), end));
     EXPECT_EQ(firstDifference(shots[k + 1], ref.video()), "") << "after box " << k;
   }
   // Before box 0 the device was black; each box changes the picture.
   EXPECT_EQ(firstDifference(shots[0], Device().video()), "");
-  for (std::size_t k = 0; k + 1 < shots.size(); ++k) EXPECT_NE(firstDifference(shots[k], shots[k + 1]), "");
+  for (std::size_t k = 0; k + 1 < shots.size(); ++k)
+    EXPECT_NE(firstDifference(shots[k], shots[k + 1]), "");
 }
 
 // What the first zoom key prints: its words, disassembled.
 const char* const ZOOM_ECHO =
-    "zoom x2 on the picture's middle (96, 64): SPD 0200 LPA 0 LPD 0140 LPD 0100 LPA 0 LPR 0 011 SPD 0\n";
+    "zoom x2 on the picture's middle (96, 64): SPD 0200 LPA 0 LPD 0140 LPD 0100 LPA 0 LPR 0 011 "
+    "SPD 0\n";
 
 // Presses a key in the view and screenshots the result; the reference device gets the words the
 // documentation gives for that key, directly.
@@ -225,15 +229,16 @@ TEST_F(WindowTest, AZoomKeyChangesThePictureExactlyAsTheZoomWordsDo) {
   view->setPictureCentre({96, 64});
   console.str("");
   const VideoFrame zoomed = afterKey(*view, {OperatorAction::ZoomIn, false});
-  run(ref, {enc::SPD(spd::ZOOM), enc::LPA(0), enc::LPD(96), enc::LPD(64), enc::LPA(0), enc::LPR(0, 011),
-            enc::SPD(0)});  // ZOOMON | x2
+  run(ref, {enc::SPD(spd::ZOOM), enc::LPA(0), enc::LPD(96), enc::LPD(64), enc::LPA(0),
+            enc::LPR(0, 011), enc::SPD(0)});  // ZOOMON | x2
   EXPECT_EQ(firstDifference(zoomed, ref.video()), "");
   EXPECT_NE(firstDifference(zoomed, before), "");
   EXPECT_EQ(console.str(), ZOOM_ECHO);
 
   // Pan the x2 view right: the point moves 32 / 2 = 16 elements.
   const VideoFrame panned = afterKey(*view, {OperatorAction::PanRight, false});
-  run(ref, {enc::SPD(spd::ZOOM), enc::LPA(0), enc::LPD(112), enc::LPD(64), enc::LPA(0), enc::SPD(0)});
+  run(ref,
+      {enc::SPD(spd::ZOOM), enc::LPA(0), enc::LPD(112), enc::LPD(64), enc::LPA(0), enc::SPD(0)});
   EXPECT_EQ(firstDifference(panned, ref.video()), "");
   EXPECT_NE(firstDifference(panned, zoomed), "");
 
@@ -241,9 +246,9 @@ TEST_F(WindowTest, AZoomKeyChangesThePictureExactlyAsTheZoomWordsDo) {
   afterKey(*view, {OperatorAction::CrossHair, false});
   afterKey(*view, {OperatorAction::CursorShow, false});
   const VideoFrame last = afterKey(*view, {OperatorAction::CursorRight, true});
-  run(ref, {enc::SPD(spd::ZOOM), enc::LPR(0, 051), enc::SPD(0), enc::SPD(spd::CURSOR), enc::LPR(0, 2),
-            enc::SPD(0), enc::SPD(spd::CURSOR), enc::LPA(2), enc::LPD(16), enc::LPD(0), enc::LPA(0),
-            enc::SPD(0)});
+  run(ref, {enc::SPD(spd::ZOOM), enc::LPR(0, 051), enc::SPD(0), enc::SPD(spd::CURSOR),
+            enc::LPR(0, 2), enc::SPD(0), enc::SPD(spd::CURSOR), enc::LPA(2), enc::LPD(16),
+            enc::LPD(0), enc::LPA(0), enc::SPD(0)});
   EXPECT_EQ(firstDifference(last, ref.video()), "");
   EXPECT_EQ(view->keyWords().size(), 7u + 6u + 3u + 3u + 6u);
 }
@@ -255,7 +260,8 @@ TEST_F(WindowTest, KeysWaitWhileTheUnpackerExpectsData) {
   std::unique_ptr<LiveView> view = LiveView::open(d, {}, console, error);
   ASSERT_TRUE(view) << error;
   // The host starts a 2-word image-byte transfer (low byte first) and has sent one word of it.
-  run(d, {enc::LDC(1), enc::LUM(lum::EBA), enc::LEB(1), enc::SPD(spd::UNPACK), Word(0141002), Word(0x0102)});
+  run(d, {enc::LDC(1), enc::LUM(lum::EBA), enc::LEB(1), enc::SPD(spd::UNPACK), Word(0141002),
+          Word(0x0102)});
   console.str("");
   view->press({OperatorAction::ZoomIn, false});
   view->service(true);
@@ -263,7 +269,8 @@ TEST_F(WindowTest, KeysWaitWhileTheUnpackerExpectsData) {
   EXPECT_EQ(console.str(), "key waits: the byte unpacker expects more data words\n");
   run(d, {Word(0x0304)});
   view->service(true);
-  EXPECT_EQ(view->keyWords(), (std::vector<Word>{0120200, 0130000, 0150400, 0150400, 0130000, 0140011, 0121000}));
+  EXPECT_EQ(view->keyWords(),
+            (std::vector<Word>{0120200, 0130000, 0150400, 0150400, 0130000, 0140011, 0121000}));
   EXPECT_TRUE(d.zoomPan().enabled());
   // The host's bytes 2, 1, 4, 3 landed at elements 0-3, none of the key's words among them.
   EXPECT_EQ(px(d, 0, 0, 0), 2u);
@@ -382,8 +389,9 @@ TEST_F(WindowTest, SnapshotIsTheVideoOutputAfterTheKeysBeforeIt) {
   // The device's frame (512 x 512, not the x2 window), with the overlay key's words applied.
   EXPECT_EQ(firstDifference(kept, ref.video()), "");
   // The overlay key's 3 words are not the host's.
-  EXPECT_NE(console.str().find("kept, after " + std::to_string(d.counters().words - 3) + " host words\n"),
-            std::string::npos)
+  EXPECT_NE(
+      console.str().find("kept, after " + std::to_string(d.counters().words - 3) + " host words\n"),
+      std::string::npos)
       << console.str();
 }
 
@@ -400,7 +408,9 @@ TEST_F(WindowTest, EnterPressesTheDevicesButton) {
   EXPECT_TRUE(d.cursors().enterFlag());
   EXPECT_EQ(d.cursors().cursor(1).x, 40u);
   EXPECT_EQ(d.cursors().cursor(1).y, 11u);
-  EXPECT_NE(console.str().find("cursor 1 at (40, 11): SPD 04 LPA 02 LPD 04050 LPD 04013"), std::string::npos) << console.str();
+  EXPECT_NE(console.str().find("cursor 1 at (40, 11): SPD 04 LPA 02 LPD 04050 LPD 04013"),
+            std::string::npos)
+      << console.str();
   EXPECT_NE(console.str().find("ENTER pressed\n"), std::string::npos) << console.str();
 }
 

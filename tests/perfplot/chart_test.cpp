@@ -73,11 +73,15 @@ TEST(ChartLayout, RefusesWhatCannotBeDrawn) {
   ChartLayout layout;
   std::string error;
   EXPECT_FALSE(perfplot::layoutChart(options(100, 240), twoSeries(), layout, error));
-  EXPECT_EQ(error, "the chart must be 128 to 512 pixels each way (the device's memory is 512 x 512), not 100x240");
+  EXPECT_EQ(error,
+            "the chart must be 128 to 512 pixels each way (the device's memory is 512 x 512), not "
+            "100x240");
   EXPECT_FALSE(perfplot::layoutChart(options(513, 240), twoSeries(), layout, error));
   // 128 x 128 with a title, two axis labels and a legend in two rows leaves 9 lines to plot.
   EXPECT_FALSE(perfplot::layoutChart(options(128, 128), twoSeries(), layout, error));
-  EXPECT_EQ(error, "a 128x128 chart leaves no room to plot beside its text (a larger --size, or less text)");
+  EXPECT_EQ(
+      error,
+      "a 128x128 chart leaves no room to plot beside its text (a larger --size, or less text)");
   ChartOptions bare = options(128, 128);
   bare.title = bare.xLabel = bare.yLabel = "";
   EXPECT_TRUE(perfplot::layoutChart(bare, twoSeries(), layout, error)) << error;
@@ -107,7 +111,8 @@ TEST(ChartLayout, TicksAtTheirValuesLabelsApartAndEverythingInside) {
   EXPECT_EQ(l.xPixel(2), (l.plot.x0 + l.plot.x1 + 1) / 2);
   EXPECT_EQ(l.yPixel(0), l.plot.y0);
   ASSERT_EQ(l.xTicks.size(), l.x.ticks.size());
-  for (std::size_t k = 0; k < l.x.ticks.size(); ++k) EXPECT_EQ(l.xTicks[k], l.xPixel(l.x.ticks[k].value));
+  for (std::size_t k = 0; k < l.x.ticks.size(); ++k)
+    EXPECT_EQ(l.xTicks[k], l.xPixel(l.x.ticks[k].value));
   for (std::size_t k = 1; k < l.yTicks.size(); ++k) EXPECT_GE(l.yTicks[k] - l.yTicks[k - 1], 12);
   EXPECT_LT(l.frame.x0, l.plot.x0);
   EXPECT_GT(l.frame.x1, l.plot.x1);
@@ -171,7 +176,8 @@ TEST(ChartWords, TheTitleInTheDevicesGlyphsAtDoubleSize) {
   ASSERT_EQ(title.scale, 2);
   for (int c = 0; c < 2; ++c) {
     bool inSet = false;
-    const unsigned cell = grinnell::device::characterCell(unsigned(title.text[std::size_t(c)]), inSet);
+    const unsigned cell =
+        grinnell::device::characterCell(unsigned(title.text[std::size_t(c)]), inSet);
     ASSERT_TRUE(inSet);
     for (int row = 0; row < 9; ++row) {
       for (int col = 0; col < 7; ++col) {
@@ -198,8 +204,8 @@ TEST(ChartWords, BeginWithThePaletteAndAreTheSameEveryTime) {
   ASSERT_GT(words.size(), 3u + 3u * 257u);
   EXPECT_EQ(words[0], enc::SPD(040));
   EXPECT_EQ(words[1], enc::LPR(0, 0));
-  EXPECT_EQ(words[2], enc::LPA(0));     // the red map from entry 0
-  EXPECT_EQ(words[4], enc::LPD(255));   // entry 1: series 1's red
+  EXPECT_EQ(words[2], enc::LPA(0));        // the red map from entry 0
+  EXPECT_EQ(words[4], enc::LPD(255));      // entry 1: series 1's red
   EXPECT_EQ(words[259], enc::LPA(02000));  // the green map
   grinnell::device::Device device;
   device.execute(words);

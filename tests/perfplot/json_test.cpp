@@ -15,12 +15,14 @@ using perfplot::SourceError;
 JsonValue parsed(const std::string& text) {
   SourceError error;
   std::optional<JsonValue> v = parseJson(text, error);
-  EXPECT_TRUE(v.has_value()) << text << ": " << error.line << ":" << error.column << " " << error.message;
+  EXPECT_TRUE(v.has_value()) << text << ": " << error.line << ":" << error.column << " "
+                             << error.message;
   return v ? *v : JsonValue{};
 }
 
 TEST(Json, ObjectsArraysAndScalars) {
-  const JsonValue v = parsed(R"({"a": [1, -2.5, 3e2, 0, -0, 1E-2, 12.5e+1], "b": {"c": true, "d": false, "e": null}, "s": "x"})");
+  const JsonValue v = parsed(
+      R"({"a": [1, -2.5, 3e2, 0, -0, 1E-2, 12.5e+1], "b": {"c": true, "d": false, "e": null}, "s": "x"})");
   ASSERT_TRUE(v.isObject());
   ASSERT_EQ(v.keys.size(), 3u);
   EXPECT_EQ(v.keys[0], "a");
@@ -100,7 +102,8 @@ TEST(Json, NonFiniteLiteralsInsideStringsStayText) {
 
 TEST(Json, NestingUpToTheLimit) {
   const int depth = perfplot::MAX_JSON_DEPTH;
-  const JsonValue v = parsed(std::string(std::size_t(depth), '[') + std::string(std::size_t(depth), ']'));
+  const JsonValue v =
+      parsed(std::string(std::size_t(depth), '[') + std::string(std::size_t(depth), ']'));
   EXPECT_TRUE(v.isArray());
 }
 
@@ -128,25 +131,27 @@ INSTANTIATE_TEST_SUITE_P(
         // The messages are nlohmann-json's; the places are computed from its byte offsets.
         Bad{"", 1, 1, "unexpected end of input; expected '[', '{', or a literal"},
         Bad{"   \n  ", 2, 3, "unexpected end of input"},
-        Bad{"{\"a\": 1,}", 1, 9, "while parsing object key - unexpected '}'; expected string literal"},
+        Bad{"{\"a\": 1,}", 1, 9,
+            "while parsing object key - unexpected '}'; expected string literal"},
         Bad{"[1, 2,]", 1, 7, "unexpected ']'; expected '[', '{', or a literal"},
         Bad{"[\n1,\n]", 3, 1, "unexpected ']'"},
         Bad{"[1 2]", 1, 4, "while parsing array - unexpected number literal; expected ']'"},
-        Bad{"{\"a\": 1 \"b\": 2}", 1, 11, "while parsing object - unexpected string literal; expected '}'"},
-        Bad{"{\"a\" 1}", 1, 6, "while parsing object separator - unexpected number literal; expected ':'"},
+        Bad{"{\"a\": 1 \"b\": 2}", 1, 11,
+            "while parsing object - unexpected string literal; expected '}'"},
+        Bad{"{\"a\" 1}", 1, 6,
+            "while parsing object separator - unexpected number literal; expected ':'"},
         Bad{"{a: 1}", 1, 2, "while parsing object key - invalid literal"},
         Bad{"{'a': 1}", 1, 2, "expected string literal"},
-        Bad{"{\n  \"name\": \"x\",\n  \"name\": \"y\"\n}", 3, 3, "duplicate member name \"name\" in an object"},
+        Bad{"{\n  \"name\": \"x\",\n  \"name\": \"y\"\n}", 3, 3,
+            "duplicate member name \"name\" in an object"},
         Bad{"[01]", 1, 3, "unexpected number literal; expected ']'"},
         Bad{"-", 1, 2, "invalid number; expected digit after '-'"},
         Bad{"1.", 1, 3, "invalid number; expected digit after '.'"},
         Bad{"[1.e5]", 1, 4, "expected digit after '.'"},
-        Bad{"1e+", 1, 4, "expected digit after exponent sign"},
-        Bad{"+1", 1, 1, "invalid literal"},
+        Bad{"1e+", 1, 4, "expected digit after exponent sign"}, Bad{"+1", 1, 1, "invalid literal"},
         Bad{"[1e999]", 1, 6, "number overflow parsing '1e999'"},
         Bad{"tru", 1, 4, "invalid literal; last read: 'tru'"},
-        Bad{"[True]", 1, 2, "invalid literal"},
-        Bad{"-Inf", 1, 2, "expected digit after '-'"},
+        Bad{"[True]", 1, 2, "invalid literal"}, Bad{"-Inf", 1, 2, "expected digit after '-'"},
         Bad{"\"abc", 1, 5, "invalid string: missing closing quote"},
         Bad{"[\"ab\\", 1, 6, "invalid string"},
         Bad{"\"a\\q\"", 1, 4, "invalid string: forbidden character after backslash"},
@@ -160,14 +165,14 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"\"\xC3(\"", 1, 3, "ill-formed UTF-8 byte"},
         Bad{"\"\xED\xA0\x80\"", 1, 3, "ill-formed UTF-8 byte"},
         Bad{"\"\xC0\xAF\"", 1, 2, "ill-formed UTF-8 byte"},
-        Bad{"{} x", 1, 4, "expected end of input"},
-        Bad{"[", 1, 2, "unexpected end of input"},
-        Bad{"{\"a\":", 1, 6, "unexpected end of input"},
-        Bad{"[NaNx]", 1, 5, "invalid literal"},
+        Bad{"{} x", 1, 4, "expected end of input"}, Bad{"[", 1, 2, "unexpected end of input"},
+        Bad{"{\"a\":", 1, 6, "unexpected end of input"}, Bad{"[NaNx]", 1, 5, "invalid literal"},
         Bad{std::string(300, '['), 1, 257, "arrays and objects nested deeper than 256 levels"}));
 
 TEST(Json, EveryPrefixAndEveryFlippedByteIsAnsweredWithoutCrashing) {
-  const std::string doc = "{\"benchmarks\": [{\"name\": \"a/1\", \"real_time\": 1.5e+00, \"x\": [true, null, \"\\u00e9\"]}]}";
+  const std::string doc =
+      "{\"benchmarks\": [{\"name\": \"a/1\", \"real_time\": 1.5e+00, \"x\": [true, null, "
+      "\"\\u00e9\"]}]}";
   for (std::size_t n = 0; n < doc.size(); ++n) {
     SourceError error;
     const std::optional<JsonValue> v = parseJson(doc.substr(0, n), error);
@@ -189,8 +194,10 @@ TEST(Json, EveryPrefixAndEveryFlippedByteIsAnsweredWithoutCrashing) {
 }
 
 TEST(Json, ErrorsFormatAsFileLineColumn) {
-  EXPECT_EQ(perfplot::formatError("r.json", SourceError{3, 7, "expected ':'"}), "r.json:3:7: error: expected ':'");
-  EXPECT_EQ(perfplot::formatError("r.json", SourceError{0, 0, "no runs"}), "r.json: error: no runs");
+  EXPECT_EQ(perfplot::formatError("r.json", SourceError{3, 7, "expected ':'"}),
+            "r.json:3:7: error: expected ':'");
+  EXPECT_EQ(perfplot::formatError("r.json", SourceError{0, 0, "no runs"}),
+            "r.json: error: no runs");
 }
 
 }  // namespace

@@ -59,18 +59,23 @@ int main(int argc, char** argv) {
     if (!image || image->channels < 3) return 2;
     long count = 0;
     for (std::size_t i = 0; i + 2 < image->pixels.size(); i += std::size_t(image->channels)) {
-      if (image->pixels[i] == rgb[0] && image->pixels[i + 1] == rgb[1] && image->pixels[i + 2] == rgb[2]) ++count;
+      if (image->pixels[i] == rgb[0] && image->pixels[i + 1] == rgb[1] &&
+          image->pixels[i + 2] == rgb[2])
+        ++count;
     }
     std::cout << count << " pixels of (" << rgb[0] << ", " << rgb[1] << ", " << rgb[2] << ")\n";
     if (count >= least && (most < 0 || count <= most)) return 0;
-    std::cerr << "png_check: " << count << " pixels of (" << rgb[0] << ", " << rgb[1] << ", " << rgb[2]
-              << "), expected " << least << (most < 0 ? " or more" : " to " + std::to_string(most)) << "\n";
+    std::cerr << "png_check: " << count << " pixels of (" << rgb[0] << ", " << rgb[1] << ", "
+              << rgb[2] << "), expected " << least
+              << (most < 0 ? " or more" : " to " + std::to_string(most)) << "\n";
     return 1;
   }
   if (a[0] == "same" && a.size() == 3) {
     const std::optional<imageio::Image> x = load(a[1]), y = load(a[2]);
     if (!x || !y) return 2;
-    if (x->width == y->width && x->height == y->height && x->channels == y->channels && x->pixels == y->pixels) return 0;
+    if (x->width == y->width && x->height == y->height && x->channels == y->channels &&
+        x->pixels == y->pixels)
+      return 0;
     std::cerr << "png_check: " << a[1] << " and " << a[2] << " differ\n";
     return 1;
   }

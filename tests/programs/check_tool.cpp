@@ -56,10 +56,11 @@ int compare(const imageio::Image& a, const imageio::Image& b, bool complement) {
   }
   if (bad == 0) return 0;
   const std::size_t px = first / std::size_t(a.channels);
-  std::cerr << "check_tool: " << bad << " of " << a.pixels.size() << " bytes differ; the first at pixel ("
-            << px % std::size_t(a.width) << ", " << px / std::size_t(a.width) << ") channel "
-            << first % std::size_t(a.channels) << ": " << unsigned(a.pixels[first]) << " and "
-            << unsigned(b.pixels[first]) << (complement ? " (expected the complement)" : "") << "\n";
+  std::cerr << "check_tool: " << bad << " of " << a.pixels.size()
+            << " bytes differ; the first at pixel (" << px % std::size_t(a.width) << ", "
+            << px / std::size_t(a.width) << ") channel " << first % std::size_t(a.channels) << ": "
+            << unsigned(a.pixels[first]) << " and " << unsigned(b.pixels[first])
+            << (complement ? " (expected the complement)" : "") << "\n";
   return 1;
 }
 
@@ -72,8 +73,8 @@ int levels(const imageio::Image& a, int n) {
   std::set<unsigned> seen;
   for (std::size_t i = 0; i < a.pixels.size(); ++i) {
     if (a.pixels[i] % step != 0) {
-      std::cerr << "check_tool: byte " << i << " is " << unsigned(a.pixels[i]) << ", not a multiple of "
-                << step << "\n";
+      std::cerr << "check_tool: byte " << i << " is " << unsigned(a.pixels[i])
+                << ", not a multiple of " << step << "\n";
       return 1;
     }
     seen.insert(a.pixels[i]);
@@ -102,8 +103,9 @@ int writeBytes(const std::string& path, const std::string& bytes) {
 }
 
 int usage() {
-  std::cerr << "usage: check_tool same|complement A B | levels A N | size A W H | truncate IN OUT N | "
-               "corrupt IN OUT K\n";
+  std::cerr
+      << "usage: check_tool same|complement A B | levels A N | size A W H | truncate IN OUT N | "
+         "corrupt IN OUT K\n";
   return 2;
 }
 
@@ -123,22 +125,26 @@ int meta(const std::string& path, const std::string& name, const std::string& va
     }
   }
   if (value == "-" ? !found : found == value) return 0;
-  std::cerr << "check_tool: " << path << ": " << name << " is " << (found ? "'" + *found + "'" : "absent")
-            << ", not " << (value == "-" ? "absent" : "'" + value + "'") << "\n";
+  std::cerr << "check_tool: " << path << ": " << name << " is "
+            << (found ? "'" + *found + "'" : "absent") << ", not "
+            << (value == "-" ? "absent" : "'" + value + "'") << "\n";
   return 1;
 }
 
 // p' = M p for a row-major 4x4 matrix, divided by w.
 std::array<double, 3> apply(const std::array<float, 16>& m, double x, double y, double z) {
   double out[4];
-  for (int i = 0; i < 4; ++i) out[i] = m[std::size_t(i * 4)] * x + m[std::size_t(i * 4 + 1)] * y + m[std::size_t(i * 4 + 2)] * z + m[std::size_t(i * 4 + 3)];
+  for (int i = 0; i < 4; ++i)
+    out[i] = m[std::size_t(i * 4)] * x + m[std::size_t(i * 4 + 1)] * y +
+             m[std::size_t(i * 4 + 2)] * z + m[std::size_t(i * 4 + 3)];
   return {out[0] / out[3], out[1] / out[3], out[2] / out[3]};
 }
 
 int ndc(const std::string& path, int x, int y) {
   std::string error;
   const std::optional<imageio::Metadata> m = imageio::readMetadata(path, error);
-  const std::optional<imageio::ChannelImage> records = m ? imageio::readExr(path, error) : std::nullopt;
+  const std::optional<imageio::ChannelImage> records =
+      m ? imageio::readExr(path, error) : std::nullopt;
   if (!records) {
     std::cerr << "check_tool: " << error << "\n";
     return 2;
@@ -154,7 +160,8 @@ int ndc(const std::string& path, int x, int y) {
   const imageio::Channel* pz = records->find("P.z");
   const imageio::Channel* depth = records->find("Z");
   if (!toNdc || !toCamera || !px || !py || !pz || !depth) {
-    std::cerr << "check_tool: " << path << " lacks worldToNDC, worldToCamera or a channel P.x P.y P.z Z\n";
+    std::cerr << "check_tool: " << path
+              << " lacks worldToNDC, worldToCamera or a channel P.x P.y P.z Z\n";
     return 1;
   }
   const std::size_t i = std::size_t(y) * std::size_t(records->width) + std::size_t(x);
@@ -164,11 +171,13 @@ int ndc(const std::string& path, int x, int y) {
   const double u = (x + 0.5) / records->width, v = (y + 0.5) / records->height;
   // The matrices and the records are floats: agreement to a small part of a pixel.
   const double tolerance = 0.05 / std::max(records->width, records->height);
-  const bool ok = std::abs(n[0] - u) < tolerance && std::abs(n[1] - v) < tolerance && n[2] > 0.0 && n[2] < 1.0 &&
+  const bool ok = std::abs(n[0] - u) < tolerance && std::abs(n[1] - v) < tolerance && n[2] > 0.0 &&
+                  n[2] < 1.0 &&
                   std::abs(c[2] - depth->floats[i]) < 1e-4 * std::abs(depth->floats[i]);
   if (ok) return 0;
-  std::cerr << "check_tool: pixel (" << x << ", " << y << "): NDC " << n[0] << " " << n[1] << " " << n[2] << ", expected "
-            << u << " " << v << "; camera z " << c[2] << ", record Z " << depth->floats[i] << "\n";
+  std::cerr << "check_tool: pixel (" << x << ", " << y << "): NDC " << n[0] << " " << n[1] << " "
+            << n[2] << ", expected " << u << " " << v << "; camera z " << c[2] << ", record Z "
+            << depth->floats[i] << "\n";
   return 1;
 }
 
@@ -193,7 +202,8 @@ int main(int argc, char** argv) {
     if (!x) return 2;
     const int w = std::atoi(a[2].c_str()), h = std::atoi(a[3].c_str());
     if (x->width == w && x->height == h) return 0;
-    std::cerr << "check_tool: " << a[1] << " is " << x->width << "x" << x->height << ", not " << w << "x" << h << "\n";
+    std::cerr << "check_tool: " << a[1] << " is " << x->width << "x" << x->height << ", not " << w
+              << "x" << h << "\n";
     return 1;
   }
   if ((cmd == "truncate" || cmd == "corrupt") && a.size() == 4) {
@@ -212,6 +222,7 @@ int main(int argc, char** argv) {
     return writeBytes(a[2], *bytes);
   }
   if (cmd == "meta" && a.size() == 4) return meta(a[1], a[2], a[3]);
-  if (cmd == "ndc" && a.size() == 4) return ndc(a[1], std::atoi(a[2].c_str()), std::atoi(a[3].c_str()));
+  if (cmd == "ndc" && a.size() == 4)
+    return ndc(a[1], std::atoi(a[2].c_str()), std::atoi(a[3].c_str()));
   return usage();
 }

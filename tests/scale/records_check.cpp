@@ -29,12 +29,14 @@ int main(int argc, char** argv) {
   std::set<std::string> got;
   for (const auto& c : img->channels) got.insert(c.name);
   if (got != want || img->width != w || img->height != h) {
-    std::fprintf(stderr, "channels or size differ: %dx%d, %zu channels\n", img->width, img->height, got.size());
+    std::fprintf(stderr, "channels or size differ: %dx%d, %zu channels\n", img->width, img->height,
+                 got.size());
     return 1;
   }
   const auto& Z = img->find("Z")->floats;
   const auto& obj = img->find("object")->floats;
-  const auto &nx = img->find("N.x")->floats, &ny = img->find("N.y")->floats, &nz = img->find("N.z")->floats;
+  const auto &nx = img->find("N.x")->floats, &ny = img->find("N.y")->floats,
+             &nz = img->find("N.z")->floats;
   int covered = 0, background = 0;
   for (std::size_t i = 0; i < Z.size(); ++i) {
     if (obj[i] < 0) {
@@ -43,7 +45,8 @@ int main(int argc, char** argv) {
       continue;
     }
     ++covered;
-    const double len = std::sqrt(double(nx[i]) * nx[i] + double(ny[i]) * ny[i] + double(nz[i]) * nz[i]);
+    const double len =
+        std::sqrt(double(nx[i]) * nx[i] + double(ny[i]) * ny[i] + double(nz[i]) * nz[i]);
     if (!(Z[i] > 0) || !std::isfinite(Z[i]) || std::abs(len - 1.0) > 1e-5) {
       return std::fprintf(stderr, "bad record at %zu\n", i), 1;
     }

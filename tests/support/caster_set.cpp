@@ -70,8 +70,8 @@ bool prepare(const Polygon& in, std::size_t index, PreparedPolygon& out) {
   // An orthonormal in-plane frame from the axis least aligned with the normal.
   const glm::dvec3 an = glm::abs(out.normal);
   const glm::dvec3 axis = an.x <= an.y && an.x <= an.z ? glm::dvec3(1, 0, 0)
-                          : an.y <= an.z              ? glm::dvec3(0, 1, 0)
-                                                      : glm::dvec3(0, 0, 1);
+                          : an.y <= an.z               ? glm::dvec3(0, 1, 0)
+                                                       : glm::dvec3(0, 0, 1);
   out.u = glm::normalize(glm::cross(out.normal, axis));
   out.w = glm::cross(out.normal, out.u);
 

@@ -12,8 +12,7 @@ namespace {
 using glm::dvec2;
 
 Polygon2 square(double x0, double y0, double side) {
-  return {dvec2(x0, y0), dvec2(x0 + side, y0), dvec2(x0 + side, y0 + side),
-          dvec2(x0, y0 + side)};
+  return {dvec2(x0, y0), dvec2(x0 + side, y0), dvec2(x0 + side, y0 + side), dvec2(x0, y0 + side)};
 }
 
 TEST(Convex2d, AreaAndHalfPlaneClip) {
@@ -30,8 +29,8 @@ TEST(Convex2d, AreaAndHalfPlaneClip) {
 TEST(Convex2d, IntersectionAndHull) {
   EXPECT_DOUBLE_EQ(signedArea(intersectConvex(square(0, 0, 2), square(1, 1, 2))), 1.0);
   EXPECT_LT(signedArea(intersectConvex(square(0, 0, 1), square(2, 2, 1))), 1e-300);
-  const Polygon2 hull = convexHull({dvec2(0, 0), dvec2(2, 0), dvec2(1, 1), dvec2(2, 2),
-                                    dvec2(0, 2), dvec2(1, 0), dvec2(0, 0), dvec2(0.5, 1.5)});
+  const Polygon2 hull = convexHull({dvec2(0, 0), dvec2(2, 0), dvec2(1, 1), dvec2(2, 2), dvec2(0, 2),
+                                    dvec2(1, 0), dvec2(0, 0), dvec2(0.5, 1.5)});
   EXPECT_EQ(hull.size(), 4u);  // the interior, edge and repeated points dropped
   EXPECT_DOUBLE_EQ(signedArea(hull), 4.0);
   EXPECT_EQ(convexHull({dvec2(0, 0), dvec2(1, 1), dvec2(2, 2)}).size(), 2u);
@@ -47,8 +46,7 @@ TEST(Convex2d, UnionByInclusionExclusion) {
   EXPECT_DOUBLE_EQ(unionArea({a, a, a}), 1.0);
   EXPECT_DOUBLE_EQ(unionArea({a, square(3, 3, 2)}), 5.0);
   EXPECT_DOUBLE_EQ(unionArea({}), 0.0);
-  EXPECT_THROW(unionArea(std::vector<Polygon2>(MAX_UNION_POLYGONS + 1, a)),
-               std::invalid_argument);
+  EXPECT_THROW(unionArea(std::vector<Polygon2>(MAX_UNION_POLYGONS + 1, a)), std::invalid_argument);
 }
 
 }  // namespace

@@ -162,15 +162,17 @@ std::vector<Candidate> candidates(const glm::dvec3& P, const std::vector<glm::dv
     cone.axis = glm::normalize(centre - P);
     const glm::dvec3 an = glm::abs(cone.axis);
     const glm::dvec3 other = an.x <= an.y && an.x <= an.z ? glm::dvec3(1, 0, 0)
-                             : an.y <= an.z              ? glm::dvec3(0, 1, 0)
-                                                         : glm::dvec3(0, 0, 1);
+                             : an.y <= an.z               ? glm::dvec3(0, 1, 0)
+                                                          : glm::dvec3(0, 0, 1);
     cone.e1 = glm::normalize(glm::cross(cone.axis, other));
     cone.e2 = glm::cross(cone.axis, cone.e1);
     for (int c = 0; c < 8 && useCone; ++c) {
       const glm::dvec3 x(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
       const double d = cone.depth(x);
-      if (!(d > 0.0)) useCone = false;
-      else sourceImage.extend(cone.image(x, d));
+      if (!(d > 0.0))
+        useCone = false;
+      else
+        sourceImage.extend(cone.image(x, d));
     }
   }
 
@@ -183,8 +185,8 @@ std::vector<Candidate> candidates(const glm::dvec3& P, const std::vector<glm::dv
     // No source beyond the plane. Half of eps0 leaves room for the rounding of sC - r against
     // the per-source sQ.
     if (sP > 0.0 ? sC - r >= -0.5 * eps0 : sC + r <= 0.5 * eps0) continue;
-    if (poly.hi.x < allLo.x || poly.lo.x > allHi.x || poly.hi.y < allLo.y ||
-        poly.lo.y > allHi.y || poly.hi.z < allLo.z || poly.lo.z > allHi.z) {
+    if (poly.hi.x < allLo.x || poly.lo.x > allHi.x || poly.hi.y < allLo.y || poly.lo.y > allHi.y ||
+        poly.hi.z < allLo.z || poly.lo.z > allHi.z) {
       continue;
     }
     if (useCone) {
@@ -201,8 +203,7 @@ std::vector<Candidate> candidates(const glm::dvec3& P, const std::vector<glm::dv
         // eps (1 + |image|) / (nearest - eps) of the polygon's image; rounding adds a little.
         const double reach = std::max({std::abs(image.lo.x), std::abs(image.lo.y),
                                        std::abs(image.hi.x), std::abs(image.hi.y)});
-        const double margin =
-            (2.0 * epsMax / (nearest - epsMax) + 1e-12) * (1.0 + reach);
+        const double margin = (2.0 * epsMax / (nearest - epsMax) + 1e-12) * (1.0 + reach);
         if (image.hi.x + margin < sourceImage.lo.x || image.lo.x - margin > sourceImage.hi.x ||
             image.hi.y + margin < sourceImage.lo.y || image.lo.y - margin > sourceImage.hi.y) {
           continue;
@@ -241,7 +242,8 @@ void forEachBlocked(const glm::dvec3& P, const std::vector<glm::dvec3>& sources,
         touches.add(c.poly->solid, t);
       }
     }
-    if (!blocked && !touches.empty()) blocked = touches.throughInterior(casters, P, Q - P, 1.0, eps);
+    if (!blocked && !touches.empty())
+      blocked = touches.throughInterior(casters, P, Q - P, 1.0, eps);
     if (blocked) onBlocked(i);
   }
 }
@@ -297,8 +299,7 @@ std::vector<std::uint32_t> blockedBits(const glm::dvec3& P,
   return bits;
 }
 
-bool segmentBlocked(const glm::dvec3& P, const glm::dvec3& Q,
-                    const std::vector<Polygon>& casters) {
+bool segmentBlocked(const glm::dvec3& P, const glm::dvec3& Q, const std::vector<Polygon>& casters) {
   return segmentBlocked(P, Q, CasterSet(casters));
 }
 

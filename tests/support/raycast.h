@@ -59,15 +59,15 @@ inline constexpr double PLANARITY_REL = 1e-6;
 // can look at it; nothing else needs it.
 struct PreparedPolygon {
   std::vector<glm::dvec3> vertices;  // in the given order, repeated vertices merged
-  int solid = -1;          // index into CasterSet::solids(), or -1
-  glm::dvec3 normal{0.0};  // unit, by Newell's method
-  double offset = 0.0;     // normal . x + offset = 0 on the plane
-  glm::dvec3 origin{0.0};  // the vertex mean, a point of the plane
-  glm::dvec3 u{0.0};       // (u, w, normal) is a right-handed orthonormal frame
+  int solid = -1;                    // index into CasterSet::solids(), or -1
+  glm::dvec3 normal{0.0};            // unit, by Newell's method
+  double offset = 0.0;               // normal . x + offset = 0 on the plane
+  glm::dvec3 origin{0.0};            // the vertex mean, a point of the plane
+  glm::dvec3 u{0.0};                 // (u, w, normal) is a right-handed orthonormal frame
   glm::dvec3 w{0.0};
-  std::vector<glm::dvec2> loop;         // vertices in (u, w) coordinates, counter-clockwise
-  std::vector<glm::dvec2> edgeInward;   // per edge loop[i] -> loop[i+1]: unit inward normal
-  std::vector<double> edgeOffset;       // inward . x - edgeOffset = distance inside that edge
+  std::vector<glm::dvec2> loop;        // vertices in (u, w) coordinates, counter-clockwise
+  std::vector<glm::dvec2> edgeInward;  // per edge loop[i] -> loop[i+1]: unit inward normal
+  std::vector<double> edgeOffset;      // inward . x - edgeOffset = distance inside that edge
   std::vector<double> edgeLength;
   glm::dvec3 lo{0.0};  // world-space bounding box of the vertices
   glm::dvec3 hi{0.0};

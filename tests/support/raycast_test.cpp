@@ -45,10 +45,10 @@ TEST(RayCast, TriangleInteriorBlocks) {
 TEST(RayCast, EdgeAndVertexGrazesDoNotBlock) {
   // Crossing at (1, 1), on the hypotenuse.
   EXPECT_FALSE(segmentBlocked(dvec3(0.5, 0.5, -1), dvec3(1.5, 1.5, 1), TRIANGLE));
-  EXPECT_FALSE(throughZ0(1.0, 0.0, TRIANGLE));   // on the leg y = 0
+  EXPECT_FALSE(throughZ0(1.0, 0.0, TRIANGLE));                                // on the leg y = 0
   EXPECT_FALSE(segmentBlocked(dvec3(-1, -1, -1), dvec3(1, 1, 1), TRIANGLE));  // the vertex (0, 0)
-  EXPECT_FALSE(throughZ0(2.0, 0.0, TRIANGLE));   // the vertex (2, 0)
-  EXPECT_FALSE(throughZ0(3.0, 3.0, TRIANGLE));   // clear outside
+  EXPECT_FALSE(throughZ0(2.0, 0.0, TRIANGLE));                                // the vertex (2, 0)
+  EXPECT_FALSE(throughZ0(3.0, 3.0, TRIANGLE));                                // clear outside
 }
 
 TEST(RayCast, QuadToleranceBand) {
@@ -58,10 +58,10 @@ TEST(RayCast, QuadToleranceBand) {
     return segmentBlocked(dvec3(x, 0.5, 0), dvec3(x, 0.5, 5), QUAD);
   };
   EXPECT_TRUE(through(0.5));
-  EXPECT_FALSE(through(1.0));            // on the edge x = 1
-  EXPECT_FALSE(through(1.0 - 1e-10));    // inside by less than eps: grazing
+  EXPECT_FALSE(through(1.0));          // on the edge x = 1
+  EXPECT_FALSE(through(1.0 - 1e-10));  // inside by less than eps: grazing
   EXPECT_FALSE(through(1.0 + 1e-10));
-  EXPECT_TRUE(through(1.0 - 1e-7));      // inside by more than eps
+  EXPECT_TRUE(through(1.0 - 1e-7));  // inside by more than eps
   EXPECT_FALSE(through(1.0 + 1e-7));
   EXPECT_FALSE(segmentBlocked(dvec3(1, 1, 0), dvec3(1, 1, 5), QUAD));  // the corner
 }
@@ -126,8 +126,8 @@ TEST(RayCast, SourceAtInfinity) {
   const dvec3 down(0, 0, -1);
   EXPECT_TRUE(rayBlocked(dvec3(0.3, 0.2, 0), down, set));
   EXPECT_FALSE(rayBlocked(dvec3(0.6, 0, 0), down, set));
-  EXPECT_FALSE(rayBlocked(dvec3(0.3, 0.2, 2), down, set));   // above the cube
-  EXPECT_FALSE(rayBlocked(dvec3(0.3, 0.2, 1.5), down, set)); // on the lit top
+  EXPECT_FALSE(rayBlocked(dvec3(0.3, 0.2, 2), down, set));    // above the cube
+  EXPECT_FALSE(rayBlocked(dvec3(0.3, 0.2, 1.5), down, set));  // on the lit top
   // On a side face parallel to the rays the ray runs along the face: touching only.
   EXPECT_FALSE(rayBlocked(dvec3(0.5, 0.1, 1.0), down, set));
   // Rays along (1, 0, -1): from (x, 0, 0) back along (-1, 0, 1) the ray meets the cube where
@@ -167,9 +167,8 @@ TEST(RayCast, ThroughTheDiagonalOfATriangulatedSolid) {
   for (int i = 0; i < 8; ++i) {
     cube.vertices.push_back(dvec3(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5));
   }
-  const std::vector<std::vector<int>> faces{{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6},
-                                            {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2},
-                                            {1, 3, 7, 5}};
+  const std::vector<std::vector<int>> faces{{0, 2, 3},    {0, 3, 1},    {4, 5, 7},    {4, 7, 6},
+                                            {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
   for (const auto& f : faces) cube.faces.push_back({f, {}});
   ASSERT_TRUE(isClosedSurface(cube));
   ASSERT_GT(cube.volume(), 0.0);
@@ -249,8 +248,10 @@ bool clippedThrough(const surfsup::Polyhedron& solid, const dvec3& P, const dvec
     if (a >= 0.0 && b >= 0.0) return false;
     if (a < 0.0 && b < 0.0) continue;
     const double t = a / (a - b);
-    if (a >= 0.0) lo = std::max(lo, t);
-    else hi = std::min(hi, t);
+    if (a >= 0.0)
+      lo = std::max(lo, t);
+    else
+      hi = std::min(hi, t);
   }
   return hi > lo;
 }
@@ -300,8 +301,8 @@ TEST(RayCast, AgreesWithConvexClippingAtCoincidences) {
 
 TEST(RayCast, PreparationDropsDegenerateAndRefusesNonPlanar) {
   const std::vector<Polygon> degenerate{
-      {{dvec3(0, 0, 0), dvec3(1, 0, 0)}},                           // two vertices
-      {{dvec3(0, 0, 0), dvec3(1, 1, 1), dvec3(2, 2, 2)}},           // collinear
+      {{dvec3(0, 0, 0), dvec3(1, 0, 0)}},                  // two vertices
+      {{dvec3(0, 0, 0), dvec3(1, 1, 1), dvec3(2, 2, 2)}},  // collinear
       {{dvec3(0, 0, 0), dvec3(1, 0, 0), dvec3(1, 0, 0), dvec3(0, 1, 0), dvec3(0, 0, 0)}}};
   const CasterSet set(degenerate);
   EXPECT_TRUE(set.solids().empty());

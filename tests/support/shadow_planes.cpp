@@ -30,8 +30,7 @@ double distanceToRay(const glm::dvec3& P, const glm::dvec3& a, const glm::dvec3&
 }
 
 // Solves r = s e1 + t e2 in the least-squares sense (exact when r lies in their plane).
-bool solve2(const glm::dvec3& e1, const glm::dvec3& e2, const glm::dvec3& r, double& s,
-            double& t) {
+bool solve2(const glm::dvec3& e1, const glm::dvec3& e2, const glm::dvec3& r, double& s, double& t) {
   const double a = glm::dot(e1, e1);
   const double b = glm::dot(e1, e2);
   const double c = glm::dot(e2, e2);
@@ -112,8 +111,8 @@ double Plane::distance(const glm::dvec3& x) const { return glm::dot(normal, x) +
 
 ShadowPlanes shadowPlanes(const surfsup::Polyhedron& caster, const glm::dvec3& pointSource) {
   const surfsup::Bounds bounds = caster.bounds();
-  const double scale = std::max({bounds.diagonal(), maxAbs(bounds.lo), maxAbs(bounds.hi),
-                                 maxAbs(pointSource)});
+  const double scale =
+      std::max({bounds.diagonal(), maxAbs(bounds.lo), maxAbs(bounds.hi), maxAbs(pointSource)});
   const double tol = LIT_REL * scale;
   ShadowPlanes out = build(
       caster,
@@ -138,8 +137,7 @@ ShadowPlanes shadowPlanesAtInfinity(const surfsup::Polyhedron& caster,
   if (!(len > 0.0)) throw std::invalid_argument("a source at infinity needs a nonzero direction");
   const glm::dvec3 dir = direction / len;
   ShadowPlanes out = build(
-      caster,
-      [&](std::size_t f) { return glm::dot(caster.faceNormal(f), -dir) > LIT_REL; },
+      caster, [&](std::size_t f) { return glm::dot(caster.faceNormal(f), -dir) > LIT_REL; },
       [&](const glm::dvec3& a, const glm::dvec3& b) { return glm::cross(b - a, dir); });
   out.atInfinity = true;
   out.source = dir;
@@ -170,8 +168,8 @@ double distanceToNearestSideFace(const glm::dvec3& P, const ShadowPlanes& shadow
     if (shadow.atInfinity) {
       inside = solve2(B - A, rayA, foot - A, s, t) && s >= 0.0 && s <= 1.0 && t >= 0.0;
     } else {
-      inside = solve2(rayA, rayB, foot - shadow.source, s, t) && s >= 0.0 && t >= 0.0 &&
-               s + t >= 1.0;
+      inside =
+          solve2(rayA, rayB, foot - shadow.source, s, t) && s >= 0.0 && t >= 0.0 && s + t >= 1.0;
     }
     const double d = inside ? std::abs(h)
                             : std::min({distanceToSegment(P, A, B), distanceToRay(P, A, rayA),

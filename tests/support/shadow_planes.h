@@ -61,8 +61,7 @@ struct ShadowPlanes {
 // face is lit (the source is inside the caster or on its surface).
 ShadowPlanes shadowPlanes(const surfsup::Polyhedron& caster, const glm::dvec3& pointSource);
 // The same for a source at infinity whose rays travel along `direction` (any length but zero).
-ShadowPlanes shadowPlanesAtInfinity(const surfsup::Polyhedron& caster,
-                                    const glm::dvec3& direction);
+ShadowPlanes shadowPlanesAtInfinity(const surfsup::Polyhedron& caster, const glm::dvec3& direction);
 
 // The smallest |distance| from P to any of the planes; +infinity for none. The planes are
 // unbounded, so this is conservative: it also counts cells near a plane's extension beyond the

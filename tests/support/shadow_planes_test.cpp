@@ -115,9 +115,10 @@ TEST(ShadowPlanes, CubeUnderSlantedRays) {
   // x = -0.5, z = -0.5: the plane -x - z = 1. The y-planes are y = +-0.5, twice each.
   EXPECT_TRUE(hasPlane(s, dvec3(h, 0, h), -h));
   EXPECT_TRUE(hasPlane(s, dvec3(-h, 0, -h), -h));
-  EXPECT_EQ(std::count_if(s.planes.begin(), s.planes.end(),
-                          [](const Plane& p) { return std::abs(std::abs(p.normal.y) - 1.0) < 1e-15; }),
-            4);
+  EXPECT_EQ(
+      std::count_if(s.planes.begin(), s.planes.end(),
+                    [](const Plane& p) { return std::abs(std::abs(p.normal.y) - 1.0) < 1e-15; }),
+      4);
   for (const Plane& p : s.planes) EXPECT_NEAR(glm::dot(p.normal, s.source), 0.0, 1e-15);
 }
 

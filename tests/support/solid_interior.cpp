@@ -41,8 +41,8 @@ double solidAngle(const PreparedPolygon& poly, const glm::dvec3& x) {
     const double lb = glm::length(b);
     const double lc = glm::length(c);
     const double num = glm::dot(a, glm::cross(b, c));
-    const double den = la * lb * lc + glm::dot(a, b) * lc + glm::dot(a, c) * lb +
-                       glm::dot(b, c) * la;
+    const double den =
+        la * lb * lc + glm::dot(a, b) * lc + glm::dot(a, c) * lb + glm::dot(b, c) * la;
     sum += 2.0 * std::atan2(num, den);
   }
   return sum;

@@ -25,8 +25,8 @@ double maxAbs(const glm::dvec3& p) {
 void frameAround(const glm::dvec3& n, glm::dvec3& u, glm::dvec3& w) {
   const glm::dvec3 an = glm::abs(n);
   const glm::dvec3 axis = an.x <= an.y && an.x <= an.z ? glm::dvec3(1, 0, 0)
-                          : an.y <= an.z              ? glm::dvec3(0, 1, 0)
-                                                      : glm::dvec3(0, 0, 1);
+                          : an.y <= an.z               ? glm::dvec3(0, 1, 0)
+                                                       : glm::dvec3(0, 0, 1);
   u = glm::normalize(glm::cross(n, axis));
   w = glm::cross(n, u);
 }
@@ -89,8 +89,8 @@ Polygon2 hiddenPart(const glm::dvec3& P, const LightFrame& light,
   if (caster.faces.empty() || caster.vertices.empty()) return {};
   const surfsup::Bounds bounds = caster.bounds();
   const double diag = bounds.diagonal();
-  const double scale = std::max({light.extent, maxAbs(P), maxAbs(bounds.lo), maxAbs(bounds.hi),
-                                 diag});
+  const double scale =
+      std::max({light.extent, maxAbs(P), maxAbs(bounds.lo), maxAbs(bounds.hi), diag});
   const double eps = GRAZE_REL * scale;
 
   // Heights above the light's plane, positive on P's side.

@@ -36,9 +36,9 @@
 namespace tests::support {
 
 struct Visibility {
-  double fraction = 1.0;     // visible area / light area, in [0, 1]
+  double fraction = 1.0;  // visible area / light area, in [0, 1]
   double lightArea = 0.0;
-  double hiddenArea = 0.0;   // the area of the union of the casters' hidden parts
+  double hiddenArea = 0.0;      // the area of the union of the casters' hidden parts
   int contributingCasters = 0;  // casters that hide a part of nonzero area
 };
 
@@ -68,7 +68,7 @@ struct LightFrame {
   glm::dvec3 normal{0.0};  // u x w
   Polygon2 polygon;        // counter-clockwise in (u, w)
   double area = 0.0;
-  double extent = 0.0;     // max(largest |vertex coordinate|, diagonal), for the tolerance
+  double extent = 0.0;  // max(largest |vertex coordinate|, diagonal), for the tolerance
 };
 LightFrame lightFrame(const Polygon& light);
 Polygon2 hiddenPart(const glm::dvec3& P, const LightFrame& light,

@@ -60,7 +60,8 @@ TEST(VisibleFraction, OffCentreSquare) {
 // A solid 0.5 cube with its bottom at 1.5 and top at 2: the bottom, nearer P, projects larger
 // (side 0.5 * 4/1.5 = 4/3) than the top (side 1) and is the hull: f = 1 - (16/9)/4 = 5/9.
 TEST(VisibleFraction, SolidCasterProjectsItsNearFace) {
-  const surfsup::Polyhedron cube = moved(surfsup::primitives::box(0.5, 0.5, 0.5), dvec3(0, 0, 1.75));
+  const surfsup::Polyhedron cube =
+      moved(surfsup::primitives::box(0.5, 0.5, 0.5), dvec3(0, 0, 1.75));
   EXPECT_NEAR(visibleFraction(ORIGIN, LIGHT, {cube}), 5.0 / 9.0, 1e-15);
 }
 
@@ -102,7 +103,7 @@ TEST(VisibleFraction, CastersBehindPOrBeyondTheLightHideNothing) {
   const surfsup::Polyhedron cube = surfsup::primitives::box(1, 1, 1);
   EXPECT_EQ(visibleFraction(ORIGIN, LIGHT, {moved(cube, dvec3(0, 0, -2))}), 1.0);
   EXPECT_EQ(visibleFraction(ORIGIN, LIGHT, {moved(cube, dvec3(0, 0, 6))}), 1.0);
-  EXPECT_EQ(visibleFraction(ORIGIN, LIGHT, {moved(cube, dvec3(0, 0, 4.5))}), 1.0);  // touching
+  EXPECT_EQ(visibleFraction(ORIGIN, LIGHT, {moved(cube, dvec3(0, 0, 4.5))}), 1.0);   // touching
   EXPECT_EQ(visibleFraction(ORIGIN, LIGHT, {moved(cube, dvec3(0, 0, -0.5))}), 1.0);  // under P
 }
 
@@ -171,8 +172,8 @@ void expectMonteCarloAgrees(const Polygon& light, const std::vector<surfsup::Pol
     const double f = visibleFraction(P, light, casters);
     const double estimate = 1.0 - double(blockedCount(P, samples, set)) / N;
     const double sigma = std::sqrt(std::max(f * (1 - f), 1e-12) / N);
-    EXPECT_NEAR(estimate, f, 4.5 * sigma + 1.0 / N) << "at (" << P.x << ", " << P.y << ", "
-                                                     << P.z << ")";
+    EXPECT_NEAR(estimate, f, 4.5 * sigma + 1.0 / N)
+        << "at (" << P.x << ", " << P.y << ", " << P.z << ")";
     penumbra += f > 0.05 && f < 0.95;
   }
   EXPECT_GE(penumbra, int(points.size()) / 2);  // the points are mostly in penumbra
@@ -199,10 +200,9 @@ TEST(VisibleFraction, MonteCarloAgreesForATiltedLight) {
   const std::vector<surfsup::Polyhedron> casters{
       moved(surfsup::primitives::box(0.6, 0.3, 0.2), dvec3(0.1, 0.2, 2)),
       moved(surfsup::primitives::pyramid(5, 0.4, 0.5), dvec3(-0.3, -0.3, 2.2))};
-  expectMonteCarloAgrees(light, casters,
-                         {dvec3(0, 0, 0), dvec3(0.5, 0.2, 0), dvec3(-0.4, -0.6, 0.3),
-                          dvec3(0.8, 0.9, 0)},
-                         2);
+  expectMonteCarloAgrees(
+      light, casters,
+      {dvec3(0, 0, 0), dvec3(0.5, 0.2, 0), dvec3(-0.4, -0.6, 0.3), dvec3(0.8, 0.9, 0)}, 2);
 }
 
 }  // namespace

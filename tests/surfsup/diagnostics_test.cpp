@@ -33,9 +33,10 @@ TEST(Diagnostics, NaN) {
             "t.surf:1:18: error: 'nan' is not a finite number (for the z size of 'box')\n");
 }
 TEST(Diagnostics, Infinity) {
-  EXPECT_EQ(errorsOf("instance i b translate -inf 0 0\n" ),
-            "t.surf:1:12: error: undefined object 'b' (an object must be defined before it is used)\n"
-            "t.surf:1:24: error: '-inf' is not a finite number (for 'translate')\n");
+  EXPECT_EQ(
+      errorsOf("instance i b translate -inf 0 0\n"),
+      "t.surf:1:12: error: undefined object 'b' (an object must be defined before it is used)\n"
+      "t.surf:1:24: error: '-inf' is not a finite number (for 'translate')\n");
 }
 TEST(Diagnostics, NumberOutOfRange) {
   EXPECT_EQ(errorsOf("object b box 1e999 1 1\n"),
@@ -57,12 +58,14 @@ TEST(Diagnostics, NumbersAtTheEdgesOfTheDoubles) {
             "t.surf:1:16: error: malformed number '-' for the y size of 'box'\n");
 }
 TEST(Diagnostics, IntegerExpected) {
-  EXPECT_EQ(errorsOf("object n ngon 5.5 1\n"),
-            "t.surf:1:15: error: expected an integer for the number of sides of 'ngon', found '5.5'\n");
+  EXPECT_EQ(
+      errorsOf("object n ngon 5.5 1\n"),
+      "t.surf:1:15: error: expected an integer for the number of sides of 'ngon', found '5.5'\n");
 }
 TEST(Diagnostics, MissingNumberAtTheEndOfTheLine) {
-  EXPECT_EQ(errorsOf("object b box 1 1\n"),
-            "t.surf:1:18: error: expected a number for the z size of 'box', found the end of the line\n");
+  EXPECT_EQ(
+      errorsOf("object b box 1 1\n"),
+      "t.surf:1:18: error: expected a number for the z size of 'box', found the end of the line\n");
 }
 TEST(Diagnostics, ExtraNumber) {
   EXPECT_EQ(errorsOf("object b box 1 1 1 1\n"),
@@ -94,10 +97,11 @@ TEST(Diagnostics, ParameterUnusedForThisKindOfLight) {
             "t.surf:1:50: error: parameter 'points' is unused for a point light\n");
 }
 TEST(Diagnostics, SeedIsUnusedWithALattice) {
-  EXPECT_EQ(errorsOf("object p rectangle 1 1\n"
-                     "light l distributed p intensity rgb 1 1 1 points 4 sampling lattice seed 3\n"),
-            "t.surf:2:69: error: parameter 'seed' is unused with 'sampling lattice' (a lattice "
-            "has no randomness)\n");
+  EXPECT_EQ(
+      errorsOf("object p rectangle 1 1\n"
+               "light l distributed p intensity rgb 1 1 1 points 4 sampling lattice seed 3\n"),
+      "t.surf:2:69: error: parameter 'seed' is unused with 'sampling lattice' (a lattice "
+      "has no randomness)\n");
 }
 TEST(Diagnostics, MissingRequiredParameters) {
   EXPECT_EQ(errorsOf("light l point intensity rgb 1 1 1\n"),
@@ -157,11 +161,13 @@ TEST(Diagnostics, UseOfAFailedObjectIsNotASecondError) {
 
 // Ranges.
 TEST(Diagnostics, PointsOutOfRange) {
-  EXPECT_EQ(errorsOf("object p rectangle 1 1\nlight l distributed p intensity rgb 1 1 1 points 70000\n"),
-            "t.surf:2:50: error: 'points' must be from 1 to 65535, found 70000\n");
+  EXPECT_EQ(
+      errorsOf("object p rectangle 1 1\nlight l distributed p intensity rgb 1 1 1 points 70000\n"),
+      "t.surf:2:50: error: 'points' must be from 1 to 65535, found 70000\n");
   // The renderer's own limit (a level counts point sources in 16 bits): check refuses what render would.
-  EXPECT_EQ(errorsOf("object p rectangle 1 1\nlight l distributed p intensity rgb 1 1 1 points 65536\n"),
-            "t.surf:2:50: error: 'points' must be from 1 to 65535, found 65536\n");
+  EXPECT_EQ(
+      errorsOf("object p rectangle 1 1\nlight l distributed p intensity rgb 1 1 1 points 65536\n"),
+      "t.surf:2:50: error: 'points' must be from 1 to 65535, found 65536\n");
 }
 TEST(Diagnostics, ImageAndBoxSides) {
   EXPECT_EQ(errorsOf("image 0 10\n"),
@@ -179,19 +185,22 @@ TEST(Diagnostics, NgonNeedsThreeSides) {
             "t.surf:1:15: error: the number of sides of 'ngon' must be from 3 to 65536, found 2\n");
 }
 TEST(Diagnostics, SphereFaceLimit) {
-  EXPECT_EQ(errorsOf("object s sphere 300 300 1\n"),
-            "t.surf:1:21: error: 'sphere' has too many faces: rings x segments must be at most 65536\n");
+  EXPECT_EQ(
+      errorsOf("object s sphere 300 300 1\n"),
+      "t.surf:1:21: error: 'sphere' has too many faces: rings x segments must be at most 65536\n");
 }
 // A 16,384-face caster is read; a 65,536-face one is refused at its shape, with the reason.
 TEST(Diagnostics, ObjectFaceLimit) {
   const test::Loaded ok = test::loadText("object s sphere 128 128 1\n");
   EXPECT_TRUE(ok.ok) << ok.errors();
-  EXPECT_EQ(errorsOf("object s sphere 256 256 1\n"),
-            "t.surf:1:10: error: object 's' has 65536 faces, more than the 16384 an object may have: its "
-            "shadow volume's cost grows with the square of its faces\n");
-  EXPECT_EQ(errorsOf("object p prism 20000 1 1\n"),
-            "t.surf:1:10: error: object 'p' has 20002 faces, more than the 16384 an object may have: its "
-            "shadow volume's cost grows with the square of its faces\n");
+  EXPECT_EQ(
+      errorsOf("object s sphere 256 256 1\n"),
+      "t.surf:1:10: error: object 's' has 65536 faces, more than the 16384 an object may have: its "
+      "shadow volume's cost grows with the square of its faces\n");
+  EXPECT_EQ(
+      errorsOf("object p prism 20000 1 1\n"),
+      "t.surf:1:10: error: object 'p' has 20002 faces, more than the 16384 an object may have: its "
+      "shadow volume's cost grows with the square of its faces\n");
 }
 TEST(Diagnostics, PositiveSizes) {
   EXPECT_EQ(errorsOf("object c cylinder 8 1 -2\n"),
@@ -256,8 +265,9 @@ TEST(Diagnostics, RepeatedOption) {
             "t.surf:2:8: error: option 'shadows' is given twice (first defined at t.surf:1:1)\n");
 }
 TEST(Diagnostics, OptionWithoutValueOrWithTwo) {
-  EXPECT_EQ(errorsOf("option shadows\n"),
-            "t.surf:1:16: error: expected a word for option 'shadows', found the end of the line\n");
+  EXPECT_EQ(
+      errorsOf("option shadows\n"),
+      "t.surf:1:16: error: expected a word for option 'shadows', found the end of the line\n");
   EXPECT_EQ(errorsOf("option shadows on off\n"),
             "t.surf:1:19: error: unexpected 'off' after the value of option 'shadows'\n");
 }
@@ -294,8 +304,9 @@ TEST(Diagnostics, EmptyFile) {
 }
 TEST(Diagnostics, FileOverTheLimit) {
   std::string big(MAX_FILE_BYTES + 1, ' ');
-  EXPECT_EQ(errorsOf(big), "t.surf:1:1: error: file is larger than the limit of 16777216 bytes; "
-                           "nothing in it was read\n");
+  EXPECT_EQ(errorsOf(big),
+            "t.surf:1:1: error: file is larger than the limit of 16777216 bytes; "
+            "nothing in it was read\n");
 }
 
 // Mesh blocks.
@@ -309,7 +320,8 @@ TEST(Diagnostics, EndWithoutMesh) {
 }
 TEST(Diagnostics, VertexOutsideAMesh) {
   EXPECT_EQ(errorsOf("vertex 0 0 0\n"),
-            "t.surf:1:1: error: 'vertex' is only allowed inside a mesh block (object NAME mesh ... end)\n");
+            "t.surf:1:1: error: 'vertex' is only allowed inside a mesh block (object NAME mesh ... "
+            "end)\n");
 }
 TEST(Diagnostics, FaceNamesAnUndefinedVertex) {
   EXPECT_EQ(errorsOf("object m mesh\n  vertex 0 0 0\n  vertex 1 0 0\n  face 0 1 2\nend\n"),
@@ -334,18 +346,20 @@ TEST(Diagnostics, NonPlanarFaceIsRefusedAtItsLine) {
 }
 TEST(Diagnostics, InconsistentOrientationIsRefusedAtTheFace) {
   // A tetrahedron with its last face wound the wrong way.
-  EXPECT_EQ(errorsOf("object t mesh\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n  vertex 0 0 1\n"
-                     "  face 0 2 1\n  face 0 1 3\n  face 0 3 2\n  face 1 3 2\nend\n"),
-            "t.surf:9:3: error: object 't': edge 1-2 is walked from 2 to 1 by both faces 0 and 3: the "
-            "faces are not consistently oriented\n"
-            "t.surf:9:3: error: object 't': edge 1-3 is walked from 1 to 3 by both faces 1 and 3: the "
-            "faces are not consistently oriented\n"
-            "t.surf:9:3: error: object 't': edge 2-3 is walked from 3 to 2 by both faces 2 and 3: the "
-            "faces are not consistently oriented\n");
+  EXPECT_EQ(
+      errorsOf("object t mesh\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n  vertex 0 0 1\n"
+               "  face 0 2 1\n  face 0 1 3\n  face 0 3 2\n  face 1 3 2\nend\n"),
+      "t.surf:9:3: error: object 't': edge 1-2 is walked from 2 to 1 by both faces 0 and 3: the "
+      "faces are not consistently oriented\n"
+      "t.surf:9:3: error: object 't': edge 1-3 is walked from 1 to 3 by both faces 1 and 3: the "
+      "faces are not consistently oriented\n"
+      "t.surf:9:3: error: object 't': edge 2-3 is walked from 3 to 2 by both faces 2 and 3: the "
+      "faces are not consistently oriented\n");
 }
 TEST(Diagnostics, DegeneratePolygonIsRefused) {
-  EXPECT_EQ(errorsOf("object line polygon 0 0 0 1 0 0 2 0 0\n"),
-            "t.surf:1:1: error: object 'line': face 0 has no area (0, at most the tolerance 4e-14)\n");
+  EXPECT_EQ(
+      errorsOf("object line polygon 0 0 0 1 0 0 2 0 0\n"),
+      "t.surf:1:1: error: object 'line': face 0 has no area (0, at most the tolerance 4e-14)\n");
 }
 TEST(Diagnostics, TransformOverflowIsNotFinite) {
   EXPECT_EQ(errorsOf(BOX + "instance i b scale 1e300 scale 1e300\n"),
@@ -353,8 +367,8 @@ TEST(Diagnostics, TransformOverflowIsNotFinite) {
             "not finite (8 vertices are not finite)\n");
 }
 TEST(Diagnostics, OpenAndNonConvexObjectsLoad) {
-  const test::Loaded l = test::loadText(
-      "object ell polygon 0 0 0 2 0 0 2 1 0 1 1 0 1 2 0 0 2 0\ninstance i ell\n");
+  const test::Loaded l =
+      test::loadText("object ell polygon 0 0 0 2 0 0 2 1 0 1 1 0 1 2 0 0 2 0\ninstance i ell\n");
   EXPECT_TRUE(l.ok) << l.errors();
   EXPECT_FALSE(l.table.instances[0].validation.convex);
 }

@@ -62,8 +62,8 @@ TEST(Formatter, CrLfBecomesLf) {
 
 TEST(Formatter, RefusesSyntaxErrors) {
   const std::vector<std::string> texts = {"object a box 1 1 \"1\n", "objekt a\n",
-                                         "object m mesh\nvertex 0 0 0\n", "end\n",
-                                         std::string("object a\0 box", 13)};
+                                          "object m mesh\nvertex 0 0 0\n", "end\n",
+                                          std::string("object a\0 box", 13)};
   for (const std::string& text : texts) {
     Diagnostics d;
     EXPECT_FALSE(formatText("t.surf", text, d)) << text;
@@ -109,13 +109,14 @@ void expectRoundTrip(const test::MemoryFiles& original, const std::string& main,
 
 TEST(Formatter, RoundTripKeepsTheSymbolTable) {
   test::MemoryFiles files;
-  files.add("main.surf",
-            "include   \"part.surf\"   # materials\n"
-            "object  m   mesh\n vertex 0 0 0 normal 0 0 1\nvertex 1 0 0   normal 0 0 1\n"
-            "  vertex 0 1 0 normal 0 0 1\n face 0 1 2\nend\n"
-            "instance   i m   material   red translate 1 2 3   rotate z 45 scale 2\n"
-            "light l point position 0 0 5 intensity hsv 30 0.5 1\n"
-            "camera eye 0 -5 5 look 0 0 0 up 0 0 1 fov 30\n  option   fusion union\n")
+  files
+      .add("main.surf",
+           "include   \"part.surf\"   # materials\n"
+           "object  m   mesh\n vertex 0 0 0 normal 0 0 1\nvertex 1 0 0   normal 0 0 1\n"
+           "  vertex 0 1 0 normal 0 0 1\n face 0 1 2\nend\n"
+           "instance   i m   material   red translate 1 2 3   rotate z 45 scale 2\n"
+           "light l point position 0 0 5 intensity hsv 30 0.5 1\n"
+           "camera eye 0 -5 5 look 0 0 0 up 0 0 1 fov 30\n  option   fusion union\n")
       .add("part.surf", "material red colour rgb 1 0 0   ka 0.25\n");
   const auto text = [&files](const std::string& path) {
     std::string error;
@@ -143,7 +144,8 @@ std::optional<std::string> readDisk(const std::string& path) {
 
 std::vector<std::filesystem::path> sceneFiles() {
   std::vector<std::filesystem::path> out;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(TEMPUS_SOURCE_DIR) + "/scenes")) {
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(TEMPUS_SOURCE_DIR) + "/scenes")) {
     if (e.is_regular_file() && e.path().extension() == ".surf") out.push_back(e.path());
   }
   std::sort(out.begin(), out.end());

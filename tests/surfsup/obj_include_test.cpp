@@ -69,12 +69,14 @@ TEST(Include, CycleNamesTheChain) {
 TEST(Include, FileIncludingItself) {
   MemoryFiles files;
   files.add("a.surf", "include \"./a.surf\"\n");
-  EXPECT_EQ(loadFiles(files, "a.surf").errors(), "a.surf:1:9: error: include cycle: a.surf -> a.surf\n");
+  EXPECT_EQ(loadFiles(files, "a.surf").errors(),
+            "a.surf:1:9: error: include cycle: a.surf -> a.surf\n");
 }
 
 TEST(Include, SameFileTwiceIsNotACycle) {
   MemoryFiles files;
-  files.add("a.surf", "include \"m.surf\"\ninclude \"m.surf\"\n").add("m.surf", "option shadows off\n");
+  files.add("a.surf", "include \"m.surf\"\ninclude \"m.surf\"\n")
+      .add("m.surf", "option shadows off\n");
   EXPECT_EQ(loadFiles(files, "a.surf").errors(),
             "m.surf:1:8: error: option 'shadows' is given twice (first defined at m.surf:1:1)\n");
 }
@@ -82,7 +84,8 @@ TEST(Include, SameFileTwiceIsNotACycle) {
 TEST(Include, DepthLimit) {
   MemoryFiles files;
   for (int i = 0; i < 40; ++i) {
-    files.add("f" + std::to_string(i) + ".surf", "include \"f" + std::to_string(i + 1) + ".surf\"\n");
+    files.add("f" + std::to_string(i) + ".surf",
+              "include \"f" + std::to_string(i + 1) + ".surf\"\n");
   }
   const test::Loaded l = loadFiles(files, "f0.surf");
   EXPECT_EQ(l.errors(), "f31.surf:1:9: error: includes are nested deeper than 32 files\n");
@@ -108,17 +111,19 @@ TEST(Include, TotalFilesReadIsBounded) {
   EXPECT_EQ(reads, MAX_FILES_READ);
   const auto& all = l.diagnostics.all();
   EXPECT_TRUE(std::any_of(all.begin(), all.end(), [](const Diagnostic& x) {
-    return x.message == "more than 1024 files read for one scene (a file included twice counts twice)";
+    return x.message ==
+           "more than 1024 files read for one scene (a file included twice counts twice)";
   })) << l.errors().substr(0, 2000);
 }
 
 TEST(Include, EmptyNameAndExtraTokens) {
   MemoryFiles files;
   files.add("a.surf", "include \"\"\ninclude \"b.surf\" now\ninclude b.surf\n");
-  EXPECT_EQ(loadFiles(files, "a.surf").errors(),
-            "a.surf:1:9: error: the included file's name is empty\n"
-            "a.surf:2:18: error: unexpected 'now' after the included file\n"
-            "a.surf:3:9: error: expected a double-quoted string for the included file, found 'b.surf'\n");
+  EXPECT_EQ(
+      loadFiles(files, "a.surf").errors(),
+      "a.surf:1:9: error: the included file's name is empty\n"
+      "a.surf:2:18: error: unexpected 'now' after the included file\n"
+      "a.surf:3:9: error: expected a double-quoted string for the included file, found 'b.surf'\n");
 }
 
 TEST(Include, ErrorCapIsPerFile) {
@@ -132,7 +137,8 @@ TEST(Include, ErrorCapIsPerFile) {
 }
 
 std::string readData(const std::string& name) {
-  std::ifstream in(std::string(TEMPUS_SOURCE_DIR) + "/tests/surfsup/data/" + name, std::ios::binary);
+  std::ifstream in(std::string(TEMPUS_SOURCE_DIR) + "/tests/surfsup/data/" + name,
+                   std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -154,8 +160,10 @@ TEST(ObjImport, CubeWithFaceNormals) {
 
 TEST(ObjImport, NormalsDroppedWhenSomeFaceHasNone) {
   std::string error;
-  const auto p = importObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\n"
-                           "f 1//1 3//1 2//1\nf 1 2 4\nf 1 4 3\nf 2 3 4\n", error);
+  const auto p = importObj(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\n"
+      "f 1//1 3//1 2//1\nf 1 2 4\nf 1 4 3\nf 2 3 4\n",
+      error);
   ASSERT_TRUE(p) << error;
   EXPECT_FALSE(p->hasVertexNormals());
   EXPECT_TRUE(p->normals.empty());
@@ -164,7 +172,9 @@ TEST(ObjImport, NormalsDroppedWhenSomeFaceHasNone) {
 
 TEST(ObjImport, NegativeIndicesAndSeveralShapes) {
   std::string error;
-  const auto p = importObj("o a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\no b\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\n", error);
+  const auto p = importObj(
+      "o a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\no b\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\n",
+      error);
   ASSERT_TRUE(p) << error;
   EXPECT_EQ(p->faces.size(), 2u);
   EXPECT_EQ(p->faces[0].vertices, (std::vector<int>{0, 1, 2}));
@@ -199,18 +209,26 @@ TEST(ObjImport, NumbersAreChecked) {
   EXPECT_FALSE(importObj("v 0 0 0\nv 1 0 0\nvn 0 0 inf\nv 0 1 0\nf 1 2 3\n", error));
   EXPECT_EQ(error, "line 3, column 8: 'inf' is not a finite number");
   EXPECT_FALSE(importObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4294967297\n", error));
-  EXPECT_EQ(error, "line 4, column 7: index '4294967297' is out of range (at most 2147483647 vertices)");
-  EXPECT_FALSE(importObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//99999999999999999999\n", error));
-  EXPECT_EQ(error, "line 5, column 13: index '99999999999999999999' is out of range (at most 2147483647 normals)");
+  EXPECT_EQ(error,
+            "line 4, column 7: index '4294967297' is out of range (at most 2147483647 vertices)");
+  EXPECT_FALSE(importObj(
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//99999999999999999999\n", error));
+  EXPECT_EQ(error,
+            "line 5, column 13: index '99999999999999999999' is out of range (at most 2147483647 "
+            "normals)");
   EXPECT_FALSE(importObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", error));
   EXPECT_EQ(error, "line 4, column 7: index 'x' is not a whole number");
   // Comments, texture coordinates and negative indices are as before.
-  EXPECT_TRUE(importObj("# c\nv 0 0 0 # a\nv 1 0 0\nv 0 1 0\nvt 0.5 0.5\nf -3/1 -2/1 -1/1\n", error)) << error;
+  EXPECT_TRUE(
+      importObj("# c\nv 0 0 0 # a\nv 1 0 0\nv 0 1 0\nvt 0.5 0.5\nf -3/1 -2/1 -1/1\n", error))
+      << error;
 }
 
 TEST(ObjImport, ThroughTheReaderRelativeToTheSceneFile) {
   MemoryFiles files;
-  files.add("scene/main.surf", "object cube obj \"models/cube.obj\"\ninstance c cube translate 0 0 1\n")
+  files
+      .add("scene/main.surf",
+           "object cube obj \"models/cube.obj\"\ninstance c cube translate 0 0 1\n")
       .add("scene/models/cube.obj", readData("cube.obj"));
   const test::Loaded l = loadFiles(files, "scene/main.surf");
   ASSERT_TRUE(l.ok) << l.errors();
@@ -222,42 +240,52 @@ TEST(ObjImport, ThroughTheReaderRelativeToTheSceneFile) {
 
 TEST(ObjImport, ReaderErrorsPointAtTheFileName) {
   MemoryFiles files;
-  files.add("main.surf", "object a obj \"none.obj\"\nobject b obj \"bad.obj\"\nobject c obj \"flat.obj\"\n")
+  files
+      .add("main.surf",
+           "object a obj \"none.obj\"\nobject b obj \"bad.obj\"\nobject c obj \"flat.obj\"\n")
       .add("bad.obj", "v 0 0 0\n")
       .add("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
-  EXPECT_EQ(loadFiles(files, "main.surf").errors(),
-            "main.surf:1:14: error: cannot read OBJ file 'none.obj': no such file\n"
-            "main.surf:2:14: error: cannot import OBJ file 'bad.obj': the file has no faces\n"
-            "main.surf:3:1: error: object 'c': face 0 has no area (0, at most the tolerance 4e-14)\n");
+  EXPECT_EQ(
+      loadFiles(files, "main.surf").errors(),
+      "main.surf:1:14: error: cannot read OBJ file 'none.obj': no such file\n"
+      "main.surf:2:14: error: cannot import OBJ file 'bad.obj': the file has no faces\n"
+      "main.surf:3:1: error: object 'c': face 0 has no area (0, at most the tolerance 4e-14)\n");
 }
 
 TEST(ObjImport, NanThroughTheReaderNamesTheScene) {
   MemoryFiles files;
-  files.add("main.surf", "object a obj \"nan.obj\"\n").add("nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n");
+  files.add("main.surf", "object a obj \"nan.obj\"\n")
+      .add("nan.obj", "v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n");
   EXPECT_EQ(loadFiles(files, "main.surf").errors(),
-            "main.surf:1:14: error: cannot import OBJ file 'nan.obj': line 2, column 7: 'nan' is not a finite number\n");
+            "main.surf:1:14: error: cannot import OBJ file 'nan.obj': line 2, column 7: 'nan' is "
+            "not a finite number\n");
 }
 
 // Where a file is expected, the disk reader takes a regular file only: a FIFO nobody writes is
 // refused without waiting for a writer, and so are a directory and a device, each at the include.
 TEST(Include, NotARegularFileIsRefusedAtTheInclude) {
-  const std::filesystem::path dir = std::filesystem::path(::testing::TempDir()) / "include-not-a-file";
+  const std::filesystem::path dir =
+      std::filesystem::path(::testing::TempDir()) / "include-not-a-file";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "folder");
-  if (::mkfifo((dir / "pipe.surf").c_str(), 0666) != 0) GTEST_SKIP() << "cannot make a FIFO here: " << std::strerror(errno);
-  std::ofstream(dir / "main.surf") << "include \"pipe.surf\"\ninclude \"folder\"\nobject b box 1 1 1\n";
+  if (::mkfifo((dir / "pipe.surf").c_str(), 0666) != 0)
+    GTEST_SKIP() << "cannot make a FIFO here: " << std::strerror(errno);
+  std::ofstream(dir / "main.surf")
+      << "include \"pipe.surf\"\ninclude \"folder\"\nobject b box 1 1 1\n";
   SymbolTable table;
   Diagnostics d;
   EXPECT_FALSE(load((dir / "main.surf").string(), table, d));
   const std::string main = (dir / "main.surf").string();
-  EXPECT_EQ(d.str(), main + ":1:9: error: cannot read included file '" + (dir / "pipe.surf").string() +
-                         "': it is a FIFO, not a file\n" + main + ":2:9: error: cannot read included file '" +
-                         (dir / "folder").string() + "': it is a directory\n");
+  EXPECT_EQ(d.str(), main + ":1:9: error: cannot read included file '" +
+                         (dir / "pipe.surf").string() + "': it is a FIFO, not a file\n" + main +
+                         ":2:9: error: cannot read included file '" + (dir / "folder").string() +
+                         "': it is a directory\n");
   // The main scene itself, as a FIFO, is refused the same way.
   SymbolTable t2;
   Diagnostics d2;
   EXPECT_FALSE(load((dir / "pipe.surf").string(), t2, d2));
-  EXPECT_EQ(d2.str(), (dir / "pipe.surf").string() + ": error: cannot read file: it is a FIFO, not a file\n");
+  EXPECT_EQ(d2.str(),
+            (dir / "pipe.surf").string() + ": error: cannot read file: it is a FIFO, not a file\n");
 }
 
 TEST(ObjImport, FromDisk) {

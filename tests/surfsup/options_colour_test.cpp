@@ -18,9 +18,16 @@ TEST(Options, TableRowsAndDefaults) {
   const auto& specs = optionSpecs();
   ASSERT_EQ(specs.size(), 11u);
   const std::vector<std::pair<std::string, std::string>> expected = {
-      {"shadows", "on"},      {"c", "1"},           {"fusion", "max"},
-      {"volumes", "paper"},   {"open-casters", "refuse"}, {"light-shading", "centroid"},
-      {"transparent-shadows", "opaque"}, {"terminator", "faces"}, {"zoom", "1"}, {"zoom-x", "256"},
+      {"shadows", "on"},
+      {"c", "1"},
+      {"fusion", "max"},
+      {"volumes", "paper"},
+      {"open-casters", "refuse"},
+      {"light-shading", "centroid"},
+      {"transparent-shadows", "opaque"},
+      {"terminator", "faces"},
+      {"zoom", "1"},
+      {"zoom-x", "256"},
       {"zoom-y", "256"}};
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(specs[i].name, expected[i].first);
@@ -88,13 +95,17 @@ TEST(Options, ChoiceGivesTheCallersEnumerator) {
 TEST(Options, ChoiceRefusesNamesThatAreNotTheOptionsChoices) {
   const SymbolTable t;
   // Misspelt, in another order, one missing, one extra: each a programming error, found at once.
-  EXPECT_THROW(t.choice<Combine>("fusion", std::array<std::string_view, 2>{"max", "unoin"}), std::invalid_argument);
-  EXPECT_THROW(t.choice<Combine>("fusion", std::array<std::string_view, 2>{"union", "max"}), std::invalid_argument);
-  EXPECT_THROW(t.choice<Combine>("fusion", std::array<std::string_view, 1>{"max"}), std::invalid_argument);
+  EXPECT_THROW(t.choice<Combine>("fusion", std::array<std::string_view, 2>{"max", "unoin"}),
+               std::invalid_argument);
+  EXPECT_THROW(t.choice<Combine>("fusion", std::array<std::string_view, 2>{"union", "max"}),
+               std::invalid_argument);
+  EXPECT_THROW(t.choice<Combine>("fusion", std::array<std::string_view, 1>{"max"}),
+               std::invalid_argument);
   EXPECT_THROW(t.choice<Combine>("fusion", std::array<std::string_view, 3>{"max", "union", "min"}),
                std::invalid_argument);
   // Not a choice, or no option at all.
-  EXPECT_THROW(t.choice<Combine>("shadows", std::array<std::string_view, 2>{"on", "off"}), std::invalid_argument);
+  EXPECT_THROW(t.choice<Combine>("shadows", std::array<std::string_view, 2>{"on", "off"}),
+               std::invalid_argument);
   EXPECT_THROW(t.choice<Combine>("no-such-option", COMBINE_NAMES), std::invalid_argument);
 }
 

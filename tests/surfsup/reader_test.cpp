@@ -43,7 +43,8 @@ TEST(Reader, EveryPrimitiveShape) {
   ASSERT_EQ(t.objects.size(), 8u);
   expectSameSurface(t.findObject("b")->local, primitives::box(2, 3, 4));
   expectSameSurface(t.findObject("r")->local, primitives::rectangle(2, 1));
-  expectSameSurface(t.findObject("p")->local, primitives::polygon({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+  expectSameSurface(t.findObject("p")->local,
+                    primitives::polygon({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
   expectSameSurface(t.findObject("n")->local, primitives::ngon(6, 1.5));
   expectSameSurface(t.findObject("pr")->local, primitives::prism(5, 1, 2));
   expectSameSurface(t.findObject("c")->local, primitives::cylinder(8, 1, 2));
@@ -170,8 +171,10 @@ TEST(Reader, EachKindOfLight) {
       "object panel rectangle 2 2\n"
       "light sun infinite direction 0 0 -2 intensity hsv 0 0 1\n"
       "light bulb point position 1 2 3 intensity rgb 2 2 2\n"
-      "light area distributed panel rotate x 180 translate 0 0 4 intensity hsv 60 0.5 1.5 points 20\n"
-      "light grid distributed panel intensity rgb 1 1 1 points 9 sampling lattice drawn on casts on\n"
+      "light area distributed panel rotate x 180 translate 0 0 4 intensity hsv 60 0.5 1.5 points "
+      "20\n"
+      "light grid distributed panel intensity rgb 1 1 1 points 9 sampling lattice drawn on casts "
+      "on\n"
       "light strata distributed panel intensity rgb 1 1 1 points 16 sampling stratified seed 7\n");
   const SymbolTable& t = l.table;
   ASSERT_EQ(t.lights.size(), 5u);

@@ -72,7 +72,8 @@ TEST(Transform, TransformedMovesVerticesAndKeepsMeasures) {
 }
 
 TEST(Transform, NonUniformScaleScalesVolume) {
-  const Polyhedron p = primitives::prism(8, 1.0, 1.0).transformed(composeTransform({scale(2, 3, 0.5)}));
+  const Polyhedron p =
+      primitives::prism(8, 1.0, 1.0).transformed(composeTransform({scale(2, 3, 0.5)}));
   EXPECT_NEAR(p.volume(), primitives::prism(8, 1.0, 1.0).volume() * 3.0, 1e-12);
   EXPECT_TRUE(validate(p, "squashed").paperCaster());
 }
@@ -93,7 +94,8 @@ TEST(Transform, MirrorKeepsTheSurfaceOutward) {
 }
 
 TEST(Transform, MirroredVertexNormalsStayOutward) {
-  const Polyhedron q = primitives::sphere(6, 12, 1.0).transformed(composeTransform({scale(-1, 1, 1)}));
+  const Polyhedron q =
+      primitives::sphere(6, 12, 1.0).transformed(composeTransform({scale(-1, 1, 1)}));
   for (const Face& f : q.faces) {
     for (std::size_t k = 0; k < f.vertices.size(); ++k) {
       const Vec3 v = q.vertices[std::size_t(f.vertices[k])];
@@ -123,7 +125,8 @@ TEST(Transform, NormalsByInverseTranspose) {
 TEST(Polyhedron, CentroidOfAnOpenSurfaceIsItsAreaCentroid) {
   // A rectangle lifted to z = 4: its centroid is its centre, not the centre of a cone from the
   // origin (which a signed "volume" would give).
-  const Polyhedron p = primitives::rectangle(2, 1).transformed(composeTransform({translate(1, 0, 4)}));
+  const Polyhedron p =
+      primitives::rectangle(2, 1).transformed(composeTransform({translate(1, 0, 4)}));
   EXPECT_EQ(p.centroid(), Vec3(1, 0, 4));
 }
 
@@ -134,17 +137,19 @@ TEST(Polyhedron, EdgesListEachUse) {
   EXPECT_EQ(edges[0].a, 0);
   EXPECT_EQ(edges[0].b, 1);
   ASSERT_EQ(edges[0].uses.size(), 2u);
-  EXPECT_EQ(edges[0].uses[0].face, 0);   // -z face walks 1 -> 0
+  EXPECT_EQ(edges[0].uses[0].face, 0);  // -z face walks 1 -> 0
   EXPECT_FALSE(edges[0].uses[0].forward);
-  EXPECT_EQ(edges[0].uses[1].face, 2);   // -y face walks 0 -> 1
+  EXPECT_EQ(edges[0].uses[1].face, 2);  // -y face walks 0 -> 1
   EXPECT_TRUE(edges[0].uses[1].forward);
 }
 
 TEST(Polyhedron, FacePlaneContainsTheFace) {
-  const Polyhedron p = primitives::box(2, 2, 2).transformed(composeTransform({rotate('y', 37), translate(1, 2, 3)}));
+  const Polyhedron p =
+      primitives::box(2, 2, 2).transformed(composeTransform({rotate('y', 37), translate(1, 2, 3)}));
   for (std::size_t f = 0; f < p.faceCount(); ++f) {
     const auto [n, d] = p.facePlane(f);
-    for (int i : p.faces[f].vertices) EXPECT_NEAR(glm::dot(n, p.vertices[std::size_t(i)]) + d, 0.0, 1e-12);
+    for (int i : p.faces[f].vertices)
+      EXPECT_NEAR(glm::dot(n, p.vertices[std::size_t(i)]) + d, 0.0, 1e-12);
   }
 }
 

@@ -34,7 +34,9 @@ void expectAllPass(const Validation& v) {
   EXPECT_TRUE(v.paperCaster());
 }
 
-TEST(Validation, BoxPassesEveryCheck) { expectAllPass(validate(primitives::box(2, 3, 4), "crate")); }
+TEST(Validation, BoxPassesEveryCheck) {
+  expectAllPass(validate(primitives::box(2, 3, 4), "crate"));
+}
 
 TEST(Validation, TetrahedronPassesEveryCheck) {
   expectAllPass(validate(mesh({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
@@ -50,11 +52,13 @@ TEST(Validation, OpenSurfaceIsNotClosedAndNamesEachEdge) {
   EXPECT_TRUE(v.convex);
   EXPECT_TRUE(v.renderable());  // open surfaces load
   EXPECT_FALSE(v.paperCaster());
-  EXPECT_THAT(v.messages,
-              ElementsAre("object 'panel': edge 0-1 is used by 1 face (face 0): the surface is not closed",
-                          "object 'panel': edge 0-3 is used by 1 face (face 0): the surface is not closed",
-                          "object 'panel': edge 1-2 is used by 1 face (face 0): the surface is not closed",
-                          "object 'panel': edge 2-3 is used by 1 face (face 0): the surface is not closed"));
+  EXPECT_THAT(
+      v.messages,
+      ElementsAre(
+          "object 'panel': edge 0-1 is used by 1 face (face 0): the surface is not closed",
+          "object 'panel': edge 0-3 is used by 1 face (face 0): the surface is not closed",
+          "object 'panel': edge 1-2 is used by 1 face (face 0): the surface is not closed",
+          "object 'panel': edge 2-3 is used by 1 face (face 0): the surface is not closed"));
   EXPECT_EQ(v.issues[0].check, Check::Closed);
   EXPECT_EQ(v.issues[0].edgeA, 0);
   EXPECT_EQ(v.issues[0].edgeB, 1);
@@ -69,7 +73,8 @@ TEST(Validation, BoxWithoutTopIsOpen) {
   EXPECT_FALSE(v.outward);
   EXPECT_TRUE(v.renderable());
   ASSERT_EQ(v.messages.size(), 4u);
-  EXPECT_EQ(v.messages[0], "object 'tray': edge 4-5 is used by 1 face (face 1): the surface is not closed");
+  EXPECT_EQ(v.messages[0],
+            "object 'tray': edge 4-5 is used by 1 face (face 1): the surface is not closed");
 }
 
 TEST(Validation, EdgeUsedByThreeFaces) {
@@ -132,7 +137,8 @@ TEST(Validation, HollowShellIsOutward) {
 TEST(Validation, NonPlanarFaceIsReportedWithItsDistance) {
   // A skew quadrilateral: each vertex is h / (2 sqrt(2 h^2 + 4)) from the Newell plane.
   const double h = 0.1;
-  const Validation v = validate(mesh({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, h}}, {{0, 1, 2, 3}}), "q");
+  const Validation v =
+      validate(mesh({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, h}}, {{0, 1, 2, 3}}), "q");
   EXPECT_FALSE(v.planar);
   EXPECT_FALSE(v.renderable());
   ASSERT_EQ(v.messages.size(), 5u);  // planar, then the four open edges
@@ -208,7 +214,8 @@ TEST(Validation, NonFiniteNormal) {
   p.normals[2].x = std::nan("");
   const Validation v = validate(p, "c");
   EXPECT_FALSE(v.finite);
-  EXPECT_EQ(v.messages[0], "object 'c': normal 2 (nan, 0.866025, 0) has a component that is not finite");
+  EXPECT_EQ(v.messages[0],
+            "object 'c': normal 2 (nan, 0.866025, 0) has a component that is not finite");
 }
 
 TEST(Validation, DentedBoxIsClosedOutwardButNotConvex) {
@@ -216,7 +223,8 @@ TEST(Validation, DentedBoxIsClosedOutwardButNotConvex) {
   Polyhedron p = primitives::box(1, 1, 1);
   p.faces.erase(p.faces.begin() + 1);
   p.vertices.push_back({0, 0, 0.25});  // vertex 8
-  for (auto [a, b] : {std::pair{4, 5}, {5, 7}, {7, 6}, {6, 4}}) p.faces.push_back(Face{{a, b, 8}, {}});
+  for (auto [a, b] : {std::pair{4, 5}, {5, 7}, {7, 6}, {6, 4}})
+    p.faces.push_back(Face{{a, b, 8}, {}});
   const Validation v = validate(p, "dent");
   EXPECT_TRUE(v.closed);
   EXPECT_TRUE(v.outward);
@@ -224,18 +232,22 @@ TEST(Validation, DentedBoxIsClosedOutwardButNotConvex) {
   EXPECT_FALSE(v.convex);
   EXPECT_FALSE(v.paperCaster());
   ASSERT_FALSE(v.messages.empty());
-  EXPECT_THAT(v.messages[0], MatchesRegex("object 'dent': vertex [0-9] is [0-9.e-]+ in front of the "
-                                          "plane of face [0-9]: the object is not convex"));
+  EXPECT_THAT(v.messages[0],
+              MatchesRegex("object 'dent': vertex [0-9] is [0-9.e-]+ in front of the "
+                           "plane of face [0-9]: the object is not convex"));
 }
 
 TEST(Validation, NonConvexPolygonFace) {
   // An L-shaped hexagon, counter-clockwise: it turns right at (1, 1).
-  const Validation v = validate(
-      mesh({{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}}, {{0, 1, 2, 3, 4, 5}}), "ell");
+  const Validation v =
+      validate(mesh({{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}},
+                    {{0, 1, 2, 3, 4, 5}}),
+               "ell");
   EXPECT_TRUE(v.planar);
   EXPECT_TRUE(v.renderable());
   EXPECT_FALSE(v.convex);
-  EXPECT_EQ(v.messages[0], "object 'ell': face 0 is not a convex polygon: it turns the other way at vertex 3");
+  EXPECT_EQ(v.messages[0],
+            "object 'ell': face 0 is not a convex polygon: it turns the other way at vertex 3");
 }
 
 TEST(Validation, StarPolygonWindsTwice) {
@@ -246,7 +258,9 @@ TEST(Validation, StarPolygonWindsTwice) {
   }
   const Validation v = validate(mesh(star, {{0, 1, 2, 3, 4}}), "star");
   EXPECT_FALSE(v.convex);
-  EXPECT_EQ(v.messages[0], "object 'star': face 0 is not a convex polygon: its boundary winds around more than once");
+  EXPECT_EQ(
+      v.messages[0],
+      "object 'star': face 0 is not a convex polygon: its boundary winds around more than once");
 }
 
 TEST(Validation, MessagesAreCappedPerCheck) {
@@ -258,7 +272,8 @@ TEST(Validation, MessagesAreCappedPerCheck) {
 
 TEST(Validation, SubjectNamesTheInstance) {
   const Validation v = validateAs(primitives::rectangle(1, 1), "instance 'floor'");
-  EXPECT_EQ(v.messages[0], "instance 'floor': edge 0-1 is used by 1 face (face 0): the surface is not closed");
+  EXPECT_EQ(v.messages[0],
+            "instance 'floor': edge 0-1 is used by 1 face (face 0): the surface is not closed");
 }
 
 TEST(Validation, ToleranceIsRelativeToTheObjectSize) {
@@ -266,7 +281,8 @@ TEST(Validation, ToleranceIsRelativeToTheObjectSize) {
   for (double s : {1e-3, 1.0, 1e3}) {
     const Polyhedron p = mesh({{0, 0, 0}, {s, 0, 0}, {s, s, 0}, {0, s, 1e-5 * s}}, {{0, 1, 2, 3}});
     EXPECT_FALSE(validate(p, "q").planar) << s;
-    const Polyhedron flat = mesh({{0, 0, 0}, {s, 0, 0}, {s, s, 0}, {0, s, 1e-7 * s}}, {{0, 1, 2, 3}});
+    const Polyhedron flat =
+        mesh({{0, 0, 0}, {s, 0, 0}, {s, s, 0}, {0, s, 1e-7 * s}}, {{0, 1, 2, 3}});
     EXPECT_TRUE(validate(flat, "q").planar) << s;
   }
 }

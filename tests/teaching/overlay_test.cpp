@@ -34,28 +34,29 @@ TEST(BoxOverlay, OutlineWordsAsDerivedByHand) {
   // 384 (its bottom row, 512 - 128) to 447 (its top row, 511 - 64).
   const BoxPlace place{9, PixelRect{64, 64, 128, 128}};
   const std::vector<Word> want = {
-      0100010,  // LDC 010: the overlay
-      017777,   // LSM 07777
-      024060,   // LWM V|Z: vectors
-      026012,   // LUM LBA|EBA: each vector starts where the last ended
-      044100,   // LEA 64
-      064600,   // LLA 384
-      050077, 072000,  // LEB 63, LLB W 0: the bottom edge, to (127, 384)
-      050000, 072077,  // LEB 0, LLB W 63: the right edge, to (127, 447)
-      050701, 072000,  // LEB -63, LLB W 0: the top edge, to (64, 447)
-      050000, 072701,  // LEB 0, LLB W -63: the left edge, back to (64, 384)
-      024040,   // LWM Z: characters
-      026002,   // LUM EBA: each cell advances by Eb
-      050007,   // LEB 7
-      044102,   // LEA 66: two pixels in from the left edge
-      064665,   // LLA 437: the cell's bottom, ten lines below the top row
-      022071,   // WAC '9'
+      0100010,          // LDC 010: the overlay
+      017777,           // LSM 07777
+      024060,           // LWM V|Z: vectors
+      026012,           // LUM LBA|EBA: each vector starts where the last ended
+      044100,           // LEA 64
+      064600,           // LLA 384
+      050077,  072000,  // LEB 63, LLB W 0: the bottom edge, to (127, 384)
+      050000,  072077,  // LEB 0, LLB W 63: the right edge, to (127, 447)
+      050701,  072000,  // LEB -63, LLB W 0: the top edge, to (64, 447)
+      050000,  072701,  // LEB 0, LLB W -63: the left edge, back to (64, 384)
+      024040,           // LWM Z: characters
+      026002,           // LUM EBA: each cell advances by Eb
+      050007,           // LEB 7
+      044102,           // LEA 66: two pixels in from the left edge
+      064665,           // LLA 437: the cell's bottom, ten lines below the top row
+      022071,           // WAC '9'
   };
   EXPECT_EQ(boxOutlineWords(place, 512, DeviceLayout::Default), want);
   // Maryland: the overlay is LDC 04; everything else the same.
   const std::vector<Word> md = boxOutlineWords(place, 512, DeviceLayout::Maryland);
   EXPECT_EQ(md.front(), Word(0100004));
-  EXPECT_EQ(std::vector<Word>(md.begin() + 1, md.end()), std::vector<Word>(want.begin() + 1, want.end()));
+  EXPECT_EQ(std::vector<Word>(md.begin() + 1, md.end()),
+            std::vector<Word>(want.begin() + 1, want.end()));
 }
 
 TEST(BoxOverlay, OutlineOnTheDeviceIsTheBoxPerimeterAndItsNumber) {
@@ -99,7 +100,8 @@ TEST(BoxOverlay, OutlineOnTheDeviceIsTheBoxPerimeterAndItsNumber) {
 // swatch; nothing outside the legend's rectangle changes.
 TEST(BoxOverlay, LegendSwatchesInImageMemoryLabelsOnTheOverlay) {
   grinnell::device::Device d;
-  const std::vector<LegendEntry> legend = {{0, "LIT (DL 0)"}, {1, "PENUMBRA"}, {2, "UMBRA (DL 10)"}, {255, "NOTHING"}};
+  const std::vector<LegendEntry> legend = {
+      {0, "LIT (DL 0)"}, {1, "PENUMBRA"}, {2, "UMBRA (DL 10)"}, {255, "NOTHING"}};
   const int width = 200, height = 100;  // the image's top row is device line 99
   d.execute(legendWords(legend, width, height, DeviceLayout::Default));
   EXPECT_EQ(d.counters().totalEvents(), 0u);
@@ -115,7 +117,8 @@ TEST(BoxOverlay, LegendSwatchesInImageMemoryLabelsOnTheOverlay) {
   for (int line = 0; line < 512; ++line) {
     for (int x = 0; x < 512; ++x) {
       if (inside(x, line)) continue;
-      for (int ch = 0; ch < 4; ++ch) ASSERT_EQ(d.memory().pixel(ch, unsigned(x), unsigned(line)), 0u) << x << ", " << line;
+      for (int ch = 0; ch < 4; ++ch)
+        ASSERT_EQ(d.memory().pixel(ch, unsigned(x), unsigned(line)), 0u) << x << ", " << line;
     }
   }
   const int top = height - 3;
@@ -136,7 +139,8 @@ TEST(BoxOverlay, LegendSwatchesInImageMemoryLabelsOnTheOverlay) {
       for (int row = 0; row < grinnell::device::CELL_HEIGHT; ++row) {
         for (int col = 0; col < grinnell::device::CELL_WIDTH; ++col) {
           const unsigned x = unsigned(18 + 7 * int(i) + col), line = unsigned(bottom + row);
-          EXPECT_EQ(d.memory().pixel(OVERLAY, x, line) != 0, grinnell::device::glyphPixel(cell, col, row))
+          EXPECT_EQ(d.memory().pixel(OVERLAY, x, line) != 0,
+                    grinnell::device::glyphPixel(cell, col, row))
               << legend[k].label << " character " << i << " col " << col << " row " << row;
         }
       }
@@ -171,7 +175,9 @@ TEST(BoxOverlay, TheLegendClearsTheOutlinesUnderIt) {
     for (std::size_t k = 0; k < legend.size(); ++k) {
       const int bottom = top - 10 - 11 * int(k);
       const std::size_t i = (60 - 18) / 7;
-      if (line < bottom || line >= bottom + grinnell::device::CELL_HEIGHT || i >= legend[k].label.size()) continue;
+      if (line < bottom || line >= bottom + grinnell::device::CELL_HEIGHT ||
+          i >= legend[k].label.size())
+        continue;
       bool inSet = false;
       const unsigned cell = grinnell::device::characterCell(unsigned(legend[k].label[i]), inSet);
       glyph = grinnell::device::glyphPixel(cell, (60 - 18) % 7, line - bottom);
@@ -187,7 +193,8 @@ TEST(BoxOverlay, NumbersOnlyWhereTheyFit) {
   EXPECT_TRUE(boxNumberFits(63, 17, 12));
   EXPECT_FALSE(boxNumberFits(100, 23, 64));
   // An 8 x 8 box: only the 14 outline words.
-  EXPECT_EQ(boxOutlineWords(BoxPlace{3, PixelRect{8, 0, 16, 8}}, 64, DeviceLayout::Default).size(), 14u);
+  EXPECT_EQ(boxOutlineWords(BoxPlace{3, PixelRect{8, 0, 16, 8}}, 64, DeviceLayout::Default).size(),
+            14u);
 }
 
 TEST(BoxOverlay, SegmentsAreVectors) {
@@ -195,10 +202,10 @@ TEST(BoxOverlay, SegmentsAreVectors) {
   const std::vector<DeviceSegment> segs = {{10, 20, 30, 20}, {5, 5, 5, 0}};
   const std::vector<Word> w = segmentWords(segs, DeviceLayout::Default);
   ASSERT_EQ(w.size(), 4u + 4u * 2u);
-  EXPECT_EQ(w[4], Word(044012));  // LEA 10
-  EXPECT_EQ(w[5], Word(064024));  // LLA 20
-  EXPECT_EQ(w[6], Word(050024));  // LEB 20
-  EXPECT_EQ(w[7], Word(072000));  // LLB W 0
+  EXPECT_EQ(w[4], Word(044012));   // LEA 10
+  EXPECT_EQ(w[5], Word(064024));   // LLA 20
+  EXPECT_EQ(w[6], Word(050024));   // LEB 20
+  EXPECT_EQ(w[7], Word(072000));   // LLB W 0
   EXPECT_EQ(w[10], Word(050000));  // LEB 0
   EXPECT_EQ(w[11], Word(072773));  // LLB W -5
   d.execute(w);

@@ -47,7 +47,8 @@ TEST(Pace, RefusalsNameTheOptionAndWhatWasExpected) {
     Pace p;
     std::string error;
     EXPECT_FALSE(parsePace(text, p, error)) << text;
-    EXPECT_NE(error.find("the scale after vax: must be a positive number"), std::string::npos) << error;
+    EXPECT_NE(error.find("the scale after vax: must be a positive number"), std::string::npos)
+        << error;
   }
 }
 
@@ -83,9 +84,9 @@ TEST(VaxFrameModel, TheFirstBoxAlsoWaitsForTheStart) {
   VaxFrameModel model;
   model.begin(scene, geometry, BoxWriterOptions{});
   BoxStats box;
-  box.cells = 100;           // 6 integer operations each: 600 us of tiling
-  box.tiledFragments = 1000; // 12 us each: 12 ms
-  box.words = 500;           // 2 us each: 1 ms of display
+  box.cells = 100;            // 6 integer operations each: 600 us of tiling
+  box.tiledFragments = 1000;  // 12 us each: 12 ms
+  box.words = 500;            // 2 us each: 1 ms of display
   const double own = 600e-6 + 12e-3 + 1e-3;
   EXPECT_NEAR(model.seconds(box, false), own, 1e-12);
   EXPECT_NEAR(model.seconds(box, true), model.start().total() + own, 1e-12);

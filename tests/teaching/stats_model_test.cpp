@@ -162,11 +162,11 @@ TEST(VaxModel, BoxTimeByStage) {
 
   BoxStats sh;
   sh.cells = 10;
-  sh.casters = 2;            // 6 integer per caster and cell: 120 us
-  sh.volumes = 3;            // 13 integer per volume and cell: 390 us
-  sh.pointSources = 4;       // 10 integer and a call: 25 us each: 100 us
-  sh.shadowFragments = 50;   // 12 us each: 600 us
-  sh.sfRecords = 5;          // each touched per caster (6 integer): 60 us; created: 46 us each
+  sh.casters = 2;           // 6 integer per caster and cell: 120 us
+  sh.volumes = 3;           // 13 integer per volume and cell: 390 us
+  sh.pointSources = 4;      // 10 integer and a call: 25 us each: 100 us
+  sh.shadowFragments = 50;  // 12 us each: 600 us
+  sh.sfRecords = 5;         // each touched per caster (6 integer): 60 us; created: 46 us each
   sh.sbRecords = 5;
   t = vaxBoxTime(sh);
   EXPECT_NEAR(t.shadows, (120 + 390 + 100 + 600 + 60 + 10 * 46) * 1e-6, 1e-12);

@@ -72,7 +72,8 @@ std::vector<Rect> boxOrder(int w, int h, int b, const std::string& order) {
         const double x = 0.5 * (r.x0 + r.x1) - 0.5 * w, y = 0.5 * (r.y0 + r.y1) - 0.5 * h;
         return x * x + y * y;
       };
-      std::stable_sort(out.begin(), out.end(), [&](const Rect& p, const Rect& q) { return d(p) < d(q); });
+      std::stable_sort(out.begin(), out.end(),
+                       [&](const Rect& p, const Rect& q) { return d(p) < d(q); });
     }
   } else if (order == "bottom-up") {
     for (int by = down - 1; by >= 0; --by)
@@ -93,14 +94,16 @@ int arrival(const std::string& dir, int w, int h, int b, const std::string& orde
     std::cerr << "teaching_check: unknown order '" << order << "'\n";
     return 2;
   }
-  imageio::Image previous{w, h, 3, std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h) * 3, 0), {}};
+  imageio::Image previous{
+      w, h, 3, std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h) * 3, 0), {}};
   for (std::size_t k = 0; k < boxes.size(); ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "/frame-%04zu.png", k);
     auto frame = load(dir + name);
     if (!frame) return 1;
     if (frame->width != w || frame->height != h) {
-      std::cerr << "teaching_check: " << name << " is " << frame->width << "x" << frame->height << "\n";
+      std::cerr << "teaching_check: " << name << " is " << frame->width << "x" << frame->height
+                << "\n";
       return 1;
     }
     const Rect& r = boxes[k];
@@ -109,9 +112,9 @@ int arrival(const std::string& dir, int w, int h, int b, const std::string& orde
       for (int x = 0; x < w; ++x) {
         if (pixel(*frame, x, y) == pixel(previous, x, y)) continue;
         if (x < r.x0 || x >= r.x1 || y < r.y0 || y >= r.y1) {
-          std::cerr << "teaching_check: frame " << k << " differs from frame " << int(k) - 1 << " at ("
-                    << x << ", " << y << "), outside its box " << r.x0 << ".." << r.x1 - 1 << " x "
-                    << r.y0 << ".." << r.y1 - 1 << "\n";
+          std::cerr << "teaching_check: frame " << k << " differs from frame " << int(k) - 1
+                    << " at (" << x << ", " << y << "), outside its box " << r.x0 << ".."
+                    << r.x1 - 1 << " x " << r.y0 << ".." << r.y1 - 1 << "\n";
           return 1;
         }
         ++inside;
@@ -138,7 +141,9 @@ int arrival(const std::string& dir, int w, int h, int b, const std::string& orde
 int gif(const std::string& path, int w, int h, int n) {
   std::ifstream in(path, std::ios::binary);
   const std::string d((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto u16 = [&](std::size_t i) { return int(std::uint8_t(d[i])) | (int(std::uint8_t(d[i + 1])) << 8); };
+  const auto u16 = [&](std::size_t i) {
+    return int(std::uint8_t(d[i])) | (int(std::uint8_t(d[i + 1])) << 8);
+  };
   if (d.size() < 13 || d.compare(0, 6, "GIF89a") != 0) {
     std::cerr << "teaching_check: '" << path << "' is not a GIF89a file\n";
     return 1;
@@ -160,7 +165,9 @@ int gif(const std::string& path, int w, int h, int n) {
     const unsigned char tag = std::uint8_t(d[i]);
     if (tag == 0x3B) break;
     if (tag == 0x21) {
-      if (i + 14 < d.size() && std::uint8_t(d[i + 1]) == 0xFF && d.compare(i + 3, 8, "NETSCAPE") == 0) loops = true;
+      if (i + 14 < d.size() && std::uint8_t(d[i + 1]) == 0xFF &&
+          d.compare(i + 3, 8, "NETSCAPE") == 0)
+        loops = true;
       i += 2;
       skipSubBlocks();
     } else if (tag == 0x2C) {
@@ -171,7 +178,8 @@ int gif(const std::string& path, int w, int h, int n) {
       ++i;  // the LZW minimum code size
       skipSubBlocks();
     } else {
-      std::cerr << "teaching_check: a GIF block 0x" << std::hex << unsigned(tag) << " at byte " << std::dec << i << "\n";
+      std::cerr << "teaching_check: a GIF block 0x" << std::hex << unsigned(tag) << " at byte "
+                << std::dec << i << "\n";
       return 1;
     }
   }
@@ -185,7 +193,8 @@ int overlay(const imageio::Image& a, const imageio::Image& b, int box) {
       const bool edge = x % box == 0 || y % box == 0 || x % box == box - 1 || y % box == box - 1 ||
                         x == a.width - 1 || y == a.height - 1;
       if (edge && !white(a, x, y)) {
-        std::cerr << "teaching_check: (" << x << ", " << y << ") lies on a box outline and is not white\n";
+        std::cerr << "teaching_check: (" << x << ", " << y
+                  << ") lies on a box outline and is not white\n";
         return 1;
       }
       if (pixel(a, x, y) != pixel(b, x, y) && !white(a, x, y)) {
@@ -263,7 +272,8 @@ int regions(const imageio::Image& v, const imageio::ChannelImage& r, int n) {
       const int region = object->floats[i] < 0 ? 0 : d == 0 ? 1 : d == n ? 3 : 2;
       const auto [it, added] = colour.insert({region, pixel(v, x, y)});
       if (!added && it->second != pixel(v, x, y)) {
-        std::cerr << "teaching_check: region " << region << " has two colours, one at (" << x << ", " << y << ")\n";
+        std::cerr << "teaching_check: region " << region << " has two colours, one at (" << x
+                  << ", " << y << ")\n";
         return 1;
       }
     }
@@ -271,7 +281,8 @@ int regions(const imageio::Image& v, const imageio::ChannelImage& r, int n) {
   for (const auto& [region, c] : colour) {
     for (const auto& [other, d] : colour) {
       if (region != other && c == d) {
-        std::cerr << "teaching_check: regions " << region << " and " << other << " share a colour\n";
+        std::cerr << "teaching_check: regions " << region << " and " << other
+                  << " share a colour\n";
         return 1;
       }
     }
@@ -294,7 +305,8 @@ int levels(const imageio::Image& v, const imageio::ChannelImage& r, const std::s
       const auto [it, added] = colour.insert({level->floats[i], c});
       const auto [jt, backAdded] = back.insert({c, level->floats[i]});
       if ((!added && it->second != c) || (!backAdded && jt->second != level->floats[i])) {
-        std::cerr << "teaching_check: the colour at (" << x << ", " << y << ") is not one-to-one with " << name << "\n";
+        std::cerr << "teaching_check: the colour at (" << x << ", " << y
+                  << ") is not one-to-one with " << name << "\n";
         return 1;
       }
     }
@@ -311,7 +323,8 @@ int corner(const imageio::Image& shot, const imageio::Image& a) {
   for (int y = 0; y < a.height; ++y) {
     for (int x = 0; x < a.width; ++x) {
       if (pixel(a, x, y) != pixel(shot, x, shot.height - a.height + y)) {
-        std::cerr << "teaching_check: the screenshot differs at image pixel (" << x << ", " << y << ")\n";
+        std::cerr << "teaching_check: the screenshot differs at image pixel (" << x << ", " << y
+                  << ")\n";
         return 1;
       }
     }
@@ -320,8 +333,10 @@ int corner(const imageio::Image& shot, const imageio::Image& a) {
 }
 
 int usage() {
-  std::cerr << "usage: teaching_check arrival DIR W H BOX ORDER | gif FILE W H N | overlay A B BOX | "
-               "whiteonly A B | regions V R N | levels V R CHANNEL | corner SHOT A | within A B X0 Y0 X1 Y1 | outside A B X0 Y0 X1 Y1\n";
+  std::cerr
+      << "usage: teaching_check arrival DIR W H BOX ORDER | gif FILE W H N | overlay A B BOX | "
+         "whiteonly A B | regions V R N | levels V R CHANNEL | corner SHOT A | within A B X0 Y0 X1 "
+         "Y1 | outside A B X0 Y0 X1 Y1\n";
   return 2;
 }
 

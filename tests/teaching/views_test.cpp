@@ -41,7 +41,8 @@ struct Rendered {
   const BufferBox& box(int x, int y) const { return boxes.boxAt(x, y); }
 };
 
-std::unique_ptr<IndexCoder> coder(const Rendered& r, const std::string& spec, std::size_t mapSize = 256) {
+std::unique_ptr<IndexCoder> coder(const Rendered& r, const std::string& spec,
+                                  std::size_t mapSize = 256) {
   ViewSpec v;
   std::string error;
   EXPECT_TRUE(parseViewSpec(spec, v, error)) << error;
@@ -74,9 +75,12 @@ TEST(TeachingViews, ParseSpecs) {
   ASSERT_TRUE(parseViewSpec("flags:near:1:3", v, e));
   EXPECT_EQ(v.object, "near");
   EXPECT_EQ(v.point, "3");
-  for (const char* bad : {"shade", "objects:1", "darkness:", "flags", "flags::0", "regions:a:b", "flags:o:l:p:q"}) {
+  for (const char* bad :
+       {"shade", "objects:1", "darkness:", "flags", "flags::0", "regions:a:b", "flags:o:l:p:q"}) {
     EXPECT_FALSE(parseViewSpec(bad, v, e)) << bad;
-    EXPECT_NE(e.find("expected objects, darkness[:LIGHT], regions[:LIGHT] or flags:OBJECT"), std::string::npos) << e;
+    EXPECT_NE(e.find("expected objects, darkness[:LIGHT], regions[:LIGHT] or flags:OBJECT"),
+              std::string::npos)
+        << e;
   }
 }
 
@@ -96,8 +100,10 @@ TEST(TeachingViews, NamesAndNumbers) {
 TEST(TeachingViews, LegendsNameTheIndices) {
   const Rendered r(viewScene());
   EXPECT_EQ(coder(r, "regions:lamp")->legend(),
-            (std::vector<LegendEntry>{{view_index::LIT, "LIT (DL 0)"}, {view_index::PENUMBRA, "PENUMBRA"},
-                                      {view_index::UMBRA, "UMBRA (DL 5)"}, {255, "NOTHING"}}));
+            (std::vector<LegendEntry>{{view_index::LIT, "LIT (DL 0)"},
+                                      {view_index::PENUMBRA, "PENUMBRA"},
+                                      {view_index::UMBRA, "UMBRA (DL 5)"},
+                                      {255, "NOTHING"}}));
   EXPECT_EQ(coder(r, "regions")->legend()[2].label, "UMBRA OF EVERY LIGHT");
   // Darkness of both lights: n = 5 + 1, every level dl 0..6 is its own index.
   const auto dark = coder(r, "darkness")->legend();
@@ -117,7 +123,8 @@ TEST(TeachingViews, LegendsNameTheIndices) {
     const auto l = c->legend();
     for (std::size_t a = 0; a < l.size(); ++a) {
       for (std::size_t b = a + 1; b < l.size(); ++b) {
-        EXPECT_FALSE(c->palette()[l[a].index] == c->palette()[l[b].index]) << spec << ": " << l[a].label << ", " << l[b].label;
+        EXPECT_FALSE(c->palette()[l[a].index] == c->palette()[l[b].index])
+            << spec << ": " << l[a].label << ", " << l[b].label;
       }
     }
   }
@@ -145,12 +152,14 @@ TEST(TeachingViews, IndicesShowTheRecords) {
       // n = 5 and 1: small enough that the index is dl itself.
       EXPECT_EQ(indexAt(*darkness, b, x, y), d0);
       EXPECT_EQ(indexAt(*darknessAll, b, x, y), d0 + d1);
-      const unsigned want = d0 == 0 ? view_index::LIT : d0 == 5 ? view_index::UMBRA : view_index::PENUMBRA;
+      const unsigned want = d0 == 0   ? view_index::LIT
+                            : d0 == 5 ? view_index::UMBRA
+                                      : view_index::PENUMBRA;
       EXPECT_EQ(indexAt(*regions, b, x, y), want);
       umbra += want == view_index::UMBRA;
       penumbra += want == view_index::PENUMBRA;
       lit += want == view_index::LIT;
-      const unsigned all = d0 == 0 && d1 == 0 ? view_index::LIT
+      const unsigned all = d0 == 0 && d1 == 0   ? view_index::LIT
                            : d0 == 5 && d1 == 1 ? view_index::UMBRA
                                                 : view_index::PENUMBRA;
       EXPECT_EQ(indexAt(*regionsAll, b, x, y), all);
@@ -184,7 +193,8 @@ TEST(TeachingViews, FlagsAreThePaperStepFourLevels) {
         if (box.object[i] < 0) {
           EXPECT_EQ(got, 255u);
         } else if (box.object[i] == caster) {
-          EXPECT_EQ(got, vol.lit[std::size_t(box.face[i])] ? view_index::CASTER_LIT : view_index::CASTER_DARK);
+          EXPECT_EQ(got, vol.lit[std::size_t(box.face[i])] ? view_index::CASTER_LIT
+                                                           : view_index::CASTER_DARK);
         } else {
           const bool sf = (box.flags[box.record(light, i)] & SF_EXISTS) && box.sfLevel(light, i);
           const bool sb = (box.flags[box.record(light, i)] & SB_EXISTS) && box.sbLevel(light, i);
@@ -222,8 +232,9 @@ void throughDevice(DeviceLayout layout) {
   options.layout = layout;
   options.indexCoder = view.get();
   ASSERT_FALSE(boxWriterRefusal(64, 48, options));
-  grinnell::device::Device device(layout == DeviceLayout::Default ? grinnell::device::Config::standard()
-                                                                  : grinnell::device::Config::maryland());
+  grinnell::device::Device device(layout == DeviceLayout::Default
+                                      ? grinnell::device::Config::standard()
+                                      : grinnell::device::Config::maryland());
   grinnell::device::DeviceSink sink(device);
   BoxWriter writer(sink, options);
   writer.startFrame(64, 48);
@@ -236,7 +247,8 @@ void throughDevice(DeviceLayout layout) {
   for (const BufferBox& b : r.boxes.boxes) {
     const std::uint64_t before = writer.words();
     writer.writeBox(BoxPlace{0, b.rect}, b);
-    EXPECT_EQ(writer.words() - before, 9u + std::uint64_t(b.height()) * std::uint64_t(b.width() + 1));
+    EXPECT_EQ(writer.words() - before,
+              9u + std::uint64_t(b.height()) * std::uint64_t(b.width() + 1));
   }
   ASSERT_TRUE(writer.ok()) << writer.error();
   EXPECT_EQ(device.counters().totalEvents(), 0u);
@@ -269,10 +281,12 @@ TEST(TeachingViews, WriterRefusals) {
   BoxWriterOptions o;
   o.indexCoder = view.get();
   o.encoding = BoxEncoding::ByteUnpacker;
-  EXPECT_EQ(boxWriterRefusal(64, 48, o), "a false-colour view is sent one index per WID word (no --unpacker)");
+  EXPECT_EQ(boxWriterRefusal(64, 48, o),
+            "a false-colour view is sent one index per WID word (no --unpacker)");
   o.encoding = BoxEncoding::PerPixel;
   o.colourMap = ColourMapKind::Gamma;
-  EXPECT_EQ(boxWriterRefusal(64, 48, o), "a false-colour view loads its own palette into the colour maps (no --lut)");
+  EXPECT_EQ(boxWriterRefusal(64, 48, o),
+            "a false-colour view loads its own palette into the colour maps (no --lut)");
 }
 
 // The coder as tempus render --view and the page put it into the box writer: the map of the
@@ -318,11 +332,12 @@ TEST(VolumesWireframe, TheVolumesAskedForInOrder) {
   ASSERT_TRUE(caster) << error;
   const auto expected = [&](int light, int point) {
     std::vector<DeviceSegment> out =
-        solidWireframe(geometry.solids[geometry.volumeIndex(*caster, light, point)].solid, scene.camera,
-                       scene.width, scene.height);
+        solidWireframe(geometry.solids[geometry.volumeIndex(*caster, light, point)].solid,
+                       scene.camera, scene.width, scene.height);
     EXPECT_FALSE(out.empty());
     const SceneLight& l = scene.lights[std::size_t(light)];
-    for (const DeviceSegment& s : pointMarker(l.points[std::size_t(point)], scene.camera, scene.width, scene.height)) {
+    for (const DeviceSegment& s :
+         pointMarker(l.points[std::size_t(point)], scene.camera, scene.width, scene.height)) {
       out.push_back(s);
     }
     return out;
@@ -330,7 +345,8 @@ TEST(VolumesWireframe, TheVolumesAskedForInOrder) {
   const auto same = [](const std::vector<DeviceSegment>& a, const std::vector<DeviceSegment>& b) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i) {
-      if (a[i].x0 != b[i].x0 || a[i].y0 != b[i].y0 || a[i].x1 != b[i].x1 || a[i].y1 != b[i].y1) return false;
+      if (a[i].x0 != b[i].x0 || a[i].y0 != b[i].y0 || a[i].x1 != b[i].x1 || a[i].y1 != b[i].y1)
+        return false;
     }
     return true;
   };

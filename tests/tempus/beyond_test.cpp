@@ -59,7 +59,8 @@ void expectUnionEqualsRayCast(SceneFixture& fx) {
   for (const auto& c : closedParts)
     for (const SceneLight& l : scene.lights)
       for (const Vec3& p : l.points) {
-        planes.push_back(l.atInfinity() ? sup::shadowPlanesAtInfinity(c, l.direction) : sup::shadowPlanes(c, p));
+        planes.push_back(l.atInfinity() ? sup::shadowPlanesAtInfinity(c, l.direction)
+                                        : sup::shadowPlanes(c, p));
       }
   const double scale = std::max(1.0, scene.bounds.diagonal());
   int compared = 0, excluded = 0, shadowed = 0;
@@ -95,8 +96,8 @@ void expectUnionEqualsRayCast(SceneFixture& fx) {
         const bool sameBits = want == bits;
         if ((got != count || !sameBits) && !near) {
           bad = true;
-          ADD_FAILURE() << "cell (" << x << ", " << y << ") object " << b.object[i] << " light " << l
-                        << ": darkness " << got << ", ray cast " << count;
+          ADD_FAILURE() << "cell (" << x << ", " << y << ") object " << b.object[i] << " light "
+                        << l << ": darkness " << got << ", ray cast " << count;
         }
       }
       (void)bad;
@@ -165,8 +166,9 @@ TEST(Beyond, CountingWithVolumesCrossingTheNearPlane) {
 TEST(Beyond, PastedOpenSurfacesCastLikeFlatSolids) {
   SceneFixture fx(96, 96);
   fx.floor(24.0);
-  auto& sheet = fx.add("sheet", surfsup::primitives::rectangle(2, 1.5),
-                       testing::translate({0, 0, 2}) * glm::rotate(glm::dmat4(1.0), 0.3, Vec3(1, 0, 0)));
+  auto& sheet =
+      fx.add("sheet", surfsup::primitives::rectangle(2, 1.5),
+             testing::translate({0, 0, 2}) * glm::rotate(glm::dmat4(1.0), 0.3, Vec3(1, 0, 0)));
   sheet.castsShadows = true;
   sheet.castsGiven = true;
   fx.camera({2, -8, 6}, {0, 0, 0}, 50.0);
@@ -247,8 +249,8 @@ TEST(Beyond, StratifiedSetsBeatRandomOnes) {
       err[s] = std::sqrt(sq / k);
     }
     const double bound = 1.5 * std::sqrt(var / count / n);
-    std::printf("n = %d: random %.5f (bound %.5f), stratified %.5f (ratio %.2f)\n", n, err[0], bound,
-                err[1], err[1] / err[0]);
+    std::printf("n = %d: random %.5f (bound %.5f), stratified %.5f (ratio %.2f)\n", n, err[0],
+                bound, err[1], err[1] / err[0]);
     EXPECT_LE(err[0], bound) << n;
     if (n >= 64) {
       EXPECT_LE(err[1], 0.7 * err[0]) << n;
@@ -278,7 +280,8 @@ TEST(Beyond, MaxAndUnionDifferExactlyWhereTheoryPutsIt) {
   const auto& pts = rm.scene.lights[0].points;
   std::vector<sup::ShadowPlanes> planes;
   for (int c = 1; c <= 2; ++c)
-    for (const Vec3& p : pts) planes.push_back(sup::shadowPlanes(rm.scene.objects[std::size_t(c)].mesh, p));
+    for (const Vec3& p : pts)
+      planes.push_back(sup::shadowPlanes(rm.scene.objects[std::size_t(c)].mesh, p));
   int differing = 0, onlyOne = 0;
   for (int y = 0; y < 96; ++y)
     for (int x = 0; x < 96; ++x) {
@@ -355,7 +358,8 @@ TEST(Beyond, TransparentCastersAttenuateByTheirTransmittance) {
   EXPECT_GT(two, 50);
   // Without attenuation the same sheets block fully.
   SceneFixture opaque = fx;
-  std::erase_if(opaque.table.options, [](const auto& o) { return o.name == "transparent-shadows"; });
+  std::erase_if(opaque.table.options,
+                [](const auto& o) { return o.name == "transparent-shadows"; });
   testing::Frame g;
   testing::renderInto(opaque.build(), g);
   EXPECT_EQ(g.dl(0, 32, 32), 1);
@@ -368,8 +372,9 @@ TEST(Beyond, AttenuationAndPerPointShadingNeedTheUnionFusion) {
   fx.camera({0, -8, 6}, {0, 0, 0});
   fx.squareLight("L", 1.0, {0, 0, 6}, 8);
   fx.option("light-shading", "points");
-  EXPECT_NE(fx.buildErrors().find("option light-shading points needs the set of blocked point sources of every "
-                                  "cell: add 'option fusion union'"),
+  EXPECT_NE(fx.buildErrors().find(
+                "option light-shading points needs the set of blocked point sources of every "
+                "cell: add 'option fusion union'"),
             std::string::npos);
 }
 
@@ -423,7 +428,8 @@ TEST(Beyond, PerPointShadingSumsTheUnblockedPointSources) {
 SceneFixture terminatorScene(bool smooth, bool blocker) {
   SceneFixture fx;
   surfsup::Diagnostics d;
-  EXPECT_TRUE(surfsup::load(std::string(TEMPUS_SOURCE_DIR) + "/scenes/beyond/terminator.surf", fx.table, d))
+  EXPECT_TRUE(
+      surfsup::load(std::string(TEMPUS_SOURCE_DIR) + "/scenes/beyond/terminator.surf", fx.table, d))
       << d.str();
   for (surfsup::Instance& inst : fx.table.instances) {
     if (inst.name != "ball") continue;
@@ -470,8 +476,10 @@ TerminatorCodes compareWithPhong(SceneFixture& fx) {
   std::vector<surfsup::Polyhedron> others;
   std::vector<sup::ShadowPlanes> planes;
   for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-    if (scene.objects[o].name == "ball") ball = int(o);
-    else if (scene.objects[o].casts) others.push_back(scene.objects[o].mesh);
+    if (scene.objects[o].name == "ball")
+      ball = int(o);
+    else if (scene.objects[o].casts)
+      others.push_back(scene.objects[o].mesh);
   }
   for (const auto& c : others) planes.push_back(sup::shadowPlanes(c, scene.lights[0].position));
   const sup::CasterSet blockers(sup::facePolygons(others));
@@ -491,7 +499,8 @@ TerminatorCodes compareWithPhong(SceneFixture& fx) {
         ++t.blocked;
         continue;
       }
-      const Vec3 want = unshadowedPhong(scene, scene.objects[std::size_t(ball)].material, b.P[i], b.N[i]);
+      const Vec3 want =
+          unshadowedPhong(scene, scene.objects[std::size_t(ball)].material, b.P[i], b.N[i]);
       int loss = 0, off = 0;
       for (int k = 0; k < 3; ++k) {
         const int code = encode8(b.intensity[i][k]), wanted = encode8(want[k]);
@@ -516,9 +525,10 @@ TEST(Beyond, SmoothTerminatorGivesThePhongValueOnACoarseSphere) {
   const TerminatorCodes s = compareWithPhong(smooth);
   SceneFixture faces = terminatorScene(false, true);
   const TerminatorCodes f = compareWithPhong(faces);
-  std::printf("smooth: %d sphere cells, %d blocked by the box, %d compared, %d off by more than 1\n"
-              "faces: %d darker by more than 1 code, by up to %d\n",
-              s.sphereCells, s.blocked, s.compared, s.offByMoreThanOne, f.darker, f.worst);
+  std::printf(
+      "smooth: %d sphere cells, %d blocked by the box, %d compared, %d off by more than 1\n"
+      "faces: %d darker by more than 1 code, by up to %d\n",
+      s.sphereCells, s.blocked, s.compared, s.offByMoreThanOne, f.darker, f.worst);
   EXPECT_GT(s.compared, 10000);
   EXPECT_GT(s.blocked, 100);
   EXPECT_EQ(s.offByMoreThanOne, 0);
@@ -574,8 +584,9 @@ TEST(Beyond, InspectTracesTheTerminatorAsItIsDecided) {
 TEST(Beyond, SmoothTerminatorIsNotForCountedVolumes) {
   SceneFixture fx = terminatorScene(true, false);
   fx.option("volumes", "counting");
-  EXPECT_NE(fx.buildErrors().find("option terminator smooth decides a caster's own cells by their normals, which "
-                                  "'option volumes counting' decides by counting: give only one of them"),
+  EXPECT_NE(fx.buildErrors().find(
+                "option terminator smooth decides a caster's own cells by their normals, which "
+                "'option volumes counting' decides by counting: give only one of them"),
             std::string::npos);
 }
 

@@ -70,7 +70,8 @@ std::vector<std::uint8_t> planes(const Device& d) {
 
 // Fills every channel of the whole memory with `value` (a 512 x 512 rectangle, LSM = value).
 void fillMemory(Device& d, unsigned value) {
-  const std::vector<Word> fill = {0100017, Word(010000 | value), 024040, 026000, 044000, 064000, 050777, 072777};
+  const std::vector<Word> fill = {
+      0100017, Word(010000 | value), 024040, 026000, 044000, 064000, 050777, 072777};
   d.execute(std::span<const Word>(fill));
 }
 
@@ -116,7 +117,9 @@ void checkBoxesWriteOnlyTheirPixels(DeviceLayout layout) {
   }
 }
 
-TEST(BoxWriterDevice, EachBoxWritesExactlyItsOwnPixels) { checkBoxesWriteOnlyTheirPixels(DeviceLayout::Default); }
+TEST(BoxWriterDevice, EachBoxWritesExactlyItsOwnPixels) {
+  checkBoxesWriteOnlyTheirPixels(DeviceLayout::Default);
+}
 TEST(BoxWriterDevice, EachMarylandBoxWritesExactlyItsOwnPixels) {
   checkBoxesWriteOnlyTheirPixels(DeviceLayout::Maryland);
 }
@@ -177,11 +180,11 @@ TEST(BoxWriterDevice, PrologueMakesThePictureIndependentOfEarlierState) {
   const DeviceRender clean = renderThroughDevice(room(), {});
   Device d(grinnell::device::Config::standard());
   fillMemory(d, 07777);
-  const std::vector<Word> mess = {0120020, 0140001,            // grey mode
-                                  0120200, 0140012,            // zoom on, x4
-                                  0120004, 0140017,            // all cursors visible
-                                  0120040, 0136000, 0150017,   // map entry 0 := 017
-                                  0120000, 034040, 034040};    // scroll down twice
+  const std::vector<Word> mess = {0120020, 0140001,           // grey mode
+                                  0120200, 0140012,           // zoom on, x4
+                                  0120004, 0140017,           // all cursors visible
+                                  0120040, 0136000, 0150017,  // map entry 0 := 017
+                                  0120000, 034040,  034040};  // scroll down twice
   d.execute(std::span<const Word>(mess));
   d.execute(std::span<const Word>(clean.words.words));
   EXPECT_EQ(testing::videoWindow(d, 160, 120), clean.direct);

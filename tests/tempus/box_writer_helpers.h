@@ -54,7 +54,8 @@ inline Scene loadTestScene(const std::string& name, const SceneOverrides& overri
 
 // The W x H window of the video output whose bottom-left is device (0, 0), row 0 at the top: what
 // `tempus render` writes to the file.
-inline std::vector<std::uint8_t> videoWindow(const grinnell::device::Device& device, int width, int height) {
+inline std::vector<std::uint8_t> videoWindow(const grinnell::device::Device& device, int width,
+                                             int height) {
   const grinnell::device::VideoFrame f = device.video();
   std::vector<std::uint8_t> out;
   for (int row = f.height - height; row < f.height; ++row) {

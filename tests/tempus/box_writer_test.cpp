@@ -29,8 +29,14 @@ std::vector<Word> designBox(const PixelRect& r, int imageHeight) {
   std::vector<Word> out;
   const unsigned bottom = unsigned(imageHeight - r.y1);
   for (int ch = 0; ch < 3; ++ch) {
-    const std::vector<unsigned> setUp = {0100000u | (1u << ch), 017777, 024040, 026002, 050001,
-                                         070001, 054000u | unsigned(r.x0), 044000u | unsigned(r.x0),
+    const std::vector<unsigned> setUp = {0100000u | (1u << ch),
+                                         017777,
+                                         024040,
+                                         026002,
+                                         050001,
+                                         070001,
+                                         054000u | unsigned(r.x0),
+                                         044000u | unsigned(r.x0),
                                          064000u | bottom};
     for (unsigned w : setUp) out.push_back(Word(w));
     for (int y = r.y1 - 1; y >= r.y0; --y) {
@@ -41,7 +47,8 @@ std::vector<Word> designBox(const PixelRect& r, int imageHeight) {
   return out;
 }
 
-WordBuffer writeOne(const PixelRect& r, int width, int height, const BoxWriterOptions& options, int index = 7) {
+WordBuffer writeOne(const PixelRect& r, int width, int height, const BoxWriterOptions& options,
+                    int index = 7) {
   WordBuffer buffer;
   BoxWriter writer(buffer, options);
   writer.startFrame(width, height);
@@ -92,14 +99,15 @@ TEST(BoxWriterWords, MarylandIsOnePassOfPackedPixels) {
   const WordBuffer b = writeOne(r, 64, 48, o);
   ASSERT_EQ(b.words.size(), 9u + 20 * (24 + 1));
   EXPECT_EQ(BoxWriter::boxWords(24, 20, o), b.words.size());
-  const std::vector<Word> setUp = {0100003, 017777, 024040, 026002, 050001, 070001, 054020, 044020,
-                                   Word(064000 | (48 - 20))};
+  const std::vector<Word> setUp = {
+      0100003, 017777, 024040, 026002, 050001, 070001, 054020, 044020, Word(064000 | (48 - 20))};
   EXPECT_EQ(std::vector<Word>(b.words.begin(), b.words.begin() + 9), setUp);
   std::size_t i = 9;
   for (int y = r.y1 - 1; y >= r.y0; --y) {
     for (int x = r.x0; x < r.x1; ++x, ++i) {
       // Blue 11-8, green 7-4, red 3-0: the top four bits of each code.
-      const unsigned want = ((codeAt(x, y, 2) >> 4) << 8) | ((codeAt(x, y, 1) >> 4) << 4) | (codeAt(x, y, 0) >> 4);
+      const unsigned want =
+          ((codeAt(x, y, 2) >> 4) << 8) | ((codeAt(x, y, 1) >> 4) << 4) | (codeAt(x, y, 0) >> 4);
       ASSERT_EQ(b.words[i], Word(want)) << "pixel " << x << "," << y;
     }
     EXPECT_EQ(b.words[i++], Word(034011));
@@ -159,7 +167,8 @@ TEST(BoxWriterWords, CodesComeFromEncode8) {
   ASSERT_EQ(b.words.size(), 3u * (9 + 5));
   for (int ch = 0; ch < 3; ++ch) {
     for (int x = 0; x < 4; ++x) {
-      EXPECT_EQ(b.words[std::size_t(ch) * 14 + 9 + std::size_t(x)], Word(encode8(values[std::size_t(x)][ch])));
+      EXPECT_EQ(b.words[std::size_t(ch) * 14 + 9 + std::size_t(x)],
+                Word(encode8(values[std::size_t(x)][ch])));
     }
   }
   // Hand-derived: 0.5 -> lrint(127.5) = 128 (half to even), 0.998 -> 254, NaN -> 0, 7 -> 255.
@@ -188,7 +197,8 @@ TEST(BoxWriterPrologue, DefaultConfiguration) {
   EXPECT_EQ(p[2], Word(0136000));
   for (unsigned i = 0; i < 256; ++i) ASSERT_EQ(p[3 + i], Word(0150000 | i));
   // The video path: colour mode, cursors hidden, zoom off, deselect, scroll home.
-  const std::vector<Word> video = {0120020, 0140000, 0120004, 0140000, 0120200, 0140000, 0120000, 034020};
+  const std::vector<Word> video = {0120020, 0140000, 0120004, 0140000,
+                                   0120200, 0140000, 0120000, 034020};
   EXPECT_EQ(std::vector<Word>(p.begin() + 259, p.begin() + 267), video);
   // The erase: every channel, LSM 0, Z on, a rectangle from (0, 0) to (63, 47) drawn by GWRITE.
   const std::vector<Word> erase = {0100017, 010000, 024040, 026000, 044000, 064000, 050077, 072057};
@@ -224,8 +234,8 @@ TEST(BoxWriterPrologue, MarylandConfiguration) {
   EXPECT_EQ(BoxWriter::prologueWords(o), p.size());
   EXPECT_EQ(p[2], Word(0130000));  // LPA 0 of the 4096-entry table
   for (unsigned i = 0; i < 4096; ++i) ASSERT_EQ(p[3 + i], Word(0150000 | i));
-  const std::vector<Word> tail = {0120020, 0140000, 0120004, 0140000, 0120000, 034020,
-                                  0100007, 010000, 024040, 026000, 044000, 064000, 050077, 072057};
+  const std::vector<Word> tail = {0120020, 0140000, 0120004, 0140000, 0120000, 034020, 0100007,
+                                  010000,  024040,  026000,  044000,  064000,  050077, 072057};
   EXPECT_EQ(std::vector<Word>(p.begin() + 4099, p.end()), tail);
 }
 
@@ -280,7 +290,8 @@ TEST(BoxWriterFrame, MarksPrecedeEachBoxAndCountsAddUp) {
     const PixelRect& rect = r.order[k].rect;
     const auto& m = r.words.marks[k];
     EXPECT_EQ(m.wordOffset, expected);
-    EXPECT_EQ(m.box, (BoxMark{r.order[k].index, rect.x0, rect.y0, rect.x1 - rect.x0, rect.y1 - rect.y0}));
+    EXPECT_EQ(m.box,
+              (BoxMark{r.order[k].index, rect.x0, rect.y0, rect.x1 - rect.x0, rect.y1 - rect.y0}));
     expected += BoxWriter::boxWords(rect.x1 - rect.x0, rect.y1 - rect.y0, {});
   }
   EXPECT_EQ(r.words.words.size(), expected);

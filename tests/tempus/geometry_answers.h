@@ -49,7 +49,8 @@ inline bool insideConvex2d(const std::vector<glm::dvec2>& poly, glm::dvec2 p) {
 
 // Andrew's monotone chain.
 inline std::vector<glm::dvec2> hull2d(std::vector<glm::dvec2> pts) {
-  std::sort(pts.begin(), pts.end(), [](auto a, auto b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(pts.begin(), pts.end(),
+            [](auto a, auto b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   std::vector<glm::dvec2> h(2 * pts.size());
   std::size_t k = 0;
   const auto cross = [](glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) {

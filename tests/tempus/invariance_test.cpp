@@ -16,7 +16,8 @@ SceneFixture busyScene() {
   fx.floor(30.0);
   fx.box("a", {2, 2, 2});
   fx.box("b", {1, 3, 1}, 2.5, 1.0);
-  auto& s = fx.add("ball", surfsup::primitives::sphere(8, 12, 0.8), testing::translate({-2.5, -1, 2.5}));
+  auto& s =
+      fx.add("ball", surfsup::primitives::sphere(8, 12, 0.8), testing::translate({-2.5, -1, 2.5}));
   s.material.specular = 0.5;
   auto& glass = fx.box("glass", {1.5, 0.2, 1.5}, 0.5, -2.5);
   glass.material.transmittance = 0.5;
@@ -85,8 +86,10 @@ TEST(Invariance, SmoothTerminatorBoxSizeAndThreadsChangeNoByte) {
         o.boxSize = box;
         Frame f;
         renderInto(fx.build(o), f, threads);
-        EXPECT_EQ(f.image.rgb(), reference.image.rgb()) << fusion << " box " << box << " threads " << threads;
-        EXPECT_TRUE(sameRecords(f, reference)) << fusion << " box " << box << " threads " << threads;
+        EXPECT_EQ(f.image.rgb(), reference.image.rgb())
+            << fusion << " box " << box << " threads " << threads;
+        EXPECT_TRUE(sameRecords(f, reference))
+            << fusion << " box " << box << " threads " << threads;
       }
     }
     Frame exact;

@@ -23,7 +23,8 @@ namespace sup = tests::support;
 SceneFixture openWallScene(const std::string& name) {
   SceneFixture fx;
   surfsup::Diagnostics d;
-  EXPECT_TRUE(surfsup::load(std::string(TEMPUS_SOURCE_DIR) + "/tests/programs/scenes/" + name, fx.table, d))
+  EXPECT_TRUE(
+      surfsup::load(std::string(TEMPUS_SOURCE_DIR) + "/tests/programs/scenes/" + name, fx.table, d))
       << d.str();
   return fx;
 }
@@ -92,10 +93,11 @@ TEST(OpenSurfaces, LightThroughAnOpenWallIsSaidOnce) {
   const Crossings c = rayCast(w, wall);
   EXPECT_GT(c.facing, 1000) << c.rays;
   EXPECT_EQ(w.passedThrough, std::vector<int>{wall});
-  EXPECT_NE(w.notes.find("open_wall.surf:5:1: note: light passes through the open surface 'wall', which "
-                         "casts no shadow unless asked: to make it cast, give its instance 'casts on' "
-                         "with 'option open-casters paste', or make it a closed solid (a thin box)\n"),
-            std::string::npos)
+  EXPECT_NE(
+      w.notes.find("open_wall.surf:5:1: note: light passes through the open surface 'wall', which "
+                   "casts no shadow unless asked: to make it cast, give its instance 'casts on' "
+                   "with 'option open-casters paste', or make it a closed solid (a thin box)\n"),
+      std::string::npos)
       << w.notes;
   EXPECT_EQ(w.notes.find("note:"), w.notes.rfind("note:"));  // one note
   // The floor, open too, is crossed by no ray: it is not named.
@@ -141,14 +143,16 @@ TEST(OpenSurfaces, AWallAskedToCastOrToldNotToIsNotNamed) {
 // paper's volumes refuse, so the note adds the counted volumes; and that advice renders.
 TEST(OpenSurfaces, AScreenOfTwoFacesNeedsCountedVolumesToo) {
   surfsup::Polyhedron screen;
-  screen.vertices = {{1, -1.5, 0}, {1.6, 0, 0}, {1, 1.5, 0}, {1, 1.5, 3}, {1.6, 0, 3}, {1, -1.5, 3}};
+  screen.vertices = {{1, -1.5, 0}, {1.6, 0, 0}, {1, 1.5, 0},
+                     {1, 1.5, 3},  {1.6, 0, 3}, {1, -1.5, 3}};
   screen.faces = {{{0, 1, 4, 5}, {}}, {{1, 2, 3, 4}, {}}};
   SceneFixture fx = openWallScene("open_wall_parts.surf");
   fx.add("screen", screen);
   const Watched w = renderWatched(fx);
   EXPECT_EQ(w.passedThrough, std::vector<int>{objectNamed(w.scene, "screen")});
-  EXPECT_NE(w.notes.find("give its instance 'casts on' with 'option open-casters paste' and 'option volumes "
-                         "counting', or make it a closed solid"),
+  EXPECT_NE(w.notes.find(
+                "give its instance 'casts on' with 'option open-casters paste' and 'option volumes "
+                "counting', or make it a closed solid"),
             std::string::npos)
       << w.notes;
   fx.table.instances.back().castsShadows = true;

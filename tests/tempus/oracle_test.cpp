@@ -47,8 +47,10 @@ Comparison compareWithRayCaster(const Scene& scene, const CollectSink& sink) {
   for (int ci : casters) {
     for (const SceneLight& l : scene.lights) {
       for (const Vec3& p : l.points) {
-        planes.push_back(l.atInfinity() ? sup::shadowPlanesAtInfinity(scene.objects[std::size_t(ci)].mesh, l.direction)
-                                        : sup::shadowPlanes(scene.objects[std::size_t(ci)].mesh, p));
+        planes.push_back(
+            l.atInfinity()
+                ? sup::shadowPlanesAtInfinity(scene.objects[std::size_t(ci)].mesh, l.direction)
+                : sup::shadowPlanes(scene.objects[std::size_t(ci)].mesh, p));
       }
     }
   }
@@ -81,7 +83,8 @@ Comparison compareWithRayCaster(const Scene& scene, const CollectSink& sink) {
           want = std::max(want, count);
         }
         anyShadow |= want > 0;
-        const int got = (b.flags[b.record(int(l), i)] & SF_EXISTS) ? int(b.darkness[b.record(int(l), i)]) : 0;
+        const int got =
+            (b.flags[b.record(int(l), i)] & SF_EXISTS) ? int(b.darkness[b.record(int(l), i)]) : 0;
         if (got != want) {
           mismatch = true;
           if (!near) {
@@ -260,7 +263,8 @@ TEST(Oracle, ACubeLightShinesThroughItsOwnBody) {
   const surfsup::Polyhedron& body = fx.table.lights[0].shape;
   const sup::CasterSet caster(sup::facePolygons(scene.objects[1].mesh));
   const sup::CasterSet cube(sup::facePolygons(body));
-  const sup::CasterSet both(sup::facePolygons(std::vector<surfsup::Polyhedron>{scene.objects[1].mesh, body}));
+  const sup::CasterSet both(
+      sup::facePolygons(std::vector<surfsup::Polyhedron>{scene.objects[1].mesh, body}));
   const std::vector<Vec3>& points = scene.lights[0].points;
   std::vector<sup::ShadowPlanes> planes;
   for (const Vec3& p : points) planes.push_back(sup::shadowPlanes(scene.objects[1].mesh, p));
@@ -276,7 +280,8 @@ TEST(Oracle, ACubeLightShinesThroughItsOwnBody) {
       const Vec3 P = b.P[i];
       const int dl = (b.flags[i] & SF_EXISTS) ? int(b.darkness[i]) : 0;
       bool near = false;
-      for (const auto& sp : planes) near |= sup::distanceToNearestSideFace(P, sp) < EXCLUSION_RELATIVE * scale;
+      for (const auto& sp : planes)
+        near |= sup::distanceToNearestSideFace(P, sp) < EXCLUSION_RELATIVE * scale;
       if (!near) {
         EXPECT_EQ(dl, sup::blockedCount(P, points, caster)) << x << ", " << y;
         ++floorCells;
@@ -285,7 +290,8 @@ TEST(Oracle, ACubeLightShinesThroughItsOwnBody) {
       // The cube's own body would hide some of its points from every cell of the floor.
       const int self = sup::blockedCount(P, points, cube);
       ASSERT_GT(self, 0) << x << ", " << y;
-      const double selfBlocking = double(sup::blockedCount(P, points, both) - self) / double(n - self);
+      const double selfBlocking =
+          double(sup::blockedCount(P, points, both) - self) / double(n - self);
       const double difference = std::abs(double(dl) / n - selfBlocking);
       sum += difference;
       most = std::max(most, difference);
@@ -294,8 +300,10 @@ TEST(Oracle, ACubeLightShinesThroughItsOwnBody) {
   }
   ASSERT_GT(penumbra, 500);
   const double mean = sum / penumbra;
-  std::printf("%d floor cells compared; %d in the penumbra: fractions differ by %.4f on average, "
-              "%.4f at most\n", floorCells, penumbra, mean, most);
+  std::printf(
+      "%d floor cells compared; %d in the penumbra: fractions differ by %.4f on average, "
+      "%.4f at most\n",
+      floorCells, penumbra, mean, most);
   EXPECT_GT(floorCells, 9000);
   EXPECT_NEAR(mean, 0.097, 0.0005);
   EXPECT_NEAR(most, 0.300, 0.0005);

@@ -189,7 +189,8 @@ TEST(PaperShadows, RecordsOfOneVolume) {
   fx.floor(24.0);
   fx.box("caster", {2, 2, 2});
   // A floating receiver in front of the volume, casting nothing.
-  auto& front = fx.add("front", surfsup::primitives::box(0.8, 0.8, 0.5), testing::translate({0, -5, 1.25}));
+  auto& front =
+      fx.add("front", surfsup::primitives::box(0.8, 0.8, 0.5), testing::translate({0, -5, 1.25}));
   front.castsShadows = false;
   fx.camera({0, -12, 3}, {0, 0, 1}, 45.0);
   fx.pointLight("lamp", {0, 0, 8});
@@ -223,7 +224,10 @@ TEST(PaperShadows, RecordsOfOneVolume) {
           continue;
         }
         const double t = num / den;
-        if (den < 0.0) t0 = std::max(t0, t); else t1 = std::min(t1, t);
+        if (den < 0.0)
+          t0 = std::max(t0, t);
+        else
+          t1 = std::min(t1, t);
       }
       const double t = 1.0 / box.w[i];
       const double margin = 1e-6 * t;
@@ -264,9 +268,21 @@ TEST(PaperShadows, CasterOwnFaces) {
     int n;
   };
   const std::vector<Case> cases = {
-      {"figure 6", [](SceneFixture& fx) { fx.pointLight("p", {0, 0, 8}); }, 1},
-      {"figure 7", [](SceneFixture& fx) { fx.squareLight("L", 1.414, {0, 0, 8}, 10, surfsup::Sampling::Random, 3); }, 10},
-      {"infinity -z", [](SceneFixture& fx) { fx.infiniteLight("sun", {0, 0, -1}); }, 1},
+      {"figure 6",
+       [](SceneFixture& fx) {
+         fx.pointLight("p", {0, 0, 8});
+       },
+       1},
+      {"figure 7",
+       [](SceneFixture& fx) {
+         fx.squareLight("L", 1.414, {0, 0, 8}, 10, surfsup::Sampling::Random, 3);
+       },
+       10},
+      {"infinity -z",
+       [](SceneFixture& fx) {
+         fx.infiniteLight("sun", {0, 0, -1});
+       },
+       1},
   };
   for (const Case& c : cases) {
     SceneFixture fx(128, 128);
@@ -284,7 +300,7 @@ TEST(PaperShadows, CasterOwnFaces) {
         if (o == 1 && face == 1) {  // the top face
           ++top;
           ASSERT_EQ(f.dl(0, x, y), 0) << c.name << " " << x << "," << y;
-        } else if (o == 1) {        // a side face, turned from every point source
+        } else if (o == 1) {  // a side face, turned from every point source
           ++sides;
           ASSERT_EQ(f.dl(0, x, y), c.n) << c.name << " " << x << "," << y;
         } else if (o == 0 && c.n == 1 && std::string(c.name) == "infinity -z") {
@@ -309,7 +325,8 @@ TEST(PaperShadows, SourcesAtInfinityAlongAxesHaveNoSpeckle) {
     fx.box("box", {2, 2, 2});
     // A wall in the plane y = -5 facing +y, struck face-on by the -y rays.
     fx.add("wall", surfsup::primitives::rectangle(12.0, 6.0),
-           testing::translate({0, -5, 3}) * glm::rotate(glm::dmat4(1.0), glm::radians(-90.0), Vec3(1, 0, 0)));
+           testing::translate({0, -5, 3}) *
+               glm::rotate(glm::dmat4(1.0), glm::radians(-90.0), Vec3(1, 0, 0)));
     fx.camera({6, 6, 7}, {0, -2, 1}, 60.0);
     fx.infiniteLight("sun", dir);
     Frame f;

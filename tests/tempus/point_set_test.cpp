@@ -87,7 +87,8 @@ TEST(PointSet, LatticeIsCellCentres) {
   std::vector<glm::dvec2> got;
   for (const auto& p : *pts) got.push_back({p.x, p.y});
   // Centres of a 2 x 2 grid over [-2, 2]^2.
-  for (glm::dvec2 want : {glm::dvec2{-1, -1}, glm::dvec2{1, -1}, glm::dvec2{-1, 1}, glm::dvec2{1, 1}}) {
+  for (glm::dvec2 want :
+       {glm::dvec2{-1, -1}, glm::dvec2{1, -1}, glm::dvec2{-1, 1}, glm::dvec2{1, 1}}) {
     bool found = false;
     for (auto g : got) found |= glm::length(g - want) < 1e-12;
     EXPECT_TRUE(found) << want.x << "," << want.y;

@@ -14,7 +14,9 @@ std::vector<int> coverage(const std::vector<std::vector<glm::dvec2>>& polys, con
   for (const auto& p : polys) {
     ScreenPolygon sp;
     if (!makeScreenPolygon(p, DepthPlane{0, 0, 1}, sp)) continue;
-    rasterize(sp, r, [&](int x, int y, double) { ++count[std::size_t((y - r.y0) * (r.x1 - r.x0) + (x - r.x0))]; });
+    rasterize(sp, r, [&](int x, int y, double) {
+      ++count[std::size_t((y - r.y0) * (r.x1 - r.x0) + (x - r.x0))];
+    });
   }
   return count;
 }
@@ -56,7 +58,8 @@ TEST(Raster, RandomFanAroundSharedVerticesHasNoGapsOrOverlaps) {
     for (int i = 28; i >= 0; i -= 4) rim.push_back({0.5 + i, 32.5});
     for (int i = 28; i >= 4; i -= 4) rim.push_back({0.5, 0.5 + i});
     std::vector<std::vector<glm::dvec2>> fan;
-    for (std::size_t i = 0; i < rim.size(); ++i) fan.push_back({centre, rim[i], rim[(i + 1) % rim.size()]});
+    for (std::size_t i = 0; i < rim.size(); ++i)
+      fan.push_back({centre, rim[i], rim[(i + 1) % rim.size()]});
     const PixelRect r{0, 0, 34, 34};
     const auto count = coverage(fan, r);
     const auto whole = coverage({{rim[0], rim[8], rim[16], rim[24]}}, r);
@@ -89,7 +92,8 @@ TEST(Raster, SpansEqualTheExactTestAtEveryCentre) {
     std::vector<glm::dvec2> pts;
     for (int k = 0; k < 6; ++k) pts.push_back({u(rng), u(rng)});
     if (trial % 3 == 0) pts.push_back({pts[0].x + 30.0, pts[0].y + 1e-9});
-    std::sort(pts.begin(), pts.end(), [](auto a, auto b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    std::sort(pts.begin(), pts.end(),
+              [](auto a, auto b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
     std::vector<glm::dvec2> hull;
     const auto cross = [](glm::dvec2 o, glm::dvec2 a, glm::dvec2 b) {
       return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
@@ -98,7 +102,8 @@ TEST(Raster, SpansEqualTheExactTestAtEveryCentre) {
       const std::size_t start = hull.size();
       for (std::size_t i = 0; i < pts.size(); ++i) {
         const glm::dvec2 p = pass == 0 ? pts[i] : pts[pts.size() - 1 - i];
-        while (hull.size() >= start + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0) hull.pop_back();
+        while (hull.size() >= start + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0)
+          hull.pop_back();
         hull.push_back(p);
       }
       hull.pop_back();
@@ -120,7 +125,8 @@ TEST(Raster, SpansEqualTheExactTestAtEveryCentre) {
 
 TEST(Raster, ClipRectangleLimitsCoverageAndDepthComesFromThePlane) {
   ScreenPolygon sp;
-  ASSERT_TRUE(makeScreenPolygon({{0, 0}, {100, 0}, {100, 100}, {0, 100}}, DepthPlane{0.5, 0.25, 2.0}, sp));
+  ASSERT_TRUE(
+      makeScreenPolygon({{0, 0}, {100, 0}, {100, 100}, {0, 100}}, DepthPlane{0.5, 0.25, 2.0}, sp));
   int n = 0;
   rasterize(sp, PixelRect{10, 20, 14, 23}, [&](int x, int y, double w) {
     EXPECT_DOUBLE_EQ(w, 0.5 * (x + 0.5) + 0.25 * (y + 0.5) + 2.0);

@@ -49,7 +49,9 @@ class SceneFixture {
     return table.instances.back();
   }
   // A floor: a w x w rectangle in z = 0, normal +z.
-  surfsup::Instance& floor(double w = 20.0) { return add("floor", surfsup::primitives::rectangle(w, w)); }
+  surfsup::Instance& floor(double w = 20.0) {
+    return add("floor", surfsup::primitives::rectangle(w, w));
+  }
   // A box of size s standing on z = 0, centred at (x, y).
   surfsup::Instance& box(const std::string& name, const Vec3& s, double x = 0.0, double y = 0.0,
                          double z0 = 0.0) {
@@ -101,9 +103,10 @@ class SceneFixture {
   surfsup::Light& squareLight(const std::string& name, double side, const Vec3& c, int n,
                               surfsup::Sampling sampling = surfsup::Sampling::Random,
                               std::uint64_t seed = 1) {
-    return distributedLight(name, surfsup::primitives::rectangle(side, side),
-                            translate(c) * glm::rotate(glm::dmat4(1.0), glm::radians(180.0), Vec3(1, 0, 0)),
-                            n, sampling, seed);
+    return distributedLight(
+        name, surfsup::primitives::rectangle(side, side),
+        translate(c) * glm::rotate(glm::dmat4(1.0), glm::radians(180.0), Vec3(1, 0, 0)), n,
+        sampling, seed);
   }
 
   void option(const std::string& name, const std::string& value) {
@@ -139,7 +142,9 @@ struct Frame {
     return c ? c->floats[std::size_t(y) * std::size_t(records.width()) + std::size_t(x)] : 0.0f;
   }
   int object(int x, int y) const { return int(at("object", x, y)); }
-  int dl(int light, int x, int y) const { return int(at("light" + std::to_string(light) + ".dl", x, y)); }
+  int dl(int light, int x, int y) const {
+    return int(at("light" + std::to_string(light) + ".dl", x, y));
+  }
   Vec3 P(int x, int y) const { return {at("P.x", x, y), at("P.y", x, y), at("P.z", x, y)}; }
 };
 

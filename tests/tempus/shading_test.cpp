@@ -21,9 +21,10 @@ using testing::CollectSink;
 using testing::SceneFixture;
 
 // The shading formula of docs/renderer.md ("Shading"), written out again here for one channel.
-double formula(double Ia, double ka, double C, double kd, double W, double g, double c,
-               const std::vector<std::tuple<double, int, int, Vec3, double>>& lights,  // I, n, dl, L, d
-               const Vec3& N, const Vec3& E) {
+double formula(
+    double Ia, double ka, double C, double kd, double W, double g, double c,
+    const std::vector<std::tuple<double, int, int, Vec3, double>>& lights,  // I, n, dl, L, d
+    const Vec3& N, const Vec3& E) {
   double I = Ia * ka * C;
   for (const auto& [Ii, n, dl, L, d] : lights) {
     const double LN = glm::dot(L, N);
@@ -98,7 +99,8 @@ TEST(Shading, TwoTransparentPlanesCompositeBackToFront) {
   far.material.colour = surfsup::Colour::fromRgb({0.0, 1.0, 0.0});
   far.material.ka = 1.0;
   far.material.transmittance = 0.6;
-  auto& nearPlane = fx.add("near", surfsup::primitives::rectangle(40, 40), testing::translate({0, 0, 2}));
+  auto& nearPlane =
+      fx.add("near", surfsup::primitives::rectangle(40, 40), testing::translate({0, 0, 2}));
   nearPlane.material.colour = surfsup::Colour::fromRgb({0.0, 0.0, 1.0});
   nearPlane.material.ka = 1.0;
   nearPlane.material.transmittance = 0.3;
@@ -160,9 +162,17 @@ TEST(Shading, ALaneGivesTheScalarsBits) {
   std::mt19937_64 rng(25);
   std::uniform_real_distribution<double> mantissa(1.0, 2.0);
   std::uniform_int_distribution<int> exponent(-1074, 1023);
-  const auto value = [&] { return std::ldexp(mantissa(rng), exponent(rng)) * (rng() % 2 ? 1.0 : -1.0); };
-  const double special[] = {0.0, -0.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::denorm_min(),
-                            std::numeric_limits<double>::min(), std::numeric_limits<double>::max(), 1.0, 3.0};
+  const auto value = [&] {
+    return std::ldexp(mantissa(rng), exponent(rng)) * (rng() % 2 ? 1.0 : -1.0);
+  };
+  const double special[] = {0.0,
+                            -0.0,
+                            std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::denorm_min(),
+                            std::numeric_limits<double>::min(),
+                            std::numeric_limits<double>::max(),
+                            1.0,
+                            3.0};
   const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
   int compared = 0;
   for (int round = 0; round < 4096; ++round) {
@@ -191,7 +201,8 @@ TEST(Shading, ALaneGivesTheScalarsBits) {
     }
   }
   EXPECT_EQ(compared, 4 * 4096);
-  const lanes::F64x4 picked = lanes::select(lanes::I64x4{-1, 0, 0, -1}, lanes::splat(1.0), lanes::splat(-0.0));
+  const lanes::F64x4 picked =
+      lanes::select(lanes::I64x4{-1, 0, 0, -1}, lanes::splat(1.0), lanes::splat(-0.0));
   EXPECT_EQ(bits(picked[0]), bits(1.0));
   EXPECT_EQ(bits(picked[1]), bits(-0.0));
   EXPECT_EQ(bits(picked[2]), bits(-0.0));
@@ -229,13 +240,15 @@ TEST(Shading, FourCellsAtOnceKeepEachCellsBits) {
       for (std::size_t i = 0; i < b.cells(); ++i) {
         const Vec3 want = shadeCell(b, scene, i);
         for (int c = 0; c < 3; ++c) {
-          ASSERT_EQ(std::bit_cast<std::uint64_t>(b.intensity[i][c]), std::bit_cast<std::uint64_t>(want[c]))
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(b.intensity[i][c]),
+                    std::bit_cast<std::uint64_t>(want[c]))
               << "box at " << b.rect.x0 << "," << b.rect.y0 << " cell " << i << " channel " << c;
         }
         const int o = b.object[i];
         (o >= 0 ? covered : uncovered) += 1;
         if (o >= 0 && scene.objects[std::size_t(o)].material.specular != 0.0) ++specular;
-        if (i % 4 == 3 && (b.object[i] != b.object[i - 1] || b.object[i - 1] != b.object[i - 3])) ++mixed;
+        if (i % 4 == 3 && (b.object[i] != b.object[i - 1] || b.object[i - 1] != b.object[i - 3]))
+          ++mixed;
       }
     }
     EXPECT_GT(covered, 1000);

@@ -66,9 +66,10 @@ TEST(ShadowVolume, RandomCastersAndLightsGiveValidSolids) {
   for (int trial = 0; trial < 100; ++trial) {
     SceneFixture fx;
     fx.floor(30.0);
-    auto& inst = fx.add("caster", surfsup::primitives::sphere(5, 7, 1.0),
-                        testing::translate({u(rng), u(rng), 2.0 + u(rng)}) *
-                            glm::rotate(glm::dmat4(1.0), 3.0 * u(rng), glm::normalize(Vec3(u(rng), u(rng), 1.0))));
+    auto& inst = fx.add(
+        "caster", surfsup::primitives::sphere(5, 7, 1.0),
+        testing::translate({u(rng), u(rng), 2.0 + u(rng)}) *
+            glm::rotate(glm::dmat4(1.0), 3.0 * u(rng), glm::normalize(Vec3(u(rng), u(rng), 1.0))));
     (void)inst;
     fx.camera({10 * u(rng), -15, 8 + 3 * u(rng)}, {0, 0, 1});
     const Vec3 light{6 * u(rng), 6 * u(rng), 6 + 2 * u(rng)};
@@ -76,10 +77,12 @@ TEST(ShadowVolume, RandomCastersAndLightsGiveValidSolids) {
     const Scene scene = fx.build();
     PointSource ps;
     ps.position = light;
-    const ShadowVolume vol = buildShadowVolume(scene.objects[1], ps, volumeBounds(scene), scene.camera);
+    const ShadowVolume vol =
+        buildShadowVolume(scene.objects[1], ps, volumeBounds(scene), scene.camera);
     ASSERT_FALSE(vol.solid.empty()) << trial;
     const auto v = surfsup::validate(vol.solid.toPolyhedron(), "volume");
-    EXPECT_TRUE(v.closed && v.outward && v.convex) << trial << ": " << (v.messages.empty() ? "" : v.messages[0]);
+    EXPECT_TRUE(v.closed && v.outward && v.convex)
+        << trial << ": " << (v.messages.empty() ? "" : v.messages[0]);
   }
 }
 
@@ -95,7 +98,8 @@ TEST(ShadowVolume, NearPlaneCutAddsACap) {
   const Scene scene = fx.build();
   PointSource ps;
   ps.position = {0, 0, 8};
-  const ShadowVolume vol = buildShadowVolume(scene.objects[1], ps, volumeBounds(scene), scene.camera);
+  const ShadowVolume vol =
+      buildShadowVolume(scene.objects[1], ps, volumeBounds(scene), scene.camera);
   bool hasNearCap = false;
   for (const auto& f : vol.solid.faces()) hasNearCap |= f.tag == FACE_NEAR_PLANE;
   EXPECT_TRUE(hasNearCap);
@@ -113,7 +117,8 @@ TEST(ShadowVolume, SourceAtInfinityExtrudesAlongTheRays) {
   PointSource ps;
   ps.atInfinity = true;
   ps.direction = glm::normalize(Vec3(1, 0, -1));
-  const ShadowVolume vol = buildShadowVolume(scene.objects[1], ps, volumeBounds(scene), scene.camera);
+  const ShadowVolume vol =
+      buildShadowVolume(scene.objects[1], ps, volumeBounds(scene), scene.camera);
   // The top face and the -x face are lit; the shadow on the floor runs from x = 1 to x = 3.
   EXPECT_TRUE(insideSolid(vol.solid, {2.9, 0.0, 0.0}));
   EXPECT_FALSE(insideSolid(vol.solid, {3.1, 0.0, 0.0}));

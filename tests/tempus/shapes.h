@@ -26,12 +26,14 @@ inline surfsup::Polyhedron torus(double R, double r, int nu, int nv) {
   for (int i = 0; i < nu; ++i) {
     for (int j = 0; j < nv; ++j) {
       const double u = 2 * pi * i / nu, v = 2 * pi * j / nv;
-      t.vertices.push_back({(R + r * std::cos(v)) * std::cos(u), (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
+      t.vertices.push_back({(R + r * std::cos(v)) * std::cos(u),
+                            (R + r * std::cos(v)) * std::sin(u), r * std::sin(v)});
     }
   }
   const auto at = [&](int i, int j) { return ((i % nu) * nv) + (j % nv); };
   for (int i = 0; i < nu; ++i)
-    for (int j = 0; j < nv; ++j) t.faces.push_back({{at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)}, {}});
+    for (int j = 0; j < nv; ++j)
+      t.faces.push_back({{at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)}, {}});
   return t;
 }
 

@@ -70,7 +70,8 @@ constexpr std::size_t MAX_RESULTS_BYTES = 64u * 1024u * 1024u;
 
 bool parseSize(const std::string& text, int& width, int& height) {
   const std::size_t x = text.find('x');
-  if (x == std::string::npos || x == 0 || x + 1 == text.size() || x > 3 || text.size() - x - 1 > 3) return false;
+  if (x == std::string::npos || x == 0 || x + 1 == text.size() || x > 3 || text.size() - x - 1 > 3)
+    return false;
   for (std::size_t i = 0; i < text.size(); ++i) {
     if (i != x && (text[i] < '0' || text[i] > '9')) return false;
   }
@@ -114,7 +115,8 @@ int writeChart(const Args& args, const grinnell::device::Device& device, int wid
   image.channels = 3;
   image.pixels = frame.window(width, height);  // image row 0 is the window's top line
   std::unique_ptr<fileio::OutputFile> imageFile = fileio::OutputFile::create(args.output, error);
-  if (!imageFile || !imageio::writeImage(*imageFile, image, error)) return fail(EXIT_RUNTIME, error);
+  if (!imageFile || !imageio::writeImage(*imageFile, image, error))
+    return fail(EXIT_RUNTIME, error);
   group.add(*imageFile);
   return group.commit(error) ? EXIT_OK : fail(EXIT_RUNTIME, error);
 }
@@ -148,7 +150,8 @@ int seriesRequest(const Args& args, perfplot::SeriesRequest& request) {
 
 // The chart's title, axis labels (by default the argument's number and the measure's name and
 // unit), scales and size.
-perfplot::ChartOptions chartOptions(const Args& args, const std::string& unit, int width, int height) {
+perfplot::ChartOptions chartOptions(const Args& args, const std::string& unit, int width,
+                                    int height) {
   perfplot::ChartOptions options;
   options.title = args.title;
   options.xLabel = args.xLabel.empty() ? "argument " + std::to_string(args.xArg) : args.xLabel;
@@ -162,19 +165,24 @@ perfplot::ChartOptions chartOptions(const Args& args, const std::string& unit, i
 
 int run(const Args& args) {
   int width = 0, height = 0;
-  if (!parseSize(args.size, width, height)) return fail(EXIT_BAD_INPUT, "--size takes WxH, like 512x384, not '" + args.size + "'");
-  if (std::min(width, height) < perfplot::MIN_CHART_SIZE || std::max(width, height) > perfplot::MAX_CHART_SIZE) {
-    return fail(EXIT_BAD_INPUT, "--size " + args.size + ": the chart must be 128 to 512 pixels each way (the "
-                                "device's memory is 512 x 512)");
+  if (!parseSize(args.size, width, height))
+    return fail(EXIT_BAD_INPUT, "--size takes WxH, like 512x384, not '" + args.size + "'");
+  if (std::min(width, height) < perfplot::MIN_CHART_SIZE ||
+      std::max(width, height) > perfplot::MAX_CHART_SIZE) {
+    return fail(EXIT_BAD_INPUT, "--size " + args.size +
+                                    ": the chart must be 128 to 512 pixels each way (the "
+                                    "device's memory is 512 x 512)");
   }
   perfplot::SeriesRequest request;
   if (const int code = seriesRequest(args, request); code != EXIT_OK) return code;
 
   if (refuseSameFile(args)) return EXIT_BAD_INPUT;
   std::string text, error;
-  fileio::InputText input = fileio::readInputFile(args.input, MAX_RESULTS_BYTES, "the most perfplot reads of one results file");
+  fileio::InputText input = fileio::readInputFile(args.input, MAX_RESULTS_BYTES,
+                                                  "the most perfplot reads of one results file");
   if (input.status != fileio::InputStatus::Ok) {
-    return fail(input.status == fileio::InputStatus::BadInput ? EXIT_BAD_INPUT : EXIT_RUNTIME, input.error);
+    return fail(input.status == fileio::InputStatus::BadInput ? EXIT_BAD_INPUT : EXIT_RUNTIME,
+                input.error);
   }
   text = std::move(input.text);
   const std::string file = args.input == "-" ? "<stdin>" : args.input;
@@ -191,7 +199,8 @@ int run(const Args& args) {
 
   const perfplot::ChartOptions options = chartOptions(args, set.unit, width, height);
   perfplot::ChartLayout layout;
-  if (!perfplot::layoutChart(options, set.series, layout, error)) return fail(EXIT_BAD_INPUT, error);
+  if (!perfplot::layoutChart(options, set.series, layout, error))
+    return fail(EXIT_BAD_INPUT, error);
   for (const std::string& note : layout.notes) std::cerr << "perfplot: note: " << note << "\n";
 
   const std::vector<grinnell::protocol::Word> words = perfplot::chartWords(layout, set.series);
@@ -202,7 +211,8 @@ int run(const Args& args) {
   });
   device.execute(words);
   // The words are this program's own; an event would be a fault in it, not in the input.
-  if (!event.empty()) return fail(EXIT_RUNTIME, "the device reported an event for the chart's words: " + event);
+  if (!event.empty())
+    return fail(EXIT_RUNTIME, "the device reported an event for the chart's words: " + event);
 
   return writeChart(args, device, width, height, words);
 }
@@ -220,27 +230,36 @@ int main(int argc, char** argv) {
       "Series colours in order: red, blue, green, amber, violet, cyan, orange, pink (at most 8), "
       "with markers: filled square, hollow square, plus, cross. Text is upper case, as the "
       "device writes it."};
-  app.footer("Example: perfplot scaling.json -o points.png --title 'Point sources' --log-x --log-y "
-             "--series 'one thread=^pointSources/[0-9]+/1/' --series 'two threads=^pointSources/[0-9]+/2/'\n" +
-             cli::footerFor("perfplot"));
+  app.footer(
+      "Example: perfplot scaling.json -o points.png --title 'Point sources' --log-x --log-y "
+      "--series 'one thread=^pointSources/[0-9]+/1/' --series 'two "
+      "threads=^pointSources/[0-9]+/2/'\n" +
+      cli::footerFor("perfplot"));
   app.set_version_flag("--version", tempus_version::line("perfplot"));
   Args args;
-  app.add_option("RESULTS", args.input, "Google Benchmark JSON output ('-': standard input)")->required();
-  app.add_option("-o,--output", args.output, "The image file (PNG; the format follows the extension)")->required();
+  app.add_option("RESULTS", args.input, "Google Benchmark JSON output ('-': standard input)")
+      ->required();
+  app.add_option("-o,--output", args.output,
+                 "The image file (PNG; the format follows the extension)")
+      ->required();
   app.add_option("--title", args.title, "The chart's title");
   app.add_option("--series", args.series,
                  "LABEL=REGEX: a series of the runs whose name the regular expression (ECMAScript) "
                  "finds; repeatable. Default: one series per benchmark family")
       ->allow_extra_args(false);
   app.add_option("--x-arg", args.xArg, "x is the N-th numeric argument in the run name (default 1)")
-      ->transform(cli::decimal<int>())->check(CLI::Range(1, 16));
-  app.add_option("--y", args.y, "y: real_time (default), cpu_time or any numeric field, such as a counter");
+      ->transform(cli::decimal<int>())
+      ->check(CLI::Range(1, 16));
+  app.add_option("--y", args.y,
+                 "y: real_time (default), cpu_time or any numeric field, such as a counter");
   app.add_flag("--log-x", args.logX, "Logarithmic x axis (powers of 2 or 10, or 1-2-5 steps)");
   app.add_flag("--log-y", args.logY, "Logarithmic y axis");
   app.add_option("--xlabel", args.xLabel, "The x axis label (default: argument N)");
-  app.add_option("--ylabel", args.yLabel, "The y axis label (default: the field and its time unit)");
+  app.add_option("--ylabel", args.yLabel,
+                 "The y axis label (default: the field and its time unit)");
   app.add_option("--size", args.size, "Chart size WxH, 128 to 512 each way (default 512x384)");
-  app.add_option("--trace", args.trace, "Also record the chart's words as a GMR-27 trace (gmr27 replay, disasm)");
+  app.add_option("--trace", args.trace,
+                 "Also record the chart's words as a GMR-27 trace (gmr27 replay, disasm)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -47,8 +47,9 @@ inline constexpr bool IS_PRINTABLE = std::is_arithmetic_v<T> || std::is_enum_v<T
 // One value as text into `out` (room for `size` bytes), as snprintf counts it.
 template <class T>
 int formatValue(char* out, std::size_t size, const T& v) {
-  static_assert(IS_PRINTABLE<T>, "a comparing check prints both values: give it integers, "
-                                 "enumerations, floating point numbers or pointers");
+  static_assert(IS_PRINTABLE<T>,
+                "a comparing check prints both values: give it integers, "
+                "enumerations, floating point numbers or pointers");
   if constexpr (std::is_enum_v<T>) {
     return formatValue(out, size, static_cast<std::underlying_type_t<T>>(v));
   } else if constexpr (std::is_same_v<T, bool>) {
@@ -117,32 +118,40 @@ constexpr bool less(const A& a, const B& b) {
   }
 }
 template <class A, class B>
-constexpr bool notEqual(const A& a, const B& b) { return !equal(a, b); }
+constexpr bool notEqual(const A& a, const B& b) {
+  return !equal(a, b);
+}
 template <class A, class B>
-constexpr bool lessEqual(const A& a, const B& b) { return !less(b, a); }
+constexpr bool lessEqual(const A& a, const B& b) {
+  return !less(b, a);
+}
 template <class A, class B>
-constexpr bool greater(const A& a, const B& b) { return less(b, a); }
+constexpr bool greater(const A& a, const B& b) {
+  return less(b, a);
+}
 template <class A, class B>
-constexpr bool greaterEqual(const A& a, const B& b) { return !less(a, b); }
+constexpr bool greaterEqual(const A& a, const B& b) {
+  return !less(a, b);
+}
 
 }  // namespace check::detail
 
-#define TEMPUS_CHECK_IMPL(name, cond)                                                \
-  do {                                                                               \
-    if (!(cond)) [[unlikely]] {                                                      \
-      ::check::detail::fail(__FILE__, __LINE__, name, #cond, "");                    \
-    }                                                                                \
+#define TEMPUS_CHECK_IMPL(name, cond)                             \
+  do {                                                            \
+    if (!(cond)) [[unlikely]] {                                   \
+      ::check::detail::fail(__FILE__, __LINE__, name, #cond, ""); \
+    }                                                             \
   } while (false)
 
 // Each side is evaluated once.
-#define TEMPUS_CHECK_OP_IMPL(name, pred, op, a, b)                                   \
-  do {                                                                               \
-    const auto& tempus_check_a_ = (a);                                               \
-    const auto& tempus_check_b_ = (b);                                               \
-    if (!::check::detail::pred(tempus_check_a_, tempus_check_b_)) [[unlikely]] {     \
-      ::check::detail::failCompare(__FILE__, __LINE__, name, #a " " op " " #b,       \
-                                   tempus_check_a_, tempus_check_b_);                \
-    }                                                                                \
+#define TEMPUS_CHECK_OP_IMPL(name, pred, op, a, b)                                              \
+  do {                                                                                          \
+    const auto& tempus_check_a_ = (a);                                                          \
+    const auto& tempus_check_b_ = (b);                                                          \
+    if (!::check::detail::pred(tempus_check_a_, tempus_check_b_)) [[unlikely]] {                \
+      ::check::detail::failCompare(__FILE__, __LINE__, name, #a " " op " " #b, tempus_check_a_, \
+                                   tempus_check_b_);                                            \
+    }                                                                                           \
   } while (false)
 
 #define CHECK(cond) TEMPUS_CHECK_IMPL("CHECK", cond)

@@ -22,7 +22,8 @@ std::string usageError(CLI::App& app, const CLI::ParseError& e, const std::strin
 // Handles what app.parse() threw: help is printed on stdout and gives 0; any other error is
 // printed on stderr as "PROGRAM: error: MESSAGE" followed by "Run 'PROGRAM --help' for usage.",
 // and gives `badInputCode`.
-int handleParseError(CLI::App& app, const CLI::ParseError& e, const std::string& program, int badInputCode);
+int handleParseError(CLI::App& app, const CLI::ParseError& e, const std::string& program,
+                     int badInputCode);
 
 // The edit distance between two words (insertions, deletions, substitutions, transpositions).
 int editDistance(const std::string& a, const std::string& b);

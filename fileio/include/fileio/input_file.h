@@ -50,8 +50,8 @@ class InputStream : public std::istream {
 
 struct OpenedInput {
   InputStatus status = InputStatus::Ok;
-  std::string error;                     // as readInputFile's
-  std::unique_ptr<InputStream> stream;   // when Ok
+  std::string error;                    // as readInputFile's
+  std::unique_ptr<InputStream> stream;  // when Ok
 };
 
 // Opens `path` ("-" is standard input) with readInputFile's checks, for reading as a stream.

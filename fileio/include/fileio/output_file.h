@@ -84,20 +84,20 @@ class OutputFile {
   void finishPublish();
   bool copyInto(std::string& error);
 
-  std::string m_path;        // as given
-  std::string m_final;       // the name the temporary is renamed to (Replace)
-  std::string m_temporary;   // Replace: the temporary; empty for staged output
-  std::string m_backup;      // the previous file, linked aside while a group commits
+  std::string m_path;       // as given
+  std::string m_final;      // the name the temporary is renamed to (Replace)
+  std::string m_temporary;  // Replace: the temporary; empty for staged output
+  std::string m_backup;     // the previous file, linked aside while a group commits
   Method m_method = Method::Replace;
   State m_state = State::Open;
-  int m_fd = -1;             // the temporary, or the staging file
-  int m_target = -1;         // InPlace and WriteThrough: the target, opened by create()
-  bool m_existed = false;    // Replace over an existing file
-  mode_t m_mode = 0;         // its mode (Replace over an existing file)
-  gid_t m_group = 0;         // and group
-  std::uint64_t m_size = 0;  // bytes of content, buffered ones included
-  std::uint64_t m_flushed = 0;         // bytes already in the file
-  std::vector<char> m_buffer;          // appended bytes not yet in the file
+  int m_fd = -1;                // the temporary, or the staging file
+  int m_target = -1;            // InPlace and WriteThrough: the target, opened by create()
+  bool m_existed = false;       // Replace over an existing file
+  mode_t m_mode = 0;            // its mode (Replace over an existing file)
+  gid_t m_group = 0;            // and group
+  std::uint64_t m_size = 0;     // bytes of content, buffered ones included
+  std::uint64_t m_flushed = 0;  // bytes already in the file
+  std::vector<char> m_buffer;   // appended bytes not yet in the file
   std::string m_error;
 };
 

@@ -20,7 +20,8 @@ void ColourMaps::reset() {
   // UNVERIFIED: the power-on contents are not documented; the self-test "loads the lookup table"
   // (gtest.6), and identity is what every host loads first (gtbld s, and the renderer's default).
   for (int m = 0; m < m_mapCount; ++m) {
-    for (int i = 0; i < m_size; ++i) m_entries[std::size_t(m) * std::size_t(m_size) + std::size_t(i)] = std::uint16_t(i);
+    for (int i = 0; i < m_size; ++i)
+      m_entries[std::size_t(m) * std::size_t(m_size) + std::size_t(i)] = std::uint16_t(i);
   }
   m_select = 0;
   m_index = 0;
@@ -57,7 +58,8 @@ std::string ColourMaps::LPD(unsigned v) {
   // UNVERIFIED: the index wraps within the selected map (the card keeps the map select apart).
   m_index = (m_index + 1u) & unsigned(m_size - 1);
   if ((v & ~width & 07777u) == 0) return {};
-  static constexpr const char* MAP_NAMES[4] = {"the red map", "the green map", "the blue map", "all three maps"};
+  static constexpr const char* MAP_NAMES[4] = {"the red map", "the green map", "the blue map",
+                                               "all three maps"};
   return "LPD data " + protocol::octal(v) + " is wider than the " + std::to_string(entryBits()) +
          "-bit colour-map entries: entry " + std::to_string(index) + " of " + MAP_NAMES[m_select] +
          " keeps " + protocol::octal(v & width);

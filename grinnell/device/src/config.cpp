@@ -17,13 +17,13 @@ namespace grinnell::device {
 namespace {
 
 void installCommonCards(Config& c) {
-  c.peripherals[2] = Peripheral::Cursors;          // 0004 (UMD CURSOR)
-  c.peripherals[4] = Peripheral::VideoControl;     // 0020
-  c.peripherals[5] = Peripheral::ColourMaps;       // 0040
-  c.peripherals[8] = Peripheral::MemoryReadback;   // 0400
-  c.peripherals[9] = Peripheral::ByteUnpacker;     // 01000
-  c.peripherals[10] = Peripheral::Interrupts;      // 02000 (UMD INTRP)
-  c.peripherals[11] = Peripheral::SelfTest;        // 04000
+  c.peripherals[2] = Peripheral::Cursors;         // 0004 (UMD CURSOR)
+  c.peripherals[4] = Peripheral::VideoControl;    // 0020
+  c.peripherals[5] = Peripheral::ColourMaps;      // 0040
+  c.peripherals[8] = Peripheral::MemoryReadback;  // 0400
+  c.peripherals[9] = Peripheral::ByteUnpacker;    // 01000
+  c.peripherals[10] = Peripheral::Interrupts;     // 02000 (UMD INTRP)
+  c.peripherals[11] = Peripheral::SelfTest;       // 04000
 }
 
 struct Switch {
@@ -37,30 +37,53 @@ struct Switch {
 // is not a plain flag; it is handled beside these.
 const std::vector<Switch>& switches() {
   static const std::vector<Switch> all = {
-      {{"lsm-masks-wid", "off|on", "LSM masks the bits WID writes (UMD intro.n says so; the pixel writers need off)"},
-       [](Config& c) -> bool& { return c.lsmMasksWid; }, "on", "off"},
-      {{"additive", "transparent|ignored", "the A bit leaves background pixels of WAC/WGD unwritten, or does nothing"},
-       [](Config& c) -> bool& { return c.additiveTransparent; }, "transparent", "ignored"},
-      {{"reverse-zero", "zeros|ones", "with R and Z set, unselected subchannels are written 0 or 1"},
-       [](Config& c) -> bool& { return c.reverseZeroWritesOnes; }, "ones", "zeros"},
+      {{"lsm-masks-wid", "off|on",
+        "LSM masks the bits WID writes (UMD intro.n says so; the pixel writers need off)"},
+       [](Config& c) -> bool& { return c.lsmMasksWid; },
+       "on",
+       "off"},
+      {{"additive", "transparent|ignored",
+        "the A bit leaves background pixels of WAC/WGD unwritten, or does nothing"},
+       [](Config& c) -> bool& { return c.additiveTransparent; },
+       "transparent",
+       "ignored"},
+      {{"reverse-zero", "zeros|ones",
+        "with R and Z set, unselected subchannels are written 0 or 1"},
+       [](Config& c) -> bool& { return c.reverseZeroWritesOnes; },
+       "ones",
+       "zeros"},
       {{"wgd-order", "msb-first|lsb-first", "WGD draws bits 7..0 or 0..7 left to right"},
-       [](Config& c) -> bool& { return c.wgdMsbFirst; }, "msb-first", "lsb-first"},
+       [](Config& c) -> bool& { return c.wgdMsbFirst; },
+       "msb-first",
+       "lsb-first"},
       {{"wgd-update", "on|off", "LUM applies after each WGD"},
-       [](Config& c) -> bool& { return c.wgdUpdates; }, "on", "off"},
+       [](Config& c) -> bool& { return c.wgdUpdates; },
+       "on",
+       "off"},
       {{"overlay-bit", "any|bit0", "the overlay is set by any selected data bit, or by bit 0"},
-       [](Config& c) -> bool& { return c.overlayAnyBit; }, "any", "bit0"},
-      {{"readback-merge", "or|lowest", "memory readback with several channels ORs them, or reads the lowest"},
-       [](Config& c) -> bool& { return c.readbackOr; }, "or", "lowest"},
-      {{"pan-origin", "centre|corner", "the zoom/pan point is the centre or the lower-left corner of the view"},
-       [](Config& c) -> bool& { return c.panCentre; }, "centre", "corner"},
+       [](Config& c) -> bool& { return c.overlayAnyBit; },
+       "any",
+       "bit0"},
+      {{"readback-merge", "or|lowest",
+        "memory readback with several channels ORs them, or reads the lowest"},
+       [](Config& c) -> bool& { return c.readbackOr; },
+       "or",
+       "lowest"},
+      {{"pan-origin", "centre|corner",
+        "the zoom/pan point is the centre or the lower-left corner of the view"},
+       [](Config& c) -> bool& { return c.panCentre; },
+       "centre",
+       "corner"},
       {{"double-size-wid", "on|off", "H and W double the pixels WID writes"},
-       [](Config& c) -> bool& { return c.doubleSizeWid; }, "on", "off"},
+       [](Config& c) -> bool& { return c.doubleSizeWid; },
+       "on",
+       "off"},
   };
   return all;
 }
 
-constexpr Config::OptionInfo CHANNEL_BITS{
-    "channel-bits", "7-0|11-4", "an 8-bit colour channel stores data bits 7-0 or 11-4"};
+constexpr Config::OptionInfo CHANNEL_BITS{"channel-bits", "7-0|11-4",
+                                          "an 8-bit colour channel stores data bits 7-0 or 11-4"};
 
 bool isColourChannel(const ChannelSpec& c) {
   return c.role == ChannelRole::Red || c.role == ChannelRole::Green || c.role == ChannelRole::Blue;
@@ -94,9 +117,8 @@ Config Config::maryland() {
   c.name = "maryland";
   // UNVERIFIED: grdefs.7 names "bits(11-8) and (7-0)" for IMAGECH 3 without saying which LDC
   // bit is which; bit 0 takes bits 7-0, the lower bit for the lower half.
-  c.channels = {{ChannelRole::ImageLow, 8, 0},
-                {ChannelRole::ImageHigh, 4, 8},
-                {ChannelRole::Overlay, 1, 0}};
+  c.channels = {
+      {ChannelRole::ImageLow, 8, 0}, {ChannelRole::ImageHigh, 4, 8}, {ChannelRole::Overlay, 1, 0}};
   c.video = VideoPath::Packed444;
   c.displayedLines = 480;
   c.peripherals.fill(Peripheral::None);

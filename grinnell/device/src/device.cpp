@@ -14,7 +14,9 @@ using protocol::field;
 using protocol::Opcode;
 
 Device::Device(Config config)
-    : m_config(std::move(config)), m_memory(m_config), m_maps(m_config),
+    : m_config(std::move(config)),
+      m_memory(m_config),
+      m_maps(m_config),
       m_packedRgb(m_config.video == VideoPath::Packed444 ? 4096 : 0) {
   reset();
 }
@@ -227,7 +229,8 @@ unsigned Device::widOutsideBits() {
 
 const WritePlan& Device::graphicPlan() {
   if (!m_graphicPlan.valid) {
-    m_graphicPlan.plan = m_memory.plan(m_reg.LDC, m_reg.LSM, m_reg.LWM, m_config.reverseZeroWritesOnes);
+    m_graphicPlan.plan =
+        m_memory.plan(m_reg.LDC, m_reg.LSM, m_reg.LWM, m_config.reverseZeroWritesOnes);
     m_graphicPlan.valid = true;
   }
   return m_graphicPlan.plan;

@@ -7,9 +7,9 @@ namespace grinnell::device {
 namespace {
 
 constexpr std::string_view NAMES[EVENT_KIND_COUNT] = {
-    "reserved-bits",      "wid-data-range",      "character-outside-set", "no-peripheral",
-    "absent-peripheral",  "peripheral-register", "peripheral-address",    "peripheral-data",
-    "readback-conflict",  "readback-unavailable", "stalled-read",         "self-test"};
+    "reserved-bits",     "wid-data-range",       "character-outside-set", "no-peripheral",
+    "absent-peripheral", "peripheral-register",  "peripheral-address",    "peripheral-data",
+    "readback-conflict", "readback-unavailable", "stalled-read",          "self-test"};
 
 }  // namespace
 
@@ -34,7 +34,9 @@ Severity severityOf(EventKind kind) {
   }
 }
 
-std::string_view severityName(Severity severity) { return severity == Severity::Note ? "note" : "error"; }
+std::string_view severityName(Severity severity) {
+  return severity == Severity::Note ? "note" : "error";
+}
 
 std::string Event::describe() const { return message + " [" + std::string(eventName(kind)) + "]"; }
 

@@ -176,8 +176,8 @@ void Device::RPD() {
 std::size_t Device::read(std::span<Word> out) {
   if (out.empty()) return 0;
   if (m_source == Source::None) {
-    report(EventKind::ReadbackUnavailable, "the host read " + std::to_string(out.size()) +
-                                               " words with no RPD pending");
+    report(EventKind::ReadbackUnavailable,
+           "the host read " + std::to_string(out.size()) + " words with no RPD pending");
   }
   for (Word& w : out) w = m_halt ? Word(0) : readOne();
   m_counters.readbackWords += out.size();

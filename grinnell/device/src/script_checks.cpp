@@ -30,7 +30,8 @@ namespace {
 bool same(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i])))
+    if (std::tolower(static_cast<unsigned char>(a[i])) !=
+        std::tolower(static_cast<unsigned char>(b[i])))
       return false;
   }
   return true;
@@ -79,8 +80,8 @@ using Readback = std::vector<protocol::Word>;
 std::string evaluateValue(const Check& c, const Device& d, const Readback&, std::size_t&) {
   const long long v = c.state->value(d);
   if (v == c.n[0]) return "";
-  return std::string("expected ") + std::string(c.state->name) + " = " + show(c.n[0], c.state->octal) +
-         ", found " + show(v, c.state->octal);
+  return std::string("expected ") + std::string(c.state->name) + " = " +
+         show(c.n[0], c.state->octal) + ", found " + show(v, c.state->octal);
 }
 
 std::string evaluatePixel(const Check& c, const Device& d, const Readback&, std::size_t&) {
@@ -104,9 +105,9 @@ std::string evaluateRect(const Check& c, const Device& d, const Readback&, std::
     }
   }
   if (wrong == 0) return "";
-  return "expected channel " + std::to_string(n[0]) + " = " + show(n[5], true) + " in (" + std::to_string(n[1]) +
-         ", " + std::to_string(n[2]) + ")-(" + std::to_string(n[3]) + ", " + std::to_string(n[4]) + "); " + first +
-         " (" + std::to_string(wrong) + " pixels differ)";
+  return "expected channel " + std::to_string(n[0]) + " = " + show(n[5], true) + " in (" +
+         std::to_string(n[1]) + ", " + std::to_string(n[2]) + ")-(" + std::to_string(n[3]) + ", " +
+         std::to_string(n[4]) + "); " + first + " (" + std::to_string(wrong) + " pixels differ)";
 }
 
 std::string evaluateCount(const Check& c, const Device& d, const Readback&, std::size_t&) {
@@ -122,18 +123,18 @@ std::string evaluateLut(const Check& c, const Device& d, const Readback&, std::s
   const std::vector<long long>& n = c.n;
   const unsigned v = d.colourMaps().entry(int(n[0]), unsigned(n[1]));
   if (v == n[2]) return "";
-  return "expected map " + std::to_string(n[0]) + " entry " + std::to_string(n[1]) + " = " + show(n[2], true) +
-         ", found " + show(v, true);
+  return "expected map " + std::to_string(n[0]) + " entry " + std::to_string(n[1]) + " = " +
+         show(n[2], true) + ", found " + show(v, true);
 }
 
 std::string evaluateCursor(const Check& c, const Device& d, const Readback&, std::size_t&) {
   const std::vector<long long>& n = c.n;
   const Cursor& k = d.cursors().cursor(int(n[0]));
   if (k.x == n[1] && k.y == n[2] && k.visible == (n[3] != 0) && k.white == (n[4] != 0)) return "";
-  return "expected cursor " + std::to_string(n[0]) + " at (" + std::to_string(n[1]) + ", " + std::to_string(n[2]) +
-         ") visible " + std::to_string(n[3]) + " white " + std::to_string(n[4]) + ", found (" +
-         std::to_string(k.x) + ", " + std::to_string(k.y) + ") visible " + std::to_string(k.visible) + " white " +
-         std::to_string(k.white);
+  return "expected cursor " + std::to_string(n[0]) + " at (" + std::to_string(n[1]) + ", " +
+         std::to_string(n[2]) + ") visible " + std::to_string(n[3]) + " white " +
+         std::to_string(n[4]) + ", found (" + std::to_string(k.x) + ", " + std::to_string(k.y) +
+         ") visible " + std::to_string(k.visible) + " white " + std::to_string(k.white);
 }
 
 // The video output over columns c0..c1 and rows r0..r1 against one colour.
@@ -146,16 +147,17 @@ std::string videoArea(const Device& d, long long c0, long long r0, long long c1,
     for (long long col = c0; col <= c1; ++col) {
       const std::uint8_t* p = f.pixel(int(col), int(r));
       if ((p[0] != rgb[0] || p[1] != rgb[1] || p[2] != rgb[2]) && wrong++ == 0) {
-        first = "(" + std::to_string(col) + ", " + std::to_string(r) + ") is (" + std::to_string(p[0]) + ", " +
-                std::to_string(p[1]) + ", " + std::to_string(p[2]) + ")";
+        first = "(" + std::to_string(col) + ", " + std::to_string(r) + ") is (" +
+                std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) +
+                ")";
       }
     }
   }
   if (wrong == 0) return "";
   return "expected video (" + std::to_string(rgb[0]) + ", " + std::to_string(rgb[1]) + ", " +
-         std::to_string(rgb[2]) + ") at column " + std::to_string(c0) + "-" + std::to_string(c1) + ", row " +
-         std::to_string(r0) + "-" + std::to_string(r1) + "; " + first + " (" + std::to_string(wrong) +
-         " pixels differ)";
+         std::to_string(rgb[2]) + ") at column " + std::to_string(c0) + "-" + std::to_string(c1) +
+         ", row " + std::to_string(r0) + "-" + std::to_string(r1) + "; " + first + " (" +
+         std::to_string(wrong) + " pixels differ)";
 }
 
 std::string evaluateVideo(const Check& c, const Device& d, const Readback&, std::size_t&) {
@@ -166,7 +168,8 @@ std::string evaluateVideoRect(const Check& c, const Device& d, const Readback&, 
   return videoArea(d, c.n[0], c.n[1], c.n[2], c.n[3], c.n.data() + 4);
 }
 
-std::string evaluateReadback(const Check& c, const Device&, const Readback& readback, std::size_t& used) {
+std::string evaluateReadback(const Check& c, const Device&, const Readback& readback,
+                             std::size_t& used) {
   const std::vector<long long>& n = c.n;
   std::string got;
   bool ok = used + n.size() <= readback.size();
@@ -185,15 +188,16 @@ std::string evaluateReadback(const Check& c, const Device&, const Readback& read
     if (k) wanted += ' ';
     wanted += show(n[k], true);
   }
-  return "expected readback words " + wanted + ", found " + (got.empty() ? std::string("none") : got);
+  return "expected readback words " + wanted + ", found " +
+         (got.empty() ? std::string("none") : got);
 }
 
 std::string evaluateEvents(const Check& c, const Device& d, const Readback&, std::size_t&) {
   const std::uint64_t v = c.allEvents ? d.counters().totalEvents() : d.counters().eventsOf(c.event);
   if ((long long)v == c.n[0]) return "";
   return "expected " + std::to_string(c.n[0]) + " " +
-         (c.allEvents ? std::string("events") : std::string(eventName(c.event)) + " events") + ", found " +
-         std::to_string(v);
+         (c.allEvents ? std::string("events") : std::string(eventName(c.event)) + " events") +
+         ", found " + std::to_string(v);
 }
 
 std::string evaluateExecuted(const Check& c, const Device& d, const Readback&, std::size_t&) {
@@ -206,8 +210,8 @@ std::string evaluateExecuted(const Check& c, const Device& d, const Readback&, s
 std::string hashMessage(const char* kind, std::uint64_t want, std::uint64_t h) {
   if (h == want) return "";
   char buf[96];
-  std::snprintf(buf, sizeof buf, "expected %s 0x%016llx, found 0x%016llx", kind, (unsigned long long)want,
-                (unsigned long long)h);
+  std::snprintf(buf, sizeof buf, "expected %s 0x%016llx, found 0x%016llx", kind,
+                (unsigned long long)want, (unsigned long long)h);
   return buf;
 }
 
@@ -230,8 +234,8 @@ struct Limits {
   int& column;
   bool operator()(std::size_t k, long long lo, long long hi, const char* what) const {
     if (c.n[k] >= lo && c.n[k] <= hi) return true;
-    error = std::string(what) + " " + std::to_string(c.n[k]) + " is outside " + std::to_string(lo) + "-" +
-            std::to_string(hi);
+    error = std::string(what) + " " + std::to_string(c.n[k]) + " is outside " + std::to_string(lo) +
+            "-" + std::to_string(hi);
     column = a[k + first].column;
     return false;
   }
@@ -239,7 +243,9 @@ struct Limits {
 
 constexpr long long LAST = MEMORY_SIZE - 1;
 
-bool pixelRanges(const Limits& in, const Config&) { return in(1, 0, LAST, "x") && in(2, 0, LAST, "y"); }
+bool pixelRanges(const Limits& in, const Config&) {
+  return in(1, 0, LAST, "x") && in(2, 0, LAST, "y");
+}
 bool rectRanges(const Limits& in, const Config&) {
   return in(1, 0, LAST, "x0") && in(2, 0, LAST, "y0") && in(3, in.c.n[1], LAST, "x1") &&
          in(4, in.c.n[2], LAST, "y1");
@@ -248,7 +254,9 @@ bool lutRanges(const Limits& in, const Config& config) {
   const bool three = config.video == VideoPath::ThreeMaps;
   return in(0, 0, three ? 2 : 0, "map") && in(1, 0, three ? 255 : 4095, "index");
 }
-bool cursorRanges(const Limits& in, const Config&) { return in(0, 0, Cursors::COUNT - 1, "cursor"); }
+bool cursorRanges(const Limits& in, const Config&) {
+  return in(0, 0, Cursors::COUNT - 1, "cursor");
+}
 bool videoRanges(const Limits& in, const Config& config) {
   return in(0, 0, LAST, "column") && in(1, 0, config.displayedLines - 1, "row");
 }
@@ -313,7 +321,8 @@ std::string unknownForm(const std::string& word) {
 }
 
 // Reads the argument between the kind and the numbers, if the form has one.
-bool readLead(const Form& form, const protocol::ScriptToken& t, Check& c, std::string& error, int& column) {
+bool readLead(const Form& form, const protocol::ScriptToken& t, Check& c, std::string& error,
+              int& column) {
   if (form.lead == Lead::Event) {
     if (t.text == "all") {
       c.allEvents = true;
@@ -335,10 +344,12 @@ bool readLead(const Form& form, const protocol::ScriptToken& t, Check& c, std::s
 }
 
 // A number, or for `hash` a 64-bit hash: 0x and up to 16 hexadecimal digits.
-bool readNumber(const protocol::ScriptToken& t, bool isHash, long long& out, std::string& error, int& column) {
+bool readNumber(const protocol::ScriptToken& t, bool isHash, long long& out, std::string& error,
+                int& column) {
   if (isHash) {
     const std::string& s = t.text;
-    const bool hex = s.size() > 2 && s.size() <= 18 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X') &&
+    const bool hex = s.size() > 2 && s.size() <= 18 && s[0] == '0' &&
+                     (s[1] == 'x' || s[1] == 'X') &&
                      s.find_first_not_of("0123456789abcdefABCDEF", 2) == std::string::npos;
     if (!hex) {
       error = "a hash is written 0x and 16 hexadecimal digits, not '" + s + "'";
@@ -359,7 +370,8 @@ bool readNumber(const protocol::ScriptToken& t, bool isHash, long long& out, std
 }
 
 // `.expect NAME VALUE` for a state name.
-std::optional<Check> parseValue(const StateName& s, const Directive& d, std::string& error, int& column) {
+std::optional<Check> parseValue(const StateName& s, const Directive& d, std::string& error,
+                                int& column) {
   const std::vector<protocol::ScriptToken>& a = d.args;
   if (a.size() != 2) {
     error = ".expect " + std::string(s.name) + " takes one value";
@@ -375,7 +387,8 @@ std::optional<Check> parseValue(const StateName& s, const Directive& d, std::str
 
 }  // namespace
 
-std::optional<Check> parseCheck(const Directive& d, const Config& config, std::string& error, int& column) {
+std::optional<Check> parseCheck(const Directive& d, const Config& config, std::string& error,
+                                int& column) {
   const std::vector<protocol::ScriptToken>& a = d.args;
   column = a.empty() ? d.pos.column : a[0].column;
   for (const StateName& s : stateNames()) {
@@ -387,8 +400,9 @@ std::optional<Check> parseCheck(const Directive& d, const Config& config, std::s
     return std::nullopt;
   }
   if ((form->args == 0 && a.size() < 2) || (form->args != 0 && a.size() != form->args + 1)) {
-    error = ".expect " + std::string(form->kind) + " takes " +
-            (form->args ? std::to_string(form->args) + " arguments" : std::string("at least one word"));
+    error =
+        ".expect " + std::string(form->kind) + " takes " +
+        (form->args ? std::to_string(form->args) + " arguments" : std::string("at least one word"));
     return std::nullopt;
   }
   Check c;
@@ -401,12 +415,13 @@ std::optional<Check> parseCheck(const Directive& d, const Config& config, std::s
     c.n.push_back(v);
   }
   if (form->channel && (c.n[0] < 0 || c.n[0] >= (long long)config.channels.size())) {
-    error = "channel " + a[1].text + " does not exist in the " + config.name + " configuration (0-" +
-            std::to_string(config.channels.size() - 1) + ")";
+    error = "channel " + a[1].text + " does not exist in the " + config.name +
+            " configuration (0-" + std::to_string(config.channels.size() - 1) + ")";
     column = a[1].column;
     return std::nullopt;
   }
-  if (form->ranges && !form->ranges(Limits{c, a, first, error, column}, config)) return std::nullopt;
+  if (form->ranges && !form->ranges(Limits{c, a, first, error, column}, config))
+    return std::nullopt;
   return c;
 }
 

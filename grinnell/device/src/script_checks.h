@@ -17,17 +17,17 @@ struct Form;
 
 // One parsed .expect.
 struct Check {
-  const Form* form = nullptr;     // its row of the table of forms: "value", "pixel", ...
+  const Form* form = nullptr;  // its row of the table of forms: "value", "pixel", ...
   const StateName* state = nullptr;
-  std::vector<long long> n;       // the numeric arguments
+  std::vector<long long> n;  // the numeric arguments
   EventKind event = EventKind::ReservedBits;
   bool allEvents = false;
   protocol::Opcode opcode = protocol::Opcode::WID;
 };
 
 // Parses `d`; on failure sets `error` and the 1-based `column` of the offending token.
-std::optional<Check> parseCheck(const protocol::Directive& d, const Config& config, std::string& error,
-                                int& column);
+std::optional<Check> parseCheck(const protocol::Directive& d, const Config& config,
+                                std::string& error, int& column);
 
 // Evaluates one check; returns the failure message, or "" when it holds. `readbackUsed` counts
 // the readback words earlier checks consumed.

@@ -57,7 +57,8 @@ bool validateExpectations(const protocol::Script& script, const Config& config,
     if (d.name != "expect") continue;
     std::string error;
     int column = 0;
-    if (!parseCheck(d, config, error, column)) errors.push_back({script.file, {d.pos.line, column}, error});
+    if (!parseCheck(d, config, error, column))
+      errors.push_back({script.file, {d.pos.line, column}, error});
   }
   return errors.size() == before;
 }
@@ -99,7 +100,8 @@ ScriptRun runScript(const protocol::Script& script, Device& device, bool check) 
     const Event& e = *device.haltEvent();
     const protocol::SourcePos pos = where(e.wordOffset);
     // Raw words have no lines: the failure names the word instead.
-    run.failures.push_back({script.file, pos, "strict mode: " + (pos.line > 0 ? e.describe() : e.str())});
+    run.failures.push_back(
+        {script.file, pos, "strict mode: " + (pos.line > 0 ? e.describe() : e.str())});
   }
   device.setEventHandler(nullptr);
   return run;

@@ -148,7 +148,8 @@ Device::VideoSetup Device::videoSetup() const {
   s.centre = m_config.panCentre;
   s.wrap = m_zoom.wrap();
   for (int c = 0; c < s.width; ++c) {
-    s.xs[std::size_t(c)] = s.zoom ? zoomed(c, s.width / 2, m_zoom.x(), s.factor, s.centre, s.wrap) : c;
+    s.xs[std::size_t(c)] =
+        s.zoom ? zoomed(c, s.width / 2, m_zoom.x(), s.factor, s.centre, s.wrap) : c;
   }
   return s;
 }
@@ -164,7 +165,8 @@ void Device::videoPicture(VideoFrame& f, const VideoSetup& s) const {
   const auto& maps = s.maps;
   for (int row = 0; row < height; ++row) {
     const int shown = height - 1 - row;  // displayed line, 0 at the bottom
-    const int my = s.zoom ? zoomed(shown, height / 2, m_zoom.y(), s.factor, s.centre, s.wrap) : shown;
+    const int my =
+        s.zoom ? zoomed(shown, height / 2, m_zoom.y(), s.factor, s.centre, s.wrap) : shown;
     std::uint8_t* out = f.rgb.data() + std::size_t(row) * std::size_t(width) * 3;
     if (my < 0) {
       std::fill(out, out + std::size_t(width) * 3, std::uint8_t(0));

@@ -33,7 +33,8 @@ void Device::WID(unsigned data) {
   const bool dw = m_config.doubleSizeWid && (m_reg.LWM & protocol::lwm::W) != 0;
   for (unsigned dy = 0; dy <= unsigned(dh); ++dy) {
     for (unsigned dx = 0; dx <= unsigned(dw); ++dx) {
-      const std::size_t index = std::size_t((m_reg.La + dy) & 0777u) * MEMORY_SIZE + ((m_reg.Ea + dx) & 0777u);
+      const std::size_t index =
+          std::size_t((m_reg.La + dy) & 0777u) * MEMORY_SIZE + ((m_reg.Ea + dx) & 0777u);
       for (int c = 0; c < p.count; ++c) {
         const ChannelWrite& ch = p.channels[std::size_t(c)];
         ch.write(index, ch.bitsOf(data, p.mask12));
@@ -76,7 +77,8 @@ void Device::widRun(const Word* w, std::size_t n) {
 
   const WritePlan& p = widPlan();
   Registers& r = m_reg;
-  const bool doubled = m_config.doubleSizeWid && (r.LWM & (protocol::lwm::H | protocol::lwm::W)) != 0;
+  const bool doubled =
+      m_config.doubleSizeWid && (r.LWM & (protocol::lwm::H | protocol::lwm::W)) != 0;
   if (doubled) {
     for (std::size_t k = 0; k < n; ++k) WID(w[k] & 07777u);
     return;

@@ -33,7 +33,7 @@ using protocol::Word;
 namespace {
 
 constexpr std::size_t CHUNK = 65536;  // bytes received from the served client per poll
-constexpr int CLOCK_SLICE_MS = 50;     // a wait this long at most between looks at the clock
+constexpr int CLOCK_SLICE_MS = 50;    // a wait this long at most between looks at the clock
 
 std::string plural(std::uint64_t n, const char* one, const char* many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
@@ -65,12 +65,12 @@ struct DeviceServer::Client {
   std::size_t headerHave = 0;
   bool inMessage = false;
   Header current;
-  std::uint32_t remaining = 0;       // payload bytes still to come
-  std::vector<std::uint8_t> payload; // the payload of a message other than WORDS
-  std::uint8_t oddByte = 0;          // the low byte of a word split between two receives
+  std::uint32_t remaining = 0;        // payload bytes still to come
+  std::vector<std::uint8_t> payload;  // the payload of a message other than WORDS
+  std::uint8_t oddByte = 0;           // the low byte of a word split between two receives
   bool haveOdd = false;
-  std::uint64_t messageStart = 0;    // byte offset of the current message in this connection
-  double deadline = 0.0;             // on the server's clock: HELLO (greeting) or idle (served)
+  std::uint64_t messageStart = 0;  // byte offset of the current message in this connection
+  double deadline = 0.0;           // on the server's clock: HELLO (greeting) or idle (served)
   // What the connection carried.
   std::uint64_t bytes = 0;
   std::uint64_t words = 0;
@@ -108,7 +108,9 @@ void DeviceServer::log(const std::string& line) const {
   if (m_options.log) m_options.log(line);
 }
 
-std::string DeviceServer::describe(const Client& c) const { return "client " + std::to_string(c.id); }
+std::string DeviceServer::describe(const Client& c) const {
+  return "client " + std::to_string(c.id);
+}
 
 bool DeviceServer::serving() const { return m_active != nullptr; }
 
@@ -133,12 +135,14 @@ bool DeviceServer::listen(const std::string& path, std::string& error) {
     }
     if (st.st_uid != ::geteuid()) {
       error = "'" + path + "' is a socket of another user's (uid " + std::to_string(st.st_uid) +
-              "; this server runs as uid " + std::to_string(::geteuid()) + "); choose another --socket path";
+              "; this server runs as uid " + std::to_string(::geteuid()) +
+              "); choose another --socket path";
       return false;
     }
     // A socket file: a live server, or one left by a server that was killed.
     const int probe = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    const bool live = probe >= 0 && ::connect(probe, reinterpret_cast<const sockaddr*>(&sa), size) == 0;
+    const bool live =
+        probe >= 0 && ::connect(probe, reinterpret_cast<const sockaddr*>(&sa), size) == 0;
     if (probe >= 0) ::close(probe);
     if (live) {
       error = "a device server already listens at '" + path + "'";
@@ -164,9 +168,10 @@ bool DeviceServer::listen(const std::string& path, std::string& error) {
     error = "cannot set the mode of the socket '" + path + "': " + detail::errnoText(errno);
     return false;
   }
-  if (m_options.socketGroup != gid_t(-1) && ::chown(path.c_str(), uid_t(-1), m_options.socketGroup) != 0) {
-    error = "cannot give the socket '" + path + "' to group " + std::to_string(m_options.socketGroup) + ": " +
-            detail::errnoText(errno);
+  if (m_options.socketGroup != gid_t(-1) &&
+      ::chown(path.c_str(), uid_t(-1), m_options.socketGroup) != 0) {
+    error = "cannot give the socket '" + path + "' to group " +
+            std::to_string(m_options.socketGroup) + ": " + detail::errnoText(errno);
     return false;
   }
   if (::listen(m_listen, 16) != 0) {
@@ -179,7 +184,8 @@ bool DeviceServer::listen(const std::string& path, std::string& error) {
 // The caller's timeout, shortened to the nearest deadline. While the clock is paused no deadline
 // comes, but the wait is cut into slices so that the deadlines count again soon after a resume.
 int DeviceServer::waitMs(int timeoutMs) const {
-  if (m_clock->paused()) return timeoutMs < 0 ? CLOCK_SLICE_MS : std::min(timeoutMs, CLOCK_SLICE_MS);
+  if (m_clock->paused())
+    return timeoutMs < 0 ? CLOCK_SLICE_MS : std::min(timeoutMs, CLOCK_SLICE_MS);
   double next = -1.0;
   auto consider = [&](const Client& c) {
     if (next < 0.0 || c.deadline < next) next = c.deadline;
@@ -202,7 +208,9 @@ void DeviceServer::expire() {
     drop(*c, "said no HELLO within " + seconds(m_options.helloTimeout), true);
   }
   if (m_active && m_active->deadline <= now) {
-    drop(*m_active, "sent nothing for " + seconds(m_options.idleTimeout) + "; the device goes to the next client",
+    drop(*m_active,
+         "sent nothing for " + seconds(m_options.idleTimeout) +
+             "; the device goes to the next client",
          true);
   }
 }
@@ -235,8 +243,7 @@ void DeviceServer::poll(int timeoutMs) {
 
   if (fds[0].revents) {
     char drain[64];
-    while (::read(m_wakeRead, drain, sizeof drain) > 0) {
-    }
+    while (::read(m_wakeRead, drain, sizeof drain) > 0) {}
   }
   // The served client first, so a departure makes room for the queue below.
   if (m_active && activeAt < fds.size() && fds[activeAt].revents) receive(*m_active);
@@ -301,7 +308,8 @@ void DeviceServer::accept() {
       return;  // EAGAIN: no more; other errors: the peer went before we took it
     }
     if (m_greeting.size() >= m_options.maxConnecting) {
-      refuse(fd, "has " + std::to_string(m_greeting.size()) + " connections that have not said HELLO");
+      refuse(fd,
+             "has " + std::to_string(m_greeting.size()) + " connections that have not said HELLO");
       continue;
     }
     auto c = std::make_unique<Client>();
@@ -382,7 +390,8 @@ void DeviceServer::handshake(Client& c) {
     }
     if (error.empty() && c.headerHave == HELLO_BYTES) {
       const std::uint32_t flags = getU32(c.payload.data() + HEADER_SIZE);
-      if (flags & ~HELLO_NO_WAIT) error = "HELLO flags " + std::to_string(flags) + " name unknown options";
+      if (flags & ~HELLO_NO_WAIT)
+        error = "HELLO flags " + std::to_string(flags) + " name unknown options";
     }
   }
   if (!error.empty()) {
@@ -452,7 +461,8 @@ bool DeviceServer::receive(Client& c) {
     if (c.inMessage || c.headerHave > 0) {
       std::string what = "the connection " + cause + " inside a ";
       if (c.inMessage) {
-        what += std::string(messageName(c.current.type)) + " message at byte " + std::to_string(c.messageStart);
+        what += std::string(messageName(c.current.type)) + " message at byte " +
+                std::to_string(c.messageStart);
         if (c.current.type == MessageType::Words) {
           const std::uint32_t words = c.current.length / 2;
           const std::uint32_t got = (c.current.length - c.remaining) / 2;
@@ -548,8 +558,10 @@ bool DeviceServer::finishMessage(Client& c) {
     case MessageType::Read: {
       const std::uint32_t count = getU32(c.payload.data());
       if (count == 0 || count > MAX_WORDS) {
-        drop(c, "malformed message at byte " + std::to_string(c.messageStart) + ": READ of " +
-                    std::to_string(count) + " words (1 to 65,536 allowed)", true);
+        drop(c,
+             "malformed message at byte " + std::to_string(c.messageStart) + ": READ of " +
+                 std::to_string(count) + " words (1 to 65,536 allowed)",
+             true);
         return false;
       }
       std::vector<Word> out(count);
@@ -561,9 +573,13 @@ bool DeviceServer::finishMessage(Client& c) {
       }
       c.readback += count;
       if (!reply(c, MessageType::Readback, bytes.data(), bytes.size())) {
-        const std::string why = errno == ETIMEDOUT ? "not taken within " + seconds(m_options.replyTimeout)
-                                                   : detail::errnoText(errno);
-        drop(c, "did not take its " + plural(count, "readback word", "readback words") + " (" + why + ")", false);
+        const std::string why = errno == ETIMEDOUT
+                                    ? "not taken within " + seconds(m_options.replyTimeout)
+                                    : detail::errnoText(errno);
+        drop(c,
+             "did not take its " + plural(count, "readback word", "readback words") + " (" + why +
+                 ")",
+             false);
         return false;
       }
       c.deadline = m_clock->now() + m_options.idleTimeout;  // the time it took is not idleness

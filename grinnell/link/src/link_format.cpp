@@ -47,19 +47,17 @@ namespace {
 const char* lengthFault(MessageType type, std::uint32_t length) {
   switch (type) {
     case MessageType::Hello:
-    case MessageType::Read:
-      return length == 4 ? nullptr : "its payload must be 4 bytes";
-    case MessageType::Mark:
-      return length == MARK_SIZE ? nullptr : "its payload must be 20 bytes";
+    case MessageType::Read: return length == 4 ? nullptr : "its payload must be 4 bytes";
+    case MessageType::Mark: return length == MARK_SIZE ? nullptr : "its payload must be 20 bytes";
     case MessageType::Words:
     case MessageType::Readback:
-      if (length == 0 || length % 2 != 0) return "its payload must be a whole number of words, at least one";
+      if (length == 0 || length % 2 != 0)
+        return "its payload must be a whole number of words, at least one";
       return length <= 2 * MAX_WORDS ? nullptr : "its payload exceeds 65,536 words";
     case MessageType::Ready:
     case MessageType::Busy:
     case MessageType::Error:
-    case MessageType::Waiting:
-      return length <= MAX_TEXT ? nullptr : "its text exceeds 4,096 bytes";
+    case MessageType::Waiting: return length <= MAX_TEXT ? nullptr : "its text exceeds 4,096 bytes";
   }
   return "unknown type";
 }

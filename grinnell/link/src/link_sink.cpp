@@ -48,11 +48,12 @@ std::string connectSocket(int fd, const sockaddr_un& sa, socklen_t size, const s
   if (rc == 0) return {};
   const int e = errno;
   if (e == ENOENT) {
-    return "no device server at '" + path + "': the socket does not exist (start one with: gmr27 serve --socket " +
-           path + ")";
+    return "no device server at '" + path +
+           "': the socket does not exist (start one with: gmr27 serve --socket " + path + ")";
   }
   if (e == ECONNREFUSED) {
-    return "no device server listens at '" + path + "': connection refused (a server that stopped, or not a socket)";
+    return "no device server listens at '" + path +
+           "': connection refused (a server that stopped, or not a socket)";
   }
   return "cannot connect to '" + path + "': " + detail::errnoText(e);
 }
@@ -76,7 +77,8 @@ std::unique_ptr<LinkSink> LinkSink::connect(std::string_view address, const Link
     error = std::move(message);
     return nullptr;
   };
-  if (std::string why = connectSocket(fd, sa, size, path); !why.empty()) return closeWith(std::move(why));
+  if (std::string why = connectSocket(fd, sa, size, path); !why.empty())
+    return closeWith(std::move(why));
 
   std::uint8_t flags[4];
   putU32(flags, options.wait ? 0u : HELLO_NO_WAIT);
@@ -84,7 +86,8 @@ std::unique_ptr<LinkSink> LinkSink::connect(std::string_view address, const Link
   // reply is read all the same.
   std::string sendError;
   if (!detail::sendMessage(fd, MessageType::Hello, flags, sizeof flags)) {
-    sendError = "the device server at '" + path + "' closed the connection: " + detail::errnoText(errno);
+    sendError =
+        "the device server at '" + path + "' closed the connection: " + detail::errnoText(errno);
     if (errno != EPIPE && errno != ECONNRESET) return closeWith(sendError);
   }
   for (;;) {
@@ -92,18 +95,20 @@ std::unique_ptr<LinkSink> LinkSink::connect(std::string_view address, const Link
     std::string why;
     const int r = detail::receiveMessage(fd, m, why);
     if (r != 1 && !sendError.empty()) return closeWith(sendError);
-    if (r == 0) return closeWith("the device server at '" + path + "' closed the connection before it was ready");
+    if (r == 0)
+      return closeWith("the device server at '" + path +
+                       "' closed the connection before it was ready");
     if (r < 0) return closeWith("the device server at '" + path + "' sent a broken reply: " + why);
     switch (m.type) {
-      case MessageType::Ready:
-        return std::unique_ptr<LinkSink>(new LinkSink(fd, path, m.payload));
+      case MessageType::Ready: return std::unique_ptr<LinkSink>(new LinkSink(fd, path, m.payload));
       case MessageType::Waiting:
         if (options.onWaiting) options.onWaiting(m.payload);
         continue;
       case MessageType::Busy:
         return closeWith("device busy: the server at '" + path + "' " + m.payload);
       case MessageType::Error:
-        return closeWith("the device server at '" + path + "' refused the connection: " + m.payload);
+        return closeWith("the device server at '" + path +
+                         "' refused the connection: " + m.payload);
       default:
         return closeWith("the device server at '" + path + "' sent " +
                          std::string(messageName(m.type)) + " before READY");
@@ -137,8 +142,8 @@ void LinkSink::failFromServer(const std::string& what) {
     }
   }
   fail("the device server at '" + m_path + "' " +
-       (reason.empty() ? "went away" : "dropped this client: " + reason) + " (" + what + ", after " +
-       std::to_string(m_sent) + " words)");
+       (reason.empty() ? "went away" : "dropped this client: " + reason) + " (" + what +
+       ", after " + std::to_string(m_sent) + " words)");
 }
 
 bool LinkSink::sendMessage(std::uint8_t type, const std::uint8_t* payload, std::size_t length) {
@@ -211,7 +216,8 @@ std::size_t LinkSink::read(std::span<Word> out) {
       return 0;
     }
     for (std::size_t i = 0; i < n; ++i) {
-      out[done + i] = Word(std::uint8_t(m.payload[2 * i]) | std::uint8_t(m.payload[2 * i + 1]) << 8);
+      out[done + i] =
+          Word(std::uint8_t(m.payload[2 * i]) | std::uint8_t(m.payload[2 * i + 1]) << 8);
     }
     done += n;
   }

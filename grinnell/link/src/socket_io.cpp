@@ -10,7 +10,8 @@
 
 namespace grinnell::link::detail {
 
-bool unixAddress(const std::string& path, sockaddr_un& address, socklen_t& size, std::string& error) {
+bool unixAddress(const std::string& path, sockaddr_un& address, socklen_t& size,
+                 std::string& error) {
   std::memset(&address, 0, sizeof address);
   address.sun_family = AF_UNIX;
   if (path.empty()) {
@@ -19,7 +20,8 @@ bool unixAddress(const std::string& path, sockaddr_un& address, socklen_t& size,
   }
   if (path.size() >= sizeof address.sun_path) {
     error = "the socket path '" + path + "' is " + std::to_string(path.size()) +
-            " bytes; a UNIX socket path holds at most " + std::to_string(sizeof address.sun_path - 1);
+            " bytes; a UNIX socket path holds at most " +
+            std::to_string(sizeof address.sun_path - 1);
     return false;
   }
   std::memcpy(address.sun_path, path.data(), path.size());
@@ -80,7 +82,8 @@ int receiveMessage(int fd, Message& out, std::string& error) {
   if (h->length > 0) {
     const int p = recvAll(fd, out.payload.data(), h->length);
     if (p <= 0) {
-      error = p == 0 ? "the connection closed inside a " + std::string(messageName(h->type)) + " message"
+      error = p == 0 ? "the connection closed inside a " + std::string(messageName(h->type)) +
+                           " message"
                      : errnoText(errno);
       return -1;
     }

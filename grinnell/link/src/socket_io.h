@@ -12,7 +12,8 @@
 namespace grinnell::link::detail {
 
 // Fills a sockaddr_un for `path`; false with `error` when the path is empty or too long.
-bool unixAddress(const std::string& path, sockaddr_un& address, socklen_t& size, std::string& error);
+bool unixAddress(const std::string& path, sockaddr_un& address, socklen_t& size,
+                 std::string& error);
 
 // Sends every byte (retrying after signals); false with errno set on failure. Never raises
 // SIGPIPE.

@@ -52,7 +52,8 @@ constexpr bool layoutsPartitionTheWord() {
     if (std::size_t(l.opcode) != i) return false;
     const unsigned free = unsigned(l.operandMask) | l.wBit | l.regMask | l.dontCareMask;
     const unsigned sum = unsigned(l.operandMask) + l.wBit + l.regMask + l.dontCareMask;
-    if (free != sum || (free & l.base) != 0 || (l.reservedMask & ~l.dontCareMask) != 0) return false;
+    if (free != sum || (free & l.base) != 0 || (l.reservedMask & ~l.dontCareMask) != 0)
+      return false;
     if (opcodeOf(l.base) != l.opcode || opcodeOf(Word(l.base | free)) != l.opcode) return false;
   }
   return true;

@@ -14,32 +14,34 @@
 namespace grinnell::protocol::script {
 namespace {
 
-bool isNameStart(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == '.'; }
+bool isNameStart(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == '.';
+}
 bool isNameChar(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-';
 }
 
 // Names a program may use instead of numbers in the operand of these opcodes.
 constexpr Symbol LWM_SYMBOLS[] = {
-    {"R", lwm::R},       {"LIGHT", lwm::LIGHT}, {"A", lwm::A},           {"ADDITV", lwm::A},
-    {"Z", lwm::Z},       {"ZEROW", lwm::Z},     {"V", lwm::V},           {"VECTOR", lwm::V},
-    {"H", lwm::H},       {"DHGHT", lwm::H},     {"W", lwm::W},           {"DWDTH", lwm::W},
+    {"R", lwm::R},           {"LIGHT", lwm::LIGHT},    {"A", lwm::A}, {"ADDITV", lwm::A},
+    {"Z", lwm::Z},           {"ZEROW", lwm::Z},        {"V", lwm::V}, {"VECTOR", lwm::V},
+    {"H", lwm::H},           {"DHGHT", lwm::H},        {"W", lwm::W}, {"DWDTH", lwm::W},
     {"CURPOS", lwm::CURPOS}, {"VCURSOR", lwm::VCURSOR}};
-constexpr Symbol LUM_SYMBOLS[] = {
-    {"EC", lum::EC},     {"EBA", lum::EBA},     {"ECA", lum::ECA},     {"LC", lum::LC},
-    {"LBA", lum::LBA},   {"LCA", lum::LCA},     {"SHOME", lum::SHOME}, {"SDOWN", lum::SDOWN},
-    {"SUP", lum::SUP},   {"SINHBT", lum::SINHBT}};
+constexpr Symbol LUM_SYMBOLS[] = {{"EC", lum::EC},        {"EBA", lum::EBA},     {"ECA", lum::ECA},
+                                  {"LC", lum::LC},        {"LBA", lum::LBA},     {"LCA", lum::LCA},
+                                  {"SHOME", lum::SHOME},  {"SDOWN", lum::SDOWN}, {"SUP", lum::SUP},
+                                  {"SINHBT", lum::SINHBT}};
 constexpr Symbol SPD_SYMBOLS[] = {
     {"DIGITIZER", spd::DIGITIZER}, {"CURSOR", spd::CURSOR}, {"VCNTRL", spd::VCNTRL},
     {"LOOKUP", spd::LOOKUP},       {"ZOOM", spd::ZOOM},     {"MEMORY", spd::MEMORY},
     {"UNPACK", spd::UNPACK},       {"INTRP", spd::INTRP},   {"ITESTS", spd::ITESTS}};
 constexpr Symbol LPA_SYMBOLS[] = {
     {"RED", lut::RED}, {"GREEN", lut::GREEN}, {"BLUE", lut::BLUE}, {"ALL", lut::ALL}};
-constexpr Symbol LPR_SYMBOLS[] = {
-    {"IBYTES", unpack::IBYTES},   {"GBYTES", unpack::GBYTES}, {"ABYTES", unpack::ABYTES},
-    {"SWTBYT", unpack::SWTBYT},   {"ODDBYT", unpack::ODDBYT}, {"CWHITE", 04000},
-    {"ZWRAP", zoom::ZWRAP},       {"ZOOMON", zoom::ZOOMON},   {"ZCBLINK", zoom::ZCBLINK},
-    {"ZCURSON", zoom::ZCURSON}};
+constexpr Symbol LPR_SYMBOLS[] = {{"IBYTES", unpack::IBYTES}, {"GBYTES", unpack::GBYTES},
+                                  {"ABYTES", unpack::ABYTES}, {"SWTBYT", unpack::SWTBYT},
+                                  {"ODDBYT", unpack::ODDBYT}, {"CWHITE", 04000},
+                                  {"ZWRAP", zoom::ZWRAP},     {"ZOOMON", zoom::ZOOMON},
+                                  {"ZCBLINK", zoom::ZCBLINK}, {"ZCURSON", zoom::ZCURSON}};
 constexpr Symbol LPD_SYMBOLS[] = {{"ABSMOV", cursor::ABSMOV}};
 
 }  // namespace
@@ -66,7 +68,6 @@ bool equalsIgnoringCase(std::string_view a, std::string_view b) {
   }
   return true;
 }
-
 
 std::optional<LexError> lexLine(std::string_view text, std::vector<Tok>& toks) {
   std::size_t i = 0;

@@ -18,7 +18,6 @@ struct Tok {
   int column;
 };
 
-
 struct LexError {
   int column;
   std::string message;

@@ -52,10 +52,10 @@ class Assembler {
   void command(Opcode op, const std::vector<Tok>& toks);
   void directive(const std::vector<Tok>& toks);
   // The directive's helpers; toks[0] is the directive itself. A number from lo to hi at toks[k]:
-  std::optional<long long> directiveNumber(const std::vector<Tok>& toks, std::size_t k, long long lo,
-                                           long long hi, std::string_view what);
-  bool noMoreAfter(const std::vector<Tok>& toks, std::size_t k);  // nothing from toks[k] on
-  bool beforeWords(const Tok& head);  // no command word yet
+  std::optional<long long> directiveNumber(const std::vector<Tok>& toks, std::size_t k,
+                                           long long lo, long long hi, std::string_view what);
+  bool noMoreAfter(const std::vector<Tok>& toks, std::size_t k);        // nothing from toks[k] on
+  bool beforeWords(const Tok& head);                                    // no command word yet
   void keepDirective(const std::vector<Tok>& toks, std::size_t count);  // into the script
   void endRepeat(const Tok& at);
   void emit(Word w, int column);
@@ -65,7 +65,8 @@ class Assembler {
   std::optional<long long> expression(const std::vector<Tok>& toks, std::size_t& i,
                                       std::span<const Symbol> symbols, std::string_view what);
   // One term of an expression: a number, or one of `symbols` by name (any case).
-  std::optional<long long> term(const Tok& t, std::span<const Symbol> symbols, std::string_view what);
+  std::optional<long long> term(const Tok& t, std::span<const Symbol> symbols,
+                                std::string_view what);
   // The operand (or LPR's two) from toks[i...] into `in`; advances i. False on an error.
   bool operands(Opcode op, const std::vector<Tok>& toks, std::size_t& i, Instruction& in);
   // Checks that v fits an unsigned field of `bits` bits (negative values down to -(2^bits - 1)
@@ -110,7 +111,6 @@ void Assembler::run(std::string_view text) {
   }
 }
 
-
 void Assembler::line(std::string_view text) {
   std::vector<Tok> toks;
   if (const std::optional<script::LexError> e = script::lexLine(text, toks)) {
@@ -120,7 +120,8 @@ void Assembler::line(std::string_view text) {
   if (toks.empty()) return;
   const Tok& head = toks.front();
   if (head.kind != TokKind::Name) {
-    error(head.column, "expected a mnemonic or a directive, found '" + std::string(head.text) + "'");
+    error(head.column,
+          "expected a mnemonic or a directive, found '" + std::string(head.text) + "'");
     return;
   }
   if (head.text.front() == '.') {
@@ -174,11 +175,13 @@ std::optional<long long> Assembler::expression(const std::vector<Tok>& toks, std
   }
 }
 
-std::optional<long long> Assembler::term(const Tok& t, std::span<const Symbol> symbols, std::string_view what) {
+std::optional<long long> Assembler::term(const Tok& t, std::span<const Symbol> symbols,
+                                         std::string_view what) {
   if (t.kind == TokKind::Number) {
     const std::optional<long long> v = parseNumber(t.text);
     if (!v) {
-      error(t.column, "'" + std::string(t.text) + "' is not a number (octal 0777, decimal 511, hex 0x1FF, 'A')");
+      error(t.column, "'" + std::string(t.text) +
+                          "' is not a number (octal 0777, decimal 511, hex 0x1FF, 'A')");
     }
     return v;
   }
@@ -195,7 +198,8 @@ std::optional<long long> Assembler::term(const Tok& t, std::span<const Symbol> s
   return std::nullopt;
 }
 
-std::optional<unsigned> Assembler::fit(long long v, int bits, const Tok& at, std::string_view what) {
+std::optional<unsigned> Assembler::fit(long long v, int bits, const Tok& at,
+                                       std::string_view what) {
   const long long limit = 1LL << bits;
   if (v >= limit || v <= -limit) {
     error(at.column, std::string(what) + " " + std::string(at.text) + " does not fit in " +
@@ -209,7 +213,8 @@ std::optional<unsigned> Assembler::fit(long long v, int bits, const Tok& at, std
 void Assembler::emit(Word w, int column) {
   if (m_overflow) return;
   if (m_out.words.size() >= m_options.maxWords) {
-    error(column, "the script expands to more than " + std::to_string(m_options.maxWords) + " words");
+    error(column,
+          "the script expands to more than " + std::to_string(m_options.maxWords) + " words");
     m_overflow = true;
     return;
   }
@@ -220,7 +225,9 @@ void Assembler::emit(Word w, int column) {
 bool Assembler::operands(Opcode op, const std::vector<Tok>& toks, std::size_t& i, Instruction& in) {
   const OpcodeLayout& l = layout(op);
   const std::string name(l.mnemonic);
-  auto at = [&](std::size_t k) -> const Tok& { return toks[k < toks.size() ? k : toks.size() - 1]; };
+  auto at = [&](std::size_t k) -> const Tok& {
+    return toks[k < toks.size() ? k : toks.size() - 1];
+  };
   const std::size_t first = i;
   const std::optional<long long> v = expression(toks, i, symbolsOf(op), "the operand of " + name);
   if (!v) return false;
@@ -255,7 +262,9 @@ void Assembler::command(Opcode op, const std::vector<Tok>& toks) {
   Instruction in;
   in.opcode = op;
   std::size_t i = 1;
-  auto at = [&](std::size_t k) -> const Tok& { return toks[k < toks.size() ? k : toks.size() - 1]; };
+  auto at = [&](std::size_t k) -> const Tok& {
+    return toks[k < toks.size() ? k : toks.size() - 1];
+  };
 
   if (isRegisterLoad(op) && i < toks.size() && toks[i].kind == TokKind::Name &&
       equalsIgnoringCase(toks[i].text, "W")) {
@@ -273,36 +282,38 @@ void Assembler::command(Opcode op, const std::vector<Tok>& toks) {
     const std::optional<long long> v = expression(toks, i, {}, "don't-care bits after '+'");
     if (!v) return;
     if (*v < 0 || (*v & ~(long long)l.dontCareMask) != 0) {
-      error(at(plus + 1).column,
-            l.dontCareMask == 0
-                ? name + " has no don't-care bits"
-                : "bits " + octal(unsigned(*v & 0177777)) + " are not don't-care bits of " + name +
-                      " (they are " + octal(l.dontCareMask) + ")");
+      error(at(plus + 1).column, l.dontCareMask == 0
+                                     ? name + " has no don't-care bits"
+                                     : "bits " + octal(unsigned(*v & 0177777)) +
+                                           " are not don't-care bits of " + name + " (they are " +
+                                           octal(l.dontCareMask) + ")");
       return;
     }
     in.dontCare = Word(*v);
   }
   if (i < toks.size()) {
-    error(toks[i].column, hasOperand ? "unexpected '" + std::string(toks[i].text) +
-                                           "' after the operand of " + name
-                                     : name + " takes no operand");
+    error(toks[i].column,
+          hasOperand ? "unexpected '" + std::string(toks[i].text) + "' after the operand of " + name
+                     : name + " takes no operand");
     return;
   }
   emit(encodeInstruction(in), toks[0].column);
 }
 
-std::optional<long long> Assembler::directiveNumber(const std::vector<Tok>& toks, std::size_t k, long long lo,
-                                                   long long hi, std::string_view what) {
+std::optional<long long> Assembler::directiveNumber(const std::vector<Tok>& toks, std::size_t k,
+                                                    long long lo, long long hi,
+                                                    std::string_view what) {
   const Tok& head = toks.front();
   const std::string_view name = head.text.substr(1);
   if (k >= toks.size() || toks[k].kind != TokKind::Number) {
-    error(k < toks.size() ? toks[k].column : head.column, dotted(name) + " needs " + std::string(what));
+    error(k < toks.size() ? toks[k].column : head.column,
+          dotted(name) + " needs " + std::string(what));
     return std::nullopt;
   }
   const std::optional<long long> v = parseNumber(toks[k].text);
   if (!v || *v < lo || *v > hi) {
-    error(toks[k].column, dotted(name) + " needs " + std::string(what) + " from " + std::to_string(lo) +
-                              " to " + std::to_string(hi));
+    error(toks[k].column, dotted(name) + " needs " + std::string(what) + " from " +
+                              std::to_string(lo) + " to " + std::to_string(hi));
     return std::nullopt;
   }
   return v;
@@ -328,14 +339,15 @@ bool Assembler::beforeWords(const Tok& head) {
 void Assembler::keepDirective(const std::vector<Tok>& toks, std::size_t count) {
   const Tok& head = toks.front();
   if (m_out.directives.size() >= m_options.maxDirectives) {
-    error(head.column, "the script expands to more than " + std::to_string(m_options.maxDirectives) +
-                           " directives");
+    error(head.column, "the script expands to more than " +
+                           std::to_string(m_options.maxDirectives) + " directives");
     m_overflow = true;
     return;
   }
   Directive d;
   d.name = std::string(head.text.substr(1));
-  for (std::size_t k = 1; k < toks.size(); ++k) d.args.push_back({std::string(toks[k].text), toks[k].column});
+  for (std::size_t k = 1; k < toks.size(); ++k)
+    d.args.push_back({std::string(toks[k].text), toks[k].column});
   d.pos = {m_line, head.column};
   d.wordOffset = m_out.words.size();
   d.count = count;
@@ -397,8 +409,9 @@ void Assembler::directive(const std::vector<Tok>& toks) {
     }
     keep(0);
   } else {
-    error(head.column, "unknown directive '" + std::string(head.text) +
-                           "' (expected .word, .repeat, .end, .read, .box, .config, .set, .strict or .expect)");
+    error(head.column,
+          "unknown directive '" + std::string(head.text) +
+              "' (expected .word, .repeat, .end, .read, .box, .config, .set, .strict or .expect)");
   }
 }
 
@@ -422,7 +435,8 @@ void Assembler::endRepeat(const Tok& at) {
   }
   const std::size_t extra = std::size_t(r.count - 1);
   if (segWords != 0 && extra > (m_options.maxWords - words.size()) / segWords) {
-    error(at.column, "the script expands to more than " + std::to_string(m_options.maxWords) + " words");
+    error(at.column,
+          "the script expands to more than " + std::to_string(m_options.maxWords) + " words");
     m_overflow = true;
     return;
   }

@@ -34,11 +34,15 @@ std::uint32_t get32(const std::uint8_t* p) {
   return std::uint32_t(p[0]) | (std::uint32_t(p[1]) << 8) | (std::uint32_t(p[2]) << 16) |
          (std::uint32_t(p[3]) << 24);
 }
-std::uint64_t get64(const std::uint8_t* p) { return std::uint64_t(get32(p)) | (std::uint64_t(get32(p + 4)) << 32); }
+std::uint64_t get64(const std::uint8_t* p) {
+  return std::uint64_t(get32(p)) | (std::uint64_t(get32(p + 4)) << 32);
+}
 
 class MemoryBuffer : public std::streambuf {
  public:
-  MemoryBuffer(const char* begin, const char* end) { setg(const_cast<char*>(begin), const_cast<char*>(begin), const_cast<char*>(end)); }
+  MemoryBuffer(const char* begin, const char* end) {
+    setg(const_cast<char*>(begin), const_cast<char*>(begin), const_cast<char*>(end));
+  }
 };
 
 std::string where(std::uint64_t byte, std::uint64_t word) {
@@ -47,7 +51,7 @@ std::string where(std::uint64_t byte, std::uint64_t word) {
 
 // A record type's name in messages; nullptr for a type the format does not have.
 const char* recordName(std::uint8_t type) {
-  return type == RECORD_WORDS ? "word block"
+  return type == RECORD_WORDS  ? "word block"
          : type == RECORD_MARK ? "box mark"
          : type == RECORD_READ ? "read record"
          : type == RECORD_END  ? "end record"
@@ -56,7 +60,8 @@ const char* recordName(std::uint8_t type) {
 
 // The rest of a record whose type byte has been read: its payload (a word block's words with
 // it) and its checksum, which must match. "" or what is wrong.
-std::string readRecord(Input& input, std::uint8_t type, const char* name, std::vector<std::uint8_t>& payload) {
+std::string readRecord(Input& input, std::uint8_t type, const char* name,
+                       std::vector<std::uint8_t>& payload) {
   const std::size_t size = type == RECORD_MARK ? 20 : type == RECORD_END ? 16 : 4;
   payload.resize(size);
   if (input.get(payload.data(), size) != size) {
@@ -69,24 +74,29 @@ std::string readRecord(Input& input, std::uint8_t type, const char* name, std::v
     }
     payload.resize(4 + 2 * std::size_t(count));
     const std::size_t more = 2 * std::size_t(count);
-    if (input.get(payload.data() + 4, more) != more) return "truncated trace: the file ends inside a word block";
+    if (input.get(payload.data() + 4, more) != more)
+      return "truncated trace: the file ends inside a word block";
   }
   std::array<std::uint8_t, 4> tail{};
-  if (input.get(tail.data(), 4) != 4) return "truncated trace: the file ends inside a " + std::string(name);
+  if (input.get(tail.data(), 4) != 4)
+    return "truncated trace: the file ends inside a " + std::string(name);
   std::uint32_t crc = crc32(&type, 1);
   crc = crc32(payload.data(), payload.size(), crc);
-  if (crc != get32(tail.data())) return "corrupt trace: the checksum of a " + std::string(name) + " does not match";
+  if (crc != get32(tail.data()))
+    return "corrupt trace: the checksum of a " + std::string(name) + " does not match";
   return {};
 }
 
 // A word block, box mark or read record handed to the sink and counted in `r`. "" or what is
 // wrong.
-std::string deliver(std::uint8_t type, const std::vector<std::uint8_t>& payload, std::vector<protocol::Word>& words,
-                    protocol::WordSink& sink, TraceReadResult& r) {
+std::string deliver(std::uint8_t type, const std::vector<std::uint8_t>& payload,
+                    std::vector<protocol::Word>& words, protocol::WordSink& sink,
+                    TraceReadResult& r) {
   if (type == RECORD_WORDS) {
     const std::size_t count = (payload.size() - 4) / 2;
     words.resize(count);
-    for (std::size_t k = 0; k < count; ++k) words[k] = protocol::Word(get16(payload.data() + 4 + 2 * k));
+    for (std::size_t k = 0; k < count; ++k)
+      words[k] = protocol::Word(get16(payload.data() + 4 + 2 * k));
     sink.write(std::span<const protocol::Word>(words));
     r.words += count;
   } else if (type == RECORD_MARK) {
@@ -97,7 +107,8 @@ std::string deliver(std::uint8_t type, const std::vector<std::uint8_t>& payload,
     ++r.marks;
   } else {  // a read
     const std::uint32_t count = get32(payload.data());
-    if (count > MAX_BLOCK_WORDS) return "corrupt trace: a read of " + std::to_string(count) + " words";
+    if (count > MAX_BLOCK_WORDS)
+      return "corrupt trace: a read of " + std::to_string(count) + " words";
     std::vector<protocol::Word> buffer(count);
     sink.read(buffer);
     ++r.reads;
@@ -113,13 +124,15 @@ TraceReadResult readTraceHeader(std::istream& in) {
   std::vector<std::uint8_t> b(TRACE_MAGIC.size() + 8);
   if (input.get(b.data(), b.size()) != b.size()) {
     r.error = input.offset() >= TRACE_MAGIC.size() &&
-                      std::string_view(reinterpret_cast<const char*>(b.data()), TRACE_MAGIC.size()) == TRACE_MAGIC
+                      std::string_view(reinterpret_cast<const char*>(b.data()),
+                                       TRACE_MAGIC.size()) == TRACE_MAGIC
                   ? "truncated trace: the file ends inside its header" + where(input.offset(), 0)
                   : "not a GMR-27 trace (it does not begin with " + std::string(TRACE_MAGIC) + ")";
     r.errorByteOffset = input.offset();
     return r;
   }
-  if (std::string_view(reinterpret_cast<const char*>(b.data()), TRACE_MAGIC.size()) != TRACE_MAGIC) {
+  if (std::string_view(reinterpret_cast<const char*>(b.data()), TRACE_MAGIC.size()) !=
+      TRACE_MAGIC) {
     r.error = "not a GMR-27 trace (it does not begin with " + std::string(TRACE_MAGIC) + ")";
     return r;
   }
@@ -130,7 +143,8 @@ TraceReadResult readTraceHeader(std::istream& in) {
   const unsigned n = get16(p + 6);
   if (r.header.version != TRACE_VERSION) {
     r.error = "trace format version " + std::to_string(r.header.version) +
-              " is not supported (this program reads version " + std::to_string(TRACE_VERSION) + ")";
+              " is not supported (this program reads version " + std::to_string(TRACE_VERSION) +
+              ")";
     r.errorByteOffset = TRACE_MAGIC.size();
     return r;
   }
@@ -160,7 +174,8 @@ TraceReadResult readTraceHeader(std::istream& in) {
   return r;
 }
 
-TraceReadResult readTraceBody(std::istream& in, const TraceReadResult& head, protocol::WordSink& sink) {
+TraceReadResult readTraceBody(std::istream& in, const TraceReadResult& head,
+                              protocol::WordSink& sink) {
   TraceReadResult r = head;
   r.ok = false;
   if (!head.headerOk) return r;
@@ -186,17 +201,19 @@ TraceReadResult readTraceBody(std::istream& in, const TraceReadResult& head, pro
       std::snprintf(hex, sizeof hex, "0x%02x", unsigned(type));
       return fail("corrupt trace: unknown record type " + std::string(hex), start);
     }
-    if (std::string e = readRecord(input, type, name, payload); !e.empty()) return fail(std::move(e), start);
+    if (std::string e = readRecord(input, type, name, payload); !e.empty())
+      return fail(std::move(e), start);
     if (type != RECORD_END) {
-      if (std::string e = deliver(type, payload, words, sink, r); !e.empty()) return fail(std::move(e), start);
+      if (std::string e = deliver(type, payload, words, sink, r); !e.empty())
+        return fail(std::move(e), start);
       continue;
     }
     const std::uint64_t totalWords = get64(payload.data());
     const std::uint64_t totalMarks = get64(payload.data() + 8);
     if (totalWords != r.words || totalMarks != r.marks) {
-      return fail("corrupt trace: the end record counts " + std::to_string(totalWords) + " words and " +
-                      std::to_string(totalMarks) + " marks, the trace holds " + std::to_string(r.words) +
-                      " and " + std::to_string(r.marks),
+      return fail("corrupt trace: the end record counts " + std::to_string(totalWords) +
+                      " words and " + std::to_string(totalMarks) + " marks, the trace holds " +
+                      std::to_string(r.words) + " and " + std::to_string(r.marks),
                   start);
     }
     if (!input.atEnd()) return fail("corrupt trace: bytes follow the end record", input.offset());

@@ -1,7 +1,6 @@
 // The trace writer (format: trace_format.h).
 #include <grinnell/trace/trace_writer.h>
 
-
 namespace grinnell::trace {
 namespace {
 

@@ -66,7 +66,8 @@ std::string LiveView::title() const {
   if (m_done) return m_name + " - done";
   if (m_paused) return m_name + " - paused";
   if (m_shownBoxes == 0) return m_name;
-  return m_name + " - box " + std::to_string(m_shownBoxes) + (m_boxes > 0 ? "/" + std::to_string(m_boxes) : "");
+  return m_name + " - box " + std::to_string(m_shownBoxes) +
+         (m_boxes > 0 ? "/" + std::to_string(m_boxes) : "");
 }
 
 void LiveView::press(const OperatorKey& key) {
@@ -78,7 +79,9 @@ void LiveView::press(const OperatorKey& key) {
     if (m_runKeys) m_runKeys(key.action);
     return;
   }
-  if (key.action == OperatorAction::PanRight && key.far && m_runKeys && m_runKeys(OperatorAction::Step)) return;
+  if (key.action == OperatorAction::PanRight && key.far && m_runKeys &&
+      m_runKeys(OperatorAction::Step))
+    return;
   if (key.action == OperatorAction::Help) {
     m_console << keyList() << std::flush;
     return;
@@ -127,13 +130,16 @@ void LiveView::runKey(const OperatorKey& key) {
     // that many words shows the same frame, when no key changed the device before.
     const std::uint64_t hostWords = m_device.counters().words - m_keyWords.size();
     m_console << m_snapshot(m_frame) << ", after " << hostWords << " host words";
-    if (m_shownBoxes > 0) m_console << " (box " << m_shownBoxes << (m_boxes > 0 ? "/" + std::to_string(m_boxes) : "") << ")";
+    if (m_shownBoxes > 0)
+      m_console << " (box " << m_shownBoxes << (m_boxes > 0 ? "/" + std::to_string(m_boxes) : "")
+                << ")";
     m_console << "\n" << std::flush;
     return;
   }
   const OperatorWords w = operatorWords(key, m_device, m_centre);
   m_console << w.what;
-  if (key.action == OperatorAction::Enter && m_device.config().peripheralBit(device::Peripheral::Cursors) >= 0) {
+  if (key.action == OperatorAction::Enter &&
+      m_device.config().peripheralBit(device::Peripheral::Cursors) >= 0) {
     m_device.pressEnter();
   }
   if (!w.words.empty()) {

@@ -86,7 +86,8 @@ int zoomedAxis(int s, int half, unsigned origin, unsigned factor, bool centre, b
 
 }  // namespace
 
-bool memoryAtScreen(const device::Device& d, int column, int row, unsigned& element, unsigned& line) {
+bool memoryAtScreen(const device::Device& d, int column, int row, unsigned& element,
+                    unsigned& line) {
   const int width = int(device::MEMORY_SIZE), height = d.displayedLines();
   if (column < 0 || row < 0 || column >= width || row >= height) return false;
   const int shown = height - 1 - row;  // displayed line, 0 at the bottom
@@ -131,7 +132,9 @@ OperatorWords zoomKey(OperatorAction action, const device::Device& d, const Zoom
     case OperatorAction::ZoomIn: {
       if (on && f == zoom::X8) return {{}, "zoom is at x8 already"};
       const unsigned next = on ? f + 1u : unsigned(zoom::X2);
-      if (on) return zoomControl(d, bit, (c & ~3u) | zoom::ZOOMON | next, "zoom x" + std::to_string(1u << next));
+      if (on)
+        return zoomControl(d, bit, (c & ~3u) | zoom::ZOOMON | next,
+                           "zoom x" + std::to_string(1u << next));
       // The first zoom: the pan point first, so the view centres on cursor 1 (shown) or the
       // picture's middle. UNVERIFIED: this re-creation's console; the words are the card's.
       const device::Cursor& me = d.cursors().cursor(OPERATOR_CURSOR);
@@ -140,20 +143,25 @@ OperatorWords zoomKey(OperatorAction action, const device::Device& d, const Zoom
       // The view's middle shows the pan point itself (pan origin centre), or the point half a
       // view further (corner): the screen's half over the factor.
       const unsigned factor = 1u << next;
-      const unsigned halfX = device::MEMORY_SIZE / 2 / factor, halfY = unsigned(d.displayedLines()) / 2 / factor;
+      const unsigned halfX = device::MEMORY_SIZE / 2 / factor,
+                     halfY = unsigned(d.displayedLines()) / 2 / factor;
       const unsigned scroll = d.registers().scroll;
       unsigned px = cx, py = (cy - scroll) & 0777u;
       if (!d.config().panCentre) {
         // Kept on the memory (a corner point past 0 would show nothing without wrap).
         const int viewX = int(2 * halfX), viewY = int(2 * halfY);
-        px = unsigned(std::clamp(int(px) - int(halfX), 0, std::max(0, int(device::MEMORY_SIZE) - viewX)));
-        py = unsigned(std::clamp(int(py) - int(halfY), 0, std::max(0, int(device::MEMORY_SIZE) - viewY)));
+        px = unsigned(
+            std::clamp(int(px) - int(halfX), 0, std::max(0, int(device::MEMORY_SIZE) - viewX)));
+        py = unsigned(
+            std::clamp(int(py) - int(halfY), 0, std::max(0, int(device::MEMORY_SIZE) - viewY)));
       }
-      return {onCard(unsigned(bit), d,
-                     {enc::LPA(0), enc::LPD(px & 0777u), enc::LPD(py & 0777u), enc::LPA(d.zoomPan().address()),
-                      enc::LPR(0, (c & ~3u) | zoom::ZOOMON | next)}),
-              "zoom x" + std::to_string(factor) + " on " + (onCursor ? "cursor 1" : "the picture's middle") + " (" +
-                  std::to_string(cx) + ", " + std::to_string(cy) + ")"};
+      return {
+          onCard(unsigned(bit), d,
+                 {enc::LPA(0), enc::LPD(px & 0777u), enc::LPD(py & 0777u),
+                  enc::LPA(d.zoomPan().address()), enc::LPR(0, (c & ~3u) | zoom::ZOOMON | next)}),
+          "zoom x" + std::to_string(factor) + " on " +
+              (onCursor ? "cursor 1" : "the picture's middle") + " (" + std::to_string(cx) + ", " +
+              std::to_string(cy) + ")"};
     }
     case OperatorAction::ZoomOut: {
       if (!on) return {{}, "zoom is off already"};
@@ -205,8 +213,9 @@ OperatorWords cursorKey(const OperatorKey& key, const device::Device& d) {
     // ABSMOV (bit 11): absolute element and line; shown if it was hidden.
     unsigned element = 0, line = 0;
     if (!memoryAtScreen(d, key.column, key.row, element, line)) {
-      return {{}, "the click at (" + std::to_string(key.column) + ", " + std::to_string(key.row) +
-                      ") shows no memory pixel"};
+      return {{},
+              "the click at (" + std::to_string(key.column) + ", " + std::to_string(key.row) +
+                  ") shows no memory pixel"};
     }
     unsigned visible = 0;
     for (int i = 0; i < device::Cursors::COUNT; ++i) visible |= cs.cursor(i).visible ? 1u << i : 0u;
@@ -248,7 +257,8 @@ OperatorWords operatorWords(const OperatorKey& key, const device::Device& d) {
   return operatorWords(key, d, centre);
 }
 
-OperatorWords operatorWords(const OperatorKey& key, const device::Device& d, const ZoomCentre& centre) {
+OperatorWords operatorWords(const OperatorKey& key, const device::Device& d,
+                            const ZoomCentre& centre) {
   switch (key.action) {
     case OperatorAction::ZoomIn:
     case OperatorAction::ZoomOut:
@@ -275,9 +285,11 @@ OperatorWords operatorWords(const OperatorKey& key, const device::Device& d, con
       if (bit < 0) return {{}, "the " + d.config().name + " configuration has no video control"};
       // UNVERIFIED: the video control's register 1 (see grinnell/device/src/peripherals.cpp).
       const bool show = !d.overlayShown();
-      return {onCard(unsigned(bit), d, {enc::LPR(1, show ? 1u : 0u)}), show ? "overlay shown" : "overlay hidden"};
+      return {onCard(unsigned(bit), d, {enc::LPR(1, show ? 1u : 0u)}),
+              show ? "overlay shown" : "overlay hidden"};
     }
-    case OperatorAction::Snapshot:  // the host program writes the file (LiveView::setSnapshotHandler)
+    case OperatorAction::
+        Snapshot:  // the host program writes the file (LiveView::setSnapshotHandler)
     case OperatorAction::Help:
     case OperatorAction::Quit:
     case OperatorAction::Pause:
@@ -291,16 +303,21 @@ std::string keyList() {
          "  + or =        zoom in: x2, x4, x8          (SPD 0200, LPR 0 ZOOMON|factor, SPD back)\n"
          "  -             zoom out; below x2, off      (SPD 0200, LPR 0, SPD back)\n"
          "  0             zoom off\n"
-         "  arrows        pan: move the zoom/pan point (SPD 0200, LPA 0, LPD x, LPD y, LPA back, SPD back)\n"
+         "  arrows        pan: move the zoom/pan point (SPD 0200, LPA 0, LPD x, LPD y, LPA back, "
+         "SPD back)\n"
          "  Shift+arrows  pan further\n"
          "  Home          pan point to the middle of the picture\n"
          "  X             zoom cross-hair on or off    (SPD 0200, LPR 0 ZCURSON, SPD back)\n"
-         "                the first zoom centres on cursor 1 when shown, else on the picture's middle\n"
-         "                                             (SPD 0200, LPA 0, LPD x, LPD y, LPA back, LPR 0, SPD back)\n"
+         "                the first zoom centres on cursor 1 when shown, else on the picture's "
+         "middle\n"
+         "                                             (SPD 0200, LPA 0, LPD x, LPD y, LPA back, "
+         "LPR 0, SPD back)\n"
          "  J L I K       move cursor 1 left, right, up, down; Shift: further\n"
-         "                                             (SPD 04, LPA 2, LPD dx, LPD dy, LPA back, SPD back)\n"
+         "                                             (SPD 04, LPA 2, LPD dx, LPD dy, LPA back, "
+         "SPD back)\n"
          "  left click    cursor 1 to the clicked pixel, shown\n"
-         "                                             (SPD 04, LPA 2, LPD 04000|x, LPD 04000|y, LPA back, SPD back)\n"
+         "                                             (SPD 04, LPA 2, LPD 04000|x, LPD 04000|y, "
+         "LPA back, SPD back)\n"
          "  C             cursor 1 shown or hidden     (SPD 04, LPR 0 visible bits, SPD back)\n"
          "  Return        the device's ENTER button (no words: the button raises the interrupt)\n"
          "  O             white overlay shown or hidden (SPD 020, LPR 1 1 or 0, SPD back)\n"
@@ -312,7 +329,8 @@ std::string keyList() {
 }
 
 std::string keyLine() {
-  return "keys: click or J L I K cursor 1, Return ENTER, + - 0 zoom, arrows pan, C cursor, X cross-hair, "
+  return "keys: click or J L I K cursor 1, Return ENTER, + - 0 zoom, arrows pan, C cursor, X "
+         "cross-hair, "
          "O overlay, S snapshot, H all keys, Escape quit\n";
 }
 

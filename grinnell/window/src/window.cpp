@@ -32,7 +32,9 @@ namespace {
 
 std::string g_glfwError;  // the last message from GLFW's error callback
 
-void onGlfwError(int, const char* description) { g_glfwError = description ? description : "unknown error"; }
+void onGlfwError(int, const char* description) {
+  g_glfwError = description ? description : "unknown error";
+}
 
 }  // namespace
 
@@ -51,8 +53,8 @@ namespace {
 std::string noDisplay() {
   const char* display = std::getenv("DISPLAY");
   return std::string("no display") +
-         (display && *display ? " at DISPLAY=" + std::string(display) : " (DISPLAY is not set)") + ": " +
-         g_glfwError + "; use -o FILE to write the picture to a file, or run under xvfb-run";
+         (display && *display ? " at DISPLAY=" + std::string(display) : " (DISPLAY is not set)") +
+         ": " + g_glfwError + "; use -o FILE to write the picture to a file, or run under xvfb-run";
 }
 
 // The window asked of GLFW: resizable, with the program's X class, 8 bits a gun without sRGB,
@@ -137,7 +139,8 @@ std::unique_ptr<Window> Window::open(int width, int height, const WindowOptions&
   glfwSetWindowUserPointer(win, self.get());
   glfwSetKeyCallback(win, [](GLFWwindow* wnd, int key, int, int action, int mods) {
     auto* me = static_cast<Window*>(glfwGetWindowUserPointer(wnd));
-    if (me && me->m_onKey && (action == GLFW_PRESS || action == GLFW_REPEAT)) me->m_onKey(key, mods);
+    if (me && me->m_onKey && (action == GLFW_PRESS || action == GLFW_REPEAT))
+      me->m_onKey(key, mods);
   });
   glfwSetCharCallback(win, [](GLFWwindow* wnd, unsigned codepoint) {
     auto* me = static_cast<Window*>(glfwGetWindowUserPointer(wnd));
@@ -157,7 +160,9 @@ std::unique_ptr<Window> Window::open(int width, int height, const WindowOptions&
   });
 
   if (!makeFrameTexture(width, height, gl.texture, gl.framebuffer)) {
-    error = "the OpenGL driver cannot read from an RGB8 texture; use -o FILE to write the picture to a file";
+    error =
+        "the OpenGL driver cannot read from an RGB8 texture; use -o FILE to write the picture to a "
+        "file";
     return nullptr;
   }
   showBlack(win);  // until the first frame
@@ -185,7 +190,8 @@ void Window::present(const device::VideoFrame& frame) {
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
   // Texture row r is frame row r (the top line first); the blit turns it upright.
-  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, m_width, m_height, GL_RGB, GL_UNSIGNED_BYTE, frame.rgb.data());
+  glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, m_width, m_height, GL_RGB, GL_UNSIGNED_BYTE,
+                  frame.rgb.data());
   draw();
   glfwSwapBuffers(m_gl->window);
 }
@@ -231,7 +237,8 @@ void Window::draw() const {
   const Placement p = placement();
   const int x0 = p.left, x1 = p.left + m_width * p.scale;
   const int yTop = fh - p.top, yBottom = yTop - m_height * p.scale;
-  glBlitFramebuffer(0, 0, m_width, m_height, x0, yTop, x1, yBottom, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBlitFramebuffer(0, 0, m_width, m_height, x0, yTop, x1, yBottom, GL_COLOR_BUFFER_BIT,
+                    GL_NEAREST);
 }
 
 // Mesa's front buffer reads back black under Xvfb, so the presented frame (the texture is
@@ -268,12 +275,15 @@ void Window::waitEvents(double seconds) {
 
 bool Window::closeRequested() const { return glfwWindowShouldClose(m_gl->window) != 0; }
 
-
 void Window::setKeyHandler(std::function<void(int, int)> handler) { m_onKey = std::move(handler); }
 
-void Window::setCharHandler(std::function<void(unsigned)> handler) { m_onChar = std::move(handler); }
+void Window::setCharHandler(std::function<void(unsigned)> handler) {
+  m_onChar = std::move(handler);
+}
 
-void Window::setClickHandler(std::function<void(int, int)> handler) { m_onClick = std::move(handler); }
+void Window::setClickHandler(std::function<void(int, int)> handler) {
+  m_onClick = std::move(handler);
+}
 
 void Window::resize(int width, int height) { glfwSetWindowSize(m_gl->window, width, height); }
 

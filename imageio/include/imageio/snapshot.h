@@ -16,6 +16,7 @@ std::string nextSnapshotPath(const std::string& stem);
 
 // Writes width x height RGB bytes (row 0 at the top) as the next snapshot of `stem`. Returns the
 // line to print: "snapshot: wrote PATH (W x H)", or "snapshot: error: ..." when it failed.
-std::string writeSnapshot(const std::string& stem, int width, int height, const std::vector<std::uint8_t>& rgb);
+std::string writeSnapshot(const std::string& stem, int width, int height,
+                          const std::vector<std::uint8_t>& rgb);
 
 }  // namespace imageio

@@ -16,9 +16,9 @@ struct OptionSpec {
   std::vector<std::string> choices;  // Choice: the allowed words
   double min = 0.0;                  // Integer, Real: inclusive range
   double max = 0.0;
-  bool minExclusive = false;         // Real: the minimum itself is not allowed (c > 0)
-  std::string defaultValue;          // as it would be written
-  std::string help;                  // one sentence for docs and --help
+  bool minExclusive = false;  // Real: the minimum itself is not allowed (c > 0)
+  std::string defaultValue;   // as it would be written
+  std::string help;           // one sentence for docs and --help
 };
 
 // Every option the format knows, in documentation order.

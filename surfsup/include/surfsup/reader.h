@@ -14,8 +14,8 @@ namespace surfsup {
 
 // Reads a file's bytes for the reader: the text, or nothing with `error` set ("no such file").
 // The path is as the reader resolved it (relative to the including file).
-using FileReader = std::function<std::optional<std::string>(const std::string& path,
-                                                            std::string& error)>;
+using FileReader =
+    std::function<std::optional<std::string>(const std::string& path, std::string& error)>;
 
 // The file system. Reads at most MAX_FILE_BYTES + 1 bytes, so that the reader can refuse a file
 // over the limit without reading all of it.

@@ -41,8 +41,8 @@ struct Instance {
   Polyhedron world;
   Validation validation;
   Material material;
-  bool castsShadows = true;   // default: true for closed objects, false for open surfaces
-  bool castsGiven = false;    // whether "casts" was written (an open surface asked to cast)
+  bool castsShadows = true;  // default: true for closed objects, false for open surfaces
+  bool castsGiven = false;   // whether "casts" was written (an open surface asked to cast)
   bool drawn = true;
   SourceLocation where;
 };
@@ -55,8 +55,8 @@ inline constexpr std::array<std::string_view, 3> SAMPLING_NAMES{"random", "latti
 struct Light {
   std::string name;
   LightKind kind = LightKind::Point;
-  Colour intensity;        // I, as written
-  Vec3 position{0.0};      // Point
+  Colour intensity;                // I, as written
+  Vec3 position{0.0};              // Point
   Vec3 direction{0.0, 0.0, -1.0};  // Infinite: the direction its rays travel
   // Distributed: a SurfsUp shape placed in the world.
   std::string shapeObject;
@@ -111,7 +111,7 @@ class SymbolTable {
   // The option's written value, or its default from optionSpecs(). Asking for a name that is
   // not in optionSpecs() is a programming error and throws std::invalid_argument.
   std::string option(const std::string& name) const;
-  bool optionBool(const std::string& name) const;     // "on" / "off"
+  bool optionBool(const std::string& name) const;  // "on" / "off"
   double optionReal(const std::string& name) const;
   long long optionInteger(const std::string& name) const;
   // The value of the choice option `name` as an enumerator of E, whose enumerators 0, 1, ... are

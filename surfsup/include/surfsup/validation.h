@@ -36,9 +36,9 @@ struct Validation {
   // the `outward` check, so that a closed mesh with inconsistent orientation can be told apart
   // from an open one (loading refuses the first and accepts the second).
   bool closed = true;
-  bool outward = true;        // closed, every edge walked once each way, positive volume
-  bool convex = true;         // every face a convex polygon, every vertex on or behind every
-                              // face's plane (within tolerance)
+  bool outward = true;  // closed, every edge walked once each way, positive volume
+  bool convex = true;   // every face a convex polygon, every vertex on or behind every
+                        // face's plane (within tolerance)
   // One line per problem found, each naming the object and the face or edge, e.g.
   // "object 'crate': edge 3-7 is used by 1 face (face 2): the surface is not closed". At most
   // MAX_ISSUES_PER_CHECK lines per check, then one line saying how many more there are.

@@ -151,8 +151,8 @@ struct BufferBox {
   std::vector<std::uint8_t> flags;
   std::vector<std::uint32_t> objectLevel;
   std::vector<std::uint32_t> darkness;
-  std::vector<std::uint32_t> sfEpoch;  // the point source that last set Sf_i's level
-  std::vector<std::uint32_t> sbEpoch;  // the point source that last set Sb_i's level
+  std::vector<std::uint32_t> sfEpoch;     // the point source that last set Sf_i's level
+  std::vector<std::uint32_t> sbEpoch;     // the point source that last set Sb_i's level
   std::vector<std::uint32_t> lightEpoch;  // per light: its current point source's epoch
   std::uint32_t epochCounter = 0;
   std::vector<std::uint32_t> blockedCells;  // cells where both levels are 1 for the current source

@@ -32,8 +32,8 @@ struct VolumeFace {
 struct VolumeOnScreen {
   int object = -1, light = -1, point = -1;
   std::vector<VolumeFace> faces;
-  PixelRect bounds;          // the pixels its faces may cover
-  std::vector<bool> lit;     // the caster's faces lit from this point source
+  PixelRect bounds;       // the pixels its faces may cover
+  std::vector<bool> lit;  // the caster's faces lit from this point source
   // The outline of its projection (convex), as lines a x + b y + c, positive inside and scaled to
   // pixels: a point more than a small margin inside every line is inside the projection.
   std::vector<glm::dvec3> outline;
@@ -65,9 +65,9 @@ struct FrameGeometry {
   std::vector<int> casters;
   std::vector<std::size_t> lightOffset;  // per light: offset of its first point in a caster's run
   std::size_t pointsPerCaster = 0;       // the total number of point sources over all lights
-  std::vector<VolumeOnScreen> volumes;  // each with its front faces first
+  std::vector<VolumeOnScreen> volumes;   // each with its front faces first
   std::vector<CasterFaces> casterFaces;  // [caster * lights + light]
-  std::vector<ShadowVolume> solids;  // the world-space volumes, kept when asked (inspection)
+  std::vector<ShadowVolume> solids;      // the world-space volumes, kept when asked (inspection)
 
   std::size_t volumeIndex(std::size_t caster, int light, int point) const {
     DCHECK_LT(caster, casters.size());

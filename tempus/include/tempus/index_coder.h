@@ -34,7 +34,8 @@ class IndexCoder {
   // the default configuration, 4096 in the Maryland one). Entries past the end show black.
   virtual const std::vector<PaletteColour>& palette() const = 0;
   // The index of every cell of `rect` (which lies inside box.rect), row by row from its top.
-  virtual void indices(const BufferBox& box, const PixelRect& rect, std::vector<unsigned>& out) const = 0;
+  virtual void indices(const BufferBox& box, const PixelRect& rect,
+                       std::vector<unsigned>& out) const = 0;
 };
 
 }  // namespace tempus

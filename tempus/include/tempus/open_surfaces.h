@@ -46,8 +46,8 @@ class OpenSurfaceWatch : public BoxSink {
     Vec3 normal{0.0};
     double d = 0.0;
     std::vector<Vec3> vertices;
-    Vec3 centre{0.0};       // the vertices' mean,
-    double radius2 = 0.0;   // and the square of the farthest vertex's distance from it
+    Vec3 centre{0.0};                // the vertices' mean,
+    double radius2 = 0.0;            // and the square of the farthest vertex's distance from it
     std::vector<double> sourceSide;  // the plane's signed distance of each watched source
     bool sourceAbove = false, sourceBelow = false;  // any source beyond the tolerance on that side
   };
@@ -58,10 +58,11 @@ class OpenSurfaceWatch : public BoxSink {
   };
   struct Source {  // one watched point source
     bool atInfinity = false;
-    Vec3 position{0.0};   // a point source
-    Vec3 toSource{0.0};   // at infinity: the unit direction towards it
+    Vec3 position{0.0};  // a point source
+    Vec3 toSource{0.0};  // at infinity: the unit direction towards it
   };
-  bool crosses(const Piece& piece, std::size_t source, const Vec3& P, double sP, double pixel) const;
+  bool crosses(const Piece& piece, std::size_t source, const Vec3& P, double sP,
+               double pixel) const;
   bool lightPassesThrough(const Surface& surface, const Vec3& P, const Vec3& N) const;
   void watchCell(const Vec3& P, const Vec3& N, int object);
 

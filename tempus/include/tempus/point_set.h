@@ -35,8 +35,8 @@ std::vector<int> faceCounts(const surfsup::Polyhedron& shape, int n);
 // The whole set, in face order. Returns nothing with `error` set when the shape cannot carry one
 // (no area, a non-convex face).
 std::optional<std::vector<glm::dvec3>> makePointSet(const surfsup::Polyhedron& shape, int n,
-                                                    surfsup::Sampling sampling,
-                                                    std::uint64_t seed, std::string& error);
+                                                    surfsup::Sampling sampling, std::uint64_t seed,
+                                                    std::string& error);
 
 // The grid shape (rows, columns) for m points on a rectangle of the given aspect (width/height).
 std::pair<int, int> latticeGrid(int m, double aspect);

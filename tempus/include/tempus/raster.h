@@ -39,10 +39,10 @@ struct PixelRect {
 
 // One edge function e(p) = A (py - uy) - B (px - ux) with the sign that makes the inside positive.
 struct EdgeFunction {
-  double ux = 0, uy = 0;  // the edge's lexicographically first end
-  double A = 0, B = 0;    // its direction (vx - ux, vy - uy)
-  double sign = 1.0;      // +1 or -1
-  bool tieInside = false; // whether a centre exactly on the edge is inside
+  double ux = 0, uy = 0;   // the edge's lexicographically first end
+  double A = 0, B = 0;     // its direction (vx - ux, vy - uy)
+  double sign = 1.0;       // +1 or -1
+  bool tieInside = false;  // whether a centre exactly on the edge is inside
   double at(double px, double py) const { return sign * (A * (py - uy) - B * (px - ux)); }
   bool inside(double px, double py) const {
     const double e = at(px, py);
@@ -158,15 +158,16 @@ template <class Visit>
 void rasterize(const ScreenPolygon& poly, const PixelRect& clip, Visit&& visit) {
   rasterizeSpans(poly, clip, [&](int y, int xs, int xe) {
     const double rowDepth = poly.depth.row(y + 0.5);
-    for (int x = xs; x <= xe; ++x) visit(x, y, poly.depth.a * (x + 0.5) + rowDepth);  // w: the plane
+    for (int x = xs; x <= xe; ++x)
+      visit(x, y, poly.depth.a * (x + 0.5) + rowDepth);  // w: the plane
   });
 }
 
 // Square tiles of a box, some of them chosen: a flag per tile, row by row from the box's corner.
 struct TileMask {
-  int x0 = 0, y0 = 0;   // the box's corner
-  int shift = 3;        // tiles of 2^shift pixels
-  int across = 0;       // tiles per row
+  int x0 = 0, y0 = 0;                    // the box's corner
+  int shift = 3;                         // tiles of 2^shift pixels
+  int across = 0;                        // tiles per row
   const std::uint8_t* chosen = nullptr;  // the caller's clip keeps to its rows
 };
 
@@ -180,9 +181,11 @@ void rasterizeTileSpans(const ScreenPolygon& poly, const PixelRect& clip, const 
     DCHECK_GE(y, mask.y0);
     DCHECK_GE(xs, mask.x0);
     DCHECK_LT((xe - mask.x0) >> mask.shift, mask.across);
-    const std::uint8_t* row = mask.chosen + std::size_t(((y - mask.y0) >> mask.shift) * mask.across);
+    const std::uint8_t* row =
+        mask.chosen + std::size_t(((y - mask.y0) >> mask.shift) * mask.across);
     // Chosen tiles side by side make one run.
-    for (int t = (xs - mask.x0) >> mask.shift, last = (xe - mask.x0) >> mask.shift; t <= last; ++t) {
+    for (int t = (xs - mask.x0) >> mask.shift, last = (xe - mask.x0) >> mask.shift; t <= last;
+         ++t) {
       if (!row[t]) continue;
       const int first = t;
       while (t < last && row[t + 1]) ++t;

@@ -26,15 +26,15 @@ namespace tempus {
 // The order boxes are computed and delivered in. Box indices always count from 0 at the top-left,
 // row by row; the order only changes when each arrives.
 enum class BoxOrder {
-  RowMajor,    // top row first, left to right (the default)
-  BottomUp,    // bottom row first, left to right: the device's line order
-  Serpentine,  // rows top to bottom, alternating direction
-  ColumnMajor, // left column first, top to bottom
-  CentreOut,   // nearest the image centre first
+  RowMajor,     // top row first, left to right (the default)
+  BottomUp,     // bottom row first, left to right: the device's line order
+  Serpentine,   // rows top to bottom, alternating direction
+  ColumnMajor,  // left column first, top to bottom
+  CentreOut,    // nearest the image centre first
 };
 // The orders' names, by enumerator: the one table the command lines and the page read.
-inline constexpr std::array<std::string_view, 5> BOX_ORDER_NAMES{"rows", "bottom-up", "serpentine", "columns",
-                                                                 "centre-out"};
+inline constexpr std::array<std::string_view, 5> BOX_ORDER_NAMES{"rows", "bottom-up", "serpentine",
+                                                                 "columns", "centre-out"};
 bool parseBoxOrder(const std::string& name, BoxOrder& out);
 
 std::vector<BoxPlace> boxOrder(const Scene& scene, BoxOrder order);

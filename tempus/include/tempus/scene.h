@@ -33,7 +33,9 @@ struct SceneMaterial {
 struct Plane {
   Vec3 normal{0.0};
   double d = 0.0;
-  double distance(const Vec3& p) const { return normal.x * p.x + normal.y * p.y + normal.z * p.z + d; }
+  double distance(const Vec3& p) const {
+    return normal.x * p.x + normal.y * p.y + normal.z * p.z + d;
+  }
 };
 
 // A closed convex piece of a caster, when the caster is made of several (an open surface closed by
@@ -46,17 +48,17 @@ struct CasterPart {
 struct SceneObject {
   std::string name;
   surfsup::SourceLocation where;
-  surfsup::Polyhedron mesh;  // world space
+  surfsup::Polyhedron mesh;   // world space
   std::vector<Plane> planes;  // one per face
   SceneMaterial material;
   bool closed = true;
   bool convex = true;
-  bool casts = true;       // processed as a caster by the shadow algorithm
-  bool castsGiven = false; // the instance said `casts on` or `casts off`
-  bool drawn = true;       // tiled into the depth buffer
+  bool casts = true;        // processed as a caster by the shadow algorithm
+  bool castsGiven = false;  // the instance said `casts on` or `casts off`
+  bool drawn = true;        // tiled into the depth buffer
   bool transparent = false;
-  int lightIndex = -1;     // >= 0 for a light's drawn or casting shape
-  Vec3 emission{0.0};      // a drawn light shape shows its intensity
+  int lightIndex = -1;            // >= 0 for a light's drawn or casting shape
+  Vec3 emission{0.0};             // a drawn light shape shows its intensity
   std::vector<CasterPart> parts;  // empty: the mesh itself is the caster
   bool twoSided() const { return !closed; }
 };
@@ -81,9 +83,9 @@ struct SceneLight {
   std::string name;
   surfsup::SourceLocation where;
   surfsup::LightKind kind = surfsup::LightKind::Point;
-  Vec3 intensity{1.0};    // I, linear RGB
-  Vec3 position{0.0};     // point: the source; distributed: the shape's area-weighted centroid
-  Vec3 direction{0.0};    // infinite: the unit direction the rays travel
+  Vec3 intensity{1.0};       // I, linear RGB
+  Vec3 position{0.0};        // point: the source; distributed: the shape's area-weighted centroid
+  Vec3 direction{0.0};       // infinite: the unit direction the rays travel
   std::vector<Vec3> points;  // the point-source set; one point for a point source
   int n() const { return int(points.size()); }
   bool atInfinity() const { return kind == surfsup::LightKind::Infinite; }

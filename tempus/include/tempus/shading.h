@@ -32,7 +32,8 @@ struct LightReach {
 };
 
 // What reaches cell i of the box from every light.
-void cellReach(const BufferBox& box, const Scene& scene, std::size_t cell, std::vector<LightReach>& out);
+void cellReach(const BufferBox& box, const Scene& scene, std::size_t cell,
+               std::vector<LightReach>& out);
 
 // The intensity of cell i of the box by the formula, one cell at a time (black where uncovered).
 Vec3 shadeCell(const BufferBox& box, const Scene& scene, std::size_t cell);

@@ -26,8 +26,8 @@ namespace tempus {
 enum ShadowFaceKind : int {
   FACE_FAR_CAP = 0,  // the scene's enlarged bounding box
   FACE_NEAR_PLANE = 1,
-  FACE_SIDE = 2,     // an extruded silhouette edge
-  FACE_NEAR_CAP = 3, // a lit face of the caster
+  FACE_SIDE = 2,      // an extruded silhouette edge
+  FACE_NEAR_CAP = 3,  // a lit face of the caster
 };
 
 // Where the point source is: a position, or a direction the rays travel (a source at infinity).
@@ -48,8 +48,8 @@ std::vector<std::pair<int, int>> silhouetteEdges(const SceneObject& object,
                                                  const std::vector<bool>& lit);
 
 struct ShadowVolume {
-  ConvexSolid solid;        // empty when nothing of it lies in front of the near plane
-  std::vector<bool> lit;    // O's faces lit by this point source
+  ConvexSolid solid;      // empty when nothing of it lies in front of the near plane
+  std::vector<bool> lit;  // O's faces lit by this point source
   int silhouetteEdgeCount = 0;
 };
 

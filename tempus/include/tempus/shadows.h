@@ -73,7 +73,8 @@ void updateCasterCells(BufferBox& box, const Scene& scene, const FrameGeometry& 
 // normals is in shadow from the point sources its interpolated normal is turned from
 // (smoothCellLit), every other cell as updateCasterCells decides.
 void smoothTerminatorCells(BufferBox& box, const Scene& scene, const FrameGeometry& geometry,
-                           std::size_t casterIndex, int light, const std::vector<std::uint32_t>& cells);
+                           std::size_t casterIndex, int light,
+                           const std::vector<std::uint32_t>& cells);
 // Whether the normal N at P faces point source `point` of the light (N . L > 0).
 bool smoothCellLit(const Vec3& P, const Vec3& N, const SceneLight& light, int point);
 // Step (6), over the whole box, all lights (union: darkness = number of blocked point sources).

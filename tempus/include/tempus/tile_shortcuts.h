@@ -38,7 +38,7 @@ TileClass classifyTile(const VolumeOnScreen& vol, const PixelRect& r, double wMi
 // The depth ranges of the surface cells of a box and of each of its tiles.
 struct TileStats {
   int across = 0, down = 0;
-  std::vector<double> wMin, wMax;  // per tile; wMin > wMax: no surface cell in the tile
+  std::vector<double> wMin, wMax;     // per tile; wMin > wMax: no surface cell in the tile
   double boxMin = 0.0, boxMax = 0.0;  // over the whole box
   std::vector<std::uint8_t> chosen;   // per tile: to be rasterized
 

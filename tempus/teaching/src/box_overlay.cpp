@@ -48,7 +48,9 @@ void appendText(std::vector<Word>& w, const std::string& text, int x, int y) {
 
 }  // namespace
 
-unsigned overlayChannel(DeviceLayout layout) { return layout == DeviceLayout::Default ? 010u : 04u; }
+unsigned overlayChannel(DeviceLayout layout) {
+  return layout == DeviceLayout::Default ? 010u : 04u;
+}
 
 bool boxNumberFits(int index, int w, int h) {
   // 2 pixels of margin left, 1 right; 2 above, 1 below the 9-pixel cell.
@@ -99,7 +101,8 @@ namespace {
 
 // A w x h rectangle of `value` written pixel by pixel into `channels` (the box writer's pattern:
 // LUM EBA after each WID, SLU LBA|EC at each row's end), from line `bottom` up.
-void fillWords(std::vector<Word>& w, unsigned channels, int x, int bottom, int width, int height, unsigned value) {
+void fillWords(std::vector<Word>& w, unsigned channels, int x, int bottom, int width, int height,
+               unsigned value) {
   if (width <= 0 || height <= 0) return;
   w.push_back(enc::LDC(channels));
   w.push_back(enc::LSM(07777));
@@ -133,7 +136,8 @@ PixelRect legendRect(const std::vector<LegendEntry>& entries, int imageWidth, in
   return r;
 }
 
-std::vector<Word> legendWords(const std::vector<LegendEntry>& entries, int imageWidth, int imageHeight, DeviceLayout layout) {
+std::vector<Word> legendWords(const std::vector<LegendEntry>& entries, int imageWidth,
+                              int imageHeight, DeviceLayout layout) {
   std::vector<Word> words;
   if (entries.empty()) return words;
   const unsigned image = layout == DeviceLayout::Default ? 07u : 03u;

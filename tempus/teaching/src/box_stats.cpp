@@ -22,7 +22,8 @@ std::uint64_t coveredCentres(const ScreenPolygon& poly, const PixelRect& clip) {
   return n;
 }
 
-BoxStats countBoxOperations(const Scene& scene, const FrameGeometry& geometry, const BufferBox& box) {
+BoxStats countBoxOperations(const Scene& scene, const FrameGeometry& geometry,
+                            const BufferBox& box) {
   BoxStats s;
   const PixelRect& rect = box.rect;
   s.cells = box.cells();
@@ -91,7 +92,8 @@ FrameStats countFrameOperations(const Scene& scene, const FrameGeometry& geometr
   if (!scene.shadows) return f;
   std::uint64_t points = 0;
   for (const SceneLight& l : scene.lights) points += std::uint64_t(l.n());
-  for (int c : geometry.casters) f.faceTests += scene.objects[std::size_t(c)].planes.size() * points;
+  for (int c : geometry.casters)
+    f.faceTests += scene.objects[std::size_t(c)].planes.size() * points;
   f.volumes = geometry.volumes.size();
   for (const VolumeOnScreen& vol : geometry.volumes) {
     f.volumeFaces += vol.faces.size();

@@ -27,20 +27,24 @@ bool parsePace(const std::string& text, Pace& out, std::string& error) {
   if (parts[0] == "vax" && parts.size() <= 2) {
     out.kind = Pace::Kind::Vax;
     if (parts.size() == 2 && !(parseNumber(parts[1], out.scale) && out.scale > 0.0)) {
-      error = "--pace '" + text + "': the scale after vax: must be a positive number (vax:0.01 is 100 times faster)";
+      error = "--pace '" + text +
+              "': the scale after vax: must be a positive number (vax:0.01 is 100 times faster)";
       return false;
     }
     return true;
   }
-  if (parts.size() == 1 && parseNumber(text, out.seconds) && out.seconds >= 0.0 && out.seconds <= MAX_PACE_SECONDS) {
+  if (parts.size() == 1 && parseNumber(text, out.seconds) && out.seconds >= 0.0 &&
+      out.seconds <= MAX_PACE_SECONDS) {
     out.kind = out.seconds > 0.0 ? Pace::Kind::Seconds : Pace::Kind::None;
     return true;
   }
-  error = "--pace '" + text + "': expected seconds per box (0 to 3600, e.g. 0.25), vax, or vax:SCALE";
+  error =
+      "--pace '" + text + "': expected seconds per box (0 to 3600, e.g. 0.25), vax, or vax:SCALE";
   return false;
 }
 
-void VaxFrameModel::begin(const Scene& scene, const FrameGeometry& geometry, const BoxWriterOptions& writer) {
+void VaxFrameModel::begin(const Scene& scene, const FrameGeometry& geometry,
+                          const BoxWriterOptions& writer) {
   m_start = VaxTime{};
   m_start.setup = vaxFrameSetupTime(countFrameOperations(scene, geometry)).setup;
   BoxStats prologue;

@@ -23,9 +23,9 @@ namespace tempus {
 namespace {
 
 bool allDigits(const std::string& s) {
-  return !s.empty() && s.size() < 10 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  return !s.empty() && s.size() < 10 &&
+         std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
-
 
 PaletteColour code(const Vec3& rgb) { return {encode8(rgb.r), encode8(rgb.g), encode8(rgb.b)}; }
 
@@ -35,13 +35,15 @@ PaletteColour rgb8(int r, int g, int b) {
 
 // The darkness ramp from lit (t = 0, pale) through orange and red to the umbra (t = 1, deep blue).
 PaletteColour ramp(double t) {
-  static const double stops[5][3] = {{255, 244, 214}, {250, 190, 80}, {225, 90, 60}, {140, 40, 120}, {25, 30, 110}};
+  static const double stops[5][3] = {
+      {255, 244, 214}, {250, 190, 80}, {225, 90, 60}, {140, 40, 120}, {25, 30, 110}};
   const double x = std::clamp(t, 0.0, 1.0) * 4.0;
   const int k = std::min(3, int(x));
   const double f = x - k;
   PaletteColour c;
   std::uint8_t* out[3] = {&c.r, &c.g, &c.b};
-  for (int i = 0; i < 3; ++i) *out[i] = std::uint8_t(std::lround(stops[k][i] + f * (stops[k + 1][i] - stops[k][i])));
+  for (int i = 0; i < 3; ++i)
+    *out[i] = std::uint8_t(std::lround(stops[k][i] + f * (stops[k + 1][i] - stops[k][i])));
   return c;
 }
 
@@ -79,7 +81,8 @@ class ObjectsView : public IndexCoder {
   }
   const std::vector<PaletteColour>& palette() const override { return m_palette; }
   std::vector<LegendEntry> legend() const override { return m_legend; }
-  void indices(const BufferBox& box, const PixelRect& r, std::vector<unsigned>& out) const override {
+  void indices(const BufferBox& box, const PixelRect& r,
+               std::vector<unsigned>& out) const override {
     for (int y = r.y0; y < r.y1; ++y) {
       for (int x = r.x0; x < r.x1; ++x) {
         const int o = box.object[box.index(x, y)];
@@ -105,7 +108,8 @@ class LevelsView : public IndexCoder {
       // FIDELITY: index dl itself when the map has room for every level (n up to 254 or 4094);
       // otherwise dl scaled to the map's levels, rounded.
       m_levels = std::min(m_total, m_background - 1);
-      for (unsigned i = 0; i <= m_levels; ++i) m_palette.push_back(ramp(m_levels ? double(i) / m_levels : 0.0));
+      for (unsigned i = 0; i <= m_levels; ++i)
+        m_palette.push_back(ramp(m_levels ? double(i) / m_levels : 0.0));
     } else {
       m_palette = {rgb8(240, 230, 190), rgb8(230, 120, 40), rgb8(40, 50, 140)};
     }
@@ -120,18 +124,21 @@ class LevelsView : public IndexCoder {
       const unsigned steps = std::min(m_levels, unsigned(LEGEND_LINES) - 1);
       for (unsigned j = 0; j <= steps; ++j) {
         const unsigned i = steps ? unsigned(std::lround(double(j) * m_levels / steps)) : 0u;
-        const unsigned dl = m_levels == m_total ? i : unsigned(std::lround(double(i) * m_total / m_levels));
+        const unsigned dl =
+            m_levels == m_total ? i : unsigned(std::lround(double(i) * m_total / m_levels));
         out.push_back({i, (m_levels == m_total ? "DL " : "DL ABOUT ") + std::to_string(dl)});
       }
     } else {
       out = {{view_index::LIT, "LIT (DL 0)"},
              {view_index::PENUMBRA, "PENUMBRA"},
-             {view_index::UMBRA, m_lights.size() == 1 ? "UMBRA (DL " + std::to_string(m_n[0]) + ")" : "UMBRA OF EVERY LIGHT"}};
+             {view_index::UMBRA, m_lights.size() == 1 ? "UMBRA (DL " + std::to_string(m_n[0]) + ")"
+                                                      : "UMBRA OF EVERY LIGHT"}};
     }
     out.push_back({m_background, "NOTHING"});
     return out;
   }
-  void indices(const BufferBox& box, const PixelRect& r, std::vector<unsigned>& out) const override {
+  void indices(const BufferBox& box, const PixelRect& r,
+               std::vector<unsigned>& out) const override {
     for (int y = r.y0; y < r.y1; ++y) {
       for (int x = r.x0; x < r.x1; ++x) {
         const std::size_t i = box.index(x, y);
@@ -184,7 +191,8 @@ class FlagsView : public IndexCoder {
             {view_index::CASTER_LIT, "CASTER, FACING THE POINT"},
             {m_background, "NOTHING"}};
   }
-  void indices(const BufferBox& box, const PixelRect& r, std::vector<unsigned>& out) const override {
+  void indices(const BufferBox& box, const PixelRect& r,
+               std::vector<unsigned>& out) const override {
     for (int y = r.y0; y < r.y1; ++y) {
       for (int x = r.x0; x < r.x1; ++x) out.push_back(cellIndex(box, x, y));
     }
@@ -198,7 +206,8 @@ class FlagsView : public IndexCoder {
     if (object == m_volume.object) {
       // The caster decides its own cells by its face's orientation to the point source.
       const std::size_t f = std::size_t(box.face[i]);
-      return f < m_volume.lit.size() && m_volume.lit[f] ? view_index::CASTER_LIT : view_index::CASTER_DARK;
+      return f < m_volume.lit.size() && m_volume.lit[f] ? view_index::CASTER_LIT
+                                                        : view_index::CASTER_DARK;
     }
     const double px = x + 0.5, py = y + 0.5, wCell = box.w[i];
     const double tol = SHADOW_DEPTH_TOLERANCE * wCell;
@@ -206,10 +215,13 @@ class FlagsView : public IndexCoder {
     for (const VolumeFace& f : m_volume.faces) {
       if (!ownsCentre(f.poly, px, py)) continue;
       const double wFace = f.poly.depth.a * px + f.poly.depth.row(py);
-      if (f.front && wFace > wCell + tol) sf = true;    // Z_sf < Z_pixel
-      if (!f.front && wFace < wCell - tol) sb = true;   // Z_sb > Z_pixel
+      if (f.front && wFace > wCell + tol) sf = true;   // Z_sf < Z_pixel
+      if (!f.front && wFace < wCell - tol) sb = true;  // Z_sb > Z_pixel
     }
-    return sf && sb ? view_index::BOTH : sf ? view_index::SF_ONLY : sb ? view_index::SB_ONLY : view_index::NO_FLAGS;
+    return sf && sb ? view_index::BOTH
+           : sf     ? view_index::SF_ONLY
+           : sb     ? view_index::SB_ONLY
+                    : view_index::NO_FLAGS;
   }
 
   const VolumeOnScreen& m_volume;
@@ -257,7 +269,8 @@ bool parseViewSpec(const std::string& text, ViewSpec& out, std::string& error) {
     return false;
   }
   if ((parts.size() >= 2 && out.kind != ViewKind::Flags && out.light.empty()) ||
-      (out.kind == ViewKind::Flags && parts.size() >= 3 && (out.light.empty() || (parts.size() == 4 && out.point.empty())))) {
+      (out.kind == ViewKind::Flags && parts.size() >= 3 &&
+       (out.light.empty() || (parts.size() == 4 && out.point.empty())))) {
     error = "--view '" + text + "': an empty field; " + expected;
     return false;
   }
@@ -326,20 +339,23 @@ std::unique_ptr<IndexCoder> makeViewCoder(const ViewSpec& spec, const Scene& sce
   const std::optional<std::size_t> caster = findCaster(scene, geometry, *object, error);
   if (!caster) return nullptr;
   if (scene.volumes != VolumeMode::Paper) {
-    error = "the flags view shows the paper's Sf and Sb levels, not counted volumes (option volumes)";
+    error =
+        "the flags view shows the paper's Sf and Sb levels, not counted volumes (option volumes)";
     return nullptr;
   }
   const int n = scene.lights[std::size_t(*light)].n();
   int point = 0;
   if (!spec.point.empty()) {
     if (!allDigits(spec.point) || std::stol(spec.point) >= n) {
-      error = "no point source '" + spec.point + "' of light '" + scene.lights[std::size_t(*light)].name +
-              "': it has " + std::to_string(n) + " (0 to " + std::to_string(n - 1) + ")";
+      error = "no point source '" + spec.point + "' of light '" +
+              scene.lights[std::size_t(*light)].name + "': it has " + std::to_string(n) +
+              " (0 to " + std::to_string(n - 1) + ")";
       return nullptr;
     }
     point = int(std::stol(spec.point));
   }
-  return std::make_unique<FlagsView>(geometry.volumes[geometry.volumeIndex(*caster, *light, point)], mapSize);
+  return std::make_unique<FlagsView>(geometry.volumes[geometry.volumeIndex(*caster, *light, point)],
+                                     mapSize);
 }
 
 std::unique_ptr<IndexCoder> attachViewCoder(const ViewSpec& spec, const Scene& scene,

@@ -16,10 +16,29 @@ namespace {
 
 // The rows, by name, so the sums below read as the model does.
 enum Row {
-  VERTEX, FRAME_POLYGON, FACE_TEST, VOLUME_BUILT, VOLUME_FACE, VOLUME_EDGE,
-  CELL_CLEARED, BOX_POLYGON, TILED_FRAGMENT, CASTER_CELL, CASTER_RECORD, POINT_SOURCE,
-  VOLUME_CELL, SHADOW_FACE, SHADOW_FRAGMENT, RECORD_CREATED, SHADED_CELL, LIGHT_TERM,
-  DISTANCE_TERM, SPECULAR_TERM, TRANSPARENT_CELL, COMMAND_WORD, ROW_COUNT
+  VERTEX,
+  FRAME_POLYGON,
+  FACE_TEST,
+  VOLUME_BUILT,
+  VOLUME_FACE,
+  VOLUME_EDGE,
+  CELL_CLEARED,
+  BOX_POLYGON,
+  TILED_FRAGMENT,
+  CASTER_CELL,
+  CASTER_RECORD,
+  POINT_SOURCE,
+  VOLUME_CELL,
+  SHADOW_FACE,
+  SHADOW_FRAGMENT,
+  RECORD_CREATED,
+  SHADED_CELL,
+  LIGHT_TERM,
+  DISTANCE_TERM,
+  SPECULAR_TERM,
+  TRANSPARENT_CELL,
+  COMMAND_WORD,
+  ROW_COUNT
 };
 
 VaxWork work(double integer, double floating, double divide = 0, double root = 0, double power = 0,
@@ -52,17 +71,22 @@ const std::vector<VaxWorkRow>& vaxWorkTable() {
     r[CELL_CLEARED] = {"cell cleared", "box cell", work(6, 0)};
     // Tiling: a polygon's scan set-up clipped to the box; per fragment an incremental depth, a
     // compare, the two-dimensional array index and the stores of z, object and normal.
-    r[BOX_POLYGON] = {"polygon scanned in the box", "polygon covering the box", work(30, 20, 0, 0, 0, 1)};
+    r[BOX_POLYGON] = {"polygon scanned in the box", "polygon covering the box",
+                      work(30, 20, 0, 0, 0, 1)};
     r[TILED_FRAGMENT] = {"tiled fragment", "(polygon, pixel) depth test", work(8, 2)};
     // Steps (1) and (6) walk every cell and its Sf list once per caster.
-    r[CASTER_CELL] = {"object levels reset and darkness updated", "caster and box cell", work(6, 0)};
+    r[CASTER_CELL] = {"object levels reset and darkness updated", "caster and box cell",
+                      work(6, 0)};
     r[CASTER_RECORD] = {"Sf record reset and maximised", "caster and Sf record", work(6, 0)};
     // Each point source: fetch its volume and test its bounds against the box.
-    r[POINT_SOURCE] = {"point source considered", "caster and point source", work(10, 0, 0, 0, 0, 1)};
+    r[POINT_SOURCE] = {"point source considered", "caster and point source",
+                       work(10, 0, 0, 0, 0, 1)};
     // A volume that reaches the box: step (2) resets every cell's point source level and step
     // (5) scans every cell for Sf and Sb with both levels 1 (the paper's "For all pixels").
-    r[VOLUME_CELL] = {"cell reset and scanned for one volume", "volume reaching the box and box cell", work(13, 0)};
-    r[SHADOW_FACE] = {"shadow face scanned in the box", "shadow face covering the box", work(30, 20, 0, 0, 0, 1)};
+    r[VOLUME_CELL] = {"cell reset and scanned for one volume",
+                      "volume reaching the box and box cell", work(13, 0)};
+    r[SHADOW_FACE] = {"shadow face scanned in the box", "shadow face covering the box",
+                      work(30, 20, 0, 0, 0, 1)};
     // Step (4) per fragment: the face's depth, the compare, the index, the search of the cell's
     // list for light i and the level set.
     r[SHADOW_FRAGMENT] = {"shadow-face fragment", "(shadow face, pixel) test", work(8, 2)};
@@ -72,9 +96,11 @@ const std::vector<VaxWorkRow>& vaxWorkTable() {
     // for a specular material.
     r[SHADED_CELL] = {"cell shaded", "visible cell", work(16, 15, 1, 0, 0, 1)};
     r[LIGHT_TERM] = {"light term", "visible cell and light", work(6, 23)};
-    r[DISTANCE_TERM] = {"distance to the light", "visible cell and light not at infinity", work(0, 12, 2, 1)};
+    r[DISTANCE_TERM] = {"distance to the light", "visible cell and light not at infinity",
+                        work(0, 12, 2, 1)};
     r[SPECULAR_TERM] = {"specular term", "visible cell and light, W > 0", work(0, 24, 1, 1, 1)};
-    r[TRANSPARENT_CELL] = {"transparent cell tiled and shaded", "transparent fragment in front", work(30, 40, 0, 0, 0, 1)};
+    r[TRANSPARENT_CELL] = {"transparent cell tiled and shaded", "transparent fragment in front",
+                           work(30, 40, 0, 0, 0, 1)};
     // The host forms each word and the DR11-B carries it.
     r[COMMAND_WORD] = {"command word sent", "word", work(1, 0, 0, 0, 0, 0, 0, 1)};
     return r;
@@ -95,13 +121,12 @@ VaxTime vaxBoxTime(const BoxStats& s, const VaxOperationTimes& t) {
   VaxTime out;
   out.tiling = cost(CELL_CLEARED, d(s.cells), t) + cost(BOX_POLYGON, d(s.polygons), t) +
                cost(TILED_FRAGMENT, d(s.tiledFragments), t);
-  out.shadows = cost(CASTER_CELL, d(s.casters) * d(s.cells), t) +
-                cost(CASTER_RECORD, d(s.casters) * d(s.sfRecords), t) +
-                cost(POINT_SOURCE, d(s.pointSources), t) +
-                cost(VOLUME_CELL, d(s.volumes) * d(s.cells), t) +
-                cost(SHADOW_FACE, d(s.shadowFaces), t) +
-                cost(SHADOW_FRAGMENT, d(s.shadowFragments), t) +
-                cost(RECORD_CREATED, d(s.sfRecords + s.sbRecords), t);
+  out.shadows =
+      cost(CASTER_CELL, d(s.casters) * d(s.cells), t) +
+      cost(CASTER_RECORD, d(s.casters) * d(s.sfRecords), t) +
+      cost(POINT_SOURCE, d(s.pointSources), t) + cost(VOLUME_CELL, d(s.volumes) * d(s.cells), t) +
+      cost(SHADOW_FACE, d(s.shadowFaces), t) + cost(SHADOW_FRAGMENT, d(s.shadowFragments), t) +
+      cost(RECORD_CREATED, d(s.sfRecords + s.sbRecords), t);
   out.shading = cost(SHADED_CELL, d(s.visibleCells), t) + cost(LIGHT_TERM, d(s.lightTerms), t) +
                 cost(DISTANCE_TERM, d(s.distanceTerms), t) +
                 cost(SPECULAR_TERM, d(s.specularTerms), t) +

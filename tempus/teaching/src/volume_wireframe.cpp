@@ -79,8 +79,8 @@ std::vector<DeviceSegment> solidWireframe(const ConvexSolid& solid, const Camera
   return out;
 }
 
-std::vector<DeviceSegment> pointMarker(const Vec3& world, const Camera& camera, int width, int height,
-                                       int arm) {
+std::vector<DeviceSegment> pointMarker(const Vec3& world, const Camera& camera, int width,
+                                       int height, int arm) {
   const Vec3 v = camera.toView(world);
   if (v.z < camera.nearPlane()) return {};
   const glm::dvec2 s = camera.toScreen(v);
@@ -92,9 +92,11 @@ std::vector<DeviceSegment> pointMarker(const Vec3& world, const Camera& camera, 
           {c.x0, clampY(c.y0 - arm), c.x0, clampY(c.y0 + arm)}};
 }
 
-bool parseVolumesSpec(const std::string& text, std::vector<std::string>& parts, std::string& error) {
+bool parseVolumesSpec(const std::string& text, std::vector<std::string>& parts,
+                      std::string& error) {
   parts = splitColons(text);
-  const bool blank = std::any_of(parts.begin(), parts.end(), [](const std::string& s) { return s.empty(); });
+  const bool blank =
+      std::any_of(parts.begin(), parts.end(), [](const std::string& s) { return s.empty(); });
   if (parts.size() > 3 || blank) {
     error = "--volumes '" + text + "': expected OBJECT[:LIGHT[:POINT]]";
     return false;
@@ -102,7 +104,8 @@ bool parseVolumesSpec(const std::string& text, std::vector<std::string>& parts, 
   return true;
 }
 
-std::optional<std::vector<DeviceSegment>> volumesWireframe(const Scene& scene, const FrameGeometry& geometry,
+std::optional<std::vector<DeviceSegment>> volumesWireframe(const Scene& scene,
+                                                           const FrameGeometry& geometry,
                                                            const std::vector<std::string>& parts,
                                                            std::string& error) {
   if (parts.empty() || parts.size() > 3) {
@@ -116,7 +119,8 @@ std::optional<std::vector<DeviceSegment>> volumesWireframe(const Scene& scene, c
     return std::nullopt;
   }
   if (scene.volumes != VolumeMode::Paper) {
-    error = "--volumes draws the paper's shadow volumes, not counted ones (option volumes counting)";
+    error =
+        "--volumes draws the paper's shadow volumes, not counted ones (option volumes counting)";
     return std::nullopt;
   }
   std::vector<int> lights;
@@ -148,11 +152,13 @@ std::optional<std::vector<DeviceSegment>> volumesWireframe(const Scene& scene, c
     }
     for (int k = first; k <= last; ++k) {
       const ShadowVolume& vol = geometry.solids[geometry.volumeIndex(*caster, l, k)];
-      for (const DeviceSegment& s : solidWireframe(vol.solid, scene.camera, scene.width, scene.height)) {
+      for (const DeviceSegment& s :
+           solidWireframe(vol.solid, scene.camera, scene.width, scene.height)) {
         out.push_back(s);
       }
       if (!light.atInfinity()) {
-        for (const DeviceSegment& s : pointMarker(light.points[std::size_t(k)], scene.camera, scene.width, scene.height)) {
+        for (const DeviceSegment& s :
+             pointMarker(light.points[std::size_t(k)], scene.camera, scene.width, scene.height)) {
           out.push_back(s);
         }
       }

@@ -16,7 +16,9 @@ double pow10(int e) { return e >= 0 ? std::pow(10.0, e) : 1.0 / std::pow(10.0, -
 
 // n x 10^e as a double: dividing by an exact power of ten rounds once, multiplying by an inexact
 // one would round twice.
-double valueOf(long long n, int e) { return e >= 0 ? double(n) * pow10(e) : double(n) / std::pow(10.0, -e); }
+double valueOf(long long n, int e) {
+  return e >= 0 ? double(n) * pow10(e) : double(n) / std::pow(10.0, -e);
+}
 
 // The largest e with 10^e <= v (v > 0), without trusting log10 at exact powers.
 int floorLog10(double v) {
@@ -119,7 +121,8 @@ Axis logAxis(double lo, double hi, std::span<const double> values, int maxTicks)
     axis.lo = std::ldexp(1.0, kLo);
     axis.hi = std::ldexp(1.0, kHi);
     const int stride = strideFor(kHi - kLo, maxTicks);
-    for (int k = kLo; k <= kHi; k += stride) axis.ticks.push_back(Tick{std::ldexp(1.0, k), powerOfTwoText(k)});
+    for (int k = kLo; k <= kHi; k += stride)
+      axis.ticks.push_back(Tick{std::ldexp(1.0, k), powerOfTwoText(k)});
     return axis;
   }
   int iLo = sequenceFloor(lo), iHi = sequenceFloor(hi);
@@ -197,9 +200,11 @@ std::string decimalText(long long n, int e, int decimals) {
   } else {
     const int point = int(digits.size()) + e;  // digits before the decimal point
     whole = point > 0 ? digits.substr(0, std::size_t(point)) : "0";
-    fraction = point > 0 ? digits.substr(std::size_t(point)) : std::string(std::size_t(-point), '0') + digits;
+    fraction = point > 0 ? digits.substr(std::size_t(point))
+                         : std::string(std::size_t(-point), '0') + digits;
   }
-  if (decimals >= 0 && int(fraction.size()) < decimals) fraction += std::string(std::size_t(decimals) - fraction.size(), '0');
+  if (decimals >= 0 && int(fraction.size()) < decimals)
+    fraction += std::string(std::size_t(decimals) - fraction.size(), '0');
   return sign + whole + (fraction.empty() ? "" : "." + fraction);
 }
 

@@ -37,7 +37,8 @@ bool stringMember(const JsonValue& entry, const char* key, std::string& out, Sou
 }
 
 bool readRun(const JsonValue& entry, BenchmarkRun& run, SourceError& error) {
-  if (!entry.isObject()) return failAt(entry, "each entry of \"benchmarks\" must be an object", error);
+  if (!entry.isObject())
+    return failAt(entry, "each entry of \"benchmarks\" must be an object", error);
   run.line = entry.line;
   run.column = entry.column;
   const JsonValue* name = entry.find("name");
@@ -48,15 +49,18 @@ bool readRun(const JsonValue& entry, BenchmarkRun& run, SourceError& error) {
   std::string runType;
   if (!stringMember(entry, "run_type", runType, error)) return false;
   if (!runType.empty() && runType != "iteration" && runType != "aggregate") {
-    return failAt(*entry.find("run_type"), "\"run_type\" must be \"iteration\" or \"aggregate\", not \"" +
-                                               runType.substr(0, 40) + "\"", error);
+    return failAt(*entry.find("run_type"),
+                  "\"run_type\" must be \"iteration\" or \"aggregate\", not \"" +
+                      runType.substr(0, 40) + "\"",
+                  error);
   }
   run.aggregate = runType == "aggregate";
   if (!stringMember(entry, "aggregate_name", run.aggregateName, error)) return false;
   if (!stringMember(entry, "time_unit", run.timeUnit, error)) return false;
   if (!run.timeUnit.empty() && !secondsPerUnit(run.timeUnit)) {
-    return failAt(*entry.find("time_unit"), "\"time_unit\" must be ns, us, ms or s, not \"" +
-                                                run.timeUnit.substr(0, 40) + "\"", error);
+    return failAt(
+        *entry.find("time_unit"),
+        "\"time_unit\" must be ns, us, ms or s, not \"" + run.timeUnit.substr(0, 40) + "\"", error);
   }
   if (!stringMember(entry, "run_name", run.runName, error)) return false;
   if (run.runName.empty()) {
@@ -74,7 +78,8 @@ bool readRun(const JsonValue& entry, BenchmarkRun& run, SourceError& error) {
   }
   if (run.failed) {
     if (!stringMember(entry, "error_message", run.failure, error)) return false;
-    if (run.failure.empty() && !stringMember(entry, "skip_message", run.failure, error)) return false;
+    if (run.failure.empty() && !stringMember(entry, "skip_message", run.failure, error))
+      return false;
   }
   for (std::size_t i = 0; i < entry.keys.size(); ++i) {
     if (entry.items[i].isNumber()) run.numbers.emplace_back(entry.keys[i], entry.items[i].number);
@@ -84,12 +89,14 @@ bool readRun(const JsonValue& entry, BenchmarkRun& run, SourceError& error) {
 
 }  // namespace
 
-bool readBenchmarks(const JsonValue& document, std::vector<BenchmarkRun>& runs, SourceError& error) {
+bool readBenchmarks(const JsonValue& document, std::vector<BenchmarkRun>& runs,
+                    SourceError& error) {
   runs.clear();
   const JsonValue* list = document.find("benchmarks");
   if (!list) {
     return failAt(document,
-                  "expected an object with a \"benchmarks\" array (Google Benchmark's JSON output)", error);
+                  "expected an object with a \"benchmarks\" array (Google Benchmark's JSON output)",
+                  error);
   }
   if (!list->isArray()) return failAt(*list, "\"benchmarks\" must be an array", error);
   for (const JsonValue& entry : list->items) {

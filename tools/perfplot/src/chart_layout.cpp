@@ -11,23 +11,25 @@ namespace perfplot {
 
 namespace {
 
-constexpr int MARGIN = 6;       // around the window's edge
-constexpr int TICK = 4;         // tick marks, outside the frame
-constexpr int LABEL_GAP = 3;    // between a tick and its label
-constexpr int PAD = 6;          // between the frame and the plotting area
-constexpr int ROW = 13;         // a legend row
-constexpr int SAMPLE = 22;      // a legend entry's sample line
-constexpr int ENTRY_GAP = 14;   // between legend entries
-constexpr int MIN_PLOT = 40;    // the least plotting area either way
+constexpr int MARGIN = 6;      // around the window's edge
+constexpr int TICK = 4;        // tick marks, outside the frame
+constexpr int LABEL_GAP = 3;   // between a tick and its label
+constexpr int PAD = 6;         // between the frame and the plotting area
+constexpr int ROW = 13;        // a legend row
+constexpr int SAMPLE = 22;     // a legend entry's sample line
+constexpr int ENTRY_GAP = 14;  // between legend entries
+constexpr int MIN_PLOT = 40;   // the least plotting area either way
 
-int textWidth(const std::string& text, int scale = 1) { return int(text.size()) * TEXT_CELL_WIDTH * scale; }
+int textWidth(const std::string& text, int scale = 1) {
+  return int(text.size()) * TEXT_CELL_WIDTH * scale;
+}
 
 // `text` cut to at most `width` pixels of cells, noting the cut.
 std::string fitted(std::string text, int width, const char* what, std::vector<std::string>& notes) {
   const std::size_t most = std::size_t(std::max(0, width / TEXT_CELL_WIDTH));
   if (text.size() > most) {
-    notes.push_back(std::string(what) + " cut to " + std::to_string(most) + " characters to fit: '" +
-                    text.substr(0, most) + "'");
+    notes.push_back(std::string(what) + " cut to " + std::to_string(most) +
+                    " characters to fit: '" + text.substr(0, most) + "'");
     text.resize(most);
   }
   return text;
@@ -50,8 +52,9 @@ bool checkPositive(const std::vector<Series>& series, bool x, std::string& error
     for (const SeriesPoint& p : s.points) {
       const double v = x ? p.x : p.y;
       if (v > 0.0) continue;
-      error = std::string(x ? "--log-x" : "--log-y") + ": series '" + s.label + "' has " + (x ? "x" : "y") +
-              " = " + std::to_string(v) + " ('" + p.run + "'); a logarithmic axis needs positive values";
+      error = std::string(x ? "--log-x" : "--log-y") + ": series '" + s.label + "' has " +
+              (x ? "x" : "y") + " = " + std::to_string(v) + " ('" + p.run +
+              "'); a logarithmic axis needs positive values";
       return false;
     }
   }
@@ -109,7 +112,8 @@ int placeLegend(const std::vector<Series>& series, int usable, ChartLayout& layo
   std::vector<std::string> names;
   int rowWidth = 0;
   for (std::size_t k = 0; k < series.size(); ++k) {
-    std::string name = fitted(deviceText(series[k].label), usable - SAMPLE - 4, "a legend label", layout.notes);
+    std::string name =
+        fitted(deviceText(series[k].label), usable - SAMPLE - 4, "a legend label", layout.notes);
     const int width = SAMPLE + 4 + textWidth(name);
     if (!rows.back().empty() && rowWidth + ENTRY_GAP + width > usable) {
       rows.emplace_back();
@@ -139,7 +143,8 @@ void fitYTicks(const std::vector<double>& ys, const ChartOptions& options, Chart
     bool fits = true;
     for (const Tick& t : layout.y.ticks) {
       const int line = layout.yPixel(t.value);
-      if (!layout.yTicks.empty() && line - layout.yTicks.back() < TEXT_CELL_HEIGHT + 3) fits = false;
+      if (!layout.yTicks.empty() && line - layout.yTicks.back() < TEXT_CELL_HEIGHT + 3)
+        fits = false;
       layout.yTicks.push_back(line);
     }
     if (fits) break;
@@ -148,7 +153,8 @@ void fitYTicks(const std::vector<double>& ys, const ChartOptions& options, Chart
 
 // The x axis: the most ticks whose labels, centred and kept inside the window, are a cell apart.
 // Each label's left edge.
-std::vector<int> fitXTicks(const std::vector<double>& xs, const ChartOptions& options, ChartLayout& layout) {
+std::vector<int> fitXTicks(const std::vector<double>& xs, const ChartOptions& options,
+                           ChartLayout& layout) {
   const int w = layout.width;
   std::vector<int> labelX;
   for (int n = std::min(12, (layout.plot.x1 - layout.plot.x0) / 20 + 1); n >= 2; --n) {
@@ -181,27 +187,29 @@ void placeYTickLabels(ChartLayout& layout) {
 
 // The x axis's tick labels at `labelX` on line `tickLabelY`, and its label (when there is one)
 // centred under the plot on line `xLabelY`, kept inside the window.
-void placeXLabels(const std::vector<int>& labelX, int tickLabelY, const std::string& xLabel, int xLabelY,
-                  ChartLayout& layout) {
+void placeXLabels(const std::vector<int>& labelX, int tickLabelY, const std::string& xLabel,
+                  int xLabelY, ChartLayout& layout) {
   const int w = layout.width;
   for (std::size_t k = 0; k < layout.x.ticks.size(); ++k) {
     layout.texts.push_back(TextItem{layout.x.ticks[k].label, labelX[k], tickLabelY, 1});
   }
   if (!xLabel.empty()) {
     const int centre = (layout.plot.x0 + layout.plot.x1) / 2;
-    const int left = std::clamp(centre - textWidth(xLabel) / 2, MARGIN, w - MARGIN - textWidth(xLabel));
+    const int left =
+        std::clamp(centre - textWidth(xLabel) / 2, MARGIN, w - MARGIN - textWidth(xLabel));
     layout.texts.push_back(TextItem{xLabel, left, xLabelY, 1});
   }
 }
 
 }  // namespace
 
-bool layoutChart(const ChartOptions& options, const std::vector<Series>& series, ChartLayout& layout,
-                 std::string& error) {
+bool layoutChart(const ChartOptions& options, const std::vector<Series>& series,
+                 ChartLayout& layout, std::string& error) {
   const int w = options.width, h = options.height;
   if (w < MIN_CHART_SIZE || h < MIN_CHART_SIZE || w > MAX_CHART_SIZE || h > MAX_CHART_SIZE) {
-    error = "the chart must be 128 to 512 pixels each way (the device's memory is 512 x 512), not " +
-            std::to_string(w) + "x" + std::to_string(h);
+    error =
+        "the chart must be 128 to 512 pixels each way (the device's memory is 512 x 512), not " +
+        std::to_string(w) + "x" + std::to_string(h);
     return false;
   }
   if (series.empty()) {
@@ -233,7 +241,8 @@ bool layoutChart(const ChartOptions& options, const std::vector<Series>& series,
   layout.plot.y0 = layout.frame.y0 + PAD;
   layout.plot.y1 = layout.frame.y1 - PAD;
   if (layout.plot.y1 - layout.plot.y0 < MIN_PLOT) {
-    error = "a " + std::to_string(w) + "x" + std::to_string(h) + " chart leaves no room to plot beside its text (a larger --size, or less text)";
+    error = "a " + std::to_string(w) + "x" + std::to_string(h) +
+            " chart leaves no room to plot beside its text (a larger --size, or less text)";
     return false;
   }
 
@@ -245,7 +254,8 @@ bool layoutChart(const ChartOptions& options, const std::vector<Series>& series,
   layout.plot.x0 = layout.frame.x0 + PAD;
   layout.plot.x1 = layout.frame.x1 - PAD;
   if (layout.plot.x1 - layout.plot.x0 < MIN_PLOT) {
-    error = "a " + std::to_string(w) + "x" + std::to_string(h) + " chart leaves no room to plot beside its text (a larger --size, or less text)";
+    error = "a " + std::to_string(w) + "x" + std::to_string(h) +
+            " chart leaves no room to plot beside its text (a larger --size, or less text)";
     return false;
   }
   placeYTickLabels(layout);

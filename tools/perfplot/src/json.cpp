@@ -70,7 +70,8 @@ std::string replaceNonFinite(std::string_view text, std::vector<NonFinite>& foun
     const bool negative = i > 0 && work[i - 1] == '-';
     const std::size_t start = negative ? i - 1 : i;
     // Only at the start of a token: "1NaN" or "xNaN" stay as they are, for the parser to refuse.
-    if (start > 0 && (std::isalnum(static_cast<unsigned char>(work[start - 1])) || isNumberChar(work[start - 1]))) {
+    if (start > 0 && (std::isalnum(static_cast<unsigned char>(work[start - 1])) ||
+                      isNumberChar(work[start - 1]))) {
       continue;
     }
     const std::string_view rest = std::string_view(work).substr(i);
@@ -130,14 +131,16 @@ class TreeBuilder : public nlohmann::json_sax<Json> {
     return true;
   }
 
-  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& ex) override {
+  bool parse_error(std::size_t position, const std::string&,
+                   const nlohmann::detail::exception& ex) override {
     // `position` counts the bytes read, the offending one included.
     std::string message = ex.what();
     const std::size_t at = message.find(", column ");
     const std::size_t colon = at == std::string::npos ? std::string::npos : message.find(": ", at);
     if (colon != std::string::npos) {
       message = message.substr(colon + 2);
-    } else if (message.rfind("[json.exception.", 0) == 0 && message.find("] ") != std::string::npos) {
+    } else if (message.rfind("[json.exception.", 0) == 0 &&
+               message.find("] ") != std::string::npos) {
       message = message.substr(message.find("] ") + 2);
     }
     return fail(position > 0 ? position - 1 : 0, message);
@@ -220,7 +223,8 @@ class TreeBuilder : public nlohmann::json_sax<Json> {
       const std::string_view digits = m_text.substr(start, end - start);
       const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
       if (ec != std::errc() || ptr != digits.data() + digits.size() || !std::isfinite(value)) {
-        return fail(start, "the number " + std::string(digits) + " is outside the range of a double");
+        return fail(start,
+                    "the number " + std::string(digits) + " is outside the range of a double");
       }
     }
     if (!add(JsonValue::Kind::Number, start)) return false;
@@ -232,7 +236,8 @@ class TreeBuilder : public nlohmann::json_sax<Json> {
     const std::size_t start = tokenStart();
     m_scan = start + 1;
     if (int(m_stack.size()) >= MAX_JSON_DEPTH) {
-      return fail(start, "arrays and objects nested deeper than " + std::to_string(MAX_JSON_DEPTH) + " levels");
+      return fail(start, "arrays and objects nested deeper than " + std::to_string(MAX_JSON_DEPTH) +
+                             " levels");
     }
     JsonValue v;
     v.kind = kind;
@@ -271,7 +276,8 @@ std::optional<JsonValue> parseJson(std::string_view text, SourceError& error) {
   TreeBuilder builder(work, std::move(nonFinite));
   bool ok = false;
   try {
-    ok = Json::sax_parse(work.begin(), work.end(), &builder, nlohmann::detail::input_format_t::json, true, false);
+    ok = Json::sax_parse(work.begin(), work.end(), &builder, nlohmann::detail::input_format_t::json,
+                         true, false);
   } catch (const std::exception& e) {
     // The handler never throws; anything from the library is reported at the start of the text.
     if (!builder.failed()) {

@@ -102,8 +102,8 @@ class Extractor {
     }
     if (from.empty()) {
       if (g.failed) {
-        note("'" + g.name + "' failed" + (g.failed->failure.empty() ? "" : ": " + g.failed->failure) +
-             "; left out");
+        note("'" + g.name + "' failed" +
+             (g.failed->failure.empty() ? "" : ": " + g.failed->failure) + "; left out");
       } else {
         note("'" + g.name + "' has neither a median aggregate nor repetitions; left out");
       }
@@ -112,9 +112,14 @@ class Extractor {
     std::vector<double> values;
     for (const BenchmarkRun* run : from) {
       const std::optional<double> v = run->number(m_request.field);
-      if (!v) return failAt(*run, "'" + run->name + "' has no numeric \"" + m_request.field + "\"", error);
+      if (!v)
+        return failAt(*run, "'" + run->name + "' has no numeric \"" + m_request.field + "\"",
+                      error);
       if (!std::isfinite(*v)) {
-        return failAt(*run, "'" + run->name + "' has a \"" + m_request.field + "\" that is not a finite number", error);
+        return failAt(
+            *run,
+            "'" + run->name + "' has a \"" + m_request.field + "\" that is not a finite number",
+            error);
       }
       double scaled = *v;
       if (isTimeField(m_request.field)) {
@@ -129,7 +134,8 @@ class Extractor {
   }
 
   void note(std::string text) {
-    if (std::find(m_out.notes.begin(), m_out.notes.end(), text) == m_out.notes.end()) m_out.notes.push_back(text);
+    if (std::find(m_out.notes.begin(), m_out.notes.end(), text) == m_out.notes.end())
+      m_out.notes.push_back(text);
   }
 
  private:
@@ -144,7 +150,8 @@ std::optional<double> nameArgument(std::string_view runName, int n) {
   int seen = 0;
   while (start != std::string_view::npos) {
     const std::size_t end = runName.find('/', start + 1);
-    std::string_view part = runName.substr(start + 1, end == std::string_view::npos ? end : end - start - 1);
+    std::string_view part =
+        runName.substr(start + 1, end == std::string_view::npos ? end : end - start - 1);
     const std::size_t colon = part.find(':');
     std::optional<double> v;
     if (colon == std::string_view::npos) {
@@ -170,7 +177,8 @@ namespace {
 void addFamilies(const std::vector<RunGroup>& groups, std::vector<SeriesSpec>& specs) {
   for (const RunGroup& g : groups) {
     const std::string family = familyOf(g.name);
-    const bool known = std::any_of(specs.begin(), specs.end(), [&](const SeriesSpec& s) { return s.label == family; });
+    const bool known = std::any_of(specs.begin(), specs.end(),
+                                   [&](const SeriesSpec& s) { return s.label == family; });
     if (!known) specs.push_back(SeriesSpec{family, "^" + regexEscape(family) + "(/|$)"});
   }
 }
@@ -182,9 +190,11 @@ bool sortByX(Series& series, bool byFamily, SourceError& error) {
                    [](const SeriesPoint& a, const SeriesPoint& b) { return a.x < b.x; });
   for (std::size_t i = 1; i < series.points.size(); ++i) {
     if (series.points[i].x == series.points[i - 1].x) {
-      error = SourceError{0, 0, "series '" + series.label + "': '" + series.points[i - 1].run + "' and '" +
-                                    series.points[i].run + "' have the same x; " +
-                                    (byFamily ? "choose the runs with --series LABEL=REGEX" : "narrow its pattern")};
+      error = SourceError{
+          0, 0,
+          "series '" + series.label + "': '" + series.points[i - 1].run + "' and '" +
+              series.points[i].run + "' have the same x; " +
+              (byFamily ? "choose the runs with --series LABEL=REGEX" : "narrow its pattern")};
       return false;
     }
   }
@@ -193,8 +203,8 @@ bool sortByX(Series& series, bool byFamily, SourceError& error) {
 
 }  // namespace
 
-bool extractSeries(const std::vector<BenchmarkRun>& runs, const SeriesRequest& request, SeriesSet& out,
-                   SourceError& error) {
+bool extractSeries(const std::vector<BenchmarkRun>& runs, const SeriesRequest& request,
+                   SeriesSet& out, SourceError& error) {
   out = SeriesSet{};
   const std::vector<RunGroup> groups = groupRuns(runs);
   const bool byFamily = request.specs.empty();
@@ -210,8 +220,8 @@ bool extractSeries(const std::vector<BenchmarkRun>& runs, const SeriesRequest& r
         if (!std::regex_search(g.name, pattern)) continue;
         const std::optional<double> x = nameArgument(g.name, request.xArg);
         if (!x) {
-          const std::string why = "'" + g.name + "' has no numeric argument " + std::to_string(request.xArg) +
-                                  " in its name (--x-arg)";
+          const std::string why = "'" + g.name + "' has no numeric argument " +
+                                  std::to_string(request.xArg) + " in its name (--x-arg)";
           if (!byFamily) return failAt(*g.first, why + ", and " + quoted + " matches it", error);
           extractor.note(why + "; left out");
           continue;
@@ -233,15 +243,19 @@ bool extractSeries(const std::vector<BenchmarkRun>& runs, const SeriesRequest& r
       continue;
     }
     if (request.maxSeries > 0 && int(out.series.size()) == request.maxSeries) {
-      error = SourceError{0, 0, "more than " + std::to_string(request.maxSeries) + " series (one per benchmark family), but at most " +
-                                    std::to_string(request.maxSeries) + " can be told apart; choose them with --series"};
+      error = SourceError{0, 0,
+                          "more than " + std::to_string(request.maxSeries) +
+                              " series (one per benchmark family), but at most " +
+                              std::to_string(request.maxSeries) +
+                              " can be told apart; choose them with --series"};
       return false;
     }
     out.series.push_back(std::move(series));
   }
   if (out.series.empty()) {
-    error = SourceError{0, 0, "no benchmark run with a numeric argument " + std::to_string(request.xArg) +
-                                  " to plot"};
+    error = SourceError{
+        0, 0,
+        "no benchmark run with a numeric argument " + std::to_string(request.xArg) + " to plot"};
     return false;
   }
   return true;

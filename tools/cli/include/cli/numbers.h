@@ -18,15 +18,18 @@ namespace cli {
 
 // A whole number of type T in decimal ("-" only for a signed T), from `least` to `most`.
 template <typename T>
-CLI::Validator decimal(T least = std::numeric_limits<T>::lowest(), T most = std::numeric_limits<T>::max()) {
+CLI::Validator decimal(T least = std::numeric_limits<T>::lowest(),
+                       T most = std::numeric_limits<T>::max()) {
   const std::string range = std::to_string(least) + " to " + std::to_string(most);
   return CLI::Validator(
       [least, most, range](std::string& text) -> std::string {
         const char* const end = text.data() + text.size();
         T value{};
-        const bool digits = !text.empty() && text.find_first_not_of("-0123456789") == std::string::npos &&
+        const bool digits = !text.empty() &&
+                            text.find_first_not_of("-0123456789") == std::string::npos &&
                             text.find('-', 1) == std::string::npos;
-        const std::from_chars_result read = digits ? std::from_chars(text.data(), end, value) : std::from_chars_result{};
+        const std::from_chars_result read =
+            digits ? std::from_chars(text.data(), end, value) : std::from_chars_result{};
         if (!digits || read.ec == std::errc::invalid_argument || read.ptr != end) {
           return "expected a whole number in decimal (" + range + "), not '" + text + "'";
         }
@@ -52,7 +55,8 @@ inline CLI::Validator finite(double least, double most) {
         if (text.empty() || read.ec == std::errc::invalid_argument || read.ptr != end) {
           return "expected a number (" + range + "), not '" + text + "'";
         }
-        if (read.ec == std::errc::result_out_of_range || !std::isfinite(value) || value < least || value > most) {
+        if (read.ec == std::errc::result_out_of_range || !std::isfinite(value) || value < least ||
+            value > most) {
           return "'" + text + "' is out of range: expected a finite number from " + range;
         }
         return std::string();

@@ -35,7 +35,8 @@ struct Axis {
 
 // The axis for finite `values` (not empty; all positive for a log axis) with at most `maxTicks`
 // labelled ticks (at least 2). `includeZero` stretches a linear axis to take in 0.
-Axis makeAxis(std::span<const double> values, AxisScale scale, int maxTicks, bool includeZero = false);
+Axis makeAxis(std::span<const double> values, AxisScale scale, int maxTicks,
+              bool includeZero = false);
 
 // The exact text of n x 10^e: "1024", "0.25", "-3.5", "2.5E7", "1E-5". With `decimals` >= 0 a
 // plain number is written with exactly that many digits after the point ("1.50").

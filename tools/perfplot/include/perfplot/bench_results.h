@@ -24,7 +24,7 @@ struct BenchmarkRun {
   bool failed = false;        // "error_occurred" or "skipped" is true
   std::string failure;        // its "error_message" or "skip_message"
   std::vector<std::pair<std::string, double>> numbers;  // every numeric member, in order
-  int line = 0;               // where the entry starts in the file
+  int line = 0;                                         // where the entry starts in the file
   int column = 0;
 
   std::optional<double> number(std::string_view key) const;

@@ -18,7 +18,7 @@
 
 namespace perfplot {
 
-inline constexpr int TEXT_CELL_WIDTH = 7;   // the device's character cell, advanced by LEB 7
+inline constexpr int TEXT_CELL_WIDTH = 7;  // the device's character cell, advanced by LEB 7
 inline constexpr int TEXT_CELL_HEIGHT = 9;
 inline constexpr int MIN_CHART_SIZE = 128;
 inline constexpr int MAX_CHART_SIZE = 512;  // the device's refresh memory
@@ -31,7 +31,7 @@ struct TextItem {
   std::string text;  // in the device's character set (deviceText)
   int x = 0;         // the lower-left corner of the first cell
   int y = 0;
-  int scale = 1;     // 2: double width and height (LWM H and W)
+  int scale = 1;  // 2: double width and height (LWM H and W)
 };
 
 struct LegendItem {
@@ -73,7 +73,7 @@ std::string deviceText(std::string_view text);
 
 // Fails when the size is outside 128-512 either way, there are no series or more than
 // MAX_SERIES, a log axis meets a value that is not positive, or the text leaves no room to plot.
-bool layoutChart(const ChartOptions& options, const std::vector<Series>& series, ChartLayout& layout,
-                 std::string& error);
+bool layoutChart(const ChartOptions& options, const std::vector<Series>& series,
+                 ChartLayout& layout, std::string& error);
 
 }  // namespace perfplot

@@ -26,6 +26,7 @@ namespace perfplot {
 
 // Every word of the chart, from the palette and the erase to the last character. The series
 // must be those the layout was made for.
-std::vector<grinnell::protocol::Word> chartWords(const ChartLayout& layout, const std::vector<Series>& series);
+std::vector<grinnell::protocol::Word> chartWords(const ChartLayout& layout,
+                                                 const std::vector<Series>& series);
 
 }  // namespace perfplot

@@ -34,10 +34,10 @@ struct JsonValue {
   Kind kind = Kind::Null;
   bool boolean = false;
   double number = 0.0;
-  std::string text;              // a string's contents, decoded to UTF-8
-  std::vector<JsonValue> items;  // an array's elements, or an object's member values
-  std::vector<std::string> keys; // an object's member names, in order, parallel to `items`
-  int line = 0;                  // where the value starts
+  std::string text;               // a string's contents, decoded to UTF-8
+  std::vector<JsonValue> items;   // an array's elements, or an object's member values
+  std::vector<std::string> keys;  // an object's member names, in order, parallel to `items`
+  int line = 0;                   // where the value starts
   int column = 0;
 
   bool isObject() const { return kind == Kind::Object; }

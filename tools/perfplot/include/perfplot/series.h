@@ -64,7 +64,7 @@ struct SeriesSet {
 // Fails with the place of the run concerned (or none) when a pattern is not a regular expression
 // or matches no run, a matched run has no x argument or no such field or a non-finite value,
 // or two runs of one series have the same x.
-bool extractSeries(const std::vector<BenchmarkRun>& runs, const SeriesRequest& request, SeriesSet& out,
-                   SourceError& error);
+bool extractSeries(const std::vector<BenchmarkRun>& runs, const SeriesRequest& request,
+                   SeriesSet& out, SourceError& error);
 
 }  // namespace perfplot

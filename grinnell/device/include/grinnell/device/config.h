@@ -20,7 +20,7 @@ inline constexpr int MAX_CHANNELS = 12;  // LDC bits 11-0
 
 // What a channel holds, and so how the video path shows it.
 enum class ChannelRole : std::uint8_t {
-  Red,        // an 8-bit channel through the red colour map
+  Red,  // an 8-bit channel through the red colour map
   Green,
   Blue,
   ImageLow,   // bits 7-0 of a 12-bit image (Maryland LDC bit 0)
@@ -39,28 +39,28 @@ struct ChannelSpec {
 // The cards that can answer an SPD bit (gmr27-sources.md, "Peripheral map").
 enum class Peripheral : std::uint8_t {
   None,
-  Digitizer,       // TV camera digitizer: accepted, not emulated
-  Cursors,         // four independent cursors
-  VideoControl,    // grey or colour
-  ColourMaps,      // the video lookup table(s)
-  ZoomPan,         // zoom and pan card
+  Digitizer,     // TV camera digitizer: accepted, not emulated
+  Cursors,       // four independent cursors
+  VideoControl,  // grey or colour
+  ColourMaps,    // the video lookup table(s)
+  ZoomPan,       // zoom and pan card
   MemoryReadback,
   ByteUnpacker,
-  Interrupts,      // ENTER button / trackball interrupt word
+  Interrupts,  // ENTER button / trackball interrupt word
   SelfTest,
 };
 
 // How the video path turns channels into colour.
 enum class VideoPath : std::uint8_t {
-  ThreeMaps,   // three 8-bit channels through three 256-entry 8-bit maps (default)
-  Packed444,   // one 12-bit image through a 4096-entry 12-bit table, blue 11-8 green 7-4 red 3-0
+  ThreeMaps,  // three 8-bit channels through three 256-entry 8-bit maps (default)
+  Packed444,  // one 12-bit image through a 4096-entry 12-bit table, blue 11-8 green 7-4 red 3-0
 };
 
 struct Config {
   std::string name;
   std::vector<ChannelSpec> channels;  // index = LDC bit number
   VideoPath video = VideoPath::ThreeMaps;
-  int displayedLines = MEMORY_SIZE;   // lines 0 .. displayedLines-1 (from the scroll origin)
+  int displayedLines = MEMORY_SIZE;  // lines 0 .. displayedLines-1 (from the scroll origin)
   std::array<Peripheral, MAX_CHANNELS> peripherals{};  // index = SPD bit number
 
   // --- Switches for what the sources leave open. Each is UNVERIFIED. ---
@@ -105,7 +105,7 @@ struct Config {
 
   struct OptionInfo {
     std::string_view name;
-    std::string_view values;       // e.g. "on|off"
+    std::string_view values;  // e.g. "on|off"
     std::string_view description;
   };
   static const std::vector<OptionInfo>& options();

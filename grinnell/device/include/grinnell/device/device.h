@@ -57,8 +57,8 @@ class Device {
   std::size_t read(std::span<Word> out);
 
   // --- Host-side inputs (the operator's controls) ---
-  void pressEnter();                // the ENTER button: sets the flag and raises an interrupt
-  void trackball(int dx, int dy);   // moves cursor 1
+  void pressEnter();               // the ENTER button: sets the flag and raises an interrupt
+  void trackball(int dx, int dy);  // moves cursor 1
 
   // --- Views ---
   const Config& config() const { return m_config; }
@@ -88,7 +88,9 @@ class Device {
   bool strict() const { return m_strict; }
   bool halted() const { return m_halt.has_value(); }
   const std::optional<Event>& haltEvent() const { return m_halt; }
-  void setEventHandler(std::function<void(const Event&)> handler) { m_onEvent = std::move(handler); }
+  void setEventHandler(std::function<void(const Event&)> handler) {
+    m_onEvent = std::move(handler);
+  }
   // Called by read() with the words it produced.
   void setReadbackHandler(std::function<void(std::span<const Word>)> handler) {
     m_onReadback = std::move(handler);
@@ -153,9 +155,9 @@ class Device {
   bool m_interrupt = false;
   Source m_source = Source::None;
   Counters m_counters;
-  Word m_word = 0;               // the command word being executed (for events)
+  Word m_word = 0;  // the command word being executed (for events)
   std::uint64_t m_wordOffset = 0;
-  bool m_internal = false;       // executing the self-test's own words
+  bool m_internal = false;  // executing the self-test's own words
 
   PlanCache m_widPlan;        // how WID writes under the current LDC, LSM and LWM
   PlanCache m_graphicPlan;    // how graphics and erase write

@@ -36,7 +36,7 @@ enum class EventKind : std::uint8_t {
 
 inline constexpr int EVENT_KIND_COUNT = 12;
 
-std::string_view eventName(EventKind kind);   // "reserved-bits", ...
+std::string_view eventName(EventKind kind);  // "reserved-bits", ...
 bool eventNamed(std::string_view name, EventKind& out);
 
 // An error is a word a correct program would not send (strict mode halts at it); a note is a
@@ -47,9 +47,9 @@ std::string_view severityName(Severity severity);  // "error", "note"
 
 struct Event {
   EventKind kind = EventKind::ReservedBits;
-  protocol::Word word = 0;      // the command word that caused it
-  std::uint64_t wordOffset = 0; // its position in the host's word stream (0-based)
-  std::string message;          // what happened, in a sentence
+  protocol::Word word = 0;       // the command word that caused it
+  std::uint64_t wordOffset = 0;  // its position in the host's word stream (0-based)
+  std::string message;           // what happened, in a sentence
   // "message [kind]": what happened, naming its documented kind.
   std::string describe() const;
   // "word 12 (044123 LEA 0123): message [kind]"

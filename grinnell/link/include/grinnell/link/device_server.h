@@ -136,7 +136,7 @@ class DeviceServer {
   int m_listen = -1;
   int m_wakeRead = -1;
   int m_wakeWrite = -1;
-  int m_reserve = -1;  // a spare descriptor, given up to refuse a connection at the limit
+  int m_reserve = -1;           // a spare descriptor, given up to refuse a connection at the limit
   bool m_listenPaused = false;  // at the limit with no spare: the listening socket is not polled
   std::shared_ptr<ServerClock> m_clock;
   std::atomic<bool> m_stop{false};

@@ -46,8 +46,8 @@ enum class MessageType : std::uint8_t {
 
 inline constexpr std::uint32_t HELLO_NO_WAIT = 1;  // Hello flag: BUSY rather than waiting
 
-inline constexpr std::uint32_t MAX_WORDS = 65536;       // words in one Words, Read or Readback
-inline constexpr std::uint32_t MAX_TEXT = 4096;         // bytes of a text payload
+inline constexpr std::uint32_t MAX_WORDS = 65536;  // words in one Words, Read or Readback
+inline constexpr std::uint32_t MAX_TEXT = 4096;    // bytes of a text payload
 inline constexpr std::uint32_t MARK_SIZE = 20;
 
 struct Header {

@@ -13,7 +13,7 @@ class ServerClock {
  public:
   using Source = std::function<double()>;  // monotonic seconds
 
-  ServerClock();                       // std::chrono::steady_clock
+  ServerClock();                        // std::chrono::steady_clock
   explicit ServerClock(Source source);  // another source, for a test that drives time itself
 
   // Seconds of running time since the clock was made: paused spans left out. Never goes back.

@@ -9,7 +9,7 @@ namespace grinnell::protocol {
 
 // LWM operand bits 7-0: B A Z V H W C C.
 namespace lwm {
-inline constexpr unsigned R = 0200;        // reverse (light) background; UMD LIGHT
+inline constexpr unsigned R = 0200;  // reverse (light) background; UMD LIGHT
 inline constexpr unsigned LIGHT = R;
 inline constexpr unsigned A = 0100;        // additive characters and graphic data; UMD ADDITV
 inline constexpr unsigned Z = 0040;        // zero write; UMD ZEROW
@@ -22,16 +22,16 @@ inline constexpr unsigned VCURSOR = 0001;  // write cursor visible
 
 // LUM operand bits 5-0 (SS LL EE), also SLU's bits 5-0; SLU adds bit 6 (I).
 namespace lum {
-inline constexpr unsigned EC = 001;      // Ea := Ec
-inline constexpr unsigned EBA = 002;     // Ea := Ea + Eb
-inline constexpr unsigned ECA = 003;     // Ea := Ea + Ec
-inline constexpr unsigned LC = 004;      // La := Lc
-inline constexpr unsigned LBA = 010;     // La := La + Lb
-inline constexpr unsigned LCA = 014;     // La := La + Lc
-inline constexpr unsigned SHOME = 020;   // scroll home
-inline constexpr unsigned SDOWN = 040;   // scroll down one line
-inline constexpr unsigned SUP = 060;     // scroll up one line
-inline constexpr unsigned SINHBT = 0100; // SLU only: inhibit scroll timing
+inline constexpr unsigned EC = 001;       // Ea := Ec
+inline constexpr unsigned EBA = 002;      // Ea := Ea + Eb
+inline constexpr unsigned ECA = 003;      // Ea := Ea + Ec
+inline constexpr unsigned LC = 004;       // La := Lc
+inline constexpr unsigned LBA = 010;      // La := La + Lb
+inline constexpr unsigned LCA = 014;      // La := La + Lc
+inline constexpr unsigned SHOME = 020;    // scroll home
+inline constexpr unsigned SDOWN = 040;    // scroll down one line
+inline constexpr unsigned SUP = 060;      // scroll up one line
+inline constexpr unsigned SINHBT = 0100;  // SLU only: inhibit scroll timing
 }  // namespace lum
 
 // SPD bits of the default configuration's peripheral map (the Maryland configuration has the

@@ -56,8 +56,8 @@ struct OpcodeLayout {
   std::string_view mnemonic;
   Word base;
   Word operandMask;
-  Word wBit;          // 002000 for the register loads (GWRITE), else 0
-  Word regMask;       // 007000 for LPR, else 0
+  Word wBit;     // 002000 for the register loads (GWRITE), else 0
+  Word regMask;  // 007000 for LPR, else 0
   Word dontCareMask;
   Word reservedMask;
 };

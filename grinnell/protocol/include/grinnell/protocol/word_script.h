@@ -36,11 +36,11 @@ struct ScriptToken {
 
 // A directive other than .word, .repeat and .end, in script order.
 struct Directive {
-  std::string name;                // "read", "box", "config", "set", "strict", "expect"
-  std::vector<ScriptToken> args;   // the tokens after the name (operators '|' are tokens too)
+  std::string name;               // "read", "box", "config", "set", "strict", "expect"
+  std::vector<ScriptToken> args;  // the tokens after the name (operators '|' are tokens too)
   SourcePos pos;
-  std::size_t wordOffset = 0;      // number of script words before it
-  std::size_t count = 0;           // .read: the number of words to read
+  std::size_t wordOffset = 0;  // number of script words before it
+  std::size_t count = 0;       // .read: the number of words to read
 };
 
 struct ScriptDiagnostic {

@@ -36,7 +36,9 @@ struct TraceHeader {
 };
 
 // True when `bytes` begins like a trace (the magic), so a reader of raw words can tell them apart.
-inline bool looksLikeTrace(std::string_view bytes) { return bytes.substr(0, TRACE_MAGIC.size()) == TRACE_MAGIC; }
+inline bool looksLikeTrace(std::string_view bytes) {
+  return bytes.substr(0, TRACE_MAGIC.size()) == TRACE_MAGIC;
+}
 
 // CRC-32 (IEEE 802.3, reflected, as zlib computes it), continued from `crc`.
 std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc = 0);

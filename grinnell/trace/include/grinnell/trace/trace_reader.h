@@ -14,12 +14,12 @@ namespace grinnell::trace {
 
 struct TraceReadResult {
   bool ok = false;
-  bool headerOk = false;          // the header was read (so `header` is valid)
+  bool headerOk = false;  // the header was read (so `header` is valid)
   TraceHeader header;
-  std::uint64_t words = 0;        // words delivered
+  std::uint64_t words = 0;  // words delivered
   std::uint64_t marks = 0;
-  std::uint64_t reads = 0;        // read records delivered
-  std::string error;              // "truncated trace: ..." or "corrupt trace: ..." (when !ok)
+  std::uint64_t reads = 0;  // read records delivered
+  std::string error;        // "truncated trace: ..." or "corrupt trace: ..." (when !ok)
   std::uint64_t errorWordOffset = 0;
   std::uint64_t errorByteOffset = 0;
 };
@@ -27,7 +27,8 @@ struct TraceReadResult {
 // Reads the header only (for a program that must configure a device before the words come).
 TraceReadResult readTraceHeader(std::istream& in);
 // Reads the records after readTraceHeader() returned `header`.
-TraceReadResult readTraceBody(std::istream& in, const TraceReadResult& header, protocol::WordSink& sink);
+TraceReadResult readTraceBody(std::istream& in, const TraceReadResult& header,
+                              protocol::WordSink& sink);
 // Both in one.
 TraceReadResult readTrace(std::istream& in, protocol::WordSink& sink);
 TraceReadResult readTrace(std::string_view bytes, protocol::WordSink& sink);

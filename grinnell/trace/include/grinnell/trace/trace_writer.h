@@ -50,8 +50,8 @@ class TraceWriter : public protocol::WordSink {
   void emit(const std::uint8_t* bytes, std::size_t size);
 
   std::unique_ptr<fileio::OutputFile> m_owned;  // a file of its own (create())
-  std::ostream* m_stream = nullptr;            // or a stream
-  fileio::OutputFile* m_file = nullptr;        // or an output file
+  std::ostream* m_stream = nullptr;             // or a stream
+  fileio::OutputFile* m_file = nullptr;         // or an output file
   std::vector<protocol::Word> m_pending;
   std::uint64_t m_words = 0;
   std::uint64_t m_marks = 0;

@@ -59,8 +59,8 @@ class LiveView {
   // The title names what is shown and its state: "NAME - box K/N", "NAME - paused",
   // "NAME - done".
   void setName(const std::string& name, int boxes = 0);
-  void boxShown();   // one more box has arrived (the title's K)
-  void done();       // the picture is finished
+  void boxShown();  // one more box has arrived (the title's K)
+  void done();      // the picture is finished
   // The run's gate paused or resumed the arrival of boxes (cli/run_gate.h); a new name keeps it.
   void setPaused(bool paused);
   // The title as the state stands ("NAME - done", "NAME - paused", "NAME - box K/N", or NAME

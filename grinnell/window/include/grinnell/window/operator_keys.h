@@ -23,28 +23,28 @@
 namespace grinnell::window {
 
 enum class OperatorAction {
-  ZoomIn,         // + or =: the next zoom factor (x2, x4, x8)
-  ZoomOut,        // -: the previous factor; below x2 the zoom goes off
-  ZoomOff,        // 0: zoom off
-  PanLeft,        // arrow keys: move the zoom/pan point (Shift: further)
+  ZoomIn,   // + or =: the next zoom factor (x2, x4, x8)
+  ZoomOut,  // -: the previous factor; below x2 the zoom goes off
+  ZoomOff,  // 0: zoom off
+  PanLeft,  // arrow keys: move the zoom/pan point (Shift: further)
   PanRight,
   PanUp,
   PanDown,
-  PanHome,        // Home: the pan point to the middle of the picture
-  CrossHair,      // X: the zoom cross-hair on or off
-  CursorLeft,     // J L I K: move cursor 1 (Shift: further)
+  PanHome,     // Home: the pan point to the middle of the picture
+  CrossHair,   // X: the zoom cross-hair on or off
+  CursorLeft,  // J L I K: move cursor 1 (Shift: further)
   CursorRight,
   CursorUp,
   CursorDown,
-  CursorShow,     // C: cursor 1 shown or hidden
-  CursorTo,       // a left click: cursor 1 to the clicked pixel (absolute moves), and shown
-  Enter,          // Return or keypad Enter: the device's ENTER button
-  Overlay,        // O: the white overlay shown or hidden
-  Snapshot,       // S: the video output to a file (the host program writes it)
-  Help,           // H or ?: list the keys on standard output
-  Quit,           // Escape
-  Pause,          // Space: pause or resume a run's boxes (a run that has the gate; no words)
-  Step,           // N, or Shift+Right while paused: exactly one more box (no words)
+  CursorShow,  // C: cursor 1 shown or hidden
+  CursorTo,    // a left click: cursor 1 to the clicked pixel (absolute moves), and shown
+  Enter,       // Return or keypad Enter: the device's ENTER button
+  Overlay,     // O: the white overlay shown or hidden
+  Snapshot,    // S: the video output to a file (the host program writes it)
+  Help,        // H or ?: list the keys on standard output
+  Quit,        // Escape
+  Pause,       // Space: pause or resume a run's boxes (a run that has the gate; no words)
+  Step,        // N, or Shift+Right while paused: exactly one more box (no words)
 };
 
 struct OperatorKey {
@@ -64,7 +64,8 @@ OperatorKey clickAt(int column, int row);
 // The memory pixel (element, line) the video output shows at frame pixel (column, row from the
 // top), through the zoom/pan card and the scroll as the device stands; false where it shows no
 // memory (a zoomed view without wrap, past the memory's edge).
-bool memoryAtScreen(const device::Device& device, int column, int row, unsigned& element, unsigned& line);
+bool memoryAtScreen(const device::Device& device, int column, int row, unsigned& element,
+                    unsigned& line);
 
 // What a key does to the device, as it stands now.
 struct OperatorWords {
@@ -91,6 +92,7 @@ inline constexpr int OPERATOR_CURSOR = 1;
 struct ZoomCentre {
   unsigned element = 256, line = 256;
 };
-OperatorWords operatorWords(const OperatorKey& key, const device::Device& device, const ZoomCentre& centre);
+OperatorWords operatorWords(const OperatorKey& key, const device::Device& device,
+                            const ZoomCentre& centre);
 
 }  // namespace grinnell::window

@@ -17,7 +17,7 @@
 namespace grinnell::window {
 
 struct WindowOptions {
-  int scale = 1;                 // whole-number enlargement, 1 to 4
+  int scale = 1;  // whole-number enlargement, 1 to 4
   std::string title = "GMR-27";
   std::string className = "gmr27";  // WM_CLASS: the program's name
 };

@@ -59,7 +59,8 @@ std::vector<grinnell::protocol::Word> textWords(const std::string& text, int x, 
 // device's characters. Entry k's swatch covers elements 5-13 and lines top - 10 - 11k to top - 2 - 11k,
 // top = imageHeight - 3; the label starts at element 18. The last entry (the background) is
 // the backing's index.
-std::vector<grinnell::protocol::Word> legendWords(const std::vector<LegendEntry>& entries, int imageWidth, int imageHeight,
+std::vector<grinnell::protocol::Word> legendWords(const std::vector<LegendEntry>& entries,
+                                                  int imageWidth, int imageHeight,
                                                   DeviceLayout layout);
 // The legend's rectangle in image pixels (x0, y0 from the top; x1, y1 past the end).
 PixelRect legendRect(const std::vector<LegendEntry>& entries, int imageWidth, int imageHeight);

@@ -32,8 +32,9 @@ enum class ViewKind { Objects, Darkness, Regions, Flags };
 struct ViewSpec {
   ViewKind kind = ViewKind::Objects;
   std::string object;  // flags: the caster, by name or scene index
-  std::string light;   // a light by name or number; empty: every light (darkness, regions), light 0 (flags)
-  std::string point;   // flags: the point source's number; empty: 0
+  std::string
+      light;  // a light by name or number; empty: every light (darkness, regions), light 0 (flags)
+  std::string point;  // flags: the point source's number; empty: 0
 };
 
 // The parts of "a:b:c" between colons ("a", "b", "c"; an empty text gives one empty part).
@@ -67,9 +68,9 @@ std::unique_ptr<IndexCoder> attachViewCoder(const ViewSpec& spec, const Scene& s
 
 // The indices the views use, for the legends (docs/teaching.md) and the tests.
 namespace view_index {
-inline constexpr unsigned LIT = 0, PENUMBRA = 1, UMBRA = 2;              // regions
+inline constexpr unsigned LIT = 0, PENUMBRA = 1, UMBRA = 2;                  // regions
 inline constexpr unsigned NO_FLAGS = 0, SF_ONLY = 1, SB_ONLY = 2, BOTH = 3,  // flags
-                          CASTER_DARK = 4, CASTER_LIT = 5;
+    CASTER_DARK = 4, CASTER_LIT = 5;
 // regions, flags and darkness: the background (nothing tiled) is the map's last entry; objects:
 // the background is 0 and object k is k + 1.
 }  // namespace view_index

@@ -25,10 +25,11 @@ namespace tempus {
 
 // The time of each kind of operation, in microseconds.
 struct VaxOperationTimes {
-  double integer = 1.0;    // an integer, address, compare or branch operation of compiled code
-  double floating = 2.0;   // an F_floating add, subtract, multiply or compare (FPA), operands included
-  double divide = 6.0;     // an F_floating divide
-  double root = 40.0;      // a square root through the run-time library, call included
+  double integer = 1.0;  // an integer, address, compare or branch operation of compiled code
+  double floating =
+      2.0;              // an F_floating add, subtract, multiply or compare (FPA), operands included
+  double divide = 6.0;  // an F_floating divide
+  double root = 40.0;   // a square root through the run-time library, call included
   double power = 120.0;    // x^g through the run-time library (a logarithm and an exponential)
   double call = 15.0;      // a Pascal procedure call and return (CALLS, RET)
   double allocate = 40.0;  // NEW of one record from the heap

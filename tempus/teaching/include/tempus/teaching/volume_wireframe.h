@@ -27,8 +27,8 @@ std::vector<DeviceSegment> solidWireframe(const ConvexSolid& solid, const Camera
 
 // A small cross (arms of `arm` pixels) at a world point, when it lies in front of the near plane
 // and on the image: the point source a volume belongs to.
-std::vector<DeviceSegment> pointMarker(const Vec3& world, const Camera& camera, int width, int height,
-                                       int arm = 3);
+std::vector<DeviceSegment> pointMarker(const Vec3& world, const Camera& camera, int width,
+                                       int height, int arm = 3);
 
 // Clips the screen segment a-b (pixel coordinates, Y from the top) to the image rectangle
 // [0, width] x [0, height]; false when nothing is left. Liang-Barsky.
@@ -47,7 +47,8 @@ bool parseVolumesSpec(const std::string& text, std::vector<std::string>& parts, 
 // point source when that is not at infinity (pointMarker). `geometry` is prepared with
 // FrameOptions::keepSolids. Nothing with `error` ("--volumes: ...") for a name or number the scene
 // does not have, an object that casts no shadow, or counted volumes. Empty when no edge is in view.
-std::optional<std::vector<DeviceSegment>> volumesWireframe(const Scene& scene, const FrameGeometry& geometry,
+std::optional<std::vector<DeviceSegment>> volumesWireframe(const Scene& scene,
+                                                           const FrameGeometry& geometry,
                                                            const std::vector<std::string>& parts,
                                                            std::string& error);
 
