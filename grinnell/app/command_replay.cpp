@@ -298,6 +298,27 @@ int writeReplay(const ReplayOptions& o, const std::string& name, const std::stri
 
 }  // namespace
 
+namespace {
+
+// The run gate's start and keys: paused at the start when asked (which needs the window), and
+// the window's keys and box count.
+bool armGate(const ReplayOptions& o, LiveWindow* window, cli::RunGate& gate, int boxes) {
+  if (o.paused) {
+    if (!window) {
+      printError("--paused needs the window");
+      return false;
+    }
+    gate.startPaused();
+  }
+  if (window) {
+    window->setBoxes(boxes);
+    window->setRunKeys(gate);
+  }
+  return true;
+}
+
+}  // namespace
+
 int replayCommand(const ReplayOptions& o) {
   if (refuseSameFile({{o.output, "-o"}, {o.screenshot, "--screenshot"}},
                      {{o.trace, "the trace"}})) {
@@ -324,17 +345,7 @@ int replayCommand(const ReplayOptions& o) {
   const std::unique_ptr<LiveWindow> window = o.window ? openWindow(device, o.scale, name) : nullptr;
   cli::catchStopSignals();
   cli::RunGate gate = makeGate(window.get(), progress);
-  if (o.paused) {
-    if (!window) {
-      printError("--paused needs the window");
-      return EXIT_BAD_INPUT;
-    }
-    gate.startPaused();
-  }
-  if (window) {
-    window->setBoxes(boxes);
-    window->setRunKeys(gate);
-  }
+  if (!armGate(o, window.get(), gate, boxes)) return EXIT_BAD_INPUT;
   const std::string traceName =
       name == "<stdin>" ? name : std::filesystem::path(name).filename().string();
   progress.begin(traceName, boxes, "box");

@@ -105,6 +105,11 @@ struct Window::Gl {
   GLuint framebuffer = 0;
 };
 
+namespace {
+// What to do instead when there is no window to be had.
+const char* const USE_A_FILE = "; use -o FILE to write the picture to a file";
+}  // namespace
+
 std::unique_ptr<Window> Window::open(int width, int height, const WindowOptions& options,
                                      std::string& error) {
   if (width < 1 || height < 1 || options.scale < 1 || options.scale > 4) {
@@ -121,8 +126,7 @@ std::unique_ptr<Window> Window::open(int width, int height, const WindowOptions&
   const int w = width * options.scale, h = height * options.scale;
   GLFWwindow* win = glfwCreateWindow(w, h, options.title.c_str(), nullptr, nullptr);
   if (!win) {
-    error = "cannot open a window with OpenGL 3.0: " + g_glfwError +
-            "; use -o FILE to write the picture to a file";
+    error = "cannot open a window with OpenGL 3.0: " + g_glfwError + USE_A_FILE;
     glfwTerminate();
     return nullptr;
   }
@@ -160,9 +164,7 @@ std::unique_ptr<Window> Window::open(int width, int height, const WindowOptions&
   });
 
   if (!makeFrameTexture(width, height, gl.texture, gl.framebuffer)) {
-    error =
-        "the OpenGL driver cannot read from an RGB8 texture; use -o FILE to write the picture to a "
-        "file";
+    error = std::string("the OpenGL driver cannot read from an RGB8 texture") + USE_A_FILE;
     return nullptr;
   }
   showBlack(win);  // until the first frame
