@@ -4,6 +4,7 @@
 
 #include <cli/choices.h>
 #include <cli/numbers.h>
+#include <tempus/teaching/teaching_views.h>
 
 namespace tempus::app {
 
@@ -20,9 +21,9 @@ void addTeachingOptions(CLI::App& render, RenderArgs& args) {
                     "Write the device's picture after every box to DIR/frame-NNNN.png (and "
                     "DIR/frames.txt naming each frame's box)");
   render.add_option("--gif", t.gif, "Write the boxes' arrival as an animated GIF");
-  render.add_option("--view", t.view,
-                    "A false-colour view as indices and a palette: objects, darkness[:LIGHT], "
-                    "regions[:LIGHT] or flags:OBJECT[:LIGHT[:POINT]] (docs/teaching.md)");
+  render.add_option(
+      "--view", t.view,
+      "A false-colour view as indices and a palette: " + viewForms() + " (docs/teaching.md)");
   render.add_flag("--legend", t.legend,
                   "With --view: draw the legend (swatches and labels) into the written files too; "
                   "the window shows it and stdout lists it either way");

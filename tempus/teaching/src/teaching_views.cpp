@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -248,18 +249,39 @@ std::vector<std::string> splitColons(const std::string& text) {
   }
 }
 
+std::string viewForms() {
+  std::string list;
+  for (std::size_t k = 0; k < VIEW_FORMS.size(); ++k) {
+    if (k > 0) list += k + 1 == VIEW_FORMS.size() ? " or " : ", ";
+    list += std::string(VIEW_FORMS[k].name) + VIEW_FORMS[k].fields;
+  }
+  return list;
+}
+
+namespace {
+
+// The view whose word is `word`, or nothing.
+std::optional<ViewKind> viewKindNamed(const std::string& word) {
+  for (std::size_t k = 0; k < VIEW_FORMS.size(); ++k) {
+    if (word == VIEW_FORMS[k].name) return ViewKind(k);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 bool parseViewSpec(const std::string& text, ViewSpec& out, std::string& error) {
   const std::vector<std::string> parts = splitColons(text);
-  const std::string& kind = parts[0];
+  const std::optional<ViewKind> kind = viewKindNamed(parts[0]);
   out = ViewSpec{};
-  const char* expected =
-      "expected objects, darkness[:LIGHT], regions[:LIGHT] or flags:OBJECT[:LIGHT[:POINT]]";
-  if (kind == "objects" && parts.size() == 1) {
+  const std::string expected = "expected " + viewForms();
+  if (kind == ViewKind::Objects && parts.size() == 1) {
     out.kind = ViewKind::Objects;
-  } else if ((kind == "darkness" || kind == "regions") && parts.size() <= 2) {
-    out.kind = kind == "darkness" ? ViewKind::Darkness : ViewKind::Regions;
+  } else if ((kind == ViewKind::Darkness || kind == ViewKind::Regions) && parts.size() <= 2) {
+    out.kind = *kind;
     if (parts.size() == 2) out.light = parts[1];
-  } else if (kind == "flags" && parts.size() >= 2 && parts.size() <= 4 && !parts[1].empty()) {
+  } else if (kind == ViewKind::Flags && parts.size() >= 2 && parts.size() <= 4 &&
+             !parts[1].empty()) {
     out.kind = ViewKind::Flags;
     out.object = parts[1];
     if (parts.size() >= 3) out.light = parts[2];

@@ -14,6 +14,7 @@
 // levels of one volume, set by the test of step (4).
 // Sources: the paper as above; docs/reference/gmr27-sources.md, "Lookup table" (the colour maps).
 // Not emulated: the 1984 system had no such views (FIDELITY: beyond 1984, for teaching).
+#include <array>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -28,6 +29,20 @@
 namespace tempus {
 
 enum class ViewKind { Objects, Darkness, Regions, Flags };
+
+// Each view's word and the fields that may follow it, indexed by ViewKind: the parser, its error
+// and the help of --view all read this one table.
+struct ViewForm {
+  const char* name;
+  const char* fields;
+};
+inline constexpr std::array<ViewForm, 4> VIEW_FORMS{{{"objects", ""},
+                                                     {"darkness", "[:LIGHT]"},
+                                                     {"regions", "[:LIGHT]"},
+                                                     {"flags", ":OBJECT[:LIGHT[:POINT]]"}}};
+// The forms as a list: "objects, darkness[:LIGHT], regions[:LIGHT] or
+// flags:OBJECT[:LIGHT[:POINT]]".
+std::string viewForms();
 
 struct ViewSpec {
   ViewKind kind = ViewKind::Objects;
