@@ -12,5 +12,9 @@ endforeach()
 # too, or the fuzzers are blind inside the code they are meant to explore.
 get_property(_fuzz_libs GLOBAL PROPERTY TEMPUS_LIBRARY_TARGETS)
 foreach(_lib IN LISTS _fuzz_libs)
-  target_compile_options(${_lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  # A header-only library (check) has no code of its own to instrument.
+  get_target_property(_type ${_lib} TYPE)
+  if(NOT _type STREQUAL "INTERFACE_LIBRARY")
+    target_compile_options(${_lib} PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+  endif()
 endforeach()
