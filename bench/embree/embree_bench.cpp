@@ -18,6 +18,7 @@
 #include <tempus/renderer.h>
 
 #include "../bench_frames.h"
+#include "../bench_scenes.h"
 #include "peer.h"
 
 namespace {
@@ -25,27 +26,7 @@ namespace {
 using tempus::Scene;
 
 // Figure 15's scene with n point sources, under the union fusion or the paper's Max rule.
-Scene fig15With(int n, bool unite) {
-  const std::string dir = std::string(TEMPUS_SOURCE_DIR) + "/scenes/";
-  std::string text =
-      "include \"figures/parallelepiped.surf\"\n"
-      "light lamp distributed lamp-half-side rotate x 180 translate 0 0 2 intensity hsv 0 0 4.5 "
-      "points " +
-      std::to_string(n) + " seed 15\n";
-  if (unite) text += "option fusion union\n";
-  const surfsup::FileReader disk = surfsup::diskReader();
-  const surfsup::FileReader reader = [&](const std::string& path,
-                                         std::string& error) -> std::optional<std::string> {
-    if (path == dir + "peer.surf") return text;
-    return disk(path, error);
-  };
-  surfsup::SymbolTable table;
-  surfsup::Diagnostics d;
-  if (!surfsup::load(dir + "peer.surf", reader, table, d)) throw std::runtime_error(d.str());
-  auto scene = tempus::buildScene(table, {}, d);
-  if (!scene) throw std::runtime_error(d.str());
-  return std::move(*scene);
-}
+Scene fig15With(int n, bool unite) { return bench::sceneFromText(bench::fig15With(n, unite)); }
 
 const Scene& sceneOf(int which) {
   static const Scene fig15 = fig15With(30, false);

@@ -26,6 +26,7 @@ if(NOT TARGET tests::support)
   add_subdirectory(${PROJECT_SOURCE_DIR}/tests/support ${PROJECT_BINARY_DIR}/bench/support)
 endif()
 add_library(tempus_embree_peer STATIC ${CMAKE_CURRENT_LIST_DIR}/peer.cpp)
-target_include_directories(tempus_embree_peer PUBLIC ${CMAKE_CURRENT_LIST_DIR})
+# bench/ for the scenes the benchmarks and the peer's test share (bench_scenes.h).
+target_include_directories(tempus_embree_peer PUBLIC ${CMAKE_CURRENT_LIST_DIR} ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(tempus_embree_peer PUBLIC embree Tempus::tempus_core tests::support)
 set(TEMPUS_EMBREE_PEER ON)

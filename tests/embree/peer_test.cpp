@@ -13,39 +13,19 @@
 #include <tempus/frame_geometry.h>
 #include <tempus/renderer.h>
 
+#include "bench_scenes.h"
 #include "peer.h"
 
 namespace {
 
+using bench::fig15With;
 using bench::peer::Comparison;
 using bench::peer::FrameCounts;
 
 tempus::Scene sceneFrom(const std::string& text, int side = 0) {
-  const std::string dir = std::string(TEMPUS_SOURCE_DIR) + "/scenes/";
-  const surfsup::FileReader disk = surfsup::diskReader();
-  const surfsup::FileReader reader = [&](const std::string& path,
-                                         std::string& error) -> std::optional<std::string> {
-    if (path == dir + "peer_test.surf") return text;
-    return disk(path, error);
-  };
-  surfsup::SymbolTable table;
-  surfsup::Diagnostics d;
-  if (!surfsup::load(dir + "peer_test.surf", reader, table, d)) throw std::runtime_error(d.str());
   tempus::SceneOverrides o;
   if (side > 0) o.width = o.height = side;
-  auto scene = tempus::buildScene(table, o, d);
-  if (!scene) throw std::runtime_error(d.str());
-  return std::move(*scene);
-}
-
-std::string fig15With(int n, bool unite) {
-  std::string s =
-      "include \"figures/parallelepiped.surf\"\n"
-      "light lamp distributed lamp-half-side rotate x 180 translate 0 0 2 intensity hsv 0 0 4.5 "
-      "points " +
-      std::to_string(n) + " seed 15\n";
-  if (unite) s += "option fusion union\n";
-  return s;
+  return bench::sceneFromText(text, o);
 }
 
 // Four boxes of different heights on a floor, a square light of 24 points, a point source and a
