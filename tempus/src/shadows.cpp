@@ -474,27 +474,50 @@ void renderEveryFace(Pass& p, const VolumeStep& s, StepObserver& observer) {
 }
 
 // Marks the tiles only the faces can decide, and gives both levels and the object level at once
-// to every tile wholly inside the volume; whether any tile was marked.
+// to every tile wholly inside the volume; whether any tile was marked. Only the tiles that meet
+// the volume's area are tested (the others are left, as outside). A run of tiles inside along a
+// row of tiles takes its levels in one blockRect: each cell gets the same levels once either way,
+// and no cell's levels depend on another's.
 bool chooseTiles(Pass& p, const VolumeStep& s) {
   TileStats& t = p.tiles;
+  std::fill(t.chosen.begin(), t.chosen.end(), std::uint8_t(0));
+  // The tiles whose pixels meet the area, which lies within the box.
+  DCHECK(!s.area.empty());
+  DCHECK_GE(s.area.x0, p.box.rect.x0);
+  DCHECK_GE(s.area.y0, p.box.rect.y0);
+  DCHECK_LE(s.area.x1, p.box.rect.x1);
+  DCHECK_LE(s.area.y1, p.box.rect.y1);
+  const int tx0 = (s.area.x0 - p.box.rect.x0) >> TILE_SHIFT;
+  const int ty0 = (s.area.y0 - p.box.rect.y0) >> TILE_SHIFT;
+  const int tx1 = ((s.area.x1 - 1 - p.box.rect.x0) >> TILE_SHIFT) + 1;
+  const int ty1 = ((s.area.y1 - 1 - p.box.rect.y0) >> TILE_SHIFT) + 1;
+  t.classifier.prepare(s.vol, p.box, tx0, ty0, tx1, ty1);
   bool any = false;
-  for (int ty = 0; ty < t.down; ++ty) {
-    for (int tx = 0; tx < t.across; ++tx) {
+  for (int ty = ty0; ty < ty1; ++ty) {
+    int run = -1;  // the first tile of the run of tiles inside, if any
+    const auto endRun = [&](int tx) {
+      if (run < 0) return;
+      const PixelRect a = t.rect(p.box, run, ty), b = t.rect(p.box, tx - 1, ty);
+      // (4)+(5), the tiles
+      blockRect(p.box, p.scene, s.light, s.caster, s.point, PixelRect{a.x0, a.y0, b.x1, b.y1});
+      run = -1;
+    };
+    for (int tx = tx0; tx < tx1; ++tx) {
       const std::size_t k = t.index(tx, ty);
-      const PixelRect tr = t.rect(p.box, tx, ty);
-      t.chosen[k] = 0;
-      if (t.wMin[k] > t.wMax[k] || tr.intersect(s.area).empty()) continue;
-      switch (classifyTile(s.vol, tr, t.wMin[k], t.wMax[k])) {
-        case TileClass::Inside:
-          blockRect(p.box, p.scene, s.light, s.caster, s.point, tr);  // (4)+(5), the tile
-          break;
-        case TileClass::Outside: break;
-        case TileClass::Boundary:
-          t.chosen[k] = 1;
-          any = true;
-          break;
+      const TileClass c = t.wMin[k] > t.wMax[k]
+                              ? TileClass::Outside
+                              : t.classifier.classify(tx, ty, t.wMin[k], t.wMax[k]);
+      if (c == TileClass::Inside) {
+        if (run < 0) run = tx;
+        continue;
+      }
+      endRun(tx);
+      if (c == TileClass::Boundary) {
+        t.chosen[k] = 1;
+        any = true;
       }
     }
+    endRun(tx1);
   }
   return any;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "tempus/shadows.h"
 
@@ -68,6 +69,144 @@ TileClass classifyTile(const VolumeOnScreen& vol, const PixelRect& r, double wMi
   return TileClass::Boundary;
 }
 
+namespace {
+
+using lanes::F64x4;
+using lanes::I64x4;
+typedef std::int32_t I32x4 __attribute__((vector_size(4 * sizeof(std::int32_t))));
+
+// Whether every lane of a comparison's mask is set.
+bool allLanes(I64x4 m) {
+#if defined(__AVX__)
+  return __builtin_ia32_movmskpd256(F64x4(m)) == 0xf;
+#else
+  return (m[0] & m[1] & m[2] & m[3]) != 0;
+#endif
+}
+
+// std::max(m, w) and std::min(m, w) lane by lane: w only where it compares greater (less), so a
+// NaN is passed over as the scalar passes it over.
+F64x4 maxOf(F64x4 m, F64x4 w) { return lanes::select(m < w, w, m); }
+F64x4 minOf(F64x4 m, F64x4 w) { return lanes::select(w < m, w, m); }
+
+// The corner centres of the tiles' columns (rows): those of column t are at 2t and 2t + 1.
+void tileCorners(int origin, int end, int t0, int t1, std::vector<double>& out) {
+  out.clear();
+  for (int t = t0; t < t1; ++t) {
+    out.push_back(origin + t * TILE + 0.5);
+    out.push_back(std::min(end, origin + (t + 1) * TILE) - 0.5);
+  }
+}
+
+// The first and one past the last of the tiles t0 <= t < t1 whose extent along one axis,
+// [origin + t TILE, min(end, origin + (t + 1) TILE)) as in TileStats::rect, meets [b0, b1):
+// origin + t TILE < b1, that is t <= floor((b1 - origin - 1) / TILE), and b0 < origin + (t + 1)
+// TILE, that is t >= floor((b0 - origin) / TILE), and b0 < end (every tile starts before end).
+void reach(int b0, int b1, int origin, int end, int t0, int t1, int& r0, int& r1) {
+  r0 = r1 = t0;
+  if (b0 >= b1 || b0 >= end) return;
+  const std::int64_t first = (std::int64_t(b0) - origin) >> TILE_SHIFT;
+  const std::int64_t last = (std::int64_t(b1) - origin - 1) >> TILE_SHIFT;
+  r0 = int(std::max<std::int64_t>(t0, first));
+  r1 = int(std::min<std::int64_t>(t1, last + 1));
+  if (r1 < r0) r1 = r0;
+}
+
+}  // namespace
+
+void TileClassifier::prepare(const VolumeOnScreen& vol, const BufferBox& box, int tx0, int ty0,
+                             int tx1, int ty1) {
+  DCHECK_LE(tx0, tx1);
+  DCHECK_LE(ty0, ty1);
+  m_tx0 = tx0;
+  m_ty0 = ty0;
+  m_across = tx1 - tx0;
+  m_down = ty1 - ty0;
+  m_lines = vol.outline.size();
+  thread_local std::vector<double> cx, cy;
+  tileCorners(box.rect.x0, box.rect.x1, tx0, tx1, cx);
+  tileCorners(box.rect.y0, box.rect.y1, ty0, ty1, cy);
+  const std::size_t across = std::size_t(m_across), down = std::size_t(m_down);
+  m_col.resize((m_lines + vol.faces.size()) * across);
+  m_row.resize((m_lines + vol.faces.size()) * down);
+  m_lineZ.resize(m_lines);
+  for (std::size_t i = 0; i < m_lines; ++i) {
+    const glm::dvec3& l = vol.outline[i];
+    for (std::size_t t = 0; t < across; ++t) {
+      const double a = l.x * cx[2 * t], b = l.x * cx[2 * t + 1];
+      m_col[i * across + t] = F64x4{a, a, b, b};
+    }
+    for (std::size_t t = 0; t < down; ++t) {
+      const double a = l.y * cy[2 * t], b = l.y * cy[2 * t + 1];
+      m_row[i * down + t] = F64x4{a, b, a, b};
+    }
+    m_lineZ[i] = l.z;
+  }
+  m_faces.clear();
+  std::size_t planes = m_lines;
+  for (const VolumeFace& f : vol.faces) {
+    Face face{};
+    reach(f.poly.bounds.x0, f.poly.bounds.x1, box.rect.x0, box.rect.x1, tx0, tx1, face.x0, face.x1);
+    reach(f.poly.bounds.y0, f.poly.bounds.y1, box.rect.y0, box.rect.y1, ty0, ty1, face.y0, face.y1);
+    if (face.x0 >= face.x1 || face.y0 >= face.y1) continue;  // it reaches none of the tiles
+    face.col = planes * across;
+    face.row = planes * down;
+    face.front = f.front;
+    const DepthPlane& d = f.poly.depth;
+    for (std::size_t t = 0; t < across; ++t) {
+      const double a = d.a * cx[2 * t], b = d.a * cx[2 * t + 1];
+      m_col[face.col + t] = F64x4{a, a, b, b};
+    }
+    for (std::size_t t = 0; t < down; ++t) {
+      const double a = d.row(cy[2 * t]), b = d.row(cy[2 * t + 1]);
+      m_row[face.row + t] = F64x4{a, b, a, b};
+    }
+    m_faces.push_back(face);
+    ++planes;
+  }
+}
+
+TileClass TileClassifier::classify(int tx, int ty, double wMin, double wMax) const {
+  DCHECK_GE(tx, m_tx0);
+  DCHECK_LT(tx, m_tx0 + m_across);
+  DCHECK_GE(ty, m_ty0);
+  DCHECK_LT(ty, m_ty0 + m_down);
+  const std::size_t across = std::size_t(m_across), down = std::size_t(m_down);
+  const std::size_t c = std::size_t(tx - m_tx0), r = std::size_t(ty - m_ty0);
+  // The outline first: beyond one of its lines is the common answer far from the shadow.
+  bool inside = m_lines > 0;
+  for (std::size_t i = 0; i < m_lines; ++i) {
+    const F64x4 v = (m_col[i * across + c] + m_row[i * down + r]) + lanes::splat(m_lineZ[i]);
+    // Every corner centre more than the margin beyond the line (so none within it).
+    if (allLanes(v < -1e-6)) return TileClass::Outside;
+    inside = inside && allLanes(v > 1e-6);
+  }
+  const double nearer = wMax + SHADOW_DEPTH_TOLERANCE * wMax;
+  const double farther = wMin - SHADOW_DEPTH_TOLERANCE * wMin;
+  F64x4 frontMax = lanes::splat(0.0), backMin = lanes::splat(INFINITY);
+  I64x4 frontAllNearer = I64x4{} - 1, backAllFarther = I64x4{} - 1;
+  for (const Face& f : m_faces) {
+    if (tx < f.x0 || tx >= f.x1 || ty < f.y0 || ty >= f.y1) continue;
+    const F64x4 w = m_col[f.col + c] + m_row[f.row + r];
+    if (f.front) {
+      frontMax = maxOf(frontMax, w);
+      frontAllNearer &= w > nearer;
+    } else {
+      backMin = minOf(backMin, w);
+      backAllFarther &= w < farther;
+    }
+  }
+  if (inside && allLanes(frontAllNearer) && allLanes(backAllFarther)) return TileClass::Inside;
+  // The lanes' extremes: the values the scalar's one running maximum (minimum) reaches, whatever
+  // the order, since each is one of the values and compares >= (<=) every other.
+  const double fm =
+      std::max(std::max(frontMax[0], frontMax[1]), std::max(frontMax[2], frontMax[3]));
+  const double bm = std::min(std::min(backMin[0], backMin[1]), std::min(backMin[2], backMin[3]));
+  if (fm <= wMin + SHADOW_DEPTH_TOLERANCE * wMin) return TileClass::Outside;
+  if (bm >= wMax - SHADOW_DEPTH_TOLERANCE * wMax) return TileClass::Outside;
+  return TileClass::Boundary;
+}
+
 TileStats tileStats(const BufferBox& box, int exclude) {
   TileStats t;
   t.across = (box.width() + TILE - 1) / TILE;
@@ -75,15 +214,50 @@ TileStats tileStats(const BufferBox& box, int exclude) {
   t.wMin.assign(std::size_t(t.across * t.down), INFINITY);
   t.wMax.assign(std::size_t(t.across * t.down), 0.0);
   t.chosen.assign(std::size_t(t.across * t.down), 0);
-  for (int y = box.rect.y0; y < box.rect.y1; ++y) {
-    for (int x = box.rect.x0; x < box.rect.x1; ++x) {
-      const std::size_t i = box.index(x, y);
-      if (box.object[i] < 0 || box.object[i] == exclude) continue;
-      const std::size_t k = std::size_t(((y - box.rect.y0) >> TILE_SHIFT) * t.across +
-                                        ((x - box.rect.x0) >> TILE_SHIFT));
-      DCHECK_LT(k, t.wMin.size());
-      t.wMin[k] = std::min(t.wMin[k], box.w[i]);
-      t.wMax[k] = std::max(t.wMax[k], box.w[i]);
+  // Four cells side by side: a group of four from a tile's left edge never straddles two tiles.
+  // Each tile keeps a running minimum and maximum per lane over its rows, and then the extremes of
+  // its lanes and of the cells past the last whole group: the same values as one running minimum
+  // (maximum) over the cells in any order, each being one of the values and comparing <= (>=)
+  // every other (a NaN is passed over in both).
+  const int width = box.width();
+  const std::size_t across = std::size_t(t.across);
+  thread_local std::vector<F64x4> lo, hi;
+  lo.assign(across, lanes::splat(INFINITY));
+  hi.assign(across, lanes::splat(0.0));
+  const I32x4 excluded = I32x4{} + exclude;
+  for (int ty = 0; ty < t.down; ++ty) {
+    const int y0 = box.rect.y0 + ty * TILE, y1 = std::min(box.rect.y1, y0 + TILE);
+    double* tileMin = t.wMin.data() + std::size_t(ty) * across;
+    double* tileMax = t.wMax.data() + std::size_t(ty) * across;
+    for (int y = y0; y < y1; ++y) {
+      const std::size_t row = box.index(box.rect.x0, y);
+      const int* objects = box.object.data() + row;
+      const double* depths = box.w.data() + row;
+      int x = 0;
+      for (; x + lanes::WIDTH <= width; x += lanes::WIDTH) {
+        I32x4 o;
+        F64x4 w;
+        std::memcpy(&o, objects + x, sizeof o);
+        std::memcpy(&w, depths + x, sizeof w);
+        const I64x4 surface = __builtin_convertvector((o >= 0) & (o != excluded), I64x4);
+        const std::size_t k = std::size_t(x >> TILE_SHIFT);
+        lo[k] = lanes::select(surface & (w < lo[k]), w, lo[k]);
+        hi[k] = lanes::select(surface & (hi[k] < w), w, hi[k]);
+      }
+      for (; x < width; ++x) {
+        if (objects[x] < 0 || objects[x] == exclude) continue;
+        const std::size_t k = std::size_t(x >> TILE_SHIFT);
+        tileMin[k] = std::min(tileMin[k], depths[x]);
+        tileMax[k] = std::max(tileMax[k], depths[x]);
+      }
+    }
+    for (std::size_t k = 0; k < across; ++k) {
+      for (int lane = 0; lane < lanes::WIDTH; ++lane) {
+        tileMin[k] = std::min(tileMin[k], lo[k][lane]);
+        tileMax[k] = std::max(tileMax[k], hi[k][lane]);
+      }
+      lo[k] = lanes::splat(INFINITY);
+      hi[k] = lanes::splat(0.0);
     }
   }
   t.boxMin = INFINITY;

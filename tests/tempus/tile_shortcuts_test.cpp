@@ -2,6 +2,8 @@
 // when every one of its cells is inside the volume, outside only when none is, whatever the depths
 // of its cells within the range given.
 #include <array>
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -38,6 +40,72 @@ bool cellInside(const VolumeOnScreen& v, int x, int y, double w) {
 }
 
 std::array<int, 4> corners(const PixelRect& r) { return {r.x0, r.y0, r.x1, r.y1}; }
+
+// The tests one tile at a time as they were first written, corner by corner: the reference the
+// box-wide classifier and the four-wide depth ranges must agree with exactly.
+TileClass scalarClassifyTile(const VolumeOnScreen& vol, const PixelRect& r, double wMin,
+                             double wMax) {
+  const double cx[2] = {r.x0 + 0.5, r.x1 - 0.5}, cy[2] = {r.y0 + 0.5, r.y1 - 0.5};
+  bool inside = !vol.outline.empty();
+  for (const glm::dvec3& l : vol.outline) {
+    int in = 0;
+    for (double px : cx)
+      for (double py : cy) in += l.x * px + l.y * py + l.z > 1e-6;
+    if (in == 0) {
+      bool far = true;
+      for (double px : cx)
+        for (double py : cy) far &= l.x * px + l.y * py + l.z < -1e-6;
+      if (far) return TileClass::Outside;
+    }
+    inside &= in == 4;
+  }
+  double frontMax = 0.0, backMin = INFINITY;
+  bool frontAllNearer = true, backAllFarther = true;
+  for (const VolumeFace& f : vol.faces) {
+    if (f.poly.bounds.intersect(r).empty()) continue;
+    for (double px : cx) {
+      for (double py : cy) {
+        const double w = f.poly.depth.at(px, py);
+        if (f.front) {
+          frontMax = std::max(frontMax, w);
+          frontAllNearer &= w > wMax + SHADOW_DEPTH_TOLERANCE * wMax;
+        } else {
+          backMin = std::min(backMin, w);
+          backAllFarther &= w < wMin - SHADOW_DEPTH_TOLERANCE * wMin;
+        }
+      }
+    }
+  }
+  if (inside && frontAllNearer && backAllFarther) return TileClass::Inside;
+  if (frontMax <= wMin + SHADOW_DEPTH_TOLERANCE * wMin) return TileClass::Outside;
+  if (backMin >= wMax - SHADOW_DEPTH_TOLERANCE * wMax) return TileClass::Outside;
+  return TileClass::Boundary;
+}
+
+TileStats scalarTileStats(const BufferBox& box, int exclude) {
+  TileStats t;
+  t.across = (box.width() + TILE - 1) / TILE;
+  t.down = (box.height() + TILE - 1) / TILE;
+  t.wMin.assign(std::size_t(t.across * t.down), INFINITY);
+  t.wMax.assign(std::size_t(t.across * t.down), 0.0);
+  for (int y = box.rect.y0; y < box.rect.y1; ++y) {
+    for (int x = box.rect.x0; x < box.rect.x1; ++x) {
+      const std::size_t i = box.index(x, y);
+      if (box.object[i] < 0 || box.object[i] == exclude) continue;
+      const std::size_t k = std::size_t(((y - box.rect.y0) >> TILE_SHIFT) * t.across +
+                                        ((x - box.rect.x0) >> TILE_SHIFT));
+      t.wMin[k] = std::min(t.wMin[k], box.w[i]);
+      t.wMax[k] = std::max(t.wMax[k], box.w[i]);
+    }
+  }
+  t.boxMin = INFINITY;
+  t.boxMax = 0.0;
+  for (std::size_t k = 0; k < t.wMin.size(); ++k) {
+    t.boxMin = std::min(t.boxMin, t.wMin[k]);
+    t.boxMax = std::max(t.boxMax, t.wMax[k]);
+  }
+  return t;
+}
 
 const VolumeOnScreen flat = squareVolume(DepthPlane{0, 0, 2.0}, DepthPlane{0, 0, 1.0});
 
@@ -160,6 +228,149 @@ TEST(TileShortcuts, ChosenBandsRunFromEachRowsFirstChosenTileToItsLast) {
   ASSERT_EQ(bands.size(), 2u);
   EXPECT_EQ(corners(bands[0]), (std::array{12, 4, 36, 12}));
   EXPECT_EQ(corners(bands[1]), (std::array{4, 20, 12, 28}));
+}
+
+// Random volumes over random boxes (any width and height, so edge tiles narrower than 8), with
+// outline lines and depth planes built to land exactly on the margins and tolerances at tile
+// corners, faces whose bounds end exactly on tile edges or are empty: the box-wide classifier
+// gives every tile the one-tile answer.
+TEST(TileShortcuts, TheBoxWideClassifierGivesEveryTileTheOneTileAnswer) {
+  std::mt19937 rng(25);
+  const auto uniform = [&](double a, double b) {
+    return std::uniform_real_distribution<double>(a, b)(rng);
+  };
+  const auto integer = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
+  int counts[3] = {0, 0, 0};
+  for (int trial = 0; trial < 3000; ++trial) {
+    BufferBox box;
+    const int x0 = integer(-20, 20), y0 = integer(-20, 20);
+    box.rect = PixelRect{x0, y0, x0 + integer(1, 41), y0 + integer(1, 41)};
+    const int across = (box.width() + TILE - 1) / TILE, down = (box.height() + TILE - 1) / TILE;
+    TileStats t;
+    t.across = across;
+    t.down = down;
+    t.wMin.assign(std::size_t(across * down), 0.0);
+    // A corner centre of some tile, for values placed exactly on it.
+    const auto cornerX = [&] {
+      const int tx = integer(0, across - 1);
+      return integer(0, 1) ? box.rect.x0 + tx * TILE + 0.5
+                           : std::min(box.rect.x1, box.rect.x0 + (tx + 1) * TILE) - 0.5;
+    };
+    const auto cornerY = [&] {
+      const int ty = integer(0, down - 1);
+      return integer(0, 1) ? box.rect.y0 + ty * TILE + 0.5
+                           : std::min(box.rect.y1, box.rect.y0 + (ty + 1) * TILE) - 0.5;
+    };
+    const double wMid = uniform(0.5, 2.0);
+    VolumeOnScreen vol;
+    for (int n = integer(0, 6); n > 0; --n) {
+      const double a = integer(0, 3) ? uniform(-1, 1) : double(integer(-1, 1));
+      const double b = integer(0, 3) ? uniform(-1, 1) : double(integer(-1, 1)) * 0.5;
+      double c;
+      switch (integer(0, 3)) {
+        case 0: c = uniform(-60, 60); break;
+        case 1: c = -(a * cornerX() + b * cornerY()); break;  // 0 at a corner, or nearly
+        default: {
+          // Exactly the margin, above or below, at a corner when the lane's rounding allows.
+          const double px = cornerX(), py = cornerY(), m = integer(0, 1) ? 1e-6 : -1e-6;
+          c = m - (a * px + b * py);
+          if (integer(0, 1)) c = std::nextafter(c, integer(0, 1) ? INFINITY : -INFINITY);
+          break;
+        }
+      }
+      if (integer(0, 9) == 0) vol.outline.push_back({0, 0, integer(0, 1) ? 1e-6 : -1e-6});
+      vol.outline.push_back({a, b, c});
+    }
+    for (int n = integer(0, 6); n > 0; --n) {
+      VolumeFace f;
+      f.front = integer(0, 1) != 0;
+      const int bx0 = box.rect.x0 + integer(-10, 45), by0 = box.rect.y0 + integer(-10, 45);
+      // Ends on tile edges half the time; empty now and then.
+      const int bx1 = integer(0, 1) ? bx0 + integer(-2, 30) : box.rect.x0 + TILE * integer(0, 6);
+      const int by1 = integer(0, 1) ? by0 + integer(-2, 30) : box.rect.y0 + TILE * integer(0, 6);
+      f.poly.bounds = PixelRect{bx0, by0, bx1, by1};
+      if (integer(0, 3) == 0)
+        f.poly.bounds = PixelRect{-1000000000, -1000000000, 1000000000, 1000000000};
+      if (integer(0, 2) == 0) {
+        f.poly.depth = DepthPlane{0, 0, wMid + uniform(-0.2, 0.2)};
+      } else {
+        f.poly.depth =
+            DepthPlane{uniform(-0.02, 0.02), uniform(-0.02, 0.02), wMid + uniform(-0.6, 0.6)};
+      }
+      vol.faces.push_back(f);
+    }
+    if (integer(0, 2) == 0) {
+      // A face with no pixels, at a depth that would change the answer if it counted.
+      VolumeFace f;
+      f.front = integer(0, 1) != 0;
+      const int bx = box.rect.x0 + integer(0, 40), by = box.rect.y0 + integer(0, 40);
+      f.poly.bounds = integer(0, 1) ? PixelRect{bx, by - 50, bx - integer(0, 1), by + 50}
+                                    : PixelRect{bx - 50, by, bx + 50, by - integer(0, 1)};
+      f.poly.depth = DepthPlane{0, 0, f.front ? 100.0 : 0.0};
+      vol.faces.insert(vol.faces.begin() + integer(0, int(vol.faces.size())), f);
+    }
+    const int tx0 = integer(0, across - 1), ty0 = integer(0, down - 1);
+    const int tx1 = integer(tx0 + 1, across), ty1 = integer(ty0 + 1, down);
+    TileClassifier classifier;
+    classifier.prepare(vol, box, tx0, ty0, tx1, ty1);
+    for (int ty = ty0; ty < ty1; ++ty) {
+      for (int tx = tx0; tx < tx1; ++tx) {
+        const PixelRect r = t.rect(box, tx, ty);
+        double wMin = wMid + uniform(-0.7, 0.7), wMax = wMid + uniform(-0.7, 0.7);
+        if (wMin > wMax) std::swap(wMin, wMax);
+        if (!vol.faces.empty() && integer(0, 3) == 0) {
+          // A range whose tolerance lands exactly on a face's constant depth.
+          const DepthPlane& d =
+              vol.faces[std::size_t(integer(0, int(vol.faces.size()) - 1))].poly.depth;
+          if (d.a == 0 && d.b == 0) {
+            const double w = d.c / (1 + SHADOW_DEPTH_TOLERANCE);
+            for (double v : {std::nextafter(w, 0.0), w, std::nextafter(w, 10.0)}) {
+              if (v + SHADOW_DEPTH_TOLERANCE * v == d.c) (integer(0, 1) ? wMin : wMax) = v;
+            }
+            if (wMin > wMax) std::swap(wMin, wMax);
+          }
+        }
+        const TileClass want = scalarClassifyTile(vol, r, wMin, wMax);
+        ASSERT_EQ(classifier.classify(tx, ty, wMin, wMax), want)
+            << "trial " << trial << " tile " << tx << ", " << ty;
+        ASSERT_EQ(classifyTile(vol, r, wMin, wMax), want);
+        ++counts[int(want)];
+      }
+    }
+  }
+  // Every answer occurs, so the agreement is not empty.
+  for (int c : counts) EXPECT_GT(c, 100);
+}
+
+// The four-wide depth ranges against the cell-by-cell ones, over boxes of every width from 1 to
+// 21 (whole groups of four, a part group, partial tiles), with cells off the surface, cells of the
+// excluded object and NaN depths passed over.
+TEST(TileShortcuts, TileStatsByFourAgreeWithTheCellByCellRanges) {
+  std::mt19937 rng(4);
+  std::uniform_int_distribution<int> objectOf(-1, 2);
+  std::uniform_real_distribution<double> depth(0.1, 3.0);
+  for (int width = 1; width <= 21; ++width) {
+    for (int height : {1, 7, 9, 17}) {
+      BufferBox box;
+      box.allocate(PixelRect{3, -5, 3 + width, -5 + height}, 1);
+      for (std::size_t i = 0; i < box.cells(); ++i) {
+        box.object[i] = objectOf(rng);
+        box.w[i] = objectOf(rng) == 2 && objectOf(rng) == 2
+                       ? std::numeric_limits<double>::quiet_NaN()
+                       : depth(rng);
+      }
+      for (int exclude : {-1, 0, 1}) {
+        const TileStats want = scalarTileStats(box, exclude), got = tileStats(box, exclude);
+        ASSERT_EQ(got.across, want.across);
+        ASSERT_EQ(got.down, want.down);
+        EXPECT_EQ(got.wMin, want.wMin) << width << " x " << height << " without " << exclude;
+        EXPECT_EQ(got.wMax, want.wMax) << width << " x " << height << " without " << exclude;
+        EXPECT_EQ(got.boxMin, want.boxMin);
+        EXPECT_EQ(got.boxMax, want.boxMax);
+        EXPECT_EQ(got.chosen, std::vector<std::uint8_t>(want.wMin.size(), 0));
+      }
+    }
+  }
 }
 
 }  // namespace

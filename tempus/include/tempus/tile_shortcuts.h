@@ -13,6 +13,7 @@
 
 #include "tempus/buffer_box.h"
 #include "tempus/frame_geometry.h"
+#include "tempus/lanes.h"
 #include "tempus/raster.h"
 
 namespace tempus {
@@ -35,12 +36,43 @@ enum class TileClass { Inside, Outside, Boundary };
 // no cell gets both levels); or neither, when only the faces can tell.
 TileClass classifyTile(const VolumeOnScreen& vol, const PixelRect& r, double wMin, double wMax);
 
+// classifyTile for the tiles of one box against one volume at a time, with the same answer for
+// every tile. The parts of each outline line's value and of each face's depth that depend only on
+// a tile's column of corners (l.x px; a px) or only on its row (l.y py; b py + c) are computed
+// once per column or row; a tile's four corner centres are the four lanes of one vector, each
+// lane the scalar's expression in the scalar's order, (l.x px + l.y py) + l.z and a px + (b py +
+// c), so every value, and so every comparison, is the scalar's bit for bit. The faces whose
+// bounds miss a tile are known per column and row of tiles.
+class TileClassifier {
+ public:
+  // Prepares the tests of `vol` over the tiles (tx, ty) of `box` with tx0 <= tx < tx1 and
+  // ty0 <= ty < ty1 (the tiles of `tiles`).
+  void prepare(const VolumeOnScreen& vol, const BufferBox& box, int tx0, int ty0, int tx1, int ty1);
+  // classifyTile(vol, tile rect, wMin, wMax) for a prepared tile.
+  TileClass classify(int tx, int ty, double wMin, double wMax) const;
+
+ private:
+  struct Face {
+    int x0, x1, y0, y1;    // the tiles its bounds reach: x0 <= tx < x1, y0 <= ty < y1
+    std::size_t col, row;  // its first column and row vectors
+    bool front;
+  };
+  int m_tx0 = 0, m_ty0 = 0, m_across = 0, m_down = 0;
+  std::size_t m_lines = 0;
+  // Per line, then per face reaching a tile: a vector per column of tiles (left corners in lanes
+  // 0 and 1, right in 2 and 3) and one per row (top in lanes 0 and 2, bottom in 1 and 3).
+  std::vector<lanes::F64x4> m_col, m_row;
+  std::vector<double> m_lineZ;
+  std::vector<Face> m_faces;
+};
+
 // The depth ranges of the surface cells of a box and of each of its tiles.
 struct TileStats {
   int across = 0, down = 0;
   std::vector<double> wMin, wMax;     // per tile; wMin > wMax: no surface cell in the tile
   double boxMin = 0.0, boxMax = 0.0;  // over the whole box
   std::vector<std::uint8_t> chosen;   // per tile: to be rasterized
+  TileClassifier classifier;          // its storage reused from volume to volume
 
   // Tile (tx, ty), index ty * across + tx.
   std::size_t index(int tx, int ty) const {
