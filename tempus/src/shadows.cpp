@@ -535,7 +535,8 @@ void renderByTiles(Pass& p, const VolumeStep& s) {
   if (classifyTile(s.vol, p.box.rect, t.boxMin, t.boxMax) == TileClass::Outside) return;
   if (!chooseTiles(p, s)) return;
   // Each face over the rows of tiles with a chosen tile, each row from its first chosen tile to
-  // its last; the faces in their order, each row by row as before.
+  // its last; the faces in their order, each row by row as before. A row where the face's bounds
+  // meet no chosen tile is passed over: the face would rasterize no cell there.
   const TileMask mask{p.box.rect.x0, p.box.rect.y0, TILE_SHIFT, t.across, t.chosen.data()};
   chosenBands(p.box, t, p.bands);
   for (const VolumeFace& f : s.vol.faces) {
@@ -543,6 +544,14 @@ void renderByTiles(Pass& p, const VolumeStep& s) {
       // Within the box, so within the mask's rows of tiles.
       DCHECK_GE(band.y0, p.box.rect.y0);
       DCHECK_LE(band.y1, p.box.rect.y1);
+      const PixelRect r = f.poly.bounds.intersect(band);
+      if (r.empty()) continue;
+      const std::uint8_t* row =
+          t.chosen.data() + t.index(0, (band.y0 - p.box.rect.y0) >> TILE_SHIFT);
+      const int last = (r.x1 - 1 - p.box.rect.x0) >> TILE_SHIFT;
+      int tx = (r.x0 - p.box.rect.x0) >> TILE_SHIFT;
+      while (tx <= last && !row[tx]) ++tx;
+      if (tx > last) continue;
       renderShadowFace(p.box, s.light, f, s.caster, p.scene.volumes, &mask, &band);
     }
   }

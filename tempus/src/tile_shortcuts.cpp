@@ -1,6 +1,7 @@
 #include "tempus/tile_shortcuts.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -89,12 +90,15 @@ bool allLanes(I64x4 m) {
 F64x4 maxOf(F64x4 m, F64x4 w) { return lanes::select(m < w, w, m); }
 F64x4 minOf(F64x4 m, F64x4 w) { return lanes::select(w < m, w, m); }
 
-// The corner centres of the tiles' columns (rows): those of column t are at 2t and 2t + 1.
-void tileCorners(int origin, int end, int t0, int t1, std::vector<double>& out) {
+// The corner centres of the tiles' columns (rows) t0 <= t < t1, one vector per column (row):
+// the first (left or top) centre in lanes 0 and 1 and the last in 2 and 3 for a column, in lanes
+// 0 and 2 and in 1 and 3 for a row, the lanes of TileClassifier's column and row vectors.
+void tileCorners(int origin, int end, int t0, int t1, bool column, std::vector<F64x4>& out) {
   out.clear();
   for (int t = t0; t < t1; ++t) {
-    out.push_back(origin + t * TILE + 0.5);
-    out.push_back(std::min(end, origin + (t + 1) * TILE) - 0.5);
+    const double first = origin + t * TILE + 0.5;
+    const double last = std::min(end, origin + (t + 1) * TILE) - 0.5;
+    out.push_back(column ? F64x4{first, first, last, last} : F64x4{first, last, first, last});
   }
 }
 
@@ -123,24 +127,46 @@ void TileClassifier::prepare(const VolumeOnScreen& vol, const BufferBox& box, in
   m_across = tx1 - tx0;
   m_down = ty1 - ty0;
   m_lines = vol.outline.size();
-  thread_local std::vector<double> cx, cy;
-  tileCorners(box.rect.x0, box.rect.x1, tx0, tx1, cx);
-  tileCorners(box.rect.y0, box.rect.y1, ty0, ty1, cy);
+  tileCorners(box.rect.x0, box.rect.x1, tx0, tx1, true, m_cx);
+  tileCorners(box.rect.y0, box.rect.y1, ty0, ty1, false, m_cy);
+  const F64x4* cx = m_cx.data();
+  const F64x4* cy = m_cy.data();
   const std::size_t across = std::size_t(m_across), down = std::size_t(m_down);
   m_col.resize((m_lines + vol.faces.size()) * across);
   m_row.resize((m_lines + vol.faces.size()) * down);
   m_lineZ.resize(m_lines);
   for (std::size_t i = 0; i < m_lines; ++i) {
     const glm::dvec3& l = vol.outline[i];
-    for (std::size_t t = 0; t < across; ++t) {
-      const double a = l.x * cx[2 * t], b = l.x * cx[2 * t + 1];
-      m_col[i * across + t] = F64x4{a, a, b, b};
-    }
-    for (std::size_t t = 0; t < down; ++t) {
-      const double a = l.y * cy[2 * t], b = l.y * cy[2 * t + 1];
-      m_row[i * down + t] = F64x4{a, b, a, b};
-    }
+    const F64x4 lx = lanes::splat(l.x), ly = lanes::splat(l.y);
+    for (std::size_t t = 0; t < across; ++t) m_col[i * across + t] = lx * cx[t];
+    for (std::size_t t = 0; t < down; ++t) m_row[i * down + t] = ly * cy[t];
     m_lineZ[i] = l.z;
+  }
+  // Each line against each row and each column of the tiles as one strip, by the strip's corner
+  // centres: the value at a centre is monotonic in px and in py (each product, sum and rounding
+  // is), so every tile corner of the strip, lying between the strip's corners, has a value
+  // between the least and the greatest of theirs. Beyond the margin at all four: so is every tile
+  // corner of the strip, and its tiles are outside; inside it at all four: so is every tile
+  // corner, and the line need not be tested for its tiles.
+  m_strips = m_lines <= 64 && m_across > 0 && m_down > 0;
+  m_rowFar.assign(down, 0);
+  m_colFar.assign(across, 0);
+  m_rowMixed.assign(down, 0);
+  m_colMixed.assign(across, 0);
+  for (std::size_t i = 0; m_strips && i < m_lines; ++i) {
+    const F64x4 z = lanes::splat(m_lineZ[i]);
+    const double left = m_col[i * across][0], right = m_col[i * across + across - 1][2];
+    const double top = m_row[i * down][0], bottom = m_row[i * down + down - 1][1];
+    for (std::size_t t = 0; t < down; ++t) {
+      const F64x4 v = (F64x4{left, left, right, right} + m_row[i * down + t]) + z;
+      m_rowFar[t] |= allLanes(v < -1e-6);
+      if (!allLanes(v > 1e-6)) m_rowMixed[t] |= std::uint64_t(1) << i;
+    }
+    for (std::size_t t = 0; t < across; ++t) {
+      const F64x4 v = (m_col[i * across + t] + F64x4{top, bottom, top, bottom}) + z;
+      m_colFar[t] |= allLanes(v < -1e-6);
+      if (!allLanes(v > 1e-6)) m_colMixed[t] |= std::uint64_t(1) << i;
+    }
   }
   m_faces.clear();
   std::size_t planes = m_lines;
@@ -153,14 +179,9 @@ void TileClassifier::prepare(const VolumeOnScreen& vol, const BufferBox& box, in
     face.row = planes * down;
     face.front = f.front;
     const DepthPlane& d = f.poly.depth;
-    for (std::size_t t = 0; t < across; ++t) {
-      const double a = d.a * cx[2 * t], b = d.a * cx[2 * t + 1];
-      m_col[face.col + t] = F64x4{a, a, b, b};
-    }
-    for (std::size_t t = 0; t < down; ++t) {
-      const double a = d.row(cy[2 * t]), b = d.row(cy[2 * t + 1]);
-      m_row[face.row + t] = F64x4{a, b, a, b};
-    }
+    const F64x4 a = lanes::splat(d.a), b = lanes::splat(d.b), c = lanes::splat(d.c);
+    for (std::size_t t = 0; t < across; ++t) m_col[face.col + t] = a * cx[t];
+    for (std::size_t t = 0; t < down; ++t) m_row[face.row + t] = b * cy[t] + c;  // DepthPlane::row
     m_faces.push_back(face);
     ++planes;
   }
@@ -173,13 +194,26 @@ TileClass TileClassifier::classify(int tx, int ty, double wMin, double wMax) con
   DCHECK_LT(ty, m_ty0 + m_down);
   const std::size_t across = std::size_t(m_across), down = std::size_t(m_down);
   const std::size_t c = std::size_t(tx - m_tx0), r = std::size_t(ty - m_ty0);
-  // The outline first: beyond one of its lines is the common answer far from the shadow.
+  // The outline first: beyond one of its lines is the common answer far from the shadow. Every
+  // corner centre more than the margin beyond a line (so none within it): outside.
   bool inside = m_lines > 0;
-  for (std::size_t i = 0; i < m_lines; ++i) {
+  const auto line = [&](std::size_t i) {
     const F64x4 v = (m_col[i * across + c] + m_row[i * down + r]) + lanes::splat(m_lineZ[i]);
-    // Every corner centre more than the margin beyond the line (so none within it).
-    if (allLanes(v < -1e-6)) return TileClass::Outside;
+    if (allLanes(v < -1e-6)) return false;
     inside = inside && allLanes(v > 1e-6);
+    return true;
+  };
+  if (m_strips) {
+    // Only the lines its row and its column both cross.
+    if (m_rowFar[r] || m_colFar[c]) return TileClass::Outside;
+    for (std::uint64_t crossing = m_rowMixed[r] & m_colMixed[c]; crossing != 0;
+         crossing &= crossing - 1) {
+      if (!line(std::size_t(std::countr_zero(crossing)))) return TileClass::Outside;
+    }
+  } else {
+    for (std::size_t i = 0; i < m_lines; ++i) {
+      if (!line(i)) return TileClass::Outside;
+    }
   }
   const double nearer = wMax + SHADOW_DEPTH_TOLERANCE * wMax;
   const double farther = wMin - SHADOW_DEPTH_TOLERANCE * wMin;

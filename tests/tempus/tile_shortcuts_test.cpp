@@ -281,6 +281,11 @@ TEST(TileShortcuts, TheBoxWideClassifierGivesEveryTileTheOneTileAnswer) {
       if (integer(0, 9) == 0) vol.outline.push_back({0, 0, integer(0, 1) ? 1e-6 : -1e-6});
       vol.outline.push_back({a, b, c});
     }
+    if (integer(0, 19) == 0) {
+      // More lines than the classifier keeps strips for (64): ones that every centre is well
+      // inside first, so those drawn come after the 64th.
+      vol.outline.insert(vol.outline.begin(), 64, glm::dvec3{0, 0, 1});
+    }
     for (int n = integer(0, 6); n > 0; --n) {
       VolumeFace f;
       f.front = integer(0, 1) != 0;
