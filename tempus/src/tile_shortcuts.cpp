@@ -232,7 +232,8 @@ TileClass TileClassifier::classify(int tx, int ty, double wMin, double wMax) con
   }
   if (inside && allLanes(frontAllNearer) && allLanes(backAllFarther)) return TileClass::Inside;
   // The lanes' extremes: the values the scalar's one running maximum (minimum) reaches, whatever
-  // the order, since each is one of the values and compares >= (<=) every other.
+  // the order, since each is one of the values and compares >= (<=) every other (at most a zero
+  // of the other sign, which compares the same).
   const double fm =
       std::max(std::max(frontMax[0], frontMax[1]), std::max(frontMax[2], frontMax[3]));
   const double bm = std::min(std::min(backMin[0], backMin[1]), std::min(backMin[2], backMin[3]));
@@ -252,12 +253,11 @@ TileStats tileStats(const BufferBox& box, int exclude) {
   // Each tile keeps a running minimum and maximum per lane over its rows, and then the extremes of
   // its lanes and of the cells past the last whole group: the same values as one running minimum
   // (maximum) over the cells in any order, each being one of the values and comparing <= (>=)
-  // every other (a NaN is passed over in both).
+  // every other (a NaN is passed over in both; at most a zero may take the other sign, which
+  // compares the same, and a surface cell's inverse depth is never zero).
   const int width = box.width();
   const std::size_t across = std::size_t(t.across);
-  thread_local std::vector<F64x4> lo, hi;
-  lo.assign(across, lanes::splat(INFINITY));
-  hi.assign(across, lanes::splat(0.0));
+  std::vector<F64x4> lo(across, lanes::splat(INFINITY)), hi(across, lanes::splat(0.0));
   const I32x4 excluded = I32x4{} + exclude;
   for (int ty = 0; ty < t.down; ++ty) {
     const int y0 = box.rect.y0 + ty * TILE, y1 = std::min(box.rect.y1, y0 + TILE);
