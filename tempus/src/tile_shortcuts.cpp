@@ -249,49 +249,48 @@ TileStats tileStats(const BufferBox& box, int exclude) {
   t.wMin.assign(std::size_t(t.across * t.down), INFINITY);
   t.wMax.assign(std::size_t(t.across * t.down), 0.0);
   t.chosen.assign(std::size_t(t.across * t.down), 0);
-  // Four cells side by side: a group of four from a tile's left edge never straddles two tiles.
-  // Each tile keeps a running minimum and maximum per lane over its rows, and then the extremes of
-  // its lanes and of the cells past the last whole group: the same values as one running minimum
-  // (maximum) over the cells in any order, each being one of the values and comparing <= (>=)
-  // every other (a NaN is passed over in both; at most a zero may take the other sign, which
-  // compares the same, and a surface cell's inverse depth is never zero).
+  // Four cells side by side, tile by tile: a group of four from a tile's left edge never
+  // straddles two tiles. A tile keeps a running minimum and maximum per lane over its rows, and
+  // then the extremes of its lanes and of the cells past its last whole group: the same values as
+  // one running minimum (maximum) over the cells in any order, each being one of the values and
+  // comparing <= (>=) every other (a NaN is passed over in both; at most a zero may take the other
+  // sign, which compares the same, and a surface cell's inverse depth is never zero).
   const int width = box.width();
   const std::size_t across = std::size_t(t.across);
-  std::vector<F64x4> lo(across, lanes::splat(INFINITY)), hi(across, lanes::splat(0.0));
   const I32x4 excluded = I32x4{} + exclude;
+  const auto group = [&](const int* objects, const double* depths, F64x4& lo, F64x4& hi) {
+    I32x4 o;
+    F64x4 w;
+    std::memcpy(&o, objects, sizeof o);
+    std::memcpy(&w, depths, sizeof w);
+    const I64x4 surface = __builtin_convertvector((o >= 0) & (o != excluded), I64x4);
+    lo = lanes::select(surface & (w < lo), w, lo);
+    hi = lanes::select(surface & (hi < w), w, hi);
+  };
   for (int ty = 0; ty < t.down; ++ty) {
     const int y0 = box.rect.y0 + ty * TILE, y1 = std::min(box.rect.y1, y0 + TILE);
-    double* tileMin = t.wMin.data() + std::size_t(ty) * across;
-    double* tileMax = t.wMax.data() + std::size_t(ty) * across;
-    for (int y = y0; y < y1; ++y) {
-      const std::size_t row = box.index(box.rect.x0, y);
-      const int* objects = box.object.data() + row;
-      const double* depths = box.w.data() + row;
-      int x = 0;
-      for (; x + lanes::WIDTH <= width; x += lanes::WIDTH) {
-        I32x4 o;
-        F64x4 w;
-        std::memcpy(&o, objects + x, sizeof o);
-        std::memcpy(&w, depths + x, sizeof w);
-        const I64x4 surface = __builtin_convertvector((o >= 0) & (o != excluded), I64x4);
-        const std::size_t k = std::size_t(x >> TILE_SHIFT);
-        lo[k] = lanes::select(surface & (w < lo[k]), w, lo[k]);
-        hi[k] = lanes::select(surface & (hi[k] < w), w, hi[k]);
-      }
-      for (; x < width; ++x) {
-        if (objects[x] < 0 || objects[x] == exclude) continue;
-        const std::size_t k = std::size_t(x >> TILE_SHIFT);
-        tileMin[k] = std::min(tileMin[k], depths[x]);
-        tileMax[k] = std::max(tileMax[k], depths[x]);
-      }
-    }
     for (std::size_t k = 0; k < across; ++k) {
-      for (int lane = 0; lane < lanes::WIDTH; ++lane) {
-        tileMin[k] = std::min(tileMin[k], lo[k][lane]);
-        tileMax[k] = std::max(tileMax[k], hi[k][lane]);
+      const int x0 = int(k) * TILE, cells = std::min(TILE, width - x0);
+      const int groups = cells / lanes::WIDTH;
+      F64x4 lo0 = lanes::splat(INFINITY), lo1 = lo0, hi0 = lanes::splat(0.0), hi1 = hi0;
+      double& tileMin = t.wMin[std::size_t(ty) * across + k];
+      double& tileMax = t.wMax[std::size_t(ty) * across + k];
+      for (int y = y0; y < y1; ++y) {
+        const std::size_t row = box.index(box.rect.x0 + x0, y);
+        const int* objects = box.object.data() + row;
+        const double* depths = box.w.data() + row;
+        if (groups > 0) group(objects, depths, lo0, hi0);
+        if (groups > 1) group(objects + lanes::WIDTH, depths + lanes::WIDTH, lo1, hi1);
+        for (int x = groups * lanes::WIDTH; x < cells; ++x) {
+          if (objects[x] < 0 || objects[x] == exclude) continue;
+          tileMin = std::min(tileMin, depths[x]);
+          tileMax = std::max(tileMax, depths[x]);
+        }
       }
-      lo[k] = lanes::splat(INFINITY);
-      hi[k] = lanes::splat(0.0);
+      for (int lane = 0; lane < lanes::WIDTH; ++lane) {
+        tileMin = std::min(std::min(tileMin, lo0[lane]), lo1[lane]);
+        tileMax = std::max(std::max(tileMax, hi0[lane]), hi1[lane]);
+      }
     }
   }
   t.boxMin = INFINITY;
