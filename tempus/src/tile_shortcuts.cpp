@@ -142,30 +142,22 @@ void TileClassifier::prepare(const VolumeOnScreen& vol, const BufferBox& box, in
     for (std::size_t t = 0; t < down; ++t) m_row[i * down + t] = ly * cy[t];
     m_lineZ[i] = l.z;
   }
-  // Each line against each row and each column of the tiles as one strip, by the strip's corner
-  // centres: the value at a centre is monotonic in px and in py (each product, sum and rounding
-  // is), so every tile corner of the strip, lying between the strip's corners, has a value
-  // between the least and the greatest of theirs. Beyond the margin at all four: so is every tile
-  // corner of the strip, and its tiles are outside; inside it at all four: so is every tile
-  // corner, and the line need not be tested for its tiles.
-  m_strips = m_lines <= 64 && m_across > 0 && m_down > 0;
+  // Each line against each row of tiles as one strip, by the strip's corner centres: the value
+  // at a centre is monotonic in px and in py (each product, sum and rounding is), so every tile
+  // corner of the strip, lying between the strip's corners, has a value between the least and the
+  // greatest of theirs. Beyond the margin at all four: so is every tile corner of the strip, and
+  // its tiles are outside; inside it at all four: so is every tile corner, and the line need not
+  // be tested for its tiles. (Columns as strips too cost more to prepare than they saved.)
+  m_strips = m_lines <= 64 && m_across > 0;
   m_rowFar.assign(down, 0);
-  m_colFar.assign(across, 0);
   m_rowMixed.assign(down, 0);
-  m_colMixed.assign(across, 0);
   for (std::size_t i = 0; m_strips && i < m_lines; ++i) {
     const F64x4 z = lanes::splat(m_lineZ[i]);
     const double left = m_col[i * across][0], right = m_col[i * across + across - 1][2];
-    const double top = m_row[i * down][0], bottom = m_row[i * down + down - 1][1];
     for (std::size_t t = 0; t < down; ++t) {
       const F64x4 v = (F64x4{left, left, right, right} + m_row[i * down + t]) + z;
       m_rowFar[t] |= allLanes(v < -1e-6);
       if (!allLanes(v > 1e-6)) m_rowMixed[t] |= std::uint64_t(1) << i;
-    }
-    for (std::size_t t = 0; t < across; ++t) {
-      const F64x4 v = (m_col[i * across + t] + F64x4{top, bottom, top, bottom}) + z;
-      m_colFar[t] |= allLanes(v < -1e-6);
-      if (!allLanes(v > 1e-6)) m_colMixed[t] |= std::uint64_t(1) << i;
     }
   }
   m_faces.clear();
@@ -204,10 +196,9 @@ TileClass TileClassifier::classify(int tx, int ty, double wMin, double wMax) con
     return true;
   };
   if (m_strips) {
-    // Only the lines its row and its column both cross.
-    if (m_rowFar[r] || m_colFar[c]) return TileClass::Outside;
-    for (std::uint64_t crossing = m_rowMixed[r] & m_colMixed[c]; crossing != 0;
-         crossing &= crossing - 1) {
+    // Only the lines its row of tiles crosses.
+    if (m_rowFar[r]) return TileClass::Outside;
+    for (std::uint64_t crossing = m_rowMixed[r]; crossing != 0; crossing &= crossing - 1) {
       if (!line(std::size_t(std::countr_zero(crossing)))) return TileClass::Outside;
     }
   } else {

@@ -43,8 +43,8 @@ TileClass classifyTile(const VolumeOnScreen& vol, const PixelRect& r, double wMi
 // lane the scalar's expression in the scalar's order, (l.x px + l.y py) + l.z and a px + (b py +
 // c), so every value, and so every comparison, is the scalar's bit for bit. The faces whose
 // bounds miss a tile are known per column and row of tiles, and so are the lines that have a
-// whole row or column of tiles beyond them, or inside them (tile_shortcuts.cpp says why that
-// settles each tile of it as the tile's own corners would).
+// whole row of tiles beyond them, or inside them (tile_shortcuts.cpp says why that settles each
+// tile of the row as the tile's own corners would).
 class TileClassifier {
  public:
   // Prepares the tests of `vol` over the tiles (tx, ty) of `box` with tx0 <= tx < tx1 and
@@ -66,11 +66,11 @@ class TileClassifier {
   std::vector<lanes::F64x4> m_col, m_row;
   std::vector<double> m_lineZ;
   std::vector<lanes::F64x4> m_cx, m_cy;  // the corner centres of the columns and rows of tiles
-  // Per row and per column of tiles: whether a line has the whole strip beyond it, and the lines
-  // (bit i for line i) that do not have the whole strip inside them; only with 64 lines or fewer.
+  // Per row of tiles: whether a line has the whole row beyond it, and the lines (bit i for line
+  // i) that do not have the whole row inside them; only with 64 lines or fewer.
   bool m_strips = false;
-  std::vector<std::uint8_t> m_rowFar, m_colFar;
-  std::vector<std::uint64_t> m_rowMixed, m_colMixed;
+  std::vector<std::uint8_t> m_rowFar;
+  std::vector<std::uint64_t> m_rowMixed;
   std::vector<Face> m_faces;
 };
 
