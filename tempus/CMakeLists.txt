@@ -3,7 +3,7 @@
 file(GLOB TEMPUS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 tempus_library(tempus_core tempus::tempus ${TEMPUS_SOURCES})
 target_link_libraries(tempus_core PUBLIC surfsup::surfsup check::check Threads::Threads PRIVATE fpmath::fpmath)
-# The shadow pass's loops over a row of cells (blockRect, the union's bit counts) are integer work
+# The shadow pass's loops over a row of cells (a face's levels, the union's bit counts) are work
 # that GCC vectorizes at -O2 only with its dynamic cost model; the values are the same either way,
 # and no floating-point reduction is reordered without -fassociative-math.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstring>
 
 #include <check/check.h>
 #include <glm/geometric.hpp>
@@ -62,6 +63,9 @@ void resetPointSourceLevels(BufferBox& box, int light, const PixelRect& area) {
 
 namespace {
 
+// The longest run of a row's cells the back faces take at once.
+constexpr int SPAN_RUN = 64;
+
 // Counting behind the cell: back faces +1, front faces -1; a front face on the cell counts as
 // behind it and a back face on it does not, so a cell on a face is outside.
 void countShadowFace(BufferBox& box, const VolumeFace& face) {
@@ -94,6 +98,55 @@ void rasterizeFace(const VolumeFace& face, const PixelRect& area, const TileMask
     rasterizeTileSpans(face.poly, area, *tiles, spans);
   } else {
     rasterizeSpans(face.poly, area, spans);
+  }
+}
+
+// Eight cells side by side, for blockRect's rows: GCC/Clang vector extensions, so the one source
+// builds natively (AVX2) and for the browser page, where the compiler carries out the lanes one by
+// one. Only integer operations, each on its own lane.
+typedef std::int32_t I32x8 __attribute__((vector_size(8 * sizeof(std::int32_t))));
+typedef std::uint32_t U32x8 __attribute__((vector_size(8 * sizeof(std::uint32_t))));
+typedef std::uint8_t U8x8 __attribute__((vector_size(8)));
+typedef std::uint8_t U8x32 __attribute__((vector_size(32)));
+
+template <class V, class T>
+inline V loadLanes(const T* p) {
+  V v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+template <class V, class T>
+inline void storeLanes(T* p, const V& v) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+// Both records, both point source levels 1 and one more on the object level of cells from to
+// to - 1 of the light's arrays, and under the union fusion the point source's bit, for every cell
+// with a surface that is not the caster's own. Eight cells at a time, without branches: a cell
+// left out is written its own values.
+template <bool Mark>
+void blockRow(const int* objects, std::uint8_t* flags, std::uint32_t* levels, std::uint32_t* bits,
+              std::uint32_t bit, int caster, std::size_t from, std::size_t to) {
+  const I32x8 none = I32x8{} - 1, notCaster = I32x8{} + caster;
+  const U32x8 records = U32x8{} + (SF_EXISTS | SB_EXISTS), bitLanes = U32x8{} + bit;
+  std::size_t i = from;
+  for (; i + 8 <= to; i += 8) {
+    const I32x8 object = loadLanes<I32x8>(objects + i);
+    // All ones where the cell counts, as unsigned lanes, which wrap.
+    const U32x8 other = (U32x8)((object > none) & (object != notCaster));
+    // The low byte of each lane (the lanes are little-endian on both targets).
+    const U8x32 bytes = (U8x32)(other & records);
+    storeLanes(flags + i, loadLanes<U8x8>(flags + i) |
+                              __builtin_shufflevector(bytes, bytes, 0, 4, 8, 12, 16, 20, 24, 28));
+    storeLanes(levels + i, loadLanes<U32x8>(levels + i) - other);  // minus all ones: one more
+    if (Mark) storeLanes(bits + i, loadLanes<U32x8>(bits + i) | (other & bitLanes));
+  }
+  for (; i < to; ++i) {
+    const int object = objects[i];
+    const std::uint32_t other = std::uint32_t(object >= 0) & std::uint32_t(object != caster);
+    flags[i] = std::uint8_t(flags[i] | other * (SF_EXISTS | SB_EXISTS));
+    levels[i] += other;
+    if (Mark) bits[i] |= bit & (0u - other);
   }
 }
 
@@ -138,23 +191,49 @@ void renderShadowFace(BufferBox& box, int light, const VolumeFace& face, int cas
     }
   };
   std::vector<std::uint32_t>& blockedCells = box.blockedCells;
-  const auto back = [&](int y, int xs, int xe) {
+  // The same way, in runs of at most SPAN_RUN cells: both levels of each cell without branches,
+  // and whether it is now blocked; then the blocked cells appended in order, each written and
+  // counted by its answer.
+  const auto back = [=, &blockedCells](int y, int xs, int xe) {
     const double rowDepth = plane.row(y + 0.5);
     const std::size_t row = std::size_t(y - y0) * width;
-    for (int x = xs; x <= xe; ++x) {
-      const std::size_t i = row + std::size_t(x - x0);
-      const int object = objects[i];
-      if (object < 0 || object == caster) continue;   // no surface here; the caster decides its own
-      const double wFace = a * (x + 0.5) + rowDepth;  // from the face's plane
-      const double wCell = depths[i];
-      const double tol = SHADOW_DEPTH_TOLERANCE * wCell;
-      if (wFace < wCell - tol) {  // Z_sb > Z_pixel: the back face is farther than the cell
-        flags[i] |= SB_EXISTS;    // create Sb_i if there is none
-        sbEpoch[i] = epoch;       // point source level of Sb_i = 1
+    // Local copies, which no store can change (the lambda's own are read through its object).
+    const int* const objects_ = objects;
+    const double* const depths_ = depths;
+    std::uint8_t* const flags_ = flags;
+    std::uint32_t* const sbEpoch_ = sbEpoch;
+    const std::uint32_t* const sfEpoch_ = sfEpoch;
+    const std::uint32_t epoch_ = epoch;
+    const int caster_ = caster, x0_ = x0;
+    const double a_ = a;
+    for (int start = xs; start <= xe; start += SPAN_RUN) {
+      const int end = std::min(xe, start + SPAN_RUN - 1);
+      std::uint32_t blocked[SPAN_RUN];
+      for (int x = start; x <= end; ++x) {
+        const std::size_t i = row + std::size_t(x - x0_);
+        const int object = objects_[i];
+        const double wFace = a_ * (x + 0.5) + rowDepth;  // from the face's plane
+        const double wCell = depths_[i];
+        const double tol = SHADOW_DEPTH_TOLERANCE * wCell;
+        // Not where there is no surface, nor on the caster, which decides its own cells; there
+        // Z_sb > Z_pixel: the back face is farther than the cell.
+        const std::uint32_t farther = std::uint32_t(object >= 0) &
+                                      std::uint32_t(object != caster_) &
+                                      std::uint32_t(wFace < wCell - tol);
+        flags_[i] = std::uint8_t(flags_[i] | farther * SB_EXISTS);  // create Sb_i if there is none
+        sbEpoch_[i] = sbEpoch_[i] ^
+                      ((sbEpoch_[i] ^ epoch_) & (0u - farther));  // point source level of Sb_i = 1
         // The front faces came first, so both levels are now known for this cell; each centre is
         // covered by exactly one back face of a closed convex volume.
-        if (sfEpoch[i] == epoch) blockedCells.push_back(std::uint32_t(i));
+        blocked[x - start] = farther & std::uint32_t(sfEpoch_[i] == epoch_);
       }
+      std::uint32_t cells[SPAN_RUN];
+      std::size_t count = 0;
+      for (int x = start; x <= end; ++x) {
+        cells[count] = std::uint32_t(row + std::size_t(x - x0_));
+        count += blocked[x - start];
+      }
+      blockedCells.insert(blockedCells.end(), cells, cells + count);
     }
   };
   // The polygon owns the same centres whatever the clip: a smaller one only leaves rows out.
@@ -176,20 +255,14 @@ void blockRect(BufferBox& box, const Scene& scene, int light, int caster, int po
   for (int y = rect.y0; y < rect.y1; ++y) {
     const std::size_t row = box.index(rect.x0, y);
     if (!mark) {
-      for (std::size_t i = row; i < row + across; ++i) {
-        const int object = objects[i];
-        if (object < 0 || object == caster) continue;
-        flags[i] |= SF_EXISTS | SB_EXISTS;  // both records, both point source levels 1
-        ++levels[i];                        // increment object level of light source i
-      }
+      blockRow<false>(objects, flags, levels, nullptr, 0, caster, row, row + across);
       continue;
     }
+    blockRow<true>(objects, flags, levels, mark.bits, mark.bit, caster, row, row + across);
+    if (!mark.transmission) continue;
     for (std::size_t i = row; i < row + across; ++i) {
       const int object = objects[i];
-      if (object < 0 || object == caster) continue;
-      flags[i] |= SF_EXISTS | SB_EXISTS;
-      ++levels[i];
-      mark(i);
+      if (object >= 0 && object != caster) mark.transmission[i * mark.n] *= mark.pass;
     }
   }
 }
