@@ -21,6 +21,7 @@ bool makeScreenPolygon(const std::vector<glm::dvec2>& v, const DepthPlane& depth
   out.depth = depth;
   double minX = std::numeric_limits<double>::infinity(), minY = minX;
   double maxX = -minX, maxY = -minX;
+  bool slopesFinite = true;
   for (std::size_t i = 0; i < k; ++i) {
     const glm::dvec2 a = v[i], b = v[(i + 1) % k];
     if (a == b) continue;
@@ -38,6 +39,10 @@ bool makeScreenPolygon(const std::vector<glm::dvec2>& v, const DepthPlane& depth
     // on a horizontal edge.
     const double gx = -e.sign * e.B, gy = e.sign * e.A;
     e.tieInside = gx > 0.0 || (gx == 0.0 && gy > 0.0);
+    // The edge's function along a row is c0 + gx px: it bounds px from the left where gx > 0.
+    e.slope = e.B != 0.0 ? e.A / e.B : 0.0;
+    e.bindsLeft = gx > 0.0;
+    slopesFinite = slopesFinite && std::isfinite(e.slope);
     out.edges.push_back(e);
     minX = std::min(minX, a.x);
     maxX = std::max(maxX, a.x);
@@ -46,7 +51,8 @@ bool makeScreenPolygon(const std::vector<glm::dvec2>& v, const DepthPlane& depth
   }
   if (out.edges.size() < 3) return false;
   out.moderate = std::max({std::abs(minX), std::abs(maxX), std::abs(minY), std::abs(maxY)}) <
-                 SPAN_ESTIMATE_RANGE;
+                     SPAN_ESTIMATE_RANGE &&
+                 slopesFinite;
   // Centres X + 0.5 in [minX, maxX]; clamp to a range that stays in int.
   const auto lower = [](double m) { return int(std::clamp(std::ceil(m - 0.5), -1e9, 1e9)); };
   const auto upper = [](double m) { return int(std::clamp(std::floor(m - 0.5), -1e9, 1e9)) + 1; };

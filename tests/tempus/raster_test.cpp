@@ -1,5 +1,6 @@
 // The fill rule: polygons that share edges cover every pixel centre of their union exactly once.
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -121,6 +122,75 @@ TEST(Raster, SpansEqualTheExactTestAtEveryCentre) {
         ASSERT_EQ(filled[std::size_t(y * 48 + x)], ownsCentre(sp, x + 0.5, y + 0.5) ? 1 : 0)
             << "trial " << trial << " pixel " << x << "," << y;
   }
+}
+
+// Whether the spans of `v` over `clip` fill exactly the centres the exact test owns.
+::testing::AssertionResult spansAreExact(const std::vector<glm::dvec2>& v, const PixelRect& clip) {
+  ScreenPolygon sp;
+  if (!makeScreenPolygon(v, DepthPlane{0, 0, 1}, sp)) return ::testing::AssertionSuccess();
+  const int w = clip.x1 - clip.x0, h = clip.y1 - clip.y0;
+  std::vector<int> filled(std::size_t(w * h), 0);
+  rasterize(sp, clip, [&](int x, int y, double) {
+    ++filled[std::size_t((y - clip.y0) * w + (x - clip.x0))];
+  });
+  for (int y = clip.y0; y < clip.y1; ++y) {
+    for (int x = clip.x0; x < clip.x1; ++x) {
+      const int want = ownsCentre(sp, x + 0.5, y + 0.5) ? 1 : 0;
+      if (filled[std::size_t((y - clip.y0) * w + (x - clip.x0))] != want)
+        return ::testing::AssertionFailure()
+               << "pixel " << x << "," << y << (sp.moderate ? " (moderate)" : " (not moderate)")
+               << " filled " << filled[std::size_t((y - clip.y0) * w + (x - clip.x0))] << " v "
+               << v[0].x << "," << v[0].y << " " << v[1].x << "," << v[1].y << " " << v[2].x << ","
+               << v[2].y;
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(Raster, SpansOfFarReachingAndNearlyFlatPolygonsEqualTheExactTest) {
+  // Triangles from a vertex near the clip to vertices 1e2 to 1e13 pixels away (past
+  // SPAN_ESTIMATE_RANGE too), edges a hair from horizontal whose rows' crossings lie far from
+  // their vertices, and clips far from the origin (within the +-1e9 pixels a polygon's bounds
+  // keep): the span estimate is coarsest there.
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int moderate = 0, other = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    const double ox = trial % 4 == 0 ? 3e8 : trial % 4 == 1 ? -2e8 : 0.0;
+    const PixelRect clip{int(ox), int(ox), int(ox) + 40, int(ox) + 32};
+    const glm::dvec2 near{ox + 40 * u(rng), ox + 32 * u(rng)};
+    std::vector<glm::dvec2> v{near};
+    for (int k = 0; k < 2; ++k) {
+      const double reach = std::pow(10.0, 2.0 + 11.0 * u(rng));
+      const double angle = 6.283185307179586 * u(rng);
+      v.push_back({near.x + reach * std::cos(angle), near.y + reach * std::sin(angle)});
+    }
+    if (trial % 3 == 0) v[1].y = near.y + (u(rng) - 0.5) * 1e-6;    // a nearly horizontal edge
+    if (trial % 3 == 0) v[1].y = near.y + (u(rng) - 0.5) * 1e-6;    // a nearly horizontal edge
+    if (trial % 5 == 0) v[2] = {std::floor(v[2].x) + 0.5, near.y};  // an exactly horizontal one
+    ScreenPolygon sp;
+    if (makeScreenPolygon(v, DepthPlane{0, 0, 1}, sp)) (sp.moderate ? moderate : other)++;
+    ASSERT_TRUE(spansAreExact(v, clip)) << "trial " << trial;
+  }
+  EXPECT_GT(moderate, 1000);
+  EXPECT_GT(other, 100);
+}
+
+TEST(Raster, AnEdgeWhoseSlopeOverflowsIsSettledExactly) {
+  // A height of 1e-310 under a width of 40: the slope A / B is not finite, so the polygon is not
+  // moderate and its rows' ends are found by the exact test from a divided estimate.
+  const std::vector<glm::dvec2> v{{0.25, 0.0}, {40.25, 1e-310}, {20.0, 30.0}};
+  ScreenPolygon sp;
+  ASSERT_TRUE(makeScreenPolygon(v, DepthPlane{0, 0, 1}, sp));
+  EXPECT_FALSE(sp.moderate);
+  const PixelRect clip{-4, -4, 48, 36};
+  EXPECT_TRUE(spansAreExact(v, clip));
+  // A little taller it is moderate, and fills the same centres.
+  const std::vector<glm::dvec2> taller{{0.25, 0.0}, {40.25, 1e-12}, {20.0, 30.0}};
+  ASSERT_TRUE(makeScreenPolygon(taller, DepthPlane{0, 0, 1}, sp));
+  EXPECT_TRUE(sp.moderate);
+  EXPECT_TRUE(spansAreExact(taller, clip));
+  EXPECT_EQ(coverage({v}, clip), coverage({taller}, clip));
 }
 
 TEST(Raster, ClipRectangleLimitsCoverageAndDepthComesFromThePlane) {

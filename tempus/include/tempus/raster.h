@@ -43,6 +43,10 @@ struct EdgeFunction {
   double A = 0, B = 0;     // its direction (vx - ux, vy - uy)
   double sign = 1.0;       // +1 or -1
   bool tieInside = false;  // whether a centre exactly on the edge is inside
+  // Along a row py the edge is 0 at px = ux + slope (py - uy), slope = A / B (0 when B is 0, an
+  // edge parallel to the rows); the inside lies right of that point when `bindsLeft`, else left.
+  double slope = 0;
+  bool bindsLeft = false;
   double at(double px, double py) const { return sign * (A * (py - uy) - B * (px - ux)); }
   bool inside(double px, double py) const {
     const double e = at(px, py);
@@ -55,8 +59,9 @@ struct ScreenPolygon {
   std::vector<EdgeFunction> edges;
   DepthPlane depth;
   PixelRect bounds;  // the pixels whose centres may be inside
-  // Whether every vertex lies within SPAN_ESTIMATE_RANGE pixels of the origin, so that a row's
-  // span estimated from the edge equations is within SPAN_MARGIN of the exact one.
+  // Whether every vertex lies within SPAN_ESTIMATE_RANGE pixels of the origin and every edge's
+  // slope is finite, so that a row's span estimated from the slopes is within SPAN_MARGIN of the
+  // exact one.
   bool moderate = false;
 };
 
@@ -86,20 +91,40 @@ inline bool ownsCentre(const ScreenPolygon& poly, double px, double py) {
 // estimated ends is owned, and the exact test settles only the centres near an end (or every end
 // when the polygon's coordinates are too large for the estimate). A convex polygon owns an
 // interval of every row, so the result is the same set as testing every pixel.
+//
+// A moderate polygon's estimate takes one multiplication per edge, no division: ux + slope (py -
+// uy) is within about 4e-16 (|ux| + |px - ux|) of the point px where the edge is 0, some 1e-4
+// pixels for the largest coordinates that matter (vertices within SPAN_ESTIMATE_RANGE, a crossing
+// within the row's pixels), far inside SPAN_MARGIN; a crossing farther off is beyond the row's
+// pixels, and clamped, on the same side as the true one. Since the span is the exact test's set
+// whichever estimate within the margin is used, the spans are those the divided estimate gives.
+// Other polygons divide, as -c0 / c1 below, and walk every end with the exact test.
 inline bool rowSpan(const ScreenPolygon& poly, const PixelRect& r, int y, int& xs, int& xe) {
   const double lowest = r.x0 - 2.0, highest = r.x1 + 1.0;
   const double py = y + 0.5;
-  // Each edge is c0 + c1 px >= 0 along the row: a bound on px.
   double left = lowest, right = highest;
-  for (const EdgeFunction& e : poly.edges) {
-    const double c1 = -e.sign * e.B;
-    const double c0 = e.sign * (e.A * (py - e.uy) + e.B * e.ux);
-    if (c1 > 0.0) {
-      left = std::max(left, -c0 / c1);
-    } else if (c1 < 0.0) {
-      right = std::min(right, -c0 / c1);
-    } else if (!e.inside(r.x0 + 0.5, py)) {
-      return false;  // an edge parallel to the row: the same answer all along it
+  if (poly.moderate) {
+    for (const EdgeFunction& e : poly.edges) {
+      if (e.B == 0.0) {
+        if (!e.inside(r.x0 + 0.5, py)) return false;  // parallel to the row: the same all along
+        continue;
+      }
+      const double cross = e.ux + e.slope * (py - e.uy);
+      left = e.bindsLeft ? std::max(left, cross) : left;
+      right = e.bindsLeft ? right : std::min(right, cross);
+    }
+  } else {
+    // Each edge is c0 + c1 px >= 0 along the row: a bound on px.
+    for (const EdgeFunction& e : poly.edges) {
+      const double c1 = -e.sign * e.B;
+      const double c0 = e.sign * (e.A * (py - e.uy) + e.B * e.ux);
+      if (c1 > 0.0) {
+        left = std::max(left, -c0 / c1);
+      } else if (c1 < 0.0) {
+        right = std::min(right, -c0 / c1);
+      } else if (!e.inside(r.x0 + 0.5, py)) {
+        return false;  // an edge parallel to the row: the same answer all along it
+      }
     }
   }
   if (!(left <= right + 2.0)) return false;
