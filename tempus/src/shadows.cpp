@@ -8,6 +8,7 @@
 #include <check/check.h>
 #include <glm/geometric.hpp>
 
+#include "tempus/lanes.h"
 #include "tempus/tile_shortcuts.h"
 #include "tempus/tiling.h"
 
@@ -150,6 +151,84 @@ void blockRow(const int* objects, std::uint8_t* flags, std::uint32_t* levels, st
   }
 }
 
+// Four cells side by side, for the faces' spans (lanes.h: each lane the scalar's operations in its
+// order, so the same bits).
+typedef std::int32_t I32x4 __attribute__((vector_size(4 * sizeof(std::int32_t))));
+typedef std::uint32_t U32x4 __attribute__((vector_size(4 * sizeof(std::uint32_t))));
+typedef std::uint8_t U8x4 __attribute__((vector_size(4)));
+typedef std::uint8_t U8x16 __attribute__((vector_size(16)));
+
+// What a face's spans read and write: the box's surface, and the light's records.
+struct FaceCells {
+  const int* objects;
+  const double* depths;
+  std::uint8_t* flags;
+  std::uint32_t* sfEpoch;
+  std::uint32_t* sbEpoch;
+  std::uint32_t epoch;  // the light's current point source
+  int caster;
+  double a;  // the face's inverse depth per pixel along a row
+};
+
+// Step (4) for a face over cells `first` to `last` of a row (row: the index of its cell x0; the
+// face's inverse depth at the row's pixel x is a * (x + 0.5) + rowDepth). Not where there is no
+// surface, nor on the caster, which decides its own cells; there a front face nearer than the cell
+// (Z_sf < Z_pixel) creates Sf_i and sets its point source level to 1, a back face farther than it
+// (Z_sb > Z_pixel) does so for Sb_i, and then blocked[x - first] is 1 where both levels are 1, 0
+// elsewhere. Four cells at a time and without branches (a cell left out is written its own
+// values), the last few one by one with the same operations.
+template <bool Front>
+void faceRun(const FaceCells c, double rowDepth, std::size_t row, int x0, int first, int last,
+             std::uint32_t* blocked) {
+  std::uint32_t* const levels = Front ? c.sfEpoch : c.sbEpoch;
+  const std::uint32_t flag = Front ? SF_EXISTS : SB_EXISTS;
+  const lanes::F64x4 a = lanes::splat(c.a), along = lanes::splat(rowDepth);
+  const lanes::F64x4 half = lanes::splat(0.5), tolerance = lanes::splat(SHADOW_DEPTH_TOLERANCE);
+  const I32x4 step{0, 1, 2, 3}, none = I32x4{} - 1, notCaster = I32x4{} + c.caster;
+  const U32x4 epoch = U32x4{} + c.epoch, flagLanes = U32x4{} + flag;
+  int x = first;
+  for (; x + 3 <= last; x += 4) {
+    const std::size_t i = row + std::size_t(x - x0);
+    const I32x4 object = loadLanes<I32x4>(c.objects + i);
+    const lanes::F64x4 px = __builtin_convertvector(step + x, lanes::F64x4) + half;
+    const lanes::F64x4 wFace = a * px + along;  // from the face's plane
+    const lanes::F64x4 wCell = loadLanes<lanes::F64x4>(c.depths + i);
+    const lanes::F64x4 tol = tolerance * wCell;
+    lanes::I64x4 depth;
+    if constexpr (Front) {
+      depth = wFace > wCell + tol;
+    } else {
+      depth = wFace < wCell - tol;
+    }
+    // Each 64-bit answer's low half (all ones or zeros), beside the objects' 32-bit lanes.
+    const I32x8 halves = (I32x8)depth;
+    const U32x4 set = (U32x4)((object > none) & (object != notCaster) &
+                              __builtin_shufflevector(halves, halves, 0, 2, 4, 6));
+    const U8x16 bytes = (U8x16)(set & flagLanes);  // each lane's low byte: little-endian lanes
+    storeLanes(c.flags + i,
+               loadLanes<U8x4>(c.flags + i) | __builtin_shufflevector(bytes, bytes, 0, 4, 8, 12));
+    const U32x4 level = loadLanes<U32x4>(levels + i);
+    storeLanes(levels + i, level ^ ((level ^ epoch) & set));
+    if constexpr (!Front) {
+      const U32x4 both = set & (U32x4)(loadLanes<U32x4>(c.sfEpoch + i) == epoch);
+      storeLanes(blocked + (x - first), both & 1u);
+    }
+  }
+  for (; x <= last; ++x) {
+    const std::size_t i = row + std::size_t(x - x0);
+    const int object = c.objects[i];
+    const double wFace = c.a * (x + 0.5) + rowDepth;
+    const double wCell = c.depths[i];
+    const double tol = SHADOW_DEPTH_TOLERANCE * wCell;
+    const bool depth = Front ? wFace > wCell + tol : wFace < wCell - tol;
+    const std::uint32_t set =
+        std::uint32_t(object >= 0) & std::uint32_t(object != c.caster) & std::uint32_t(depth);
+    c.flags[i] = std::uint8_t(c.flags[i] | set * flag);
+    levels[i] = levels[i] ^ ((levels[i] ^ c.epoch) & (0u - set));
+    if constexpr (!Front) blocked[x - first] = set & std::uint32_t(c.sfEpoch[i] == c.epoch);
+  }
+}
+
 }  // namespace
 
 void renderShadowFace(BufferBox& box, int light, const VolumeFace& face, int caster,
@@ -168,72 +247,28 @@ void renderShadowFace(BufferBox& box, int light, const VolumeFace& face, int cas
   std::uint8_t* flags = box.flags.data() + base;
   std::uint32_t* sfEpoch = box.sfEpoch.data() + base;
   std::uint32_t* sbEpoch = box.sbEpoch.data() + base;
-  const double a = plane.a;
   const int y0 = box.rect.y0;
-  // Without branches (a cell the face leaves is written its own values) and with its own copies of
-  // the pointers, the loop can run a vector of cells at a time.
-  const auto front = [=](int y, int xs, int xe) {
-    const double rowDepth = plane.row(y + 0.5);
-    const std::size_t row = std::size_t(y - y0) * width;
-    for (int x = xs; x <= xe; ++x) {
-      const std::size_t i = row + std::size_t(x - x0);
-      const int object = objects[i];
-      const double wFace = a * (x + 0.5) + rowDepth;  // from the face's plane
-      const double wCell = depths[i];
-      const double tol = SHADOW_DEPTH_TOLERANCE * wCell;
-      // Not where there is no surface, nor on the caster, which decides its own cells; there
-      // Z_sf < Z_pixel: the front face is nearer than the cell.
-      const std::uint32_t nearer = std::uint32_t(object >= 0) & std::uint32_t(object != caster) &
-                                   std::uint32_t(wFace > wCell + tol);
-      flags[i] = std::uint8_t(flags[i] | nearer * SF_EXISTS);  // create Sf_i if there is none
-      sfEpoch[i] =
-          sfEpoch[i] ^ ((sfEpoch[i] ^ epoch) & (0u - nearer));  // point source level of Sf_i = 1
-    }
+  const FaceCells cells{objects, depths, flags, sfEpoch, sbEpoch, epoch, caster, plane.a};
+  const auto front = [&](int y, int xs, int xe) {
+    faceRun<true>(cells, plane.row(y + 0.5), std::size_t(y - y0) * width, x0, xs, xe, nullptr);
   };
+  // In runs of at most SPAN_RUN cells, each run's blocked cells appended in order: every index
+  // written, the count advanced by its answer.
   std::vector<std::uint32_t>& blockedCells = box.blockedCells;
-  // The same way, in runs of at most SPAN_RUN cells: both levels of each cell without branches,
-  // and whether it is now blocked; then the blocked cells appended in order, each written and
-  // counted by its answer.
-  const auto back = [=, &blockedCells](int y, int xs, int xe) {
+  const auto back = [&](int y, int xs, int xe) {
     const double rowDepth = plane.row(y + 0.5);
     const std::size_t row = std::size_t(y - y0) * width;
-    // Local copies, which no store can change (the lambda's own are read through its object).
-    const int* const objects_ = objects;
-    const double* const depths_ = depths;
-    std::uint8_t* const flags_ = flags;
-    std::uint32_t* const sbEpoch_ = sbEpoch;
-    const std::uint32_t* const sfEpoch_ = sfEpoch;
-    const std::uint32_t epoch_ = epoch;
-    const int caster_ = caster, x0_ = x0;
-    const double a_ = a;
     for (int start = xs; start <= xe; start += SPAN_RUN) {
       const int end = std::min(xe, start + SPAN_RUN - 1);
       std::uint32_t blocked[SPAN_RUN];
-      for (int x = start; x <= end; ++x) {
-        const std::size_t i = row + std::size_t(x - x0_);
-        const int object = objects_[i];
-        const double wFace = a_ * (x + 0.5) + rowDepth;  // from the face's plane
-        const double wCell = depths_[i];
-        const double tol = SHADOW_DEPTH_TOLERANCE * wCell;
-        // Not where there is no surface, nor on the caster, which decides its own cells; there
-        // Z_sb > Z_pixel: the back face is farther than the cell.
-        const std::uint32_t farther = std::uint32_t(object >= 0) &
-                                      std::uint32_t(object != caster_) &
-                                      std::uint32_t(wFace < wCell - tol);
-        flags_[i] = std::uint8_t(flags_[i] | farther * SB_EXISTS);  // create Sb_i if there is none
-        sbEpoch_[i] = sbEpoch_[i] ^
-                      ((sbEpoch_[i] ^ epoch_) & (0u - farther));  // point source level of Sb_i = 1
-        // The front faces came first, so both levels are now known for this cell; each centre is
-        // covered by exactly one back face of a closed convex volume.
-        blocked[x - start] = farther & std::uint32_t(sfEpoch_[i] == epoch_);
-      }
-      std::uint32_t cells[SPAN_RUN];
+      faceRun<false>(cells, rowDepth, row, x0, start, end, blocked);
+      std::uint32_t found[SPAN_RUN];
       std::size_t count = 0;
       for (int x = start; x <= end; ++x) {
-        cells[count] = std::uint32_t(row + std::size_t(x - x0_));
+        found[count] = std::uint32_t(row + std::size_t(x - x0));
         count += blocked[x - start];
       }
-      blockedCells.insert(blockedCells.end(), cells, cells + count);
+      blockedCells.insert(blockedCells.end(), found, found + count);
     }
   };
   // The polygon owns the same centres whatever the clip: a smaller one only leaves rows out.
