@@ -175,22 +175,27 @@ struct FaceCells {
 // surface, nor on the caster, which decides its own cells; there a front face nearer than the cell
 // (Z_sf < Z_pixel) creates Sf_i and sets its point source level to 1, a back face farther than it
 // (Z_sb > Z_pixel) does so for Sb_i, and then blocked[x - first] is 1 where both levels are 1, 0
-// elsewhere. Four cells at a time and without branches (a cell left out is written its own
-// values), the last few one by one with the same operations.
+// elsewhere; it returns how many are 1. Four cells at a time and without branches (a cell left
+// out is written its own values), the last few one by one with the same operations.
 template <bool Front>
-void faceRun(const FaceCells c, double rowDepth, std::size_t row, int x0, int first, int last,
-             std::uint32_t* blocked) {
+std::uint32_t faceRun(const FaceCells c, double rowDepth, std::size_t row, int x0, int first,
+                      int last, std::uint32_t* blocked) {
   std::uint32_t* const levels = Front ? c.sfEpoch : c.sbEpoch;
   const std::uint32_t flag = Front ? SF_EXISTS : SB_EXISTS;
   const lanes::F64x4 a = lanes::splat(c.a), along = lanes::splat(rowDepth);
-  const lanes::F64x4 half = lanes::splat(0.5), tolerance = lanes::splat(SHADOW_DEPTH_TOLERANCE);
-  const I32x4 step{0, 1, 2, 3}, none = I32x4{} - 1, notCaster = I32x4{} + c.caster;
+  const lanes::F64x4 tolerance = lanes::splat(SHADOW_DEPTH_TOLERANCE);
+  const I32x4 none = I32x4{} - 1, notCaster = I32x4{} + c.caster;
   const U32x4 epoch = U32x4{} + c.epoch, flagLanes = U32x4{} + flag;
+  // The pixel centres x + 0.5 of the four lanes, stepped by 4: half-integers far below 2^52, so
+  // each sum is exact and the same value as the scalar's x + 0.5.
+  lanes::F64x4 px =
+      __builtin_convertvector((I32x4{0, 1, 2, 3} + first), lanes::F64x4) + lanes::splat(0.5);
+  const lanes::F64x4 four = lanes::splat(4.0);
+  U32x4 count{};
   int x = first;
-  for (; x + 3 <= last; x += 4) {
+  for (; x + 3 <= last; x += 4, px += four) {
     const std::size_t i = row + std::size_t(x - x0);
     const I32x4 object = loadLanes<I32x4>(c.objects + i);
-    const lanes::F64x4 px = __builtin_convertvector(step + x, lanes::F64x4) + half;
     const lanes::F64x4 wFace = a * px + along;  // from the face's plane
     const lanes::F64x4 wCell = loadLanes<lanes::F64x4>(c.depths + i);
     const lanes::F64x4 tol = tolerance * wCell;
@@ -212,8 +217,10 @@ void faceRun(const FaceCells c, double rowDepth, std::size_t row, int x0, int fi
     if constexpr (!Front) {
       const U32x4 both = set & (U32x4)(loadLanes<U32x4>(c.sfEpoch + i) == epoch);
       storeLanes(blocked + (x - first), both & 1u);
+      count += both & 1u;
     }
   }
+  std::uint32_t n = count[0] + count[1] + count[2] + count[3];
   for (; x <= last; ++x) {
     const std::size_t i = row + std::size_t(x - x0);
     const int object = c.objects[i];
@@ -225,8 +232,12 @@ void faceRun(const FaceCells c, double rowDepth, std::size_t row, int x0, int fi
         std::uint32_t(object >= 0) & std::uint32_t(object != c.caster) & std::uint32_t(depth);
     c.flags[i] = std::uint8_t(c.flags[i] | set * flag);
     levels[i] = levels[i] ^ ((levels[i] ^ c.epoch) & (0u - set));
-    if constexpr (!Front) blocked[x - first] = set & std::uint32_t(c.sfEpoch[i] == c.epoch);
+    if constexpr (!Front) {
+      blocked[x - first] = set & std::uint32_t(c.sfEpoch[i] == c.epoch);
+      n += blocked[x - first];
+    }
   }
+  return n;
 }
 
 }  // namespace
@@ -252,8 +263,8 @@ void renderShadowFace(BufferBox& box, int light, const VolumeFace& face, int cas
   const auto front = [&](int y, int xs, int xe) {
     faceRun<true>(cells, plane.row(y + 0.5), std::size_t(y - y0) * width, x0, xs, xe, nullptr);
   };
-  // In runs of at most SPAN_RUN cells, each run's blocked cells appended in order: every index
-  // written, the count advanced by its answer.
+  // In runs of at most SPAN_RUN cells, each run's blocked cells appended in order: none, all, or
+  // every index written and the count advanced by its answer.
   std::vector<std::uint32_t>& blockedCells = box.blockedCells;
   const auto back = [&](int y, int xs, int xe) {
     const double rowDepth = plane.row(y + 0.5);
@@ -261,14 +272,19 @@ void renderShadowFace(BufferBox& box, int light, const VolumeFace& face, int cas
     for (int start = xs; start <= xe; start += SPAN_RUN) {
       const int end = std::min(xe, start + SPAN_RUN - 1);
       std::uint32_t blocked[SPAN_RUN];
-      faceRun<false>(cells, rowDepth, row, x0, start, end, blocked);
+      const std::uint32_t count = faceRun<false>(cells, rowDepth, row, x0, start, end, blocked);
+      if (count == 0) continue;
       std::uint32_t found[SPAN_RUN];
-      std::size_t count = 0;
-      for (int x = start; x <= end; ++x) {
-        found[count] = std::uint32_t(row + std::size_t(x - x0));
-        count += blocked[x - start];
+      std::size_t k = 0;
+      if (count == std::uint32_t(end - start + 1)) {  // every cell of the run
+        for (int x = start; x <= end; ++x) found[k++] = std::uint32_t(row + std::size_t(x - x0));
+      } else {
+        for (int x = start; x <= end; ++x) {
+          found[k] = std::uint32_t(row + std::size_t(x - x0));
+          k += blocked[x - start];
+        }
       }
-      blockedCells.insert(blockedCells.end(), found, found + count);
+      blockedCells.insert(blockedCells.end(), found, found + k);
     }
   };
   // The polygon owns the same centres whatever the clip: a smaller one only leaves rows out.
