@@ -302,15 +302,20 @@ void blockRect(BufferBox& box, const Scene& scene, int light, int caster, int po
   std::uint8_t* flags = box.flags.data() + base;
   std::uint32_t* levels = box.objectLevel.data() + base;
   const BlockedMark mark = markOf(box, scene, light, point, caster);
-  const std::size_t across = std::size_t(rect.x1 - rect.x0);
-  for (int y = rect.y0; y < rect.y1; ++y) {
-    const std::size_t row = box.index(rect.x0, y);
-    if (!mark) {
+  if (rect.empty()) return;
+  // The rows' extent in locals, which no store through the flags bytes can change.
+  const std::size_t across = std::size_t(rect.x1 - rect.x0), width = std::size_t(box.width());
+  const std::size_t first = box.index(rect.x0, rect.y0);
+  const std::size_t end = first + std::size_t(rect.y1 - rect.y0) * width;
+  if (!mark) {
+    for (std::size_t row = first; row < end; row += width)
       blockRow<false>(objects, flags, levels, nullptr, 0, caster, row, row + across);
-      continue;
-    }
+    return;
+  }
+  for (std::size_t row = first; row < end; row += width)
     blockRow<true>(objects, flags, levels, mark.bits, mark.bit, caster, row, row + across);
-    if (!mark.transmission) continue;
+  if (!mark.transmission) return;
+  for (std::size_t row = first; row < end; row += width) {
     for (std::size_t i = row; i < row + across; ++i) {
       const int object = objects[i];
       if (object >= 0 && object != caster) mark.transmission[i * mark.n] *= mark.pass;
