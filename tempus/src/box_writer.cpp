@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <span>
 
 #include <check/check.h>
@@ -106,7 +107,69 @@ std::vector<unsigned> paletteEntries(const IndexCoder& coder, DeviceLayout layou
   return entries;
 }
 
+// Codes four at a time. encode8(x) is 0 unless x > 0 (NaN included), 255 when x >= 1, and
+// otherwise nearbyint(255 x). For 0 < x < 1, y = 255 x lies in [0, 255]; the IEEE addition
+// y + 2^52 rounds y to an integer as the current rounding mode says, as nearbyint does (the
+// doubles in [2^52, 2^53) are exactly the integers), and subtracting 2^52 again is exact, so
+// (y + 2^52) - 2^52 is nearbyint(y). The comparisons pick 255 or 0 lane by lane as encode8's
+// tests do, 255 x is the same product as x 255, and the integral double converts exactly. The
+// vectors are the GCC/Clang extension, so the same source builds for the page's wasm32 target
+// (tempus/lanes.h).
+typedef double F64x4 __attribute__((vector_size(4 * sizeof(double))));
+typedef std::int64_t I64x4 __attribute__((vector_size(4 * sizeof(std::int64_t))));
+typedef std::int32_t I32x4 __attribute__((vector_size(4 * sizeof(std::int32_t))));
+typedef std::uint8_t U8x4 __attribute__((vector_size(4)));
+typedef std::uint16_t U16x4 __attribute__((vector_size(4 * sizeof(std::uint16_t))));
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "a cell's intensity is three packed doubles");
+static_assert(enc::WID(0377) == 0377, "a WID word is its data");
+
+inline I32x4 codes4(F64x4 x) {
+  const F64x4 big{0x1p52, 0x1p52, 0x1p52, 0x1p52};
+  const F64x4 rounded = (x * F64x4{255.0, 255.0, 255.0, 255.0} + big) - big;
+  const I64x4 positive = x > 0.0, saturated = x >= 1.0;  // all ones where true
+  const F64x4 top{255.0, 255.0, 255.0, 255.0};
+  const I64x4 bits = (((I64x4)top & saturated) | ((I64x4)rounded & ~saturated)) & positive;
+  return __builtin_convertvector((F64x4)bits, I32x4);
+}
+
+template <typename V, typename T>
+void encodeCellsAs(const Vec3* I, std::size_t n, T* red, T* green, T* blue) {
+  const double* p = &I[0][0];
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4, p += 12) {
+    // Four cells r g b r | g b r g | b r g b, split into the four reds, greens and blues.
+    F64x4 a, b, c;
+    std::memcpy(&a, p, sizeof a);
+    std::memcpy(&b, p + 4, sizeof b);
+    std::memcpy(&c, p + 8, sizeof c);
+    const F64x4 r = __builtin_shufflevector(__builtin_shufflevector(a, b, 0, 3, 6, 0), c, 0, 1, 2, 5);
+    const F64x4 g = __builtin_shufflevector(__builtin_shufflevector(a, b, 1, 4, 7, 0), c, 0, 1, 2, 6);
+    const F64x4 bl = __builtin_shufflevector(__builtin_shufflevector(a, b, 2, 5, 0, 0), c, 0, 1, 4, 7);
+    const V cr = __builtin_convertvector(codes4(r), V);  // 0 to 255: every lane fits
+    const V cg = __builtin_convertvector(codes4(g), V);
+    const V cb = __builtin_convertvector(codes4(bl), V);
+    std::memcpy(red + k, &cr, sizeof cr);
+    std::memcpy(green + k, &cg, sizeof cg);
+    std::memcpy(blue + k, &cb, sizeof cb);
+  }
+  for (; k < n; ++k) {
+    red[k] = T(encode8(I[k].r));  // the one intensity-to-code function
+    green[k] = T(encode8(I[k].g));
+    blue[k] = T(encode8(I[k].b));
+  }
+}
+
 }  // namespace
+
+void encodeCells(const Vec3* I, std::size_t n, std::uint8_t* red, std::uint8_t* green,
+                 std::uint8_t* blue) {
+  encodeCellsAs<U8x4>(I, n, red, green, blue);
+}
+
+void encodeCells(const Vec3* I, std::size_t n, Word* red, Word* green, Word* blue) {
+  encodeCellsAs<U16x4>(I, n, red, green, blue);
+}
 
 DisplayZoom displayZoom(const surfsup::SymbolTable& table) {
   DisplayZoom z;
@@ -349,25 +412,14 @@ void BoxWriter::writePrologue() {
   flush();
 }
 
-void BoxWriter::codeBox(const BoxPlace& place, const BufferBox& box) {
-  const PixelRect& r = place.rect;
+void BoxWriter::codeBox(const PixelRect& r, const BufferBox& box) {
   const std::size_t w = std::size_t(r.x1 - r.x0), cells = w * std::size_t(r.y1 - r.y0);
   m_codes.resize(cells * 3);
   // One plane per channel, image rows from the box's top, so each row of WID data is one run.
   std::uint8_t* red = m_codes.data();
-  std::uint8_t* green = red + cells;
-  std::uint8_t* blue = green + cells;
-  for (int y = r.y0; y < r.y1; ++y) {
+  for (int y = r.y0; y < r.y1; ++y, red += w) {
     DCHECK_LE(box.index(r.x0, y) + w, box.intensity.size());
-    const Vec3* I = box.intensity.data() + box.index(r.x0, y);
-    for (std::size_t x = 0; x < w; ++x) {
-      red[x] = encode8(I[x].r);  // the one intensity-to-code function
-      green[x] = encode8(I[x].g);
-      blue[x] = encode8(I[x].b);
-    }
-    red += w;
-    green += w;
-    blue += w;
+    encodeCells(box.intensity.data() + box.index(r.x0, y), w, red, red + cells, red + 2 * cells);
   }
 }
 
@@ -413,24 +465,24 @@ void BoxWriter::writeBox(const BoxPlace& place, const BufferBox& box) {
     ++m_boxes;
     return;
   }
-  codeBox(place, box);
   if (m_options.encoding == BoxEncoding::ByteUnpacker) {
+    codeBox(r, box);
     unpackedBox(r);
   } else {
-    perPixelBox(r);
+    perPixelBox(r, box);
   }
   flush();
   ++m_boxes;
 }
 
-void BoxWriter::perPixelBox(const PixelRect& r) {
+void BoxWriter::perPixelBox(const PixelRect& r, const BufferBox& box) {
   const int w = r.x1 - r.x0, h = r.y1 - r.y0;
   const std::size_t cells = std::size_t(w) * std::size_t(h);
   // Image row Y is device line H - 1 - Y (docs/renderer.md, "Screen conventions": Device): the
   // box's bottom row, image row y1 - 1, is device line H - y1, and the rows go up from there.
   const int bottom = m_height - r.y1;
-  DCHECK_EQ(m_codes.size(), 3 * cells);  // codeBox's three planes of the box's cells
   if (m_options.layout == DeviceLayout::Maryland) {
+    codeBox(r, box);
     // One pass: blue 11-8, green 7-4, red 3-0, the top four bits of each code.
     boxSetUp(MARYLAND_IMAGE, r.x0, bottom);
     for (int k = 0; k < h; ++k) {
@@ -447,15 +499,27 @@ void BoxWriter::perPixelBox(const PixelRect& r) {
     }
     return;
   }
-  for (unsigned ch = 0; ch < 3; ++ch) {  // red, green, blue: LDC bits 0, 1, 2
+  // Three passes, red, green, blue (LDC bits 0, 1, 2), each its set-up words and then per row
+  // from the bottom up one WID per pixel and an SLU (next line up, back to element x0). The set-up
+  // and SLU words go first, leaving each row's WID words a gap that the codes then fill straight
+  // from the box's intensities, all three channels of a row in one go.
+  const std::size_t pass = 9 + std::size_t(h) * std::size_t(w + 1);
+  DCHECK_GE(room(), 3 * pass);
+  Word* const first = m_out;
+  for (unsigned ch = 0; ch < 3; ++ch) {
+    m_out = first + ch * pass;
     boxSetUp(1u << ch, r.x0, bottom);
     for (int k = 0; k < h; ++k) {
-      const std::uint8_t* c = m_codes.data() + ch * cells + std::size_t(h - 1 - k) * std::size_t(w);
-      DCHECK_LE(std::size_t(w), room());
-      for (int x = 0; x < w; ++x) m_out[x] = enc::WID(c[x]);  // one WID per pixel
       m_out += w;
-      emit(enc::SLU(ROW_UPDATE));  // next line up, back to element x0
+      emit(enc::SLU(ROW_UPDATE));
     }
+  }
+  for (int k = 0; k < h; ++k) {
+    const int y = r.y1 - 1 - k;  // row k from the bottom
+    DCHECK_LE(box.index(r.x0, y) + std::size_t(w), box.intensity.size());
+    Word* const red = first + 9 + std::size_t(k) * std::size_t(w + 1);
+    encodeCells(box.intensity.data() + box.index(r.x0, y), std::size_t(w), red, red + pass,
+                red + 2 * pass);
   }
 }
 
@@ -483,7 +547,7 @@ void BoxWriter::unpackedBox(const PixelRect& r) {
   const int w = r.x1 - r.x0, h = r.y1 - r.y0;
   const std::size_t cells = std::size_t(w) * std::size_t(h);
   const int bottom = m_height - r.y1;
-  DCHECK_EQ(m_codes.size(), 3 * cells);
+  DCHECK_EQ(m_codes.size(), 3 * cells);  // codeBox's three planes of the box's cells
   // UNVERIFIED: the byte-unpacker form of gmr27-sources.md, "Box words" (`SPD 0121000`, an
   // `LPR 0141040` per row, `SPD 0` at the end); the unpacker stays selected while the set-up words
   // run, as it1.c keeps it selected among LDC, LSM and LEA.

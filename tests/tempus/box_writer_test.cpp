@@ -3,6 +3,7 @@
 // the octal values those give, not through the protocol's encoders.
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -176,6 +177,60 @@ TEST(BoxWriterWords, CodesComeFromEncode8) {
   EXPECT_EQ(b.words[28 + 9 + 2], Word(254));
   EXPECT_EQ(b.words[9 + 2], Word(0));
   EXPECT_EQ(b.words[28 + 9 + 1], Word(255));
+}
+
+// encodeCells against encode8, cell by cell, on values that test each of encode8's branches and
+// its rounding: NaN, the infinities, signed zeros, subnormals, 1 and its neighbours, every half-way
+// point y + 0.5 of 255 x with the doubles either side of it, and a fine sweep past both ends; in
+// runs of every length from 0 to 13, so the vector body and the cells after it both see them.
+TEST(BoxWriterCodes, EncodeCellsGivesEncode8ForEveryValue) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> values = {std::nan(""), -std::nan(""), inf, -inf, 0.0, -0.0,
+                                std::numeric_limits<double>::denorm_min(),
+                                -std::numeric_limits<double>::denorm_min(),
+                                std::numeric_limits<double>::min(), 1e-300, 1.0,
+                                std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0), 2.0, -1.0,
+                                std::numeric_limits<double>::max(), 0x1p52, 0x1p53};
+  for (int k = 0; k <= 255; ++k) {
+    const double half = (k + 0.5) / 255.0;
+    values.push_back(half);
+    values.push_back(std::nextafter(half, 0.0));
+    values.push_back(std::nextafter(half, 1.0));
+    values.push_back(k / 255.0);
+  }
+  for (int i = -100; i <= 1100; ++i) values.push_back(i / 1000.0 + 1e-7 * (i % 7));
+  // Pad to whole cells; each run of n cells then starts at a different value.
+  while (values.size() % 3 != 0) values.push_back(0.5);
+  std::vector<Vec3> cells;
+  for (std::size_t i = 0; i < values.size(); i += 3) {
+    cells.emplace_back(values[i], values[i + 1], values[i + 2]);
+  }
+  // Every value in every channel: the same cells rotated by one and two channels as well.
+  const std::size_t m = cells.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    cells.emplace_back(cells[i].g, cells[i].b, cells[i].r);
+    cells.emplace_back(cells[i].b, cells[i].r, cells[i].g);
+  }
+  for (std::size_t n = 0; n <= 13; ++n) {
+    for (std::size_t start = 0; start + n <= cells.size(); start += n + 1) {
+      std::vector<std::uint8_t> r(n + 1, 7), g(n + 1, 7), b(n + 1, 7);
+      std::vector<Word> wr(n + 1, 7), wg(n + 1, 7), wb(n + 1, 7);
+      encodeCells(cells.data() + start, n, r.data(), g.data(), b.data());
+      encodeCells(cells.data() + start, n, wr.data(), wg.data(), wb.data());
+      for (std::size_t k = 0; k < n; ++k) {
+        const Vec3& c = cells[start + k];
+        ASSERT_EQ(r[k], encode8(c.r)) << c.r << " n " << n;
+        ASSERT_EQ(g[k], encode8(c.g)) << c.g << " n " << n;
+        ASSERT_EQ(b[k], encode8(c.b)) << c.b << " n " << n;
+        ASSERT_EQ(wr[k], Word(encode8(c.r))) << c.r << " n " << n;
+        ASSERT_EQ(wg[k], Word(encode8(c.g))) << c.g << " n " << n;
+        ASSERT_EQ(wb[k], Word(encode8(c.b))) << c.b << " n " << n;
+      }
+      // Nothing past the n cells is written.
+      EXPECT_EQ(r[n], 7);
+      EXPECT_EQ(wb[n], Word(7));
+    }
+  }
 }
 
 std::vector<Word> prologueOf(const BoxWriterOptions& o, int width, int height) {

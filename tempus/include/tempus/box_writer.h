@@ -110,6 +110,15 @@ inline constexpr int UNPACKER_MAX_PIXELS = 510;
 // it can. The program asks before rendering; beginFrame() refuses the same frames.
 std::optional<std::string> boxWriterRefusal(int width, int height, const BoxWriterOptions& options);
 
+// The codes encode8 gives the n cells' intensities from I on, each channel into its own run:
+// red[k], green[k] and blue[k] for I[k]. The Word form writes each code as its WID word (data =
+// code). Four cells at a time in vector lanes, the last n % 4 one by one; every code is the one
+// encode8 gives (box_writer.cpp, "Codes four at a time", says why). The runs must not overlap I.
+void encodeCells(const Vec3* I, std::size_t n, std::uint8_t* red, std::uint8_t* green,
+                 std::uint8_t* blue);
+void encodeCells(const Vec3* I, std::size_t n, grinnell::protocol::Word* red,
+                 grinnell::protocol::Word* green, grinnell::protocol::Word* blue);
+
 class BoxWriter : public BoxSink {
  public:
   explicit BoxWriter(grinnell::protocol::WordSink& sink, BoxWriterOptions options = {});
@@ -153,9 +162,10 @@ class BoxWriter : public BoxSink {
   // The words m_buffer has left.
   std::size_t room() const { return m_buffer.size() - std::size_t(m_out - m_buffer.data()); }
   void flush();
-  void codeBox(const BoxPlace& place, const BufferBox& box);
+  // The codes of r's cells into m_codes (the byte unpacker's and the Maryland unit's form).
+  void codeBox(const PixelRect& r, const BufferBox& box);
   void boxSetUp(unsigned channels, int x0, int bottomLine);
-  void perPixelBox(const PixelRect& r);
+  void perPixelBox(const PixelRect& r, const BufferBox& box);
   void unpackedBox(const PixelRect& r);
   void indexBox(const BoxPlace& place, const BufferBox& box);
 
@@ -167,7 +177,7 @@ class BoxWriter : public BoxSink {
   int m_boxes = 0;
   std::vector<grinnell::protocol::Word> m_buffer;  // the words of one box or of the prologue
   grinnell::protocol::Word* m_out = nullptr;       // the next word in m_buffer
-  std::vector<std::uint8_t> m_codes;               // one box's codes: a red, a green, a blue plane
+  std::vector<std::uint8_t> m_codes;  // codeBox's codes of one box: a red, a green, a blue plane
   std::vector<unsigned> m_indices;                 // one box's indices, for a false-colour view
 };
 
