@@ -3,6 +3,7 @@
 // rectangles" and "Characters").
 #include <gtest/gtest.h>
 
+#include <random>
 #include <set>
 
 #include <grinnell/device/font.h>
@@ -256,6 +257,40 @@ TEST(Erase, ErlWithLightLightsTheLine) {
   EXPECT_EQ(px(d, 0, 0, 56), 0u);
   run(d, {enc::LWM(0), enc::ERL()});
   EXPECT_EQ(count(d, 0, 0377), 512);
+}
+
+TEST(Graphics, RectanglesEqualTheirPixelsOneByOne) {
+  // A filled rectangle writes whole rows at once (one memset where no old bit is kept, the whole
+  // block when it spans every element): each must equal the same rectangle drawn as its pixels,
+  // one-pixel rectangles, for Z on and off, R, every LSM, full-width and narrow boxes, on memory
+  // that is not blank.
+  std::mt19937 rng(15);
+  auto next = [&rng] { return unsigned(rng()); };
+  Device base;
+  std::vector<Word> fill{enc::LDC(017), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA),
+                         enc::LEB(1), enc::LEA(0), enc::LLA(0)};
+  for (int k = 0; k < 512 * 512; ++k) fill.push_back(enc::WID(next() & 0377));
+  base.execute(fill);
+  for (int trial = 0; trial < 40; ++trial) {
+    const unsigned ldc = 1 + next() % 15, lsm = next() % 3 ? next() & 07777 : 07777;
+    const unsigned mode = (next() % 2 ? lwm::Z : 0u) | (next() % 3 == 0 ? lwm::R : 0u);
+    const bool full = trial % 3 == 0;
+    const unsigned x0 = full ? 0 : next() % 512, y0 = next() % 500;
+    const unsigned w = full ? 511 : next() % (512 - x0), h = next() % 12;
+    Device whole(base), pixels(base);
+    run(whole, {enc::LDC(ldc), enc::LSM(lsm), enc::LWM(mode), enc::LUM(0), enc::LEA(x0),
+                enc::LLA(y0), enc::LEB(w), enc::LLB(h, true)});
+    run(pixels, {enc::LDC(ldc), enc::LSM(lsm), enc::LWM(mode), enc::LUM(0), enc::LEB(0),
+                 enc::LLB(0)});
+    for (unsigned y = y0; y <= y0 + h; ++y) {
+      for (unsigned x = x0; x <= x0 + w; ++x) run(pixels, {enc::LEA(x), enc::LLA(y, true)});
+    }
+    for (int ch = 0; ch < 4; ++ch) {
+      ASSERT_TRUE(std::equal(whole.memory().plane(ch).begin(), whole.memory().plane(ch).end(),
+                             pixels.memory().plane(ch).begin()))
+          << "trial " << trial << " channel " << ch;
+    }
+  }
 }
 
 }  // namespace

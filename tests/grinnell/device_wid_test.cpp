@@ -165,6 +165,59 @@ TEST(Wid, RunPathEqualsWordByWord) {
   }
 }
 
+TEST(Wid, RowRunsEqualWordByWord) {
+  // The row form of the fast path (LUM EBA, Eb 1) in sixteen-pixel pieces, four words checked at
+  // a time: runs of every length from 0 to 40 starting at every phase, broken by SLU, LSM, NOP and
+  // LEA words, some with data bits no channel stores, across element 511, with Z on and off (so
+  // old bits are kept), against one word at a time on the same random memory.
+  std::mt19937 rng(27);
+  auto next = [&rng] { return unsigned(rng()); };
+  Device base;  // random memory in every channel
+  std::vector<Word> fill{enc::LDC(017), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA),
+                         enc::LEB(1), enc::LEA(0), enc::LLA(0)};
+  for (int k = 0; k < 512 * 512; ++k) fill.push_back(enc::WID(next() & 0377));
+  base.execute(fill);
+  for (int trial = 0; trial < 120; ++trial) {
+    std::vector<Word> words;
+    words.push_back(enc::LDC(017));
+    words.push_back(enc::LSM(07777));
+    words.push_back(enc::LWM(lwm::Z));
+    words.push_back(enc::LUM(lum::EBA));
+    words.push_back(enc::LEB(1));
+    words.push_back(enc::LLB(1));
+    words.push_back(enc::LEC(next() & 0777));
+    words.push_back(enc::LEA(next() & 0777));
+    words.push_back(enc::LLA(next() & 0777));
+    words.push_back(enc::LDC(1 + next() % 15));
+    words.push_back(enc::LSM(next() % 3 == 0 ? 07777 : next() & 07777));
+    words.push_back(enc::LWM(next() % 2 ? lwm::Z : 0u));
+    for (int piece = 0; piece < 30; ++piece) {
+      const int n = int(next() % 41);
+      for (int k = 0; k < n; ++k)
+        words.push_back(enc::WID(next() % 40 == 0 ? next() & 07777 : next() & 0377));
+      switch (next() % 4) {
+        case 0: words.push_back(enc::SLU(lum::LBA | lum::EC)); break;
+        case 1: words.push_back(enc::LSM(next() & 07777)); break;
+        case 2: words.push_back(enc::NOP()); break;
+        default: words.push_back(enc::LEA(next() % 4 == 0 ? 0777 - (next() % 20) : next() & 0777));
+      }
+    }
+    Device fast(base), slow(base);
+    fast.execute(words);
+    for (Word w : words) slow.execute(w);
+    for (int ch = 0; ch < 4; ++ch) {
+      ASSERT_TRUE(std::equal(fast.memory().plane(ch).begin(), fast.memory().plane(ch).end(),
+                             slow.memory().plane(ch).begin()))
+          << "trial " << trial << " channel " << ch;
+    }
+    ASSERT_EQ(fast.registers().Ea, slow.registers().Ea);
+    ASSERT_EQ(fast.registers().La, slow.registers().La);
+    ASSERT_EQ(fast.counters().words, slow.counters().words);
+    ASSERT_EQ(fast.counters().executed, slow.counters().executed);
+    ASSERT_EQ(fast.counters().totalEvents(), slow.counters().totalEvents());
+  }
+}
+
 TEST(Wid, UlispFullScreenRow) {
   // ULISP make: per row 512 data words then SLU 034011 (La += Lb, Ea := Ec).
   Device d;

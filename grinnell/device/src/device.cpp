@@ -6,12 +6,38 @@
 // Not emulated: command timing; SLU's I bit (inhibit scroll timing) has nothing to inhibit.
 #include <grinnell/device/device.h>
 
+#include <cstring>
+
 #include <grinnell/protocol/disassembler.h>
 
 namespace grinnell::device {
 
 using protocol::field;
 using protocol::Opcode;
+
+namespace {
+
+// The length of the run of WID words from words[0] (opcode bits 15-12 zero), at most n, and the OR
+// of their data bits in `outside`. Four words at a time as one 64-bit integer while all four are
+// WID words, then one by one.
+std::size_t widRunLength(const protocol::Word* words, std::size_t n, unsigned outside,
+                         unsigned& bad) {
+  constexpr std::uint64_t OPCODES = 0xF000F000F000F000ull;
+  std::uint64_t seen = 0;
+  std::size_t j = 0;
+  for (; j + 4 <= n; j += 4) {
+    std::uint64_t four;
+    std::memcpy(&four, words + j, sizeof four);
+    if ((four & OPCODES) != 0) break;
+    seen |= four;
+  }
+  unsigned b = unsigned(seen | (seen >> 16) | (seen >> 32) | (seen >> 48)) & 0xFFFFu;
+  while (j < n && protocol::field<15, 12>(words[j]) == 0) b |= words[j++];
+  bad = b & outside;
+  return j;
+}
+
+}  // namespace
 
 Device::Device(Config config)
     : m_config(std::move(config)),
@@ -72,10 +98,8 @@ void Device::execute(std::span<const Word> words) {
       continue;
     }
     // A run of WID words: check the data once, then write it in one pass.
-    std::size_t j = i;
     unsigned bad = 0;
-    const unsigned outside = widOutsideBits();
-    while (j < n && field<15, 12>(words[j]) == 0) bad |= words[j++] & outside;
+    const std::size_t j = i + widRunLength(words.data() + i, n - i, widOutsideBits(), bad);
     if (bad != 0) {
       while (i < j && !m_halt) execute(words[i++]);
     } else {

@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include <grinnell/device/device.h>
@@ -47,15 +48,25 @@ void plot(const WritePlan& p, const std::uint8_t* bits, unsigned x, unsigned y) 
   for (int c = 0; c < p.count; ++c) p.channels[std::size_t(c)].write(index, bits[c]);
 }
 
-// Every pixel of the inclusive box x0..x1, y0..y1 (x0 <= x1, y0 <= y1).
+// Every pixel of the inclusive box x0..x1, y0..y1 (x0 <= x1, y0 <= y1). Where no old bit is kept
+// each row is one memset (the whole box, when it spans every element of its lines).
 void fill(const WritePlan& p, const std::uint8_t* bits, unsigned x0, unsigned y0, unsigned x1,
           unsigned y1) {
+  const std::size_t n = std::size_t(x1 - x0) + 1;
   for (int c = 0; c < p.count; ++c) {
     const ChannelWrite& ch = p.channels[std::size_t(c)];
     const std::uint8_t keep = ch.keep, b = bits[c];
+    if (keep == 0 && n == std::size_t(MEMORY_SIZE)) {
+      std::memset(ch.plane + std::size_t(y0) * MEMORY_SIZE, b, std::size_t(y1 - y0 + 1) * n);
+      continue;
+    }
     for (unsigned y = y0; y <= y1; ++y) {
-      std::uint8_t* row = ch.plane + std::size_t(y) * MEMORY_SIZE;
-      for (unsigned x = x0; x <= x1; ++x) row[x] = std::uint8_t((row[x] & keep) | b);
+      std::uint8_t* row = ch.plane + std::size_t(y) * MEMORY_SIZE + x0;
+      if (keep == 0) {
+        std::memset(row, b, n);
+      } else {
+        for (std::size_t x = 0; x < n; ++x) row[x] = std::uint8_t((row[x] & keep) | b);
+      }
     }
   }
 }

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 #include <grinnell/device/device.h>
@@ -46,7 +47,12 @@ void Device::WID(unsigned data) {
 
 namespace {
 
-// One channel's part of a contiguous run: n pixels from dst[0] on.
+typedef std::uint16_t U16x16 __attribute__((vector_size(16 * sizeof(std::uint16_t))));
+typedef std::uint8_t U8x16 __attribute__((vector_size(16)));
+
+// One channel's part of a contiguous run: n pixels from dst[0] on. Sixteen pixels at a time in
+// vector lanes (the GCC/Clang extension, so the page's wasm32 build compiles the same source),
+// each lane the same integer operations as the one-pixel loop that finishes the run.
 void writeRow(const ChannelWrite& ch, unsigned mask12, std::uint8_t* dst, const protocol::Word* w,
               std::size_t n) {
   const std::uint8_t mask = ch.mask, keep = ch.keep, fill = ch.fill;
@@ -56,13 +62,21 @@ void writeRow(const ChannelWrite& ch, unsigned mask12, std::uint8_t* dst, const 
       const std::uint8_t on = std::uint8_t((w[k] & mask12) != 0);
       dst[k] = std::uint8_t((dst[k] & keep) | (on & mask) | fill);
     }
-  } else if (keep == 0) {
-    for (std::size_t k = 0; k < n; ++k) dst[k] = std::uint8_t(((w[k] >> shift) & mask) | fill);
-  } else {
-    for (std::size_t k = 0; k < n; ++k) {
-      dst[k] = std::uint8_t((dst[k] & keep) | ((w[k] >> shift) & mask) | fill);
-    }
+    return;
   }
+  std::size_t k = 0;
+  for (; k + 16 <= n; k += 16) {
+    U16x16 v;
+    std::memcpy(&v, w + k, sizeof v);
+    U8x16 bits = __builtin_convertvector((v >> shift) & mask, U8x16) | fill;  // mask < 256
+    if (keep != 0) {
+      U8x16 old;
+      std::memcpy(&old, dst + k, sizeof old);
+      bits |= old & keep;
+    }
+    std::memcpy(dst + k, &bits, sizeof bits);
+  }
+  for (; k < n; ++k) dst[k] = std::uint8_t((dst[k] & keep) | ((w[k] >> shift) & mask) | fill);
 }
 
 }  // namespace
