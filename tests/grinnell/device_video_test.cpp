@@ -3,6 +3,10 @@
 // "Independent cursors").
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+#include <vector>
+
 #include "device_helpers.h"
 
 namespace {
@@ -110,6 +114,45 @@ TEST(Video, CursorsAreDrawnOverThePicture) {
   EXPECT_EQ(at(f, 50, 511 - 65)[0], 255);
   EXPECT_EQ(at(f, 56, 511 - 60)[0], 0);
   EXPECT_EQ(at(f, 51, 511 - 61)[0], 0);
+}
+
+TEST(Video, UnzoomedRowsEqualTheZoomCardAtOneToOne) {
+  // Without a zoom each row is read straight across (colours, then the row's overlay pixels, eight
+  // overlay bytes tested at once); the zoom card at x1 panned to the centre shows the same columns
+  // through the column-by-column path. Random memory, a sparse overlay, random maps, scrolled,
+  // in colour and grey mode.
+  std::mt19937 rng(1024);
+  auto next = [&rng] { return unsigned(rng()); };
+  std::vector<Word> words{enc::LDC(017), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA),
+                          enc::LEB(1), enc::LEA(0), enc::LLA(0), enc::LDC(7)};
+  for (int k = 0; k < 512 * 512; ++k) words.push_back(enc::WID(next() & 0377));
+  words.push_back(enc::LDC(010));
+  words.push_back(enc::LUM(0));
+  for (int k = 0; k < 3000; ++k) {
+    words.push_back(enc::LEA(next() & 0777));
+    words.push_back(enc::LLA(next() & 0777));
+    words.push_back(enc::WID(1));
+  }
+  words.push_back(enc::SPD(spd::LOOKUP));
+  for (unsigned m = 0; m < 3; ++m) {
+    words.push_back(enc::LPA(m << 10));
+    for (int i = 0; i < 256; ++i) words.push_back(enc::LPD(next() & 0377));
+  }
+  words.push_back(enc::SPD(0));
+  for (int k = 0; k < 37; ++k) words.push_back(enc::SLU(040));  // scroll 37 lines
+  for (bool grey : {false, true}) {
+    Device plain;
+    plain.execute(words);
+    if (grey) run(plain, {enc::SPD(spd::VCNTRL), enc::LPR(0, 1), enc::SPD(0)});
+    Device zoomed(plain);
+    run(zoomed, {enc::SPD(spd::ZOOM), enc::LPA(0), enc::LPD(256), enc::LPD(256), enc::LPR(0, 010),
+                 enc::SPD(0)});
+    ASSERT_TRUE(zoomed.zoomPan().enabled());
+    const VideoFrame a = plain.video(), b = zoomed.video();
+    ASSERT_EQ(a.rgb.size(), b.rgb.size());
+    EXPECT_TRUE(a.rgb == b.rgb) << (grey ? "grey" : "colour");
+    EXPECT_GT(std::count(a.rgb.begin(), a.rgb.end(), std::uint8_t(255)), 3000);
+  }
 }
 
 TEST(Video, FrameIsReusedWithoutReallocation) {

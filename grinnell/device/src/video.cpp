@@ -12,6 +12,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <vector>
 
@@ -64,6 +65,23 @@ void cross(VideoFrame& f, int col, int row, int arm, const std::array<std::uint8
   for (int d = -arm; d <= arm; ++d) {
     put(f, col + d, row, c);
     put(f, col, row + d, c);
+  }
+}
+
+// The white overlay over one row of n pixels: white wherever ov is set. Eight overlay bytes are
+// tested at once, so a row with no overlay costs n / 8 tests.
+void whiteOverlay(std::uint8_t* out, const std::uint8_t* ov, int n) {
+  int c = 0;
+  for (; c + 8 <= n; c += 8) {
+    std::uint64_t eight;
+    std::memcpy(&eight, ov + c, sizeof eight);
+    if (eight == 0) continue;
+    for (int k = c; k < c + 8; ++k) {
+      if (ov[k]) out[3 * k] = out[3 * k + 1] = out[3 * k + 2] = 255;
+    }
+  }
+  for (; c < n; ++c) {
+    if (ov[c]) out[3 * c] = out[3 * c + 1] = out[3 * c + 2] = 255;
   }
 }
 
@@ -173,6 +191,27 @@ void Device::videoPicture(VideoFrame& f, const VideoSetup& s) const {
       continue;
     }
     const std::size_t line = std::size_t((unsigned(my) + m_reg.scroll) & 0777u) * MEMORY_SIZE;
+    if (!s.zoom) {
+      // Screen column c shows memory column c: the row's colours, then its overlay pixels.
+      if (packed) {
+        for (int c = 0; c < width; ++c) {
+          const std::array<std::uint8_t, 3>& rgb =
+              packedRgb[(unsigned(p1[line + std::size_t(c)]) << 8) | p0[line + std::size_t(c)]];
+          out[3 * c] = rgb[0];
+          out[3 * c + 1] = rgb[1];
+          out[3 * c + 2] = rgb[2];
+        }
+      } else {
+        const std::uint8_t *const r = p0 + line, *const g = g1 + line, *const b = g2 + line;
+        for (int c = 0; c < width; ++c) {
+          out[3 * c] = maps[0][r[c]];
+          out[3 * c + 1] = maps[1][g[c]];
+          out[3 * c + 2] = maps[2][b[c]];
+        }
+      }
+      if (ov) whiteOverlay(out, ov + line, width);
+      continue;
+    }
     for (int c = 0; c < width; ++c, out += 3) {
       const int x = s.xs[std::size_t(c)];
       if (x < 0) {
