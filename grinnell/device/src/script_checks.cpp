@@ -77,14 +77,14 @@ using Readback = std::vector<protocol::Word>;
 
 // The evaluators: each returns the failure message, or "" when the check holds.
 
-std::string evaluateValue(const Check& c, const Device& d, const Readback&, std::size_t&) {
+std::string evaluateValue(const Check& c, const Device& d, const Readback&, Between&) {
   const long long v = c.state->value(d);
   if (v == c.n[0]) return "";
   return std::string("expected ") + std::string(c.state->name) + " = " +
          show(c.n[0], c.state->octal) + ", found " + show(v, c.state->octal);
 }
 
-std::string evaluatePixel(const Check& c, const Device& d, const Readback&, std::size_t&) {
+std::string evaluatePixel(const Check& c, const Device& d, const Readback&, Between&) {
   const std::vector<long long>& n = c.n;
   const unsigned v = d.memory().pixel(int(n[0]), unsigned(n[1]), unsigned(n[2]));
   if (v == n[3]) return "";
@@ -92,7 +92,7 @@ std::string evaluatePixel(const Check& c, const Device& d, const Readback&, std:
          std::to_string(n[2]) + ") = " + show(n[3], true) + ", found " + show(v, true);
 }
 
-std::string evaluateRect(const Check& c, const Device& d, const Readback&, std::size_t&) {
+std::string evaluateRect(const Check& c, const Device& d, const Readback&, Between&) {
   const std::vector<long long>& n = c.n;
   std::size_t wrong = 0;
   std::string first;
@@ -110,7 +110,7 @@ std::string evaluateRect(const Check& c, const Device& d, const Readback&, std::
          std::to_string(n[4]) + "); " + first + " (" + std::to_string(wrong) + " pixels differ)";
 }
 
-std::string evaluateCount(const Check& c, const Device& d, const Readback&, std::size_t&) {
+std::string evaluateCount(const Check& c, const Device& d, const Readback&, Between&) {
   const std::vector<long long>& n = c.n;
   long long count = 0;
   for (std::uint8_t v : d.memory().plane(int(n[0]))) count += v == n[1];
@@ -119,7 +119,7 @@ std::string evaluateCount(const Check& c, const Device& d, const Readback&, std:
          show(n[1], true) + ", found " + std::to_string(count);
 }
 
-std::string evaluateLut(const Check& c, const Device& d, const Readback&, std::size_t&) {
+std::string evaluateLut(const Check& c, const Device& d, const Readback&, Between&) {
   const std::vector<long long>& n = c.n;
   const unsigned v = d.colourMaps().entry(int(n[0]), unsigned(n[1]));
   if (v == n[2]) return "";
@@ -127,7 +127,7 @@ std::string evaluateLut(const Check& c, const Device& d, const Readback&, std::s
          show(n[2], true) + ", found " + show(v, true);
 }
 
-std::string evaluateCursor(const Check& c, const Device& d, const Readback&, std::size_t&) {
+std::string evaluateCursor(const Check& c, const Device& d, const Readback&, Between&) {
   const std::vector<long long>& n = c.n;
   const Cursor& k = d.cursors().cursor(int(n[0]));
   if (k.x == n[1] && k.y == n[2] && k.visible == (n[3] != 0) && k.white == (n[4] != 0)) return "";
@@ -138,9 +138,9 @@ std::string evaluateCursor(const Check& c, const Device& d, const Readback&, std
 }
 
 // The video output over columns c0..c1 and rows r0..r1 against one colour.
-std::string videoArea(const Device& d, long long c0, long long r0, long long c1, long long r1,
-                      const long long* rgb) {
-  const VideoFrame f = d.video();
+std::string videoArea(const Device& d, Between& between, long long c0, long long r0, long long c1,
+                      long long r1, const long long* rgb) {
+  const VideoFrame& f = between.video(d);
   std::size_t wrong = 0;
   std::string first;
   for (long long r = r0; r <= r1; ++r) {
@@ -160,16 +160,18 @@ std::string videoArea(const Device& d, long long c0, long long r0, long long c1,
          std::to_string(wrong) + " pixels differ)";
 }
 
-std::string evaluateVideo(const Check& c, const Device& d, const Readback&, std::size_t&) {
-  return videoArea(d, c.n[0], c.n[1], c.n[0], c.n[1], c.n.data() + 2);
+std::string evaluateVideo(const Check& c, const Device& d, const Readback&, Between& between) {
+  return videoArea(d, between, c.n[0], c.n[1], c.n[0], c.n[1], c.n.data() + 2);
 }
 
-std::string evaluateVideoRect(const Check& c, const Device& d, const Readback&, std::size_t&) {
-  return videoArea(d, c.n[0], c.n[1], c.n[2], c.n[3], c.n.data() + 4);
+std::string evaluateVideoRect(const Check& c, const Device& d, const Readback&,
+                              Between& between) {
+  return videoArea(d, between, c.n[0], c.n[1], c.n[2], c.n[3], c.n.data() + 4);
 }
 
 std::string evaluateReadback(const Check& c, const Device&, const Readback& readback,
-                             std::size_t& used) {
+                             Between& between) {
+  std::size_t& used = between.readbackUsed;
   const std::vector<long long>& n = c.n;
   std::string got;
   bool ok = used + n.size() <= readback.size();
@@ -192,7 +194,7 @@ std::string evaluateReadback(const Check& c, const Device&, const Readback& read
          (got.empty() ? std::string("none") : got);
 }
 
-std::string evaluateEvents(const Check& c, const Device& d, const Readback&, std::size_t&) {
+std::string evaluateEvents(const Check& c, const Device& d, const Readback&, Between&) {
   const std::uint64_t v = c.allEvents ? d.counters().totalEvents() : d.counters().eventsOf(c.event);
   if ((long long)v == c.n[0]) return "";
   return "expected " + std::to_string(c.n[0]) + " " +
@@ -200,7 +202,7 @@ std::string evaluateEvents(const Check& c, const Device& d, const Readback&, std
          ", found " + std::to_string(v);
 }
 
-std::string evaluateExecuted(const Check& c, const Device& d, const Readback&, std::size_t&) {
+std::string evaluateExecuted(const Check& c, const Device& d, const Readback&, Between&) {
   const std::uint64_t v = d.counters().executedOf(c.opcode);
   if ((long long)v == c.n[0]) return "";
   return "expected " + std::to_string(c.n[0]) + " " + std::string(protocol::mnemonic(c.opcode)) +
@@ -215,13 +217,14 @@ std::string hashMessage(const char* kind, std::uint64_t want, std::uint64_t h) {
   return buf;
 }
 
-std::string evaluateHash(const Check& c, const Device& d, const Readback&, std::size_t&) {
+std::string evaluateHash(const Check& c, const Device& d, const Readback&, Between&) {
   const std::span<const std::uint8_t> p = d.memory().plane(int(c.n[0]));
   return hashMessage("hash", std::uint64_t(c.n.back()), fnv1a64(p.data(), p.size()));
 }
 
-std::string evaluateVideoHash(const Check& c, const Device& d, const Readback&, std::size_t&) {
-  const VideoFrame f = d.video();
+std::string evaluateVideoHash(const Check& c, const Device& d, const Readback&,
+                              Between& between) {
+  const VideoFrame& f = between.video(d);
   return hashMessage("video-hash", std::uint64_t(c.n.back()), fnv1a64(f.rgb.data(), f.rgb.size()));
 }
 
@@ -283,7 +286,7 @@ struct Form {
   bool channel;  // the first number is a channel of the configuration
   bool hash;     // the last argument is a 64-bit hash
   bool (*ranges)(const Limits&, const Config&);  // the numbers' ranges, or nullptr
-  std::string (*evaluate)(const Check&, const Device&, const Readback&, std::size_t&);
+  std::string (*evaluate)(const Check&, const Device&, const Readback&, Between&);
 };
 
 namespace {
@@ -425,9 +428,17 @@ std::optional<Check> parseCheck(const Directive& d, const Config& config, std::s
   return c;
 }
 
+const VideoFrame& Between::video(const Device& d) {
+  if (!m_videoValid) {
+    d.video(m_video);
+    m_videoValid = true;
+  }
+  return m_video;
+}
+
 std::string evaluate(const Check& c, const Device& d, const std::vector<protocol::Word>& readback,
-                     std::size_t& readbackUsed) {
-  return c.form->evaluate(c, d, readback, readbackUsed);
+                     Between& between) {
+  return c.form->evaluate(c, d, readback, between);
 }
 
 }  // namespace grinnell::device::checks

@@ -29,9 +29,23 @@ struct Check {
 std::optional<Check> parseCheck(const protocol::Directive& d, const Config& config,
                                 std::string& error, int& column);
 
-// Evaluates one check; returns the failure message, or "" when it holds. `readbackUsed` counts
-// the readback words earlier checks consumed.
+// What one run's checks keep from one to the next: the readback words earlier checks consumed,
+// and the device's video output, made by the first check that reads it and kept until the
+// runner next executes or reads words (a check never changes the device), so a row of video
+// checks costs one frame.
+class Between {
+ public:
+  std::size_t readbackUsed = 0;
+  const VideoFrame& video(const Device& d);
+  void deviceChanged() { m_videoValid = false; }
+
+ private:
+  VideoFrame m_video;
+  bool m_videoValid = false;
+};
+
+// Evaluates one check; returns the failure message, or "" when it holds.
 std::string evaluate(const Check& c, const Device& d, const std::vector<protocol::Word>& readback,
-                     std::size_t& readbackUsed);
+                     Between& between);
 
 }  // namespace grinnell::device::checks

@@ -74,24 +74,26 @@ ScriptRun runScript(const protocol::Script& script, Device& device, bool check) 
     run.events.push_back({{script.file, where(e.wordOffset), e.describe()}, e});
   });
   std::size_t next = 0;
-  std::size_t readbackUsed = 0;
+  checks::Between between;
   const std::span<const protocol::Word> words(script.words);
   for (const Directive& d : script.directives) {
     if (d.wordOffset > next) {
       device.execute(words.subspan(next, d.wordOffset - next));
+      between.deviceChanged();
       next = d.wordOffset;
     }
     if (device.halted()) break;
     if (d.name == "read") {
       std::vector<protocol::Word> buf(d.count);
       device.read(buf);
+      between.deviceChanged();
       run.readback.insert(run.readback.end(), buf.begin(), buf.end());
     } else if (d.name == "expect" && check) {
       ++run.checks;
       std::string error;
       int column = 0;
       const std::optional<Check> c = parseCheck(d, device.config(), error, column);
-      const std::string failure = c ? evaluate(*c, device, run.readback, readbackUsed) : error;
+      const std::string failure = c ? evaluate(*c, device, run.readback, between) : error;
       if (!failure.empty()) run.failures.push_back({script.file, d.pos, failure});
     }
   }
