@@ -119,8 +119,8 @@ TEST(Video, CursorsAreDrawnOverThePicture) {
 TEST(Video, UnzoomedRowsEqualTheZoomCardAtOneToOne) {
   // Without a zoom each row is read straight across (colours, then the row's overlay pixels, eight
   // overlay bytes tested at once); the zoom card at x1 panned to the centre shows the same columns
-  // through the column-by-column path. Random memory, a sparse overlay, random maps, scrolled,
-  // in colour and grey mode.
+  // through the column-by-column path. Random memory, a sparse overlay, scrolled, with identity
+  // and random maps, in colour and grey mode.
   std::mt19937 rng(1024);
   auto next = [&rng] { return unsigned(rng()); };
   std::vector<Word> words{enc::LDC(017), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA),
@@ -133,16 +133,20 @@ TEST(Video, UnzoomedRowsEqualTheZoomCardAtOneToOne) {
     words.push_back(enc::LLA(next() & 0777));
     words.push_back(enc::WID(1));
   }
-  words.push_back(enc::SPD(spd::LOOKUP));
-  for (unsigned m = 0; m < 3; ++m) {
-    words.push_back(enc::LPA(m << 10));
-    for (int i = 0; i < 256; ++i) words.push_back(enc::LPD(next() & 0377));
-  }
-  words.push_back(enc::SPD(0));
   for (int k = 0; k < 37; ++k) words.push_back(enc::SLU(040));  // scroll 37 lines
-  for (bool grey : {false, true}) {
+  std::vector<Word> maps{enc::SPD(spd::LOOKUP)};
+  for (unsigned m = 0; m < 3; ++m) {
+    maps.push_back(enc::LPA(m << 10));
+    for (int i = 0; i < 256; ++i) maps.push_back(enc::LPD(next() & 0377));
+  }
+  maps.push_back(enc::SPD(0));
+  // The identity maps of power-on (each row's planes interleaved sixteen pixels at a time), then
+  // random maps (looked up pixel by pixel).
+  for (int variant = 0; variant < 4; ++variant) {
+    const bool grey = variant % 2 == 1, identity = variant < 2;
     Device plain;
     plain.execute(words);
+    if (!identity) plain.execute(maps);
     if (grey) run(plain, {enc::SPD(spd::VCNTRL), enc::LPR(0, 1), enc::SPD(0)});
     Device zoomed(plain);
     run(zoomed, {enc::SPD(spd::ZOOM), enc::LPA(0), enc::LPD(256), enc::LPD(256), enc::LPR(0, 010),
@@ -150,7 +154,7 @@ TEST(Video, UnzoomedRowsEqualTheZoomCardAtOneToOne) {
     ASSERT_TRUE(zoomed.zoomPan().enabled());
     const VideoFrame a = plain.video(), b = zoomed.video();
     ASSERT_EQ(a.rgb.size(), b.rgb.size());
-    EXPECT_TRUE(a.rgb == b.rgb) << (grey ? "grey" : "colour");
+    EXPECT_TRUE(a.rgb == b.rgb) << (grey ? "grey" : "colour") << (identity ? ", identity" : "");
     EXPECT_GT(std::count(a.rgb.begin(), a.rgb.end(), std::uint8_t(255)), 3000);
   }
 }

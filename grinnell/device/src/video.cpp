@@ -68,6 +68,40 @@ void cross(VideoFrame& f, int col, int row, int arm, const std::array<std::uint8
   }
 }
 
+typedef std::uint8_t U8x16 __attribute__((vector_size(16)));
+
+// Three planes of n bytes as n RGB triples r[k], g[k], b[k]: sixteen pixels (48 bytes) at a time by
+// constant byte shuffles of the GCC/Clang vector extension (so the page's wasm32 build compiles
+// the same source), the rest one by one. Output byte 3p + c is pixel p's channel c.
+void interleave(const std::uint8_t* r, const std::uint8_t* g, const std::uint8_t* b,
+                std::uint8_t* out, int n) {
+  int c = 0;
+  for (; c + 16 <= n; c += 16, out += 48) {
+    U8x16 vr, vg, vb;
+    std::memcpy(&vr, r + c, sizeof vr);
+    std::memcpy(&vg, g + c, sizeof vg);
+    std::memcpy(&vb, b + c, sizeof vb);
+    // Red and green in place first (index 16 + p is green's pixel p), then blue (16 + p again).
+    const U8x16 o0 = __builtin_shufflevector(
+        __builtin_shufflevector(vr, vg, 0, 16, 0, 1, 17, 0, 2, 18, 0, 3, 19, 0, 4, 20, 0, 5), vb,
+        0, 1, 16, 3, 4, 17, 6, 7, 18, 9, 10, 19, 12, 13, 20, 15);
+    const U8x16 o1 = __builtin_shufflevector(
+        __builtin_shufflevector(vr, vg, 21, 0, 6, 22, 0, 7, 23, 0, 8, 24, 0, 9, 25, 0, 10, 26), vb,
+        0, 21, 2, 3, 22, 5, 6, 23, 8, 9, 24, 11, 12, 25, 14, 15);
+    const U8x16 o2 = __builtin_shufflevector(
+        __builtin_shufflevector(vr, vg, 0, 11, 27, 0, 12, 28, 0, 13, 29, 0, 14, 30, 0, 15, 31, 0),
+        vb, 26, 1, 2, 27, 4, 5, 28, 7, 8, 29, 10, 11, 30, 13, 14, 31);
+    std::memcpy(out, &o0, sizeof o0);
+    std::memcpy(out + 16, &o1, sizeof o1);
+    std::memcpy(out + 32, &o2, sizeof o2);
+  }
+  for (; c < n; ++c, out += 3) {
+    out[0] = r[c];
+    out[1] = g[c];
+    out[2] = b[c];
+  }
+}
+
 // The white overlay over one row of n pixels: white wherever ov is set. Eight overlay bytes are
 // tested at once, so a row with no overlay costs n / 8 tests.
 void whiteOverlay(std::uint8_t* out, const std::uint8_t* ov, int n) {
@@ -127,6 +161,7 @@ struct Device::VideoSetup {
   const std::uint8_t* g2 = nullptr;  // what the blue gun shows through its map
   const std::uint8_t* ov = nullptr;  // the overlay when it is shown
   std::array<std::array<std::uint8_t, 256>, 3> maps{};
+  bool identityMaps = false;  // every map shows entry i as i (the planes go straight to the guns)
   bool zoom = false;
   unsigned factor = 1;
   bool centre = false, wrap = false;
@@ -157,6 +192,10 @@ Device::VideoSetup Device::videoSetup() const {
         s.maps[std::size_t(m)][i] = std::uint8_t(m_maps.bypass() ? i : m_maps.entry(src, i));
       }
     }
+  }
+  s.identityMaps = !s.packed;
+  for (int m = 0; m < 3 && s.identityMaps; ++m) {
+    for (unsigned i = 0; i < 256; ++i) s.identityMaps &= s.maps[std::size_t(m)][i] == i;
   }
   s.g1 = m_grey ? s.p0 : s.p1;
   s.g2 = m_grey ? s.p0 : p2;
@@ -203,10 +242,14 @@ void Device::videoPicture(VideoFrame& f, const VideoSetup& s) const {
         }
       } else {
         const std::uint8_t *const r = p0 + line, *const g = g1 + line, *const b = g2 + line;
-        for (int c = 0; c < width; ++c) {
-          out[3 * c] = maps[0][r[c]];
-          out[3 * c + 1] = maps[1][g[c]];
-          out[3 * c + 2] = maps[2][b[c]];
+        if (s.identityMaps) {
+          interleave(r, g, b, out, width);
+        } else {
+          for (int c = 0; c < width; ++c) {
+            out[3 * c] = maps[0][r[c]];
+            out[3 * c + 1] = maps[1][g[c]];
+            out[3 * c + 2] = maps[2][b[c]];
+          }
         }
       }
       if (ov) whiteOverlay(out, ov + line, width);
