@@ -135,10 +135,10 @@ inline I32x4 codes4(F64x4 x) {
 
 template <typename V, typename T>
 void encodeCellsAs(const Vec3* I, std::size_t n, T* red, T* green, T* blue) {
-  const double* p = &I[0][0];
   std::size_t k = 0;
-  for (; k + 4 <= n; k += 4, p += 12) {
+  for (; k + 4 <= n; k += 4) {
     // Four cells r g b r | g b r g | b r g b, split into the four reds, greens and blues.
+    const double* const p = &I[k].x;
     F64x4 a, b, c;
     std::memcpy(&a, p, sizeof a);
     std::memcpy(&b, p + 4, sizeof b);
