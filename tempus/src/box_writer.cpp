@@ -19,6 +19,7 @@
 #include <grinnell/protocol/mode_bits.h>
 
 #include "tempus/encode8.h"
+#include "tempus/lanes.h"
 
 namespace tempus {
 
@@ -113,10 +114,10 @@ std::vector<unsigned> paletteEntries(const IndexCoder& coder, DeviceLayout layou
 // doubles in [2^52, 2^53) are exactly the integers), and subtracting 2^52 again is exact, so
 // (y + 2^52) - 2^52 is nearbyint(y). The comparisons pick 255 or 0 lane by lane as encode8's
 // tests do, 255 x is the same product as x 255, and the integral double converts exactly. The
-// vectors are the GCC/Clang extension, so the same source builds for the page's wasm32 target
-// (tempus/lanes.h).
-typedef double F64x4 __attribute__((vector_size(4 * sizeof(double))));
-typedef std::int64_t I64x4 __attribute__((vector_size(4 * sizeof(std::int64_t))));
+// vectors are tempus/lanes.h's (the GCC/Clang extension), so the same source builds for the
+// page's wasm32 target.
+using lanes::F64x4;
+using lanes::I64x4;
 typedef std::int32_t I32x4 __attribute__((vector_size(4 * sizeof(std::int32_t))));
 typedef std::uint8_t U8x4 __attribute__((vector_size(4)));
 typedef std::uint16_t U16x4 __attribute__((vector_size(4 * sizeof(std::uint16_t))));
