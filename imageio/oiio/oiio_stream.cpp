@@ -175,7 +175,11 @@ std::unique_ptr<ImageStream> openStream(codec::Output& file, const StreamSpec& s
     s.tile_height = spec.boxSize;
     s.tile_depth = 1;
   }
-  if (std::string(out->format_name()) == "openexr") s.attribute("compression", "zip");
+  const std::string format = out->format_name();
+  if (format == "openexr") s.attribute("compression", "zip");
+  // Deflate at level 1 rather than libtiff's 6: the same pixels, a file about 9% larger, and
+  // about a quarter of the compressor's time, which the delivering thread spends alone.
+  if (format == "tiff") s.attribute("compression", "zip:1");
   detail::applyMetadata(s, spec.metadata, out->format_name());
   if (!out->open(file.path(), s)) {
     file.fail(out->geterror());
