@@ -9,8 +9,11 @@ void BufferBox::allocate(const PixelRect& r, int lightCount) {
   w.assign(n, 0.0);
   object.assign(n, -1);
   face.assign(n, -1);
-  P.assign(n, Vec3(0.0));
-  N.assign(n, Vec3(0.0));
+  // P, N and the intensity are sized but not cleared: resolveCells writes P and N of every cell
+  // and shadeBox its intensity (each of the two before any stage reads them), so a value left
+  // from the box's last use is always overwritten first.
+  P.resize(n);
+  N.resize(n);
   flags.assign(n * std::size_t(lightCount), 0);
   objectLevel.assign(n * std::size_t(lightCount), 0);
   darkness.assign(n * std::size_t(lightCount), 0);
@@ -21,7 +24,7 @@ void BufferBox::allocate(const PixelRect& r, int lightCount) {
   blockedCells.clear();
   unionSets.clear();
   faceCount.clear();
-  intensity.assign(n, Vec3(0.0));
+  intensity.resize(n);
 }
 
 void UnionSets::allocate(const std::vector<int>& points, std::size_t cells, bool withTransmission) {

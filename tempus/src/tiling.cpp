@@ -89,6 +89,12 @@ inline void resolveCell(BufferBox& box, const Scene& scene, const Vec3& eye, std
   box.N[i] = N;
 }
 
+// Four cells' channels, lane k to cell k.
+inline void storeFour(Vec3* out, const lanes::F64x4& x, const lanes::F64x4& y,
+                      const lanes::F64x4& z) {
+  for (int lane = 0; lane < lanes::WIDTH; ++lane) out[lane] = Vec3(x[lane], y[lane], z[lane]);
+}
+
 }  // namespace
 
 // FIDELITY: "possibly an interpolated value that is computed during the tiling process": the
@@ -110,31 +116,65 @@ void resolveCells(BufferBox& box, const Scene& scene) {
   }
   const Vec3 eye = camera.eye();
   const F64x4 ex = splat(eye.x), ey = splat(eye.y), ez = splat(eye.z);
+  const F64x4 zero = splat(0.0);
   for (int y = box.rect.y0; y < box.rect.y1; ++y) {
     const Vec3 rowPart = camera.rayRow(y + 0.5);
     const std::size_t row = box.index(box.rect.x0, y);
     const int* objects = box.object.data() + row;
+    const int* faces = box.face.data() + row;
     const double* w = box.w.data() + row;
+    Vec3* P = box.P.data() + row;
+    Vec3* N = box.N.data() + row;
     std::size_t k = 0;
     // P = eye + (column + row) / w, four cells at once: the same operations in the same order
-    // on each lane as on one cell below (tempus/lanes.h), so the same bits.
+    // on each lane as on one cell below (tempus/lanes.h), so the same bits. An uncovered cell's
+    // P and N are 0, as the records show them.
     for (; k + WIDTH <= width; k += WIDTH) {
-      if ((objects[k] & objects[k + 1] & objects[k + 2] & objects[k + 3]) < 0)
-        continue;  // all uncovered
+      const int o = objects[k];
+      if ((o & objects[k + 1] & objects[k + 2] & objects[k + 3]) < 0) {
+        storeFour(P + k, zero, zero, zero);  // all uncovered
+        storeFour(N + k, zero, zero, zero);
+        continue;
+      }
       const F64x4 wv{w[k], w[k + 1], w[k + 2], w[k + 3]};
       const F64x4 px = ex + (F64x4{cx[k], cx[k + 1], cx[k + 2], cx[k + 3]} + splat(rowPart.x)) / wv;
       const F64x4 py = ey + (F64x4{cy[k], cy[k + 1], cy[k + 2], cy[k + 3]} + splat(rowPart.y)) / wv;
       const F64x4 pz = ez + (F64x4{cz[k], cz[k + 1], cz[k + 2], cz[k + 3]} + splat(rowPart.z)) / wv;
+      const int f = faces[k];
+      if (o >= 0 && objects[k + 1] == o && objects[k + 2] == o && objects[k + 3] == o &&
+          faces[k + 1] == f && faces[k + 2] == f && faces[k + 3] == f) {
+        // Four cells of one face: its flat normal is looked up once, and on a two-sided object
+        // each lane turns it by resolveCell's test, glm::dot's order (x + y) + z.
+        const SceneObject& so = scene.objects[std::size_t(o)];
+        if (flatFace(so.mesh.faces[std::size_t(f)])) {
+          const Vec3 n = so.planes[std::size_t(f)].normal;
+          F64x4 nx = splat(n.x), ny = splat(n.y), nz = splat(n.z);
+          if (so.twoSided()) {
+            const I64x4 away =
+                (I64x4)(((nx * (ex - px) + ny * (ey - py)) + nz * (ez - pz)) < zero);
+            nx = select(away, -nx, nx), ny = select(away, -ny, ny), nz = select(away, -nz, nz);
+          }
+          storeFour(P + k, px, py, pz);
+          storeFour(N + k, nx, ny, nz);
+          continue;
+        }
+      }
       for (int lane = 0; lane < WIDTH; ++lane) {
-        if (objects[k + std::size_t(lane)] < 0) continue;
-        resolveCell(box, scene, eye, row + k + std::size_t(lane),
-                    Vec3(px[lane], py[lane], pz[lane]));
+        const std::size_t c = k + std::size_t(lane);
+        if (objects[c] < 0) {
+          P[c] = Vec3(0.0), N[c] = Vec3(0.0);
+          continue;
+        }
+        resolveCell(box, scene, eye, row + c, Vec3(px[lane], py[lane], pz[lane]));
       }
     }
     for (; k < width; ++k) {
-      if (objects[k] < 0) continue;
-      const Vec3 P = eye + (Vec3(cx[k], cy[k], cz[k]) + rowPart) / w[k];
-      resolveCell(box, scene, eye, row + k, P);
+      if (objects[k] < 0) {
+        P[k] = Vec3(0.0), N[k] = Vec3(0.0);
+        continue;
+      }
+      const Vec3 p = eye + (Vec3(cx[k], cy[k], cz[k]) + rowPart) / w[k];
+      resolveCell(box, scene, eye, row + k, p);
     }
   }
 }

@@ -13,6 +13,7 @@
 #include <tempus/encode8.h>
 #include <tempus/lanes.h>
 #include <tempus/shading.h>
+#include <tempus/tiling.h>
 
 namespace tempus {
 namespace {
@@ -153,6 +154,72 @@ TEST(Shading, NormalsAreInterpolatedAtTheCellsPoint) {
     }
   }
   EXPECT_GT(triangles, 300);
+}
+
+// resolveCells's P and N, four cells at a time and one face lookup for four cells of one face, are
+// the one-cell rule's to the bit: P = eye + (column + row) / w, the face's normal or the
+// interpolated one, turned toward the eye on a two-sided surface; an uncovered cell's P and N are
+// 0. Boxes 37 wide (not a multiple of four), a smooth ball beside flat faces, an open wall seen
+// from behind and from in front.
+TEST(Shading, ResolvedCellsKeepTheOneCellBits) {
+  SceneFixture fx(101, 77);
+  fx.table.boxSize = 37;
+  fx.floor(9.0);
+  fx.add("ball", surfsup::primitives::sphere(6, 10, 1.0), testing::translate({1.0, 0.5, 1.0}));
+  fx.box("block", {1.5, 1.5, 1.5}, -1.5, 0.5);
+  // An open wall standing across the view, turned so the eye sees its back (normal away).
+  fx.add("wall", surfsup::primitives::rectangle(3.0, 2.0),
+         testing::translate({-0.5, -2.0, 1.0}) *
+             glm::rotate(glm::dmat4(1.0), glm::radians(-100.0), Vec3(1, 0, 0)));
+  fx.camera({0, -9, 7}, {0, 0, 0.5}, 50.0);
+  fx.pointLight("lamp", {3, -2, 6});
+  const Scene scene = fx.build();
+  CollectSink sink;
+  renderFrame(scene, prepareFrame(scene), sink, RenderOptions{});
+  const auto same = [](const Vec3& a, const Vec3& b) {
+    for (int c = 0; c < 3; ++c) {
+      if (std::bit_cast<std::uint64_t>(a[c]) != std::bit_cast<std::uint64_t>(b[c])) return false;
+    }
+    return true;
+  };
+  const Camera& camera = scene.camera;
+  int uncovered = 0, smooth = 0, turned = 0, kept = 0, runs = 0;
+  for (const BufferBox& b : sink.boxes) {
+    for (int y = b.rect.y0; y < b.rect.y1; ++y) {
+      for (int x = b.rect.x0; x < b.rect.x1; ++x) {
+        const std::size_t i = b.index(x, y);
+        Vec3 P(0.0), N(0.0);
+        if (b.object[i] >= 0) {
+          const SceneObject& o = scene.objects[std::size_t(b.object[i])];
+          const std::size_t f = std::size_t(b.face[i]);
+          P = camera.eye() + (camera.rayColumn(x + 0.5) + camera.rayRow(y + 0.5)) / b.w[i];
+          N = surfaceNormal(o, b.face[i], P);
+          const bool away =
+              o.twoSided() && glm::dot(o.planes[f].normal, camera.eye() - P) < 0.0;
+          if (away) N = -N;
+          smooth += !flatFace(o.mesh.faces[f]);
+          turned += away;
+          kept += o.twoSided() && !away;
+        } else {
+          ++uncovered;
+        }
+        ASSERT_TRUE(same(b.P[i], P)) << "P at " << x << ", " << y;
+        ASSERT_TRUE(same(b.N[i], N)) << "N at " << x << ", " << y;
+        // Four cells of one face, starting where resolveCells's groups of four start.
+        if ((x - b.rect.x0) % 4 == 0 && x + 4 <= b.rect.x1 && b.object[i] >= 0) {
+          bool run = true;
+          for (std::size_t k = 1; k < 4; ++k)
+            run = run && b.object[i + k] == b.object[i] && b.face[i + k] == b.face[i];
+          runs += run;
+        }
+      }
+    }
+  }
+  EXPECT_GT(uncovered, 0);
+  EXPECT_GT(smooth, 100);
+  EXPECT_GT(turned, 100);
+  EXPECT_GT(kept, 100);
+  EXPECT_GT(runs, 200);
 }
 
 // A lane's square root and quotient are the scalar's to the bit, the IEEE operations being

@@ -199,6 +199,8 @@ struct BufferBox {
   }
 
   // Sizes every array for the box and `lightCount` lights and clears it: no object, no records.
+  // P, N and the intensity are sized only: resolveCells writes P and N of every cell and shadeBox
+  // its intensity, before any stage reads them.
   void allocate(const PixelRect& r, int lightCount);
 };
 

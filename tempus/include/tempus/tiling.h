@@ -24,8 +24,8 @@ namespace tempus {
 void tilePolygons(BufferBox& box, const std::vector<TilePolygon>& polygons,
                   const BufferBox* inFrontOf = nullptr);
 
-// P and N for every covered cell. The normal of an open (two-sided) surface is turned toward the
-// eye.
+// P and N for every cell of the box, 0 where no object is. The normal of an open (two-sided)
+// surface is turned toward the eye.
 void resolveCells(BufferBox& box, const Scene& scene);
 
 // A face without a normal at every vertex is shaded with its plane's normal.
