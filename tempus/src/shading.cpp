@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include <fpmath/fpmath.h>
@@ -129,6 +131,7 @@ struct LaneLight {
   Vec3 perPoint{0.0};  // I / n
   double n = 0.0;
   double c = 0.0;  // scene.c + 0, the divisor of a source at infinity
+  bool grey = false;  // perPoint's three channels are the same bits
 };
 
 // The four cells' ambient terms Ia ka C, where their intensity starts, and their diffuse factors
@@ -156,6 +159,22 @@ void laneMaterials(const ShadingConstants& k, const std::vector<LaneObject>& obj
   }
 }
 
+// The four cells' darkness levels dl as doubles: double(darkness) where Sf_i exists, else 0.0,
+// the value reachOf forms. Each lane's 32-bit count is offset into a signed one, converted
+// exactly and offset back: every step is exact, and a count of 0 gives +0.0 as double(0u) does.
+inline lanes::F64x4 darknessLevels(const std::uint8_t* f, const std::uint32_t* dk) {
+  using namespace lanes;
+  typedef std::uint32_t U32x4 __attribute__((vector_size(4 * sizeof(std::uint32_t))));
+  typedef std::int32_t S32x4 __attribute__((vector_size(4 * sizeof(std::int32_t))));
+  const U32x4 flags{f[0], f[1], f[2], f[3]};
+  const U32x4 exists = (U32x4)((flags & std::uint32_t(SF_EXISTS)) != 0u);  // all ones or 0
+  U32x4 d;
+  std::memcpy(&d, dk, sizeof d);
+  const U32x4 counted = d & exists;  // the count where Sf_i exists, else 0
+  const S32x4 offset = (S32x4)(counted ^ 0x80000000u);
+  return __builtin_convertvector(offset, F64x4) + splat(2147483648.0);
+}
+
 // One light's term added to the four lanes of I, at points P with normals N and diffuse factors
 // kdC; `f` and `dk` are the four cells' flags and darkness for this light, `c` the scene's
 // distance constant.
@@ -181,15 +200,15 @@ void addLaneLight(lanes::Vec3x4& I, const lanes::Vec3x4& P, const lanes::Vec3x4&
   }
   // dl; the reach n - dl; and I_att = (I / n)(n - (n - reach)) as shadePoint and
   // attenuatedIntensity form it.
-  const F64x4 dl{(f[0] & SF_EXISTS) ? double(dk[0]) : 0.0, (f[1] & SF_EXISTS) ? double(dk[1]) : 0.0,
-                 (f[2] & SF_EXISTS) ? double(dk[2]) : 0.0,
-                 (f[3] & SF_EXISTS) ? double(dk[3]) : 0.0};
+  const F64x4 dl = darknessLevels(f, dk);
   const F64x4 n = splat(light.n);
   const F64x4 lit = n - dl;
   const F64x4 factor = n - (n - lit);
   const F64x4 qx = (splat(light.perPoint.x) * factor) / divisor;
-  const F64x4 qy = (splat(light.perPoint.y) * factor) / divisor;
-  const F64x4 qz = (splat(light.perPoint.z) * factor) / divisor;
+  // A light whose three channels are the same bits (a grey light) gives three equal quotients:
+  // the same operations on the same operands, so one division stands for all three.
+  const F64x4 qy = light.grey ? qx : (splat(light.perPoint.y) * factor) / divisor;
+  const F64x4 qz = light.grey ? qx : (splat(light.perPoint.z) * factor) / divisor;
   // reflected() without a specular term: kd C (L . N) where L . N > 0, else 0.
   const F64x4 LN = dot(L, N);
   const I64x4 facing = (I64x4)(LN > zero);
@@ -277,6 +296,9 @@ void shadeBox(BufferBox& box, const Scene& scene) {
       lights[l].perPoint = k.perPoint[l];
       lights[l].n = double(counts[l]);
       lights[l].c = scene.c + 0.0;
+      const Vec3& q = k.perPoint[l];
+      lights[l].grey = std::memcmp(&q.x, &q.y, sizeof(double)) == 0 &&
+                       std::memcmp(&q.x, &q.z, sizeof(double)) == 0;
     }
     for (; i + lanes::WIDTH <= cells; i += lanes::WIDTH) {
       bool take[lanes::WIDTH];

@@ -297,6 +297,8 @@ TEST(Shading, FourCellsAtOnceKeepEachCellsBits) {
       fx.option("light-shading", "points");
     }
     fx.pointLight("point", {3, 2, 5}, 0.7);
+    // Grey lights take one quotient for their three equal channels; coloured ones three.
+    fx.pointLight("amber", {-3, -2, 4}).intensity = surfsup::Colour::fromRgb({0.6, 0.4, 0.2});
     fx.infiniteLight("sun", {-0.4, 0.3, -1.0}, 0.4);
     fx.squareLight("square", 1.0, {-2, -1, 4}, 12, surfsup::Sampling::Random, 7);
     const Scene scene = fx.build();
