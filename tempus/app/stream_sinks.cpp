@@ -22,14 +22,12 @@ void StreamImageSink::deliver(const BoxPlace& place, const BufferBox& box) {
   if (!m_error.empty()) return;
   const PixelRect& r = place.rect;
   m_bytes.resize(std::size_t(r.x1 - r.x0) * std::size_t(r.y1 - r.y0) * 3);
-  std::size_t k = 0;
+  // A row's intensities are its pixels' channels side by side, as the bytes are.
+  const std::size_t row = std::size_t(r.x1 - r.x0) * 3;
+  static_assert(sizeof(Vec3) == 3 * sizeof(double));
   for (int y = r.y0; y < r.y1; ++y) {
-    for (int x = r.x0; x < r.x1; ++x) {
-      const Vec3& I = box.intensity[box.index(x, y)];
-      m_bytes[k++] = encode8(I.r);
-      m_bytes[k++] = encode8(I.g);
-      m_bytes[k++] = encode8(I.b);
-    }
+    const double* I = &box.intensity[box.index(r.x0, y)].r;
+    encode8Row(I, m_bytes.data() + std::size_t(y - r.y0) * row, row);
   }
   m_stream->write(r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, m_bytes.data(), m_error);
 }

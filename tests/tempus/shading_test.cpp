@@ -222,6 +222,41 @@ TEST(Shading, ResolvedCellsKeepTheOneCellBits) {
   EXPECT_GT(runs, 200);
 }
 
+// encode8Row, four values at a time, codes every value as encode8 does: zeros of both signs, NaN,
+// infinities, values just inside and outside [0, 1], the values nearest the halves between codes
+// and their neighbours, in rows of every length from 0 to 13 at every offset.
+TEST(Encode8, ARowGivesEachValuesCode) {
+  std::vector<double> values = {0.0, -0.0, std::numeric_limits<double>::quiet_NaN(),
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::denorm_min(), -1e-300, 1.0,
+                                std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0), 2.5, -0.25};
+  for (int code = 0; code < 255; ++code) {
+    const double half = (code + 0.5) / 255.0;
+    values.push_back(half);
+    values.push_back(std::nextafter(half, 0.0));
+    values.push_back(std::nextafter(half, 1.0));
+    values.push_back(code / 255.0);
+  }
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> unit(-0.1, 1.1);
+  for (int k = 0; k < 2000; ++k) values.push_back(unit(rng));
+  std::vector<std::uint8_t> out(values.size());
+  encode8Row(values.data(), out.data(), values.size());
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    ASSERT_EQ(int(out[k]), int(encode8(values[k]))) << "value " << values[k] << " at " << k;
+  }
+  for (std::size_t n = 0; n <= 13; ++n) {
+    for (std::size_t at = 0; at < 8; ++at) {
+      std::vector<std::uint8_t> row(n + 2, 0xAB);
+      encode8Row(values.data() + at, row.data() + 1, n);
+      EXPECT_EQ(row.front(), 0xAB);
+      EXPECT_EQ(row.back(), 0xAB);  // nothing written past the row
+      for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(row[k + 1], encode8(values[at + k]));
+    }
+  }
+}
+
 // A lane's square root and quotient are the scalar's to the bit, the IEEE operations being
 // correctly rounded whatever carries them out: ordinary values, tiny and huge ones, subnormals,
 // zeros of both signs, infinities.
