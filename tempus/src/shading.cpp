@@ -300,7 +300,17 @@ void shadeBox(BufferBox& box, const Scene& scene) {
       lights[l].grey = std::memcmp(&q.x, &q.y, sizeof(double)) == 0 &&
                        std::memcmp(&q.x, &q.z, sizeof(double)) == 0;
     }
+    const bool all[lanes::WIDTH] = {true, true, true, true};
     for (; i + lanes::WIDTH <= cells; i += lanes::WIDTH) {
+      const int* ob = box.object.data() + i;
+      const int first = ob[0];
+      if (first >= 0 && ob[1] == first && ob[2] == first && ob[3] == first &&
+          objects[std::size_t(first)].lanes) {
+        // Four cells of one object, the common case: all four shaded here.
+        const int objectOf[lanes::WIDTH] = {first, first, first, first};
+        shadeFour(box, scene, k, objects, lights, i, all, objectOf);
+        continue;
+      }
       bool take[lanes::WIDTH];
       int objectOf[lanes::WIDTH];
       bool any = false;
