@@ -39,7 +39,10 @@ inline void encode8Row(const double* in, std::uint8_t* out, std::size_t n) {
     // 0 unless x > 0 (NaN too), 255 where x >= 1, else the rounded code, an integer in [0, 255].
     const F64x4 code = select((I64x4)(x > splat(0.0)),
                               select((I64x4)(x >= splat(1.0)), splat(255.0), rounded), splat(0.0));
-    for (int lane = 0; lane < WIDTH; ++lane) out[k + std::size_t(lane)] = std::uint8_t(code[lane]);
+    typedef std::int32_t I32x4 __attribute__((vector_size(4 * sizeof(std::int32_t))));
+    typedef std::uint8_t U8x4 __attribute__((vector_size(4)));
+    const U8x4 bytes = __builtin_convertvector(__builtin_convertvector(code, I32x4), U8x4);
+    std::memcpy(out + k, &bytes, sizeof bytes);
   }
   for (; k < n; ++k) out[k] = encode8(in[k]);
 }
