@@ -223,6 +223,8 @@ void addLaneLight(lanes::Vec3x4& I, const lanes::Vec3x4& P, const lanes::Vec3x4&
 // Four neighbouring cells of the box, cells i to i + 3, shaded as shadePoint shades each: the
 // same operations in the same order on each lane (lanes.h), so the same bits. `take[k]` says
 // whether cell i + k is shaded here (`objectOf[k]` its object); the others are left to the caller.
+// With ALL, the four cells show one object, objectOf[0], and all four are taken.
+template <bool ALL>
 void shadeFour(BufferBox& box, const Scene& scene, const ShadingConstants& k,
                const std::vector<LaneObject>& objects, const std::vector<LaneLight>& lights,
                std::size_t i, const bool* take, const int* objectOf) {
@@ -236,7 +238,14 @@ void shadeFour(BufferBox& box, const Scene& scene, const ShadingConstants& k,
                  F64x4{nrm[0].y, nrm[1].y, nrm[2].y, nrm[3].y},
                  F64x4{nrm[0].z, nrm[1].z, nrm[2].z, nrm[3].z}};
   Vec3x4 I, kdC;
-  laneMaterials(k, objects, take, objectOf, I, kdC);
+  if constexpr (ALL) {
+    const Vec3& a = k.ambient[std::size_t(objectOf[0])];
+    const Vec3& d = objects[std::size_t(objectOf[0])].kdC;
+    I = {splat(a.x), splat(a.y), splat(a.z)};  // Ia ka C, as laneMaterials splats one object's
+    kdC = {splat(d.x), splat(d.y), splat(d.z)};
+  } else {
+    laneMaterials(k, objects, take, objectOf, I, kdC);
+  }
   const std::size_t cells = box.cells();
   const std::uint8_t* flags = box.flags.data() + i;
   const std::uint32_t* darkness = box.darkness.data() + i;
@@ -245,7 +254,7 @@ void shadeFour(BufferBox& box, const Scene& scene, const ShadingConstants& k,
   }
   Vec3* out = box.intensity.data() + i;
   for (int lane = 0; lane < WIDTH; ++lane) {
-    if (take[lane]) out[lane] = Vec3(I.x[lane], I.y[lane], I.z[lane]);
+    if (ALL || take[lane]) out[lane] = Vec3(I.x[lane], I.y[lane], I.z[lane]);
   }
 }
 
@@ -300,15 +309,13 @@ void shadeBox(BufferBox& box, const Scene& scene) {
       lights[l].grey = std::memcmp(&q.x, &q.y, sizeof(double)) == 0 &&
                        std::memcmp(&q.x, &q.z, sizeof(double)) == 0;
     }
-    const bool all[lanes::WIDTH] = {true, true, true, true};
     for (; i + lanes::WIDTH <= cells; i += lanes::WIDTH) {
       const int* ob = box.object.data() + i;
       const int first = ob[0];
       if (first >= 0 && ob[1] == first && ob[2] == first && ob[3] == first &&
           objects[std::size_t(first)].lanes) {
         // Four cells of one object, the common case: all four shaded here.
-        const int objectOf[lanes::WIDTH] = {first, first, first, first};
-        shadeFour(box, scene, k, objects, lights, i, all, objectOf);
+        shadeFour<true>(box, scene, k, objects, lights, i, nullptr, &first);
         continue;
       }
       bool take[lanes::WIDTH];
@@ -320,7 +327,7 @@ void shadeBox(BufferBox& box, const Scene& scene) {
         take[lane] = o >= 0 && objects[std::size_t(o)].lanes;
         any = any || take[lane];
       }
-      if (any) shadeFour(box, scene, k, objects, lights, i, take, objectOf);
+      if (any) shadeFour<false>(box, scene, k, objects, lights, i, take, objectOf);
       for (int lane = 0; lane < lanes::WIDTH; ++lane) {
         if (!take[lane]) shadeOne(i + std::size_t(lane));
       }
