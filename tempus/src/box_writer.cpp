@@ -144,9 +144,12 @@ void encodeCellsAs(const Vec3* I, std::size_t n, T* red, T* green, T* blue) {
     std::memcpy(&a, p, sizeof a);
     std::memcpy(&b, p + 4, sizeof b);
     std::memcpy(&c, p + 8, sizeof c);
-    const F64x4 r = __builtin_shufflevector(__builtin_shufflevector(a, b, 0, 3, 6, 0), c, 0, 1, 2, 5);
-    const F64x4 g = __builtin_shufflevector(__builtin_shufflevector(a, b, 1, 4, 7, 0), c, 0, 1, 2, 6);
-    const F64x4 bl = __builtin_shufflevector(__builtin_shufflevector(a, b, 2, 5, 0, 0), c, 0, 1, 4, 7);
+    const F64x4 r =
+        __builtin_shufflevector(__builtin_shufflevector(a, b, 0, 3, 6, 0), c, 0, 1, 2, 5);
+    const F64x4 g =
+        __builtin_shufflevector(__builtin_shufflevector(a, b, 1, 4, 7, 0), c, 0, 1, 2, 6);
+    const F64x4 bl =
+        __builtin_shufflevector(__builtin_shufflevector(a, b, 2, 5, 0, 0), c, 0, 1, 4, 7);
     const V cr = __builtin_convertvector(codes4(r), V);  // 0 to 255: every lane fits
     const V cg = __builtin_convertvector(codes4(g), V);
     const V cb = __builtin_convertvector(codes4(bl), V);

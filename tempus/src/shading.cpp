@@ -130,7 +130,7 @@ struct LaneLight {
   Vec3 position{0.0};
   Vec3 perPoint{0.0};  // I / n
   double n = 0.0;
-  double c = 0.0;  // scene.c + 0, the divisor of a source at infinity
+  double c = 0.0;     // scene.c + 0, the divisor of a source at infinity
   bool grey = false;  // perPoint's three channels are the same bits
 };
 
@@ -258,6 +258,36 @@ void shadeFour(BufferBox& box, const Scene& scene, const ShadingConstants& k,
   }
 }
 
+// The objects as the four-lane path reads them.
+std::vector<LaneObject> laneObjects(const Scene& scene) {
+  std::vector<LaneObject> objects(scene.objects.size());
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    const SceneObject& object = scene.objects[o];
+    objects[o].lanes = object.lightIndex < 0 && object.material.specular == 0.0;
+    objects[o].kdC = object.material.kd * object.material.colour;
+  }
+  return objects;
+}
+
+// The lights as the four-lane path reads them; `counts` the n of each.
+std::vector<LaneLight> laneLights(const Scene& scene, const ShadingConstants& k,
+                                  const std::vector<int>& counts) {
+  std::vector<LaneLight> lights(scene.lights.size());
+  for (std::size_t l = 0; l < lights.size(); ++l) {
+    const SceneLight& light = scene.lights[l];
+    lights[l].atInfinity = light.atInfinity();
+    lights[l].toward = -light.direction;
+    lights[l].position = light.position;
+    lights[l].perPoint = k.perPoint[l];
+    lights[l].n = double(counts[l]);
+    lights[l].c = scene.c + 0.0;
+    const Vec3& q = k.perPoint[l];
+    lights[l].grey = std::memcmp(&q.x, &q.y, sizeof(double)) == 0 &&
+                     std::memcmp(&q.x, &q.z, sizeof(double)) == 0;
+  }
+  return lights;
+}
+
 }  // namespace
 
 Vec3 shadeCell(const BufferBox& box, const Scene& scene, std::size_t cell) {
@@ -290,25 +320,8 @@ void shadeBox(BufferBox& box, const Scene& scene) {
   // source, which the reach sums and per-point shading reads.
   std::size_t i = 0;
   if (!box.unionSets.hasTransmission()) {
-    std::vector<LaneObject> objects(scene.objects.size());
-    for (std::size_t o = 0; o < scene.objects.size(); ++o) {
-      const SceneObject& object = scene.objects[o];
-      objects[o].lanes = object.lightIndex < 0 && object.material.specular == 0.0;
-      objects[o].kdC = object.material.kd * object.material.colour;
-    }
-    std::vector<LaneLight> lights(lightCount);
-    for (std::size_t l = 0; l < lightCount; ++l) {
-      const SceneLight& light = scene.lights[l];
-      lights[l].atInfinity = light.atInfinity();
-      lights[l].toward = -light.direction;
-      lights[l].position = light.position;
-      lights[l].perPoint = k.perPoint[l];
-      lights[l].n = double(counts[l]);
-      lights[l].c = scene.c + 0.0;
-      const Vec3& q = k.perPoint[l];
-      lights[l].grey = std::memcmp(&q.x, &q.y, sizeof(double)) == 0 &&
-                       std::memcmp(&q.x, &q.z, sizeof(double)) == 0;
-    }
+    const std::vector<LaneObject> objects = laneObjects(scene);
+    const std::vector<LaneLight> lights = laneLights(scene, k, counts);
     for (; i + lanes::WIDTH <= cells; i += lanes::WIDTH) {
       const int* ob = box.object.data() + i;
       const int first = ob[0];

@@ -97,86 +97,117 @@ inline void storeFour(Vec3* out, const lanes::F64x4& x, const lanes::F64x4& y,
 
 }  // namespace
 
+namespace {
+
+// The columns' parts of the cells' rays (camera.worldPoint's own arithmetic), channel by channel,
+// and the eye, splat for four cells at a time.
+struct ColumnRays {
+  std::vector<double> x, y, z;
+  Vec3 eye;
+  lanes::F64x4 ex, ey, ez;
+};
+
+// Four cells of one flat face: its normal looked up once, and on a two-sided object each lane
+// turned by resolveCell's test, glm::dot's order (x + y) + z. False when the four cells are not
+// of one flat face, for resolveCell to take one by one.
+bool resolveFlatFour(const Scene& scene, const int* objects, const int* faces,
+                     const ColumnRays& rays, lanes::F64x4 px, lanes::F64x4 py, lanes::F64x4 pz,
+                     Vec3* P, Vec3* N) {
+  using namespace lanes;
+  const int o = objects[0], f = faces[0];
+  if (o < 0 || objects[1] != o || objects[2] != o || objects[3] != o || faces[1] != f ||
+      faces[2] != f || faces[3] != f)
+    return false;
+  const SceneObject& so = scene.objects[std::size_t(o)];
+  if (!flatFace(so.mesh.faces[std::size_t(f)])) return false;
+  const Vec3 n = so.planes[std::size_t(f)].normal;
+  F64x4 nx = splat(n.x), ny = splat(n.y), nz = splat(n.z);
+  if (so.twoSided()) {
+    const F64x4 toEye = (nx * (rays.ex - px) + ny * (rays.ey - py)) + nz * (rays.ez - pz);
+    const I64x4 away = (I64x4)(toEye < splat(0.0));
+    nx = select(away, -nx, nx), ny = select(away, -ny, ny), nz = select(away, -nz, nz);
+  }
+  storeFour(P, px, py, pz);
+  storeFour(N, nx, ny, nz);
+  return true;
+}
+
+// Row y of the box: every cell's P and N.
+void resolveRow(BufferBox& box, const Scene& scene, const ColumnRays& rays, int y) {
+  using namespace lanes;
+  const Camera& camera = scene.camera;
+  const std::size_t width = std::size_t(box.width());
+  const double* cx = rays.x.data();
+  const double* cy = rays.y.data();
+  const double* cz = rays.z.data();
+  const Vec3& eye = rays.eye;
+  const F64x4 ex = rays.ex, ey = rays.ey, ez = rays.ez;
+  const F64x4 zero = splat(0.0);
+  const Vec3 rowPart = camera.rayRow(y + 0.5);
+  const std::size_t row = box.index(box.rect.x0, y);
+  const int* objects = box.object.data() + row;
+  const int* faces = box.face.data() + row;
+  const double* w = box.w.data() + row;
+  Vec3* P = box.P.data() + row;
+  Vec3* N = box.N.data() + row;
+  std::size_t k = 0;
+  // P = eye + (column + row) / w, four cells at once: the same operations in the same order
+  // on each lane as on one cell below (tempus/lanes.h), so the same bits. An uncovered cell's
+  // P and N are 0, as the records show them.
+  for (; k + WIDTH <= width; k += WIDTH) {
+    const int o = objects[k];
+    if ((o & objects[k + 1] & objects[k + 2] & objects[k + 3]) < 0) {
+      storeFour(P + k, zero, zero, zero);  // all uncovered
+      storeFour(N + k, zero, zero, zero);
+      continue;
+    }
+    const F64x4 wv{w[k], w[k + 1], w[k + 2], w[k + 3]};
+    const F64x4 px = ex + (F64x4{cx[k], cx[k + 1], cx[k + 2], cx[k + 3]} + splat(rowPart.x)) / wv;
+    const F64x4 py = ey + (F64x4{cy[k], cy[k + 1], cy[k + 2], cy[k + 3]} + splat(rowPart.y)) / wv;
+    const F64x4 pz = ez + (F64x4{cz[k], cz[k + 1], cz[k + 2], cz[k + 3]} + splat(rowPart.z)) / wv;
+    if (resolveFlatFour(scene, objects + k, faces + k, rays, px, py, pz, P + k, N + k)) continue;
+    for (int lane = 0; lane < WIDTH; ++lane) {
+      const std::size_t c = k + std::size_t(lane);
+      if (objects[c] < 0) {
+        P[c] = Vec3(0.0), N[c] = Vec3(0.0);
+        continue;
+      }
+      resolveCell(box, scene, eye, row + c, Vec3(px[lane], py[lane], pz[lane]));
+    }
+  }
+  for (; k < width; ++k) {
+    if (objects[k] < 0) {
+      P[k] = Vec3(0.0), N[k] = Vec3(0.0);
+      continue;
+    }
+    const Vec3 p = eye + (Vec3(cx[k], cy[k], cz[k]) + rowPart) / w[k];
+    resolveCell(box, scene, eye, row + k, p);
+  }
+}
+
+}  // namespace
+
 // FIDELITY: "possibly an interpolated value that is computed during the tiling process": the
 // normal is interpolated after tiling, once per visible cell, at its world point P (mean value
 // coordinates of the face's vertex normals), not for every fragment the tiler writes.
 void resolveCells(BufferBox& box, const Scene& scene) {
-  using namespace lanes;
-  const Camera& camera = scene.camera;
-  // The ray's column part once per column of the box (camera.worldPoint's own arithmetic), its
-  // channels side by side for four columns at a time.
+  // The ray's column part once per column of the box, its channels side by side for four columns
+  // at a time.
   const std::size_t width = std::size_t(box.width());
-  std::vector<double> columns(3 * width);
-  double* cx = columns.data();
-  double* cy = cx + width;
-  double* cz = cy + width;
+  ColumnRays rays{std::vector<double>(width),
+                  std::vector<double>(width),
+                  std::vector<double>(width),
+                  scene.camera.eye(),
+                  {},
+                  {},
+                  {}};
   for (std::size_t k = 0; k < width; ++k) {
-    const Vec3 c = camera.rayColumn(box.rect.x0 + double(k) + 0.5);
-    cx[k] = c.x, cy[k] = c.y, cz[k] = c.z;
+    const Vec3 c = scene.camera.rayColumn(box.rect.x0 + double(k) + 0.5);
+    rays.x[k] = c.x, rays.y[k] = c.y, rays.z[k] = c.z;
   }
-  const Vec3 eye = camera.eye();
-  const F64x4 ex = splat(eye.x), ey = splat(eye.y), ez = splat(eye.z);
-  const F64x4 zero = splat(0.0);
-  for (int y = box.rect.y0; y < box.rect.y1; ++y) {
-    const Vec3 rowPart = camera.rayRow(y + 0.5);
-    const std::size_t row = box.index(box.rect.x0, y);
-    const int* objects = box.object.data() + row;
-    const int* faces = box.face.data() + row;
-    const double* w = box.w.data() + row;
-    Vec3* P = box.P.data() + row;
-    Vec3* N = box.N.data() + row;
-    std::size_t k = 0;
-    // P = eye + (column + row) / w, four cells at once: the same operations in the same order
-    // on each lane as on one cell below (tempus/lanes.h), so the same bits. An uncovered cell's
-    // P and N are 0, as the records show them.
-    for (; k + WIDTH <= width; k += WIDTH) {
-      const int o = objects[k];
-      if ((o & objects[k + 1] & objects[k + 2] & objects[k + 3]) < 0) {
-        storeFour(P + k, zero, zero, zero);  // all uncovered
-        storeFour(N + k, zero, zero, zero);
-        continue;
-      }
-      const F64x4 wv{w[k], w[k + 1], w[k + 2], w[k + 3]};
-      const F64x4 px = ex + (F64x4{cx[k], cx[k + 1], cx[k + 2], cx[k + 3]} + splat(rowPart.x)) / wv;
-      const F64x4 py = ey + (F64x4{cy[k], cy[k + 1], cy[k + 2], cy[k + 3]} + splat(rowPart.y)) / wv;
-      const F64x4 pz = ez + (F64x4{cz[k], cz[k + 1], cz[k + 2], cz[k + 3]} + splat(rowPart.z)) / wv;
-      const int f = faces[k];
-      if (o >= 0 && objects[k + 1] == o && objects[k + 2] == o && objects[k + 3] == o &&
-          faces[k + 1] == f && faces[k + 2] == f && faces[k + 3] == f) {
-        // Four cells of one face: its flat normal is looked up once, and on a two-sided object
-        // each lane turns it by resolveCell's test, glm::dot's order (x + y) + z.
-        const SceneObject& so = scene.objects[std::size_t(o)];
-        if (flatFace(so.mesh.faces[std::size_t(f)])) {
-          const Vec3 n = so.planes[std::size_t(f)].normal;
-          F64x4 nx = splat(n.x), ny = splat(n.y), nz = splat(n.z);
-          if (so.twoSided()) {
-            const I64x4 away =
-                (I64x4)(((nx * (ex - px) + ny * (ey - py)) + nz * (ez - pz)) < zero);
-            nx = select(away, -nx, nx), ny = select(away, -ny, ny), nz = select(away, -nz, nz);
-          }
-          storeFour(P + k, px, py, pz);
-          storeFour(N + k, nx, ny, nz);
-          continue;
-        }
-      }
-      for (int lane = 0; lane < WIDTH; ++lane) {
-        const std::size_t c = k + std::size_t(lane);
-        if (objects[c] < 0) {
-          P[c] = Vec3(0.0), N[c] = Vec3(0.0);
-          continue;
-        }
-        resolveCell(box, scene, eye, row + c, Vec3(px[lane], py[lane], pz[lane]));
-      }
-    }
-    for (; k < width; ++k) {
-      if (objects[k] < 0) {
-        P[k] = Vec3(0.0), N[k] = Vec3(0.0);
-        continue;
-      }
-      const Vec3 p = eye + (Vec3(cx[k], cy[k], cz[k]) + rowPart) / w[k];
-      resolveCell(box, scene, eye, row + k, p);
-    }
-  }
+  rays.ex = lanes::splat(rays.eye.x), rays.ey = lanes::splat(rays.eye.y),
+  rays.ez = lanes::splat(rays.eye.z);
+  for (int y = box.rect.y0; y < box.rect.y1; ++y) resolveRow(box, scene, rays, y);
 }
 
 }  // namespace tempus

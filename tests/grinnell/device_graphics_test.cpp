@@ -268,7 +268,7 @@ TEST(Graphics, RectanglesEqualTheirPixelsOneByOne) {
   auto next = [&rng] { return unsigned(rng()); };
   Device base;
   std::vector<Word> fill{enc::LDC(017), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA),
-                         enc::LEB(1), enc::LEA(0), enc::LLA(0)};
+                         enc::LEB(1),   enc::LEA(0),     enc::LLA(0)};
   for (int k = 0; k < 512 * 512; ++k) fill.push_back(enc::WID(next() & 0377));
   base.execute(fill);
   for (int trial = 0; trial < 40; ++trial) {
@@ -280,8 +280,8 @@ TEST(Graphics, RectanglesEqualTheirPixelsOneByOne) {
     Device whole(base), pixels(base);
     run(whole, {enc::LDC(ldc), enc::LSM(lsm), enc::LWM(mode), enc::LUM(0), enc::LEA(x0),
                 enc::LLA(y0), enc::LEB(w), enc::LLB(h, true)});
-    run(pixels, {enc::LDC(ldc), enc::LSM(lsm), enc::LWM(mode), enc::LUM(0), enc::LEB(0),
-                 enc::LLB(0)});
+    run(pixels,
+        {enc::LDC(ldc), enc::LSM(lsm), enc::LWM(mode), enc::LUM(0), enc::LEB(0), enc::LLB(0)});
     for (unsigned y = y0; y <= y0 + h; ++y) {
       for (unsigned x = x0; x <= x0 + w; ++x) run(pixels, {enc::LEA(x), enc::LLA(y, true)});
     }

@@ -124,7 +124,7 @@ TEST(Video, UnzoomedRowsEqualTheZoomCardAtOneToOne) {
   std::mt19937 rng(1024);
   auto next = [&rng] { return unsigned(rng()); };
   std::vector<Word> words{enc::LDC(017), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA),
-                          enc::LEB(1), enc::LEA(0), enc::LLA(0), enc::LDC(7)};
+                          enc::LEB(1),   enc::LEA(0),     enc::LLA(0),      enc::LDC(7)};
   for (int k = 0; k < 512 * 512; ++k) words.push_back(enc::WID(next() & 0377));
   words.push_back(enc::LDC(010));
   words.push_back(enc::LUM(0));

@@ -174,7 +174,7 @@ TEST(Wid, RowRunsEqualWordByWord) {
   auto next = [&rng] { return unsigned(rng()); };
   Device base;  // random memory in every channel
   std::vector<Word> fill{enc::LDC(017), enc::LSM(07777), enc::LWM(lwm::Z), enc::LUM(lum::EBA),
-                         enc::LEB(1), enc::LEA(0), enc::LLA(0)};
+                         enc::LEB(1),   enc::LEA(0),     enc::LLA(0)};
   for (int k = 0; k < 512 * 512; ++k) fill.push_back(enc::WID(next() & 0377));
   base.execute(fill);
   for (int trial = 0; trial < 120; ++trial) {

@@ -185,12 +185,24 @@ TEST(BoxWriterWords, CodesComeFromEncode8) {
 // runs of every length from 0 to 13, so the vector body and the cells after it both see them.
 TEST(BoxWriterCodes, EncodeCellsGivesEncode8ForEveryValue) {
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> values = {std::nan(""), -std::nan(""), inf, -inf, 0.0, -0.0,
+  std::vector<double> values = {std::nan(""),
+                                -std::nan(""),
+                                inf,
+                                -inf,
+                                0.0,
+                                -0.0,
                                 std::numeric_limits<double>::denorm_min(),
                                 -std::numeric_limits<double>::denorm_min(),
-                                std::numeric_limits<double>::min(), 1e-300, 1.0,
-                                std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0), 2.0, -1.0,
-                                std::numeric_limits<double>::max(), 0x1p52, 0x1p53};
+                                std::numeric_limits<double>::min(),
+                                1e-300,
+                                1.0,
+                                std::nextafter(1.0, 0.0),
+                                std::nextafter(1.0, 2.0),
+                                2.0,
+                                -1.0,
+                                std::numeric_limits<double>::max(),
+                                0x1p52,
+                                0x1p53};
   for (int k = 0; k <= 255; ++k) {
     const double half = (k + 0.5) / 255.0;
     values.push_back(half);

@@ -194,8 +194,7 @@ TEST(Shading, ResolvedCellsKeepTheOneCellBits) {
           const std::size_t f = std::size_t(b.face[i]);
           P = camera.eye() + (camera.rayColumn(x + 0.5) + camera.rayRow(y + 0.5)) / b.w[i];
           N = surfaceNormal(o, b.face[i], P);
-          const bool away =
-              o.twoSided() && glm::dot(o.planes[f].normal, camera.eye() - P) < 0.0;
+          const bool away = o.twoSided() && glm::dot(o.planes[f].normal, camera.eye() - P) < 0.0;
           if (away) N = -N;
           smooth += !flatFace(o.mesh.faces[f]);
           turned += away;
@@ -226,11 +225,18 @@ TEST(Shading, ResolvedCellsKeepTheOneCellBits) {
 // infinities, values just inside and outside [0, 1], the values nearest the halves between codes
 // and their neighbours, in rows of every length from 0 to 13 at every offset.
 TEST(Encode8, ARowGivesEachValuesCode) {
-  std::vector<double> values = {0.0, -0.0, std::numeric_limits<double>::quiet_NaN(),
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                std::numeric_limits<double>::quiet_NaN(),
                                 std::numeric_limits<double>::infinity(),
                                 -std::numeric_limits<double>::infinity(),
-                                std::numeric_limits<double>::denorm_min(), -1e-300, 1.0,
-                                std::nextafter(1.0, 0.0), std::nextafter(1.0, 2.0), 2.5, -0.25};
+                                std::numeric_limits<double>::denorm_min(),
+                                -1e-300,
+                                1.0,
+                                std::nextafter(1.0, 0.0),
+                                std::nextafter(1.0, 2.0),
+                                2.5,
+                                -0.25};
   for (int code = 0; code < 255; ++code) {
     const double half = (code + 0.5) / 255.0;
     values.push_back(half);

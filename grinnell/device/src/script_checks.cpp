@@ -164,8 +164,7 @@ std::string evaluateVideo(const Check& c, const Device& d, const Readback&, Betw
   return videoArea(d, between, c.n[0], c.n[1], c.n[0], c.n[1], c.n.data() + 2);
 }
 
-std::string evaluateVideoRect(const Check& c, const Device& d, const Readback&,
-                              Between& between) {
+std::string evaluateVideoRect(const Check& c, const Device& d, const Readback&, Between& between) {
   return videoArea(d, between, c.n[0], c.n[1], c.n[2], c.n[3], c.n.data() + 4);
 }
 
@@ -222,8 +221,7 @@ std::string evaluateHash(const Check& c, const Device& d, const Readback&, Betwe
   return hashMessage("hash", std::uint64_t(c.n.back()), fnv1a64(p.data(), p.size()));
 }
 
-std::string evaluateVideoHash(const Check& c, const Device& d, const Readback&,
-                              Between& between) {
+std::string evaluateVideoHash(const Check& c, const Device& d, const Readback&, Between& between) {
   const VideoFrame& f = between.video(d);
   return hashMessage("video-hash", std::uint64_t(c.n.back()), fnv1a64(f.rgb.data(), f.rgb.size()));
 }

@@ -83,8 +83,8 @@ void interleave(const std::uint8_t* r, const std::uint8_t* g, const std::uint8_t
     std::memcpy(&vb, b + c, sizeof vb);
     // Red and green in place first (index 16 + p is green's pixel p), then blue (16 + p again).
     const U8x16 o0 = __builtin_shufflevector(
-        __builtin_shufflevector(vr, vg, 0, 16, 0, 1, 17, 0, 2, 18, 0, 3, 19, 0, 4, 20, 0, 5), vb,
-        0, 1, 16, 3, 4, 17, 6, 7, 18, 9, 10, 19, 12, 13, 20, 15);
+        __builtin_shufflevector(vr, vg, 0, 16, 0, 1, 17, 0, 2, 18, 0, 3, 19, 0, 4, 20, 0, 5), vb, 0,
+        1, 16, 3, 4, 17, 6, 7, 18, 9, 10, 19, 12, 13, 20, 15);
     const U8x16 o1 = __builtin_shufflevector(
         __builtin_shufflevector(vr, vg, 21, 0, 6, 22, 0, 7, 23, 0, 8, 24, 0, 9, 25, 0, 10, 26), vb,
         0, 21, 2, 3, 22, 5, 6, 23, 8, 9, 24, 11, 12, 25, 14, 15);
@@ -211,6 +211,36 @@ Device::VideoSetup Device::videoSetup() const {
   return s;
 }
 
+// An unzoomed row: screen column c shows memory column c of `line`, the row's colours, then its
+// overlay pixels.
+void Device::videoRowStraight(std::uint8_t* out, const VideoSetup& s, std::size_t line) const {
+  const int width = s.width;
+  const std::uint8_t *const p0 = s.p0, *const p1 = s.p1;
+  const std::array<std::uint8_t, 3>* const packedRgb = m_packedRgb.data();
+  const auto& maps = s.maps;
+  if (s.packed) {
+    for (int c = 0; c < width; ++c) {
+      const std::array<std::uint8_t, 3>& rgb =
+          packedRgb[(unsigned(p1[line + std::size_t(c)]) << 8) | p0[line + std::size_t(c)]];
+      out[3 * c] = rgb[0];
+      out[3 * c + 1] = rgb[1];
+      out[3 * c + 2] = rgb[2];
+    }
+  } else {
+    const std::uint8_t *const r = p0 + line, *const g = s.g1 + line, *const b = s.g2 + line;
+    if (s.identityMaps) {
+      interleave(r, g, b, out, width);
+    } else {
+      for (int c = 0; c < width; ++c) {
+        out[3 * c] = maps[0][r[c]];
+        out[3 * c + 1] = maps[1][g[c]];
+        out[3 * c + 2] = maps[2][b[c]];
+      }
+    }
+  }
+  if (s.ov) whiteOverlay(out, s.ov + line, width);
+}
+
 void Device::videoPicture(VideoFrame& f, const VideoSetup& s) const {
   // Locals, so that the stores to the frame (bytes, which may alias anything) do not make the
   // loop read them again for every pixel.
@@ -231,28 +261,7 @@ void Device::videoPicture(VideoFrame& f, const VideoSetup& s) const {
     }
     const std::size_t line = std::size_t((unsigned(my) + m_reg.scroll) & 0777u) * MEMORY_SIZE;
     if (!s.zoom) {
-      // Screen column c shows memory column c: the row's colours, then its overlay pixels.
-      if (packed) {
-        for (int c = 0; c < width; ++c) {
-          const std::array<std::uint8_t, 3>& rgb =
-              packedRgb[(unsigned(p1[line + std::size_t(c)]) << 8) | p0[line + std::size_t(c)]];
-          out[3 * c] = rgb[0];
-          out[3 * c + 1] = rgb[1];
-          out[3 * c + 2] = rgb[2];
-        }
-      } else {
-        const std::uint8_t *const r = p0 + line, *const g = g1 + line, *const b = g2 + line;
-        if (s.identityMaps) {
-          interleave(r, g, b, out, width);
-        } else {
-          for (int c = 0; c < width; ++c) {
-            out[3 * c] = maps[0][r[c]];
-            out[3 * c + 1] = maps[1][g[c]];
-            out[3 * c + 2] = maps[2][b[c]];
-          }
-        }
-      }
-      if (ov) whiteOverlay(out, ov + line, width);
+      videoRowStraight(out, s, line);
       continue;
     }
     for (int c = 0; c < width; ++c, out += 3) {

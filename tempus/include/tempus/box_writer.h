@@ -178,7 +178,7 @@ class BoxWriter : public BoxSink {
   std::vector<grinnell::protocol::Word> m_buffer;  // the words of one box or of the prologue
   grinnell::protocol::Word* m_out = nullptr;       // the next word in m_buffer
   std::vector<std::uint8_t> m_codes;  // codeBox's codes of one box: a red, a green, a blue plane
-  std::vector<unsigned> m_indices;                 // one box's indices, for a false-colour view
+  std::vector<unsigned> m_indices;    // one box's indices, for a false-colour view
 };
 
 }  // namespace tempus

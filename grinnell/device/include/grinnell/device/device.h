@@ -141,6 +141,7 @@ class Device {
   struct VideoSetup;
   VideoSetup videoSetup() const;
   void videoPicture(VideoFrame& frame, const VideoSetup& setup) const;
+  void videoRowStraight(std::uint8_t* out, const VideoSetup& setup, std::size_t line) const;
   void videoCursors(VideoFrame& frame, const VideoSetup& setup) const;
 
   Config m_config;
