@@ -6,9 +6,45 @@
 
 #include <dlfcn.h>
 
+#include <cstddef>
+#include <vector>
+
 namespace imageio::detail {
 
 namespace {
+
+// The folders the dynamic linker would search for a library of the program, in its order, with
+// $ORIGIN expanded (glibc's RTLD_DI_SERINFO on the program's own handle). The module is opened by
+// its full path from them, not by its bare name: dlopen searches the run path of the object that
+// calls it, and under AddressSanitizer that is the sanitizer's runtime, which intercepts dlopen
+// and has no run path to the module (the asan preset).
+std::vector<std::string> programSearchPath() {
+  std::vector<std::string> folders;
+  void* program = dlopen(nullptr, RTLD_NOW);
+  if (!program) return folders;
+  Dl_serinfo size;
+  if (dlinfo(program, RTLD_DI_SERINFOSIZE, &size) != 0) return folders;
+  std::vector<std::max_align_t> storage(size.dls_size / sizeof(std::max_align_t) + 1);
+  auto* info = reinterpret_cast<Dl_serinfo*>(storage.data());
+  info->dls_size = size.dls_size;
+  info->dls_cnt = size.dls_cnt;
+  if (dlinfo(program, RTLD_DI_SERINFOSIZE, info) != 0 ||
+      dlinfo(program, RTLD_DI_SERINFO, info) != 0)
+    return folders;
+  for (unsigned i = 0; i < info->dls_cnt; ++i) folders.emplace_back(info->dls_serpath[i].dls_name);
+  return folders;
+}
+
+// The module from the first folder of the program's search path that holds it; else by its name,
+// as the dynamic linker finds it from here (whose message then says why it was not found).
+void* openModule() {
+  for (const std::string& folder : programSearchPath()) {
+    const std::string path =
+        (folder.empty() ? std::string(".") : folder) + "/" TEMPUS_IMAGEIO_MODULE;
+    if (void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL)) return module;
+  }
+  return dlopen(TEMPUS_IMAGEIO_MODULE, RTLD_NOW | RTLD_LOCAL);
+}
 
 struct Loaded {
   const codec::Codec* codec = nullptr;
@@ -18,7 +54,7 @@ struct Loaded {
 Loaded load() {
   Loaded loaded;
   // Never closed: the codec, and every stream it opens, live in the module.
-  void* module = dlopen(TEMPUS_IMAGEIO_MODULE, RTLD_NOW | RTLD_LOCAL);
+  void* module = openModule();
   if (!module) {
     const char* why = dlerror();
     loaded.why =
