@@ -130,6 +130,25 @@ TEST(Wid, OverlayIsSetByAnySelectedBit) {
   EXPECT_EQ(px(b, 3, 3, 0), 1u);
 }
 
+// `words` executed at once (the run paths) and one word at a time from the same device leave the
+// same memory, registers and counters.
+void expectSameAsWordByWord(const Device& base, const std::vector<Word>& words, int trial) {
+  Device fast(base), slow(base);
+  fast.execute(words);
+  for (Word w : words) slow.execute(w);
+  for (int ch = 0; ch < 4; ++ch) {
+    ASSERT_TRUE(std::equal(fast.memory().plane(ch).begin(), fast.memory().plane(ch).end(),
+                           slow.memory().plane(ch).begin()))
+        << "trial " << trial << " channel " << ch;
+  }
+  ASSERT_EQ(fast.registers().Ea, slow.registers().Ea);
+  ASSERT_EQ(fast.registers().La, slow.registers().La);
+  ASSERT_EQ(fast.registers().scroll, slow.registers().scroll);
+  ASSERT_EQ(fast.counters().words, slow.counters().words);
+  ASSERT_EQ(fast.counters().executed, slow.counters().executed);
+  ASSERT_EQ(fast.counters().totalEvents(), slow.counters().totalEvents());
+}
+
 TEST(Wid, RunPathEqualsWordByWord) {
   // The span fast path must do exactly what one word at a time does, for every update mode,
   // mask and mode, including wrap-around and WID data the channels do not store.
@@ -149,19 +168,8 @@ TEST(Wid, RunPathEqualsWordByWord) {
     const int n = int(rng() % 1500);
     for (int k = 0; k < n; ++k)
       words.push_back(enc::WID(rng() % 5 == 0 ? rng() & 07777 : rng() & 0377));
-    Device fast, slow;
-    fast.execute(words);
-    for (Word w : words) slow.execute(w);
-    for (int ch = 0; ch < 4; ++ch) {
-      ASSERT_TRUE(std::equal(fast.memory().plane(ch).begin(), fast.memory().plane(ch).end(),
-                             slow.memory().plane(ch).begin()))
-          << "trial " << trial << " channel " << ch;
-    }
-    ASSERT_EQ(fast.registers().Ea, slow.registers().Ea);
-    ASSERT_EQ(fast.registers().La, slow.registers().La);
-    ASSERT_EQ(fast.registers().scroll, slow.registers().scroll);
-    ASSERT_EQ(fast.counters().words, slow.counters().words);
-    ASSERT_EQ(fast.counters().totalEvents(), slow.counters().totalEvents());
+    expectSameAsWordByWord(Device(), words, trial);
+    if (::testing::Test::HasFatalFailure()) return;
   }
 }
 
@@ -202,19 +210,8 @@ TEST(Wid, RowRunsEqualWordByWord) {
         default: words.push_back(enc::LEA(next() % 4 == 0 ? 0777 - (next() % 20) : next() & 0777));
       }
     }
-    Device fast(base), slow(base);
-    fast.execute(words);
-    for (Word w : words) slow.execute(w);
-    for (int ch = 0; ch < 4; ++ch) {
-      ASSERT_TRUE(std::equal(fast.memory().plane(ch).begin(), fast.memory().plane(ch).end(),
-                             slow.memory().plane(ch).begin()))
-          << "trial " << trial << " channel " << ch;
-    }
-    ASSERT_EQ(fast.registers().Ea, slow.registers().Ea);
-    ASSERT_EQ(fast.registers().La, slow.registers().La);
-    ASSERT_EQ(fast.counters().words, slow.counters().words);
-    ASSERT_EQ(fast.counters().executed, slow.counters().executed);
-    ASSERT_EQ(fast.counters().totalEvents(), slow.counters().totalEvents());
+    expectSameAsWordByWord(base, words, trial);
+    if (::testing::Test::HasFatalFailure()) return;
   }
 }
 

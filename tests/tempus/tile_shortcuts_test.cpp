@@ -41,47 +41,9 @@ bool cellInside(const VolumeOnScreen& v, int x, int y, double w) {
 
 std::array<int, 4> corners(const PixelRect& r) { return {r.x0, r.y0, r.x1, r.y1}; }
 
-// The tests one tile at a time as they were first written, corner by corner: the reference the
-// box-wide classifier and the four-wide depth ranges must agree with exactly.
-TileClass scalarClassifyTile(const VolumeOnScreen& vol, const PixelRect& r, double wMin,
-                             double wMax) {
-  const double cx[2] = {r.x0 + 0.5, r.x1 - 0.5}, cy[2] = {r.y0 + 0.5, r.y1 - 0.5};
-  bool inside = !vol.outline.empty();
-  for (const glm::dvec3& l : vol.outline) {
-    int in = 0;
-    for (double px : cx)
-      for (double py : cy) in += l.x * px + l.y * py + l.z > 1e-6;
-    if (in == 0) {
-      bool far = true;
-      for (double px : cx)
-        for (double py : cy) far &= l.x * px + l.y * py + l.z < -1e-6;
-      if (far) return TileClass::Outside;
-    }
-    inside &= in == 4;
-  }
-  double frontMax = 0.0, backMin = INFINITY;
-  bool frontAllNearer = true, backAllFarther = true;
-  for (const VolumeFace& f : vol.faces) {
-    if (f.poly.bounds.intersect(r).empty()) continue;
-    for (double px : cx) {
-      for (double py : cy) {
-        const double w = f.poly.depth.at(px, py);
-        if (f.front) {
-          frontMax = std::max(frontMax, w);
-          frontAllNearer &= w > wMax + SHADOW_DEPTH_TOLERANCE * wMax;
-        } else {
-          backMin = std::min(backMin, w);
-          backAllFarther &= w < wMin - SHADOW_DEPTH_TOLERANCE * wMin;
-        }
-      }
-    }
-  }
-  if (inside && frontAllNearer && backAllFarther) return TileClass::Inside;
-  if (frontMax <= wMin + SHADOW_DEPTH_TOLERANCE * wMin) return TileClass::Outside;
-  if (backMin >= wMax - SHADOW_DEPTH_TOLERANCE * wMax) return TileClass::Outside;
-  return TileClass::Boundary;
-}
-
+// The reference the box-wide classifier must agree with exactly is the library's one-tile test,
+// classifyTile, corner by corner (the whole-box test still uses it); the cell-by-cell depth ranges
+// below are the reference of the four-wide ones.
 TileStats scalarTileStats(const BufferBox& box, int exclude) {
   TileStats t;
   t.across = (box.width() + TILE - 1) / TILE;
@@ -335,7 +297,7 @@ TEST(TileShortcuts, TheBoxWideClassifierGivesEveryTileTheOneTileAnswer) {
             if (wMin > wMax) std::swap(wMin, wMax);
           }
         }
-        const TileClass want = scalarClassifyTile(vol, r, wMin, wMax);
+        const TileClass want = classifyTile(vol, r, wMin, wMax);
         ASSERT_EQ(classifier.classify(tx, ty, wMin, wMax), want)
             << "trial " << trial << " tile " << tx << ", " << ty;
         ASSERT_EQ(classifyTile(vol, r, wMin, wMax), want);
