@@ -50,6 +50,9 @@ TileStats scalarTileStats(const BufferBox& box, int exclude) {
   t.down = (box.height() + TILE - 1) / TILE;
   t.wMin.assign(std::size_t(t.across * t.down), INFINITY);
   t.wMax.assign(std::size_t(t.across * t.down), 0.0);
+  // The box's range straight from its cells, not from the tiles' ranges as tileStats forms it.
+  t.boxMin = INFINITY;
+  t.boxMax = 0.0;
   for (int y = box.rect.y0; y < box.rect.y1; ++y) {
     for (int x = box.rect.x0; x < box.rect.x1; ++x) {
       const std::size_t i = box.index(x, y);
@@ -58,13 +61,9 @@ TileStats scalarTileStats(const BufferBox& box, int exclude) {
                                         ((x - box.rect.x0) >> TILE_SHIFT));
       t.wMin[k] = std::min(t.wMin[k], box.w[i]);
       t.wMax[k] = std::max(t.wMax[k], box.w[i]);
+      t.boxMin = std::min(t.boxMin, box.w[i]);
+      t.boxMax = std::max(t.boxMax, box.w[i]);
     }
-  }
-  t.boxMin = INFINITY;
-  t.boxMax = 0.0;
-  for (std::size_t k = 0; k < t.wMin.size(); ++k) {
-    t.boxMin = std::min(t.boxMin, t.wMin[k]);
-    t.boxMax = std::max(t.boxMax, t.wMax[k]);
   }
   return t;
 }
